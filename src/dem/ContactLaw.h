@@ -1,0 +1,63 @@
+#pragma once
+// The Cundall-Strack contact law of SPEC §2 (supplement Eqs. S1-S12, restoring sign fixed).
+// Read this file beside SPEC §2: one function, evaluate(), is the whole law.
+//
+// Geometry of a pair (i, j): n = (r_i - r_j)/|r_i - r_j| points from j to i, t = (-n_y, n_x).
+// The force on i is F_n n + F_t t, the force on j is the opposite, and both disks feel the
+// torque -(d/2) F_t (same sign on both). Velocities are lab-frame:
+//   v_n = u.n,  v_t = u.t - (d_i w_i + d_j w_j)/2,  u = v_i - v_j + gammadot r_ij,y x_hat.
+
+#include <cmath>
+
+namespace fj::dem {
+
+// What a slipping contact does with its tangential spring delta.
+enum class TangentialRule {
+  kFrozen,   // the paper: delta integrates v_t only while stuck and is left as it is in slip
+  kRescale,  // LAMMPS and most DEM codes: in slip delta is set so the spring sits at the limit
+};
+
+// Parameters of the law: immutable during a run, part of every artifact's key.
+struct ContactLaw {
+  double kn = 1.0;     // normal spring
+  double kt = 1.0;     // tangential spring
+  double eta_n = 1.0;  // normal dashpot (constant, not reduced-mass)
+  double eta_t = 1.0;  // tangential dashpot
+  double mu = 0.0;     // Coulomb friction coefficient; 0 = frictionless, no rotation
+  TangentialRule rule = TangentialRule::kFrozen;
+
+  bool frictional() const { return mu > 0.0; }
+};
+
+struct ContactForce {
+  double fn;     // normal force along n (positive = repulsive), includes the dashpot
+  double ft;     // tangential force along t
+  bool sliding;  // Coulomb limit reached this step
+};
+
+// One contact, overlap xi > 0, over one step dt. The order is: test with the old delta, set
+// the force, then update delta:
+//   Ft~ = -(kt delta + eta_t v_t)                                 (restoring spring)
+//   stick if |Ft~| < mu kn xi:  F_t = Ft~,            delta += v_t dt
+//   slip otherwise:             F_t = mu kn xi sign(Ft~),
+//                               delta unchanged (kFrozen) or delta = -(F_t + eta_t v_t)/kt (kRescale)
+// Coulomb bounds F_t by the elastic normal force kn xi only, not by the dashpot.
+inline ContactForce evaluate(const ContactLaw& law, double xi, double vn, double vt, double& delta,
+                             double dt) {
+  ContactForce f{law.kn * xi - law.eta_n * vn, 0.0, false};
+  if (!law.frictional()) return f;
+  const double trial = -(law.kt * delta + law.eta_t * vt);
+  const double limit = law.mu * law.kn * xi;
+  const bool stick = std::fabs(trial) < limit;
+  // Written as selects rather than branches: stick and slip alternate unpredictably in a
+  // packing near the Coulomb limit, and the compiler turns these into blends.
+  const double slip_force = std::copysign(limit, trial);
+  const double slip_delta =
+      law.rule == TangentialRule::kRescale ? -(slip_force + law.eta_t * vt) / law.kt : delta;
+  f.ft = stick ? trial : slip_force;
+  delta = stick ? delta + vt * dt : slip_delta;
+  f.sliding = !stick;
+  return f;
+}
+
+}  // namespace fj::dem

@@ -1,0 +1,46 @@
+#pragma once
+// The protocol building blocks of SPEC §4: random placement, relaxation, one compression step.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+
+#include "dem/Simulation.h"
+#include "dem/SystemState.h"
+
+namespace fj::dem {
+
+// N bidisperse disks placed uniformly at random (overlaps allowed) in the square box of packing
+// fraction phi, at rest.
+SystemState random_placement(std::size_t n, double phi, std::uint64_t seed);
+
+struct RelaxSettings {
+  double temperature_threshold = 1e-8;  // T_th, in k_n d0^2
+  double min_time = 0.0;                // t_relax_min: relax at least this long (SPEC §4)
+  std::uint64_t max_steps = 100'000'000;
+  std::uint64_t report_every = 0;       // steps between progress calls; 0: never
+  std::function<void(std::uint64_t step, double temperature)> progress;
+};
+
+struct RelaxResult {
+  std::uint64_t steps;
+  double temperature;
+};
+
+class RelaxationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs the damped dynamics for at least min_time, then until T < T_th. Throws RelaxationError,
+// naming the temperature reached, when max_steps pass first.
+RelaxResult relax(Simulation& sim, const RelaxSettings& settings);
+
+// One affine compression step to packing fraction phi_new: L and every position about the centre
+// are scaled by sqrt(phi / phi_new); momenta, spins and contact history are kept.
+void compress_to(Simulation& sim, double phi_new);
+
+double packing_fraction(const Simulation& sim);
+
+}  // namespace fj::dem

@@ -1,0 +1,137 @@
+#pragma once
+// SLLOD + Lees-Edwards dynamics of frictional disks, integrated by leapfrog (SPEC §3).
+//
+// One step, from positions x_n, half-step momenta p_{n-1/2}, spins w_{n-1/2}, time t_n:
+//   1. rebuild the neighbour list if it may miss a contact;
+//   2. pair forces at x_n with the lab-frame relative velocities of the half-step momenta
+//      (velocity-dependent forces lag by dt/2, as in LAMMPS' velocity Verlet); the Lees-Edwards
+//      offset is gamma(t_n) L and the streaming term of u_ij uses gammadot(t_n);
+//   3. per particle: gather the pair forces in a fixed order, then kick and drift
+//        p_y <- p_y + dt F_y
+//        p_x <- p_x + dt (F_x - gammadot(t_n) (p_y_old + p_y_new)/2)     (SLLOD, time-centred)
+//        w   <- w + dt T / I
+//        y   <- y + dt p_y / m
+//        x   <- x + dt p_x / m + (gamma(t_{n+1}) - gamma(t_n)) (y_old + y_new)/2
+//      (the affine part of x moves by exactly the strain increment, so positions stay
+//      consistent with the Lees-Edwards images), and wrap particles that left the box.
+//
+// Parallelism: OpenMP over fixed blocks of particles. The force on each particle is summed in
+// an order set by the neighbour list alone, and every reduction is summed block by block in
+// order, so the result is bitwise the same for any thread count.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dem/ContactLaw.h"
+#include "dem/NeighbourList.h"
+#include "dem/ShearProtocol.h"
+#include "dem/SystemState.h"
+
+namespace fj::dem {
+
+struct IntegratorSettings {
+  double dt = 0.05;   // tau
+  double skin = 0.3;  // d0
+  int threads = 0;    // 0: OpenMP's default
+};
+
+// What one step measured, at t_n (forces of x_n; momenta averaged over the step).
+struct StepSample {
+  double time = 0.0, strain = 0.0, strain_rate = 0.0;
+  // Contact virial W_ab = sum over contacts r_ij,a F_ij,b (not symmetric when mu > 0).
+  double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
+  // Kinetic tensor K_ab = sum_i p_i,a p_i,b / m_i.
+  double kxx = 0.0, kxy = 0.0, kyy = 0.0;
+  double kinetic_translational = 0.0;  // sum p^2 / 2m
+  double kinetic_rotational = 0.0;     // sum I w^2 / 2
+  double elastic_normal = 0.0;         // sum kn xi^2 / 2
+  double elastic_tangential = 0.0;     // sum kt delta^2 / 2 (before this step's update)
+  double dashpot_power = 0.0;          // sum eta_n v_n^2 + eta_t v_t^2 (stuck contacts)
+  double slip_power = 0.0;             // sum -F_t v_t over sliding contacts
+  double broken_spring_energy = 0.0;   // kt delta^2 / 2 of contacts that opened this step
+  std::uint64_t contacts = 0, sliding = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(SystemState state, ContactLaw law, ShearProtocol shear = {},
+             IntegratorSettings settings = {});
+
+  void step();
+  void run(std::uint64_t steps);
+
+  // The exact state: positions, half-step momenta and spins, box, time, and the history of
+  // every pair now overlapping. A Simulation made from it continues bitwise identically.
+  SystemState state() const;
+
+  // Forces and torques of the current configuration, without advancing or changing history.
+  void compute_forces(std::vector<double>& fx, std::vector<double>& fy,
+                      std::vector<double>& torque);
+
+  // Affine rescaling about the centre: L <- s L, r_i <- s r_i (the compression step).
+  void rescale(double s);
+  void set_shear(const ShearProtocol& shear) { shear_ = shear; }
+  void set_time(double t);
+
+  // Direct access for drivers and tests; call after editing positions or momenta.
+  Particles& mutable_particles() { dirty_ = true; return p_; }
+
+  const Particles& particles() const { return p_; }
+  const Box& box() const { return box_; }
+  const ContactLaw& law() const { return law_; }
+  const ShearProtocol& shear() const { return shear_; }
+  const NeighbourList& neighbours() const { return list_; }
+  const IntegratorSettings& settings() const { return settings_; }
+  const StepSample& sample() const { return sample_; }
+  double time() const { return t0_ + static_cast<double>(steps_) * settings_.dt; }
+  std::uint64_t steps() const { return steps_; }
+  int threads() const { return threads_; }
+
+  // Heap bytes of the particle data, the kernel buffers and the neighbour list.
+  std::size_t bytes() const;
+
+ private:
+  struct alignas(64) Kinematics {  // what the pair loop reads of partner j: one cache line
+    double x, y, vx, vy, radius, radius_spin, pad0, pad1;
+  };
+  struct alignas(64) PairSums {  // one reduction block of the pair loop
+    double wxx = 0, wxy = 0, wyx = 0, wyy = 0;
+    double elastic_normal = 0, elastic_tangential = 0;
+    double dashpot_power = 0, slip_power = 0, broken = 0;
+    std::uint64_t contacts = 0, sliding = 0;
+  };
+  struct alignas(64) ParticleSums {  // one reduction block of the particle pass
+    double kxx = 0, kxy = 0, kyy = 0, translational = 0, rotational = 0, max_disp2 = 0;
+  };
+
+  template <bool kCommit>
+  void pair_forces(double strain_rate, std::vector<PairSums>& sums);
+  void refresh_kinematics();
+  void rebuild();
+  double max_displacement() const;
+
+  Particles p_;
+  Box box_;
+  ContactLaw law_;
+  ShearProtocol shear_;
+  IntegratorSettings settings_;
+  NeighbourList list_;
+  int threads_ = 1;
+
+  double t0_ = 0.0;
+  std::uint64_t steps_ = 0;
+  bool dirty_ = false;
+  double max_disp_ = 0.0;
+
+  std::vector<double> inv_mass_, inv_inertia_, radius_;
+  std::vector<Kinematics> kin_;
+  // Pair loop output: per pair the force on i (F_x, F_y, F_t), per particle its row sums.
+  std::vector<double> pair_fx_, pair_fy_, pair_ft_;
+  std::vector<double> row_fx_, row_fy_, row_ft_;
+  std::vector<PairSums> pair_sums_;
+  std::vector<ParticleSums> particle_sums_;
+  StepSample sample_;
+};
+
+}  // namespace fj::dem
