@@ -11,7 +11,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
+# -fno-math-errno only stops sqrt from setting errno (which would keep the pair loop scalar).
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -Wall -Wextra -Wpedantic)
+# Vector units of the build machine. Results do not depend on it: without contraction or
+# reassociation, vector and scalar IEEE arithmetic give the same bits.
+option(FJ_NATIVE "Compile for the vector units of this machine (-march=native)" ON)
+if(FJ_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

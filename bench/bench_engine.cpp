@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{"Engine benchmark: particle-steps per second under oscillatory shear"};
   std::size_t n = 4000;
   double phi = 0.87, mu = 0.01, gamma0 = 1e-3, omega = 1e-3, dt = 0.05, skin = 0.3;
-  std::uint64_t steps = 20000, prep_steps = 20000, seed = 9876;
+  std::uint64_t steps = 20000, prep_steps = 20000, seed = 9876, measure_every = 100;
   int threads = 1;
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--n", n, "number of disks (even)");
@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "timed steps (>= 20000 for the issue's figure)");
   app.add_option("--prep-steps", prep_steps, "untimed frictionless relaxation steps");
   app.add_option("--skin", skin, "neighbour-list skin");
+  app.add_option("--measure-every", measure_every,
+                 "steps between stress/energy measurements, as the shear stage samples (0: none)");
   app.add_option("--seed", seed, "placement seed");
   CLI11_PARSE(app, argc, argv);
 
@@ -43,11 +45,11 @@ int main(int argc, char** argv) {
   packed.time_origin = 0.0;
   packed.step = 0;
   Simulation sim(packed, law, ShearProtocol{gamma0, omega}, {dt, skin, threads});
-  sim.run(100);  // warm-up: first touch of every buffer
+  sim.run(100, 1);  // warm-up: first touch of every buffer
   const auto builds0 = sim.neighbours().builds();
 
   const auto t0 = std::chrono::steady_clock::now();
-  sim.run(steps);
+  sim.run(steps, measure_every);
   const auto t1 = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
 

@@ -4,6 +4,7 @@ add_library(fj_dem
   Simulation.cpp
   Observables.cpp
   Protocols.cpp
+  SpatialOrder.cpp
 )
 target_include_directories(fj_dem PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_dem PUBLIC OpenMP::OpenMP_CXX)

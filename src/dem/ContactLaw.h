@@ -44,19 +44,20 @@ struct ContactForce {
 // Coulomb bounds F_t by the elastic normal force kn xi only, not by the dashpot.
 inline ContactForce evaluate(const ContactLaw& law, double xi, double vn, double vt, double& delta,
                              double dt) {
-  ContactForce f{law.kn * xi - law.eta_n * vn, 0.0, false};
-  if (!law.frictional()) return f;
+  // Straight-line code with selects, no branches: stick and slip alternate unpredictably near
+  // the Coulomb limit, and the pair loop is vectorised through this function.
+  const bool friction = law.frictional();
   const double trial = -(law.kt * delta + law.eta_t * vt);
   const double limit = law.mu * law.kn * xi;
   const bool stick = std::fabs(trial) < limit;
-  // Written as selects rather than branches: stick and slip alternate unpredictably in a
-  // packing near the Coulomb limit, and the compiler turns these into blends.
   const double slip_force = std::copysign(limit, trial);
   const double slip_delta =
       law.rule == TangentialRule::kRescale ? -(slip_force + law.eta_t * vt) / law.kt : delta;
-  f.ft = stick ? trial : slip_force;
-  delta = stick ? delta + vt * dt : slip_delta;
-  f.sliding = !stick;
+  ContactForce f;
+  f.fn = law.kn * xi - law.eta_n * vn;
+  f.ft = friction ? (stick ? trial : slip_force) : 0.0;  // mu = 0: no tangential force at all
+  f.sliding = friction && !stick;
+  delta = friction ? (stick ? delta + vt * dt : slip_delta) : delta;
   return f;
 }
 

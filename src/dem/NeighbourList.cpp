@@ -38,12 +38,12 @@ bool NeighbourList::stale(double max_displacement, const Box& box) const {
 void NeighbourList::build(const Particles& p, const Box& box) {
   const std::size_t n = p.size();
   std::vector<std::uint32_t> old_start = std::move(row_start);
-  std::vector<std::uint32_t> old_neighbour = std::move(neighbour);
+  std::vector<std::uint32_t> old_partner = std::move(partner);
   std::vector<double> old_delta = std::move(delta);
 
   row_start.assign(1, 0);
   row_start.reserve(n + 1);
-  neighbour.clear();
+  partner.clear();
   const double reach = max_diameter(p) + skin_;
   const auto cells = static_cast<std::size_t>(std::floor(box.L / reach));
   if (cells >= 3)
@@ -51,8 +51,12 @@ void NeighbourList::build(const Particles& p, const Box& box) {
   else
     collect_brute_force(p, box);
 
-  carry_history(old_start, old_neighbour, old_delta);
-  build_transpose(n);
+  carry_history(old_start, old_partner, old_delta);
+  owner_of.resize(partner.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+      owner_of[k] = static_cast<std::uint32_t>(i);
+  assign_slots(n);
   x_ref = p.x;
   y_ref = p.y;
   offset_ref = box.strain * box.L;
@@ -62,8 +66,8 @@ void NeighbourList::build(const Particles& p, const Box& box) {
 
 void NeighbourList::append_row(std::vector<std::uint32_t>& row) {
   std::sort(row.begin(), row.end());
-  neighbour.insert(neighbour.end(), row.begin(), row.end());
-  row_start.push_back(static_cast<std::uint32_t>(neighbour.size()));
+  partner.insert(partner.end(), row.begin(), row.end());
+  row_start.push_back(static_cast<std::uint32_t>(partner.size()));
   row.clear();
 }
 
@@ -136,42 +140,55 @@ void NeighbourList::collect_with_cells(const Particles& p, const Box& box, std::
 
 // Rows of the old and the new list are both sorted by j: merge them row by row.
 void NeighbourList::carry_history(const std::vector<std::uint32_t>& old_start,
-                                  const std::vector<std::uint32_t>& old_neighbour,
+                                  const std::vector<std::uint32_t>& old_partner,
                                   const std::vector<double>& old_delta) {
-  delta.assign(neighbour.size(), 0.0);
+  delta.assign(partner.size(), 0.0);
   if (old_delta.empty()) return;
   const std::size_t rows = std::min(old_start.size(), row_start.size()) - 1;
   for (std::size_t i = 0; i < rows; ++i) {
     std::uint32_t a = old_start[i];
     const std::uint32_t a_end = old_start[i + 1];
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1] && a < a_end; ++k) {
-      while (a < a_end && old_neighbour[a] < neighbour[k]) ++a;
-      if (a < a_end && old_neighbour[a] == neighbour[k]) delta[k] = old_delta[a];
+      while (a < a_end && old_partner[a] < partner[k]) ++a;
+      if (a < a_end && old_partner[a] == partner[k]) delta[k] = old_delta[a];
     }
   }
 }
 
-void NeighbourList::build_transpose(std::size_t n) {
-  col_start.assign(n + 1, 0);
-  for (std::uint32_t j : neighbour) ++col_start[j + 1];
-  for (std::size_t j = 0; j < n; ++j) col_start[j + 1] += col_start[j];
-  col_pair.resize(neighbour.size());
-  std::vector<std::uint32_t> fill(col_start.begin(), col_start.end() - 1);
-  for (std::uint32_t k = 0; k < neighbour.size(); ++k) col_pair[fill[neighbour[k]]++] = k;
+void NeighbourList::assign_slots(std::size_t n) {
+  const std::size_t m = partner.size();
+  // Slots 0.. of particle i hold its owned pairs in row order, then its partnered pairs in
+  // owner order (k increases with the owner, so a pass over k visits them in that order).
+  std::vector<std::uint32_t> used(n, 0);
+  for (std::size_t i = 0; i < n; ++i) used[i] = row_start[i + 1] - row_start[i];
+  owner_slot.resize(m);
+  partner_slot.resize(m);
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t i = owner_of[k];
+    owner_slot[k] = static_cast<std::uint32_t>((k - row_start[i]) * n + i);
+  }
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t j = partner[k];
+    partner_slot[k] = static_cast<std::uint32_t>(used[j]++ * n + j);
+  }
+  slot_width = 0;
+  for (std::uint32_t u : used) slot_width = std::max<std::size_t>(slot_width, u);
+  if (slot_width * n > 0xffffffffull)
+    throw std::length_error("neighbour list: too many force slots for 32-bit indices");
 }
 
 std::ptrdiff_t NeighbourList::find(std::size_t i, std::size_t j) const {
   if (i == j || std::max(i, j) + 1 >= row_start.size()) return -1;
   if (owner(i, j) != i) std::swap(i, j);
-  const auto begin = neighbour.begin() + row_start[i];
-  const auto end = neighbour.begin() + row_start[i + 1];
+  const auto begin = partner.begin() + row_start[i];
+  const auto end = partner.begin() + row_start[i + 1];
   const auto it = std::lower_bound(begin, end, static_cast<std::uint32_t>(j));
-  return (it != end && *it == j) ? it - neighbour.begin() : -1;
+  return (it != end && *it == j) ? it - partner.begin() : -1;
 }
 
 std::size_t NeighbourList::bytes() const {
-  return sizeof(std::uint32_t) * (row_start.capacity() + neighbour.capacity() +
-                                  col_start.capacity() + col_pair.capacity()) +
+  return sizeof(std::uint32_t) * (owner_of.capacity() + row_start.capacity() + partner.capacity() +
+                                  owner_slot.capacity() + partner_slot.capacity()) +
          sizeof(double) * (delta.capacity() + x_ref.capacity() + y_ref.capacity());
 }
 

@@ -10,10 +10,13 @@
 // changed by at most 2 max_i |r_i - r_i(build)| + |Lees-Edwards offset drift|, so the list is
 // rebuilt once that bound reaches the skin.
 //
-// Layout is compressed sparse rows: the pairs owned by i are k in [row_start[i], row_start[i+1]),
-// sorted by partner j. The transposed index lists, for each particle j, the pairs k in which j
-// is the partner, sorted by owner. Both orders are fixed by the positions alone, so force sums do
-// not depend on the thread count.
+// Layout: the pairs owned by i are k in [row_start[i], row_start[i+1]), sorted by partner j.
+// Forces are summed through slots: every particle has `slot_width` slots, one per pair it takes
+// part in (owned pairs by partner, then partnered pairs by owner; the rest stay empty, zero),
+// slot s of particle i at s * N + i. The pair loop writes F into its owner's slot and -F into its
+// partner's, and the particle pass sums each particle's slots in slot order: no gather, no
+// variable-length loop, and an order fixed by the positions alone, so the sums do not depend on
+// the thread count.
 //
 // The tangential history delta[k] belongs to the pair, not to the list: a rebuild carries it
 // over to the new list for every pair listed in both.
@@ -37,7 +40,7 @@ class NeighbourList {
   bool stale(double max_displacement, const Box& box) const;
 
   double skin() const { return skin_; }
-  std::size_t pair_count() const { return neighbour.size(); }
+  std::size_t pair_count() const { return partner.size(); }
   std::uint64_t builds() const { return builds_; }
 
   // The particle whose row holds pair (i, j).
@@ -51,11 +54,12 @@ class NeighbourList {
   // Heap bytes held by the list and its history.
   std::size_t bytes() const;
 
-  // CSR rows (read by the force loop).
-  std::vector<std::uint32_t> row_start, neighbour;
+  // Pairs: owner and partner of pair k; the pairs of owner i are k in [row_start[i], row_start[i+1]).
+  std::vector<std::uint32_t> owner_of, partner, row_start;
   std::vector<double> delta;  // tangential spring of each pair; 0 when not in contact
-  // Transposed index.
-  std::vector<std::uint32_t> col_start, col_pair;
+  // Force slots of pair k in its owner and in its partner (s * N + i), and slots per particle.
+  std::vector<std::uint32_t> owner_slot, partner_slot;
+  std::size_t slot_width = 0;
   // Positions and Lees-Edwards offset (strain * L, not reduced) at the last build.
   std::vector<double> x_ref, y_ref;
   double offset_ref = 0.0;
@@ -66,9 +70,9 @@ class NeighbourList {
   void collect_with_cells(const Particles& p, const Box& box, std::size_t cells);
   void append_row(std::vector<std::uint32_t>& row);
   void carry_history(const std::vector<std::uint32_t>& old_start,
-                     const std::vector<std::uint32_t>& old_neighbour,
+                     const std::vector<std::uint32_t>& old_partner,
                      const std::vector<double>& old_delta);
-  void build_transpose(std::size_t n);
+  void assign_slots(std::size_t n);
 
   double skin_;
   std::uint64_t builds_ = 0;

@@ -5,6 +5,7 @@
 
 #include "dem/Observables.h"
 #include "dem/Random.h"
+#include "dem/SpatialOrder.h"
 
 namespace fj::dem {
 
@@ -19,7 +20,7 @@ SystemState random_placement(std::size_t n, double phi, std::uint64_t seed) {
     s.particles.x[i] = (rng.uniform() - 0.5) * s.box.L;
     s.particles.y[i] = (rng.uniform() - 0.5) * s.box.L;
   }
-  return s;
+  return sorted_by_cells(s);
 }
 
 RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {

@@ -12,7 +12,7 @@
 namespace fj::dem {
 
 // N bidisperse disks placed uniformly at random (overlaps allowed) in the square box of packing
-// fraction phi, at rest.
+// fraction phi, at rest, numbered in spatial order (sorted_by_cells).
 SystemState random_placement(std::size_t n, double phi, std::uint64_t seed);
 
 struct RelaxSettings {

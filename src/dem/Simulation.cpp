@@ -4,14 +4,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "dem/PairForces.h"
 
 namespace fj::dem {
 
 namespace {
-constexpr std::size_t kBlock = 64;  // particles per reduction block; fixed, so sums are too
-std::size_t block_count(std::size_t n) { return (n + kBlock - 1) / kBlock; }
+// Fixed reduction blocks: sums are taken block by block in order, so they do not depend on how
+// OpenMP shares the blocks among threads.
+constexpr std::size_t kParticleBlock = 64;
+constexpr std::size_t kPairBlock = 256;
+std::size_t blocks(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
 }  // namespace
 
 Simulation::Simulation(SystemState state, ContactLaw law, ShearProtocol shear,
@@ -52,32 +58,34 @@ Simulation::Simulation(SystemState state, ContactLaw law, ShearProtocol shear,
 
 void Simulation::refresh_kinematics() {
   const std::size_t n = p_.size();
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
-  radius_.resize(n);
-  kin_.resize(n);
-  row_fx_.resize(n);
-  row_fy_.resize(n);
-  row_ft_.resize(n);
+  for (auto* v : {&inv_mass_, &inv_inertia_, &radius_, &vx_, &vy_, &radius_spin_}) v->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     inv_mass_[i] = 1.0 / p_.mass[i];
     inv_inertia_[i] = 1.0 / p_.inertia[i];
     radius_[i] = 0.5 * p_.diameter[i];
-    kin_[i] = {p_.x[i], p_.y[i], p_.px[i] * inv_mass_[i], p_.py[i] * inv_mass_[i],
-               radius_[i], radius_[i] * p_.spin[i], 0.0, 0.0};
+    vx_[i] = p_.px[i] * inv_mass_[i];
+    vy_[i] = p_.py[i] * inv_mass_[i];
+    radius_spin_[i] = radius_[i] * p_.spin[i];
   }
-  pair_sums_.resize(block_count(n));
-  particle_sums_.resize(block_count(n));
+  particle_sums_.resize(blocks(n, kParticleBlock));
   dirty_ = false;
 }
 
 void Simulation::rebuild() {
   list_.build(p_, box_);
-  const std::size_t m = list_.pair_count();
-  pair_fx_.assign(m, 0.0);
-  pair_fy_.assign(m, 0.0);
-  pair_ft_.assign(m, 0.0);
+  resize_pair_buffers(!m_state_.empty());
   max_disp_ = 0.0;
+}
+
+void Simulation::resize_pair_buffers(bool measure) {
+  const std::size_t m = list_.pair_count();
+  const std::size_t slots = list_.slot_width * p_.size();
+  for (auto* v : {&slot_fx_, &slot_fy_, &slot_ft_}) v->assign(slots, 0.0);  // empty slots stay 0
+  if (measure) {
+    for (auto* v : {&m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_, &m_delta_old_}) v->assign(m, 0.0);
+    m_state_.assign(m, kApart);
+  }
+  pair_sums_.resize(blocks(m, kPairBlock));
 }
 
 void Simulation::set_time(double t) {
@@ -98,91 +106,64 @@ void Simulation::rescale(double s) {
   rebuild();
 }
 
-// The pair loop: one pass over the rows of the half list. For each listed pair it stores the
-// force on i (zero when apart) and, when kCommit, the updated tangential history.
-template <bool kCommit>
-void Simulation::pair_forces(double strain_rate, std::vector<PairSums>& sums) {
-  const std::size_t n = p_.size();
-  const std::size_t nb = block_count(n);
-  const double L = box_.L, off = box_.reduced_offset(), dt = settings_.dt;
-  const ContactLaw law = law_;
-  const Kinematics* kin = kin_.data();
-  const std::uint32_t* start = list_.row_start.data();
-  const std::uint32_t* nbr = list_.neighbour.data();
-  double* delta = list_.delta.data();
-  double *pfx = pair_fx_.data(), *pfy = pair_fy_.data(), *pft = pair_ft_.data();
-
+template <bool kCommit, bool kMeasure>
+void Simulation::pair_loop(double strain_rate) {
+  const PairInputs in{p_.x.data(),        p_.y.data(),           vx_.data(),
+                      vy_.data(),         radius_.data(),        radius_spin_.data(),
+                      list_.owner_of.data(), list_.partner.data(), box_.L,
+                      box_.reduced_offset(), strain_rate,        settings_.dt,
+                      law_};
+  const PairOutputs out{slot_fx_.data(),        slot_fy_.data(),     slot_ft_.data(),
+                        list_.owner_slot.data(), list_.partner_slot.data(), list_.delta.data(),
+                        m_dx_.data(),            m_dy_.data(),        m_xi_.data(),
+                        m_vn_.data(),            m_vt_.data(),        m_delta_old_.data(),
+                        m_state_.data()};
+  const std::size_t m = list_.pair_count();
+  const std::size_t nb = blocks(m, kPairBlock);
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < nb; ++b) {
-    PairSums s;
-    const std::size_t end = std::min(n, (b + 1) * kBlock);
-    for (std::size_t i = b * kBlock; i < end; ++i) {
-      const Kinematics ki = kin[i];
-      double fxi = 0.0, fyi = 0.0, fti = 0.0;
-      for (std::uint32_t k = start[i]; k < start[i + 1]; ++k) {
-        const Kinematics& kj = kin[nbr[k]];
-        double dx = ki.x - kj.x, dy = ki.y - kj.y;
-        Box::minimum_image(dx, dy, L, off);
-        const double reach = ki.radius + kj.radius;
-        const double r2 = dx * dx + dy * dy;
-        if (!(r2 < reach * reach)) {  // apart: no force, and the contact's history is dropped
-          pfx[k] = pfy[k] = pft[k] = 0.0;
-          if (kCommit && delta[k] != 0.0) {
-            s.broken += 0.5 * law.kt * delta[k] * delta[k];
-            delta[k] = 0.0;
-          }
-          continue;
-        }
-        const double r = std::sqrt(r2);
-        const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-        const double nx = dx * inv_r, ny = dy * inv_r;
-        const double xi = reach - r;
-        const double ux = ki.vx - kj.vx + strain_rate * dy;  // lab-frame relative velocity
-        const double uy = ki.vy - kj.vy;
-        const double vn = ux * nx + uy * ny;
-        const double vt = uy * nx - ux * ny - (ki.radius_spin + kj.radius_spin);
-        const double delta_old = delta[k];
-        double d = delta_old;
-        const ContactForce f = evaluate(law, xi, vn, vt, d, dt);
-        if (kCommit) delta[k] = d;
-
-        const double fx = f.fn * nx - f.ft * ny;
-        const double fy = f.fn * ny + f.ft * nx;
-        pfx[k] = fx;
-        pfy[k] = fy;
-        pft[k] = f.ft;
-        fxi += fx;
-        fyi += fy;
-        fti += f.ft;
-
-        s.wxx += dx * fx;
-        s.wxy += dx * fy;
-        s.wyx += dy * fx;
-        s.wyy += dy * fy;
-        s.elastic_normal += 0.5 * law.kn * xi * xi;
-        s.elastic_tangential += 0.5 * law.kt * delta_old * delta_old;
-        s.dashpot_power += law.eta_n * vn * vn;
-        if (f.sliding)
-          s.slip_power -= f.ft * vt;
-        else if (law.frictional())
-          s.dashpot_power += law.eta_t * vt * vt;
-        ++s.contacts;
-        s.sliding += f.sliding ? 1u : 0u;
-      }
-      row_fx_[i] = fxi;
-      row_fy_[i] = fyi;
-      row_ft_[i] = fti;
-    }
-    sums[b] = s;
+    const std::size_t begin = b * kPairBlock, end = std::min(m, begin + kPairBlock);
+    pair_forces<kCommit, kMeasure>(in, out, begin, end);
+    if constexpr (kMeasure) pair_sums_[b] = reduce_pairs(begin, end);
   }
 }
 
-void Simulation::step() {
+// The contact observables of pairs [begin, end), from the pair loop's measurement scratch.
+Simulation::PairSums Simulation::reduce_pairs(std::size_t begin, std::size_t end) const {
+  PairSums s;
+  const ContactLaw& law = law_;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint8_t state = m_state_[k];
+    if (state == kApart) {
+      s.broken += 0.5 * law.kt * m_delta_old_[k] * m_delta_old_[k];
+      continue;
+    }
+    const std::uint32_t slot = list_.owner_slot[k];
+    const double fx = slot_fx_[slot], fy = slot_fy_[slot], dx = m_dx_[k], dy = m_dy_[k];
+    s.wxx += dx * fx;
+    s.wxy += dx * fy;
+    s.wyx += dy * fx;
+    s.wyy += dy * fy;
+    s.elastic_normal += 0.5 * law.kn * m_xi_[k] * m_xi_[k];
+    s.elastic_tangential += 0.5 * law.kt * m_delta_old_[k] * m_delta_old_[k];
+    s.dashpot_power += law.eta_n * m_vn_[k] * m_vn_[k];
+    if (state == kSliding)
+      s.slip_power -= slot_ft_[slot] * m_vt_[k];
+    else if (law.frictional())
+      s.dashpot_power += law.eta_t * m_vt_[k] * m_vt_[k];
+    ++s.contacts;
+    s.sliding += state == kSliding ? 1u : 0u;
+  }
+  return s;
+}
+
+void Simulation::step(bool measure) {
   if (dirty_) refresh_kinematics();
   if (list_.stale(max_disp_, box_)) rebuild();
+  if (measure && m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
 
   const std::size_t n = p_.size();
-  const std::size_t nb = block_count(n);
+  const std::size_t nb = blocks(n, kParticleBlock);
   const double dt = settings_.dt, L = box_.L;
   const double t = time();
   const double rate = shear_.active() ? shear_.rate(t) : 0.0;
@@ -191,27 +172,37 @@ void Simulation::step() {
   const double dgamma = strain_next - box_.strain;
   const double off_next = Box{L, strain_next}.reduced_offset();
 
-  const std::uint32_t* col_start = list_.col_start.data();
-  const std::uint32_t* col_pair = list_.col_pair.data();
+  const std::size_t width = list_.slot_width;
+  const double* sfx = slot_fx_.data();
+  const double* sfy = slot_fy_.data();
+  const double* sft = slot_ft_.data();
   const double* x_ref = list_.x_ref.data();
   const double* y_ref = list_.y_ref.data();
 
 #pragma omp parallel num_threads(threads_)
   {
-    pair_forces<true>(rate, pair_sums_);  // ends with a barrier
+    if (measure)
+      pair_loop<true, true>(rate);
+    else
+      pair_loop<true, false>(rate);  // both end with a barrier
 
 #pragma omp for schedule(static)
     for (std::size_t b = 0; b < nb; ++b) {
       ParticleSums s;
-      const std::size_t end = std::min(n, (b + 1) * kBlock);
-      for (std::size_t i = b * kBlock; i < end; ++i) {
-        double fx = row_fx_[i], fy = row_fy_[i], ft = row_ft_[i];
-        for (std::uint32_t c = col_start[i]; c < col_start[i + 1]; ++c) {
-          const std::uint32_t k = col_pair[c];
-          fx -= pair_fx_[k];
-          fy -= pair_fy_[k];
-          ft += pair_ft_[k];  // same tangential scalar, same torque sign on both disks
+      const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
+      // Sum each particle's force slots in slot order (vectorised across particles).
+      double bfx[kParticleBlock], bfy[kParticleBlock], bft[kParticleBlock];
+      for (std::size_t i = begin; i < end; ++i) bfx[i - begin] = bfy[i - begin] = bft[i - begin] = 0.0;
+      for (std::size_t slot = 0; slot < width; ++slot) {
+        const std::size_t base = slot * n;
+        for (std::size_t i = begin; i < end; ++i) {
+          bfx[i - begin] += sfx[base + i];
+          bfy[i - begin] += sfy[base + i];
+          bft[i - begin] += sft[base + i];
         }
+      }
+      for (std::size_t i = begin; i < end; ++i) {
+        const double fx = bfx[i - begin], fy = bfy[i - begin], ft = bft[i - begin];
         const double torque = -radius_[i] * ft;
         const double inv_m = inv_mass_[i];
 
@@ -230,7 +221,9 @@ void Simulation::step() {
         p_.px[i] = px1;
         p_.py[i] = py1;
         p_.spin[i] = w1;
-        kin_[i] = {x1, y1, vx, vy, radius_[i], radius_[i] * w1, 0.0, 0.0};
+        vx_[i] = vx;
+        vy_[i] = vy;
+        radius_spin_[i] = radius_[i] * w1;
 
         const double pxm = 0.5 * (px0 + px1), pym = 0.5 * (py0 + py1), wm = 0.5 * (w0 + w1);
         s.kxx += pxm * pxm * inv_m;
@@ -251,18 +244,26 @@ void Simulation::step() {
   m.time = t;
   m.strain = box_.strain;
   m.strain_rate = rate;
-  for (const PairSums& s : pair_sums_) {
-    m.wxx += s.wxx;
-    m.wxy += s.wxy;
-    m.wyx += s.wyx;
-    m.wyy += s.wyy;
-    m.elastic_normal += s.elastic_normal;
-    m.elastic_tangential += s.elastic_tangential;
-    m.dashpot_power += s.dashpot_power;
-    m.slip_power += s.slip_power;
-    m.broken_spring_energy += s.broken;
-    m.contacts += s.contacts;
-    m.sliding += s.sliding;
+  m.measured = measure;
+  if (measure) {
+    for (const PairSums& s : pair_sums_) {
+      m.wxx += s.wxx;
+      m.wxy += s.wxy;
+      m.wyx += s.wyx;
+      m.wyy += s.wyy;
+      m.elastic_normal += s.elastic_normal;
+      m.elastic_tangential += s.elastic_tangential;
+      m.dashpot_power += s.dashpot_power;
+      m.slip_power += s.slip_power;
+      m.broken_spring_energy += s.broken;
+      m.contacts += s.contacts;
+      m.sliding += s.sliding;
+    }
+  } else {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    m.wxx = m.wxy = m.wyx = m.wyy = nan;
+    m.elastic_normal = m.elastic_tangential = m.dashpot_power = m.slip_power = nan;
+    m.broken_spring_energy = nan;
   }
   double max_disp2 = 0.0;
   for (const ParticleSums& s : particle_sums_) {
@@ -279,8 +280,8 @@ void Simulation::step() {
   ++steps_;
 }
 
-void Simulation::run(std::uint64_t steps) {
-  for (std::uint64_t s = 0; s < steps; ++s) step();
+void Simulation::run(std::uint64_t steps, std::uint64_t measure_every) {
+  for (std::uint64_t s = 1; s <= steps; ++s) step(measure_every && s % measure_every == 0);
 }
 
 void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy,
@@ -288,22 +289,18 @@ void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy
   if (dirty_) refresh_kinematics();
   if (list_.stale(max_disp_, box_)) rebuild();
   const std::size_t n = p_.size();
-  std::vector<PairSums> scratch(block_count(n));
   const double rate = shear_.active() ? shear_.rate(time()) : 0.0;
 #pragma omp parallel num_threads(threads_)
-  pair_forces<false>(rate, scratch);
+  pair_loop<false, false>(rate);
   fx.assign(n, 0.0);
   fy.assign(n, 0.0);
   torque.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    double ft = row_ft_[i];
-    fx[i] = row_fx_[i];
-    fy[i] = row_fy_[i];
-    for (std::uint32_t c = list_.col_start[i]; c < list_.col_start[i + 1]; ++c) {
-      const std::uint32_t k = list_.col_pair[c];
-      fx[i] -= pair_fx_[k];
-      fy[i] -= pair_fy_[k];
-      ft += pair_ft_[k];
+    double ft = 0.0;
+    for (std::size_t slot = 0; slot < list_.slot_width; ++slot) {
+      fx[i] += slot_fx_[slot * n + i];
+      fy[i] += slot_fy_[slot * n + i];
+      ft += slot_ft_[slot * n + i];
     }
     torque[i] = -radius_[i] * ft;
   }
@@ -317,16 +314,13 @@ SystemState Simulation::state() const {
   s.time_origin = t0_;
   s.step = steps_;
   const double L = box_.L, off = box_.reduced_offset();
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    for (std::uint32_t k = list_.row_start[i]; k < list_.row_start[i + 1]; ++k) {
-      const std::uint32_t j = list_.neighbour[k];
-      double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j];
-      Box::minimum_image(dx, dy, L, off);
-      const double reach = radius_[i] + radius_[j];
-      if (dx * dx + dy * dy < reach * reach)
-        s.contacts.push_back({std::min(static_cast<std::uint32_t>(i), j),
-                              std::max(static_cast<std::uint32_t>(i), j), list_.delta[k]});
-    }
+  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
+    const std::uint32_t i = list_.owner_of[k], j = list_.partner[k];
+    double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j];
+    Box::minimum_image(dx, dy, L, off);
+    const double reach = radius_[i] + radius_[j];
+    if (dx * dx + dy * dy < reach * reach)
+      s.contacts.push_back({std::min(i, j), std::max(i, j), list_.delta[k]});
   }
   std::sort(s.contacts.begin(), s.contacts.end(), [](const Contact& a, const Contact& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
@@ -336,10 +330,13 @@ SystemState Simulation::state() const {
 
 std::size_t Simulation::bytes() const {
   auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return vec(p_.x) + vec(p_.y) + vec(p_.px) + vec(p_.py) + vec(p_.spin) + vec(p_.diameter) +
-         vec(p_.mass) + vec(p_.inertia) + vec(inv_mass_) + vec(inv_inertia_) + vec(radius_) +
-         vec(kin_) + vec(pair_fx_) + vec(pair_fy_) + vec(pair_ft_) + vec(row_fx_) + vec(row_fy_) +
-         vec(row_ft_) + vec(pair_sums_) + vec(particle_sums_) + list_.bytes();
+  std::size_t b = vec(p_.x) + vec(p_.y) + vec(p_.px) + vec(p_.py) + vec(p_.spin) +
+                  vec(p_.diameter) + vec(p_.mass) + vec(p_.inertia);
+  for (const auto* v : {&inv_mass_, &inv_inertia_, &radius_, &vx_, &vy_, &radius_spin_,
+                        &slot_fx_, &slot_fy_, &slot_ft_, &m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_,
+                        &m_delta_old_})
+    b += vec(*v);
+  return b + vec(m_state_) + vec(pair_sums_) + vec(particle_sums_) + list_.bytes();
 }
 
 }  // namespace fj::dem

@@ -36,21 +36,23 @@ struct IntegratorSettings {
   int threads = 0;    // 0: OpenMP's default
 };
 
-// What one step measured, at t_n (forces of x_n; momenta averaged over the step).
+// What a step measured at t_n (forces of x_n; momenta averaged over the step). The kinetic
+// part is measured every step; the contact part only on measured steps and is NaN otherwise.
 struct StepSample {
   double time = 0.0, strain = 0.0, strain_rate = 0.0;
+  bool measured = false;  // contact part below filled in
   // Contact virial W_ab = sum over contacts r_ij,a F_ij,b (not symmetric when mu > 0).
   double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
-  // Kinetic tensor K_ab = sum_i p_i,a p_i,b / m_i.
+  double elastic_normal = 0.0;        // sum kn xi^2 / 2
+  double elastic_tangential = 0.0;    // sum kt delta^2 / 2 (before this step's update)
+  double dashpot_power = 0.0;         // sum eta_n v_n^2 + eta_t v_t^2 (stuck contacts)
+  double slip_power = 0.0;            // sum -F_t v_t over sliding contacts
+  double broken_spring_energy = 0.0;  // kt delta^2 / 2 of contacts that opened this step
+  std::uint64_t contacts = 0, sliding = 0;
+  // Kinetic tensor K_ab = sum_i p_i,a p_i,b / m_i, and kinetic energies.
   double kxx = 0.0, kxy = 0.0, kyy = 0.0;
   double kinetic_translational = 0.0;  // sum p^2 / 2m
   double kinetic_rotational = 0.0;     // sum I w^2 / 2
-  double elastic_normal = 0.0;         // sum kn xi^2 / 2
-  double elastic_tangential = 0.0;     // sum kt delta^2 / 2 (before this step's update)
-  double dashpot_power = 0.0;          // sum eta_n v_n^2 + eta_t v_t^2 (stuck contacts)
-  double slip_power = 0.0;             // sum -F_t v_t over sliding contacts
-  double broken_spring_energy = 0.0;   // kt delta^2 / 2 of contacts that opened this step
-  std::uint64_t contacts = 0, sliding = 0;
 };
 
 class Simulation {
@@ -58,8 +60,11 @@ class Simulation {
   Simulation(SystemState state, ContactLaw law, ShearProtocol shear = {},
              IntegratorSettings settings = {});
 
-  void step();
-  void run(std::uint64_t steps);
+  // One leapfrog step. `measure` also reduces the contact observables (stress, energies,
+  // dissipation, contact counts) into sample(); the kinetic part is always measured.
+  void step(bool measure = false);
+  // `steps` steps, measuring every `measure_every`-th (0: none).
+  void run(std::uint64_t steps, std::uint64_t measure_every = 0);
 
   // The exact state: positions, half-step momenta and spins, box, time, and the history of
   // every pair now overlapping. A Simulation made from it continues bitwise identically.
@@ -92,24 +97,22 @@ class Simulation {
   std::size_t bytes() const;
 
  private:
-  struct alignas(64) Kinematics {  // what the pair loop reads of partner j: one cache line
-    double x, y, vx, vy, radius, radius_spin, pad0, pad1;
-  };
-  struct alignas(64) PairSums {  // one reduction block of the pair loop
+  struct alignas(64) PairSums {  // one reduction block of pairs
     double wxx = 0, wxy = 0, wyx = 0, wyy = 0;
     double elastic_normal = 0, elastic_tangential = 0;
     double dashpot_power = 0, slip_power = 0, broken = 0;
     std::uint64_t contacts = 0, sliding = 0;
   };
-  struct alignas(64) ParticleSums {  // one reduction block of the particle pass
+  struct alignas(64) ParticleSums {  // one reduction block of particles
     double kxx = 0, kxy = 0, kyy = 0, translational = 0, rotational = 0, max_disp2 = 0;
   };
 
-  template <bool kCommit>
-  void pair_forces(double strain_rate, std::vector<PairSums>& sums);
   void refresh_kinematics();
   void rebuild();
-  double max_displacement() const;
+  void resize_pair_buffers(bool measure);
+  template <bool kCommit, bool kMeasure>
+  void pair_loop(double strain_rate);  // inside a parallel region
+  PairSums reduce_pairs(std::size_t begin, std::size_t end) const;
 
   Particles p_;
   Box box_;
@@ -124,11 +127,12 @@ class Simulation {
   bool dirty_ = false;
   double max_disp_ = 0.0;
 
-  std::vector<double> inv_mass_, inv_inertia_, radius_;
-  std::vector<Kinematics> kin_;
-  // Pair loop output: per pair the force on i (F_x, F_y, F_t), per particle its row sums.
-  std::vector<double> pair_fx_, pair_fy_, pair_ft_;
-  std::vector<double> row_fx_, row_fy_, row_ft_;
+  // Derived per particle.
+  std::vector<double> inv_mass_, inv_inertia_, radius_, vx_, vy_, radius_spin_;
+  // Pair loop output: force slots (NeighbourList) and measurement scratch.
+  std::vector<double> slot_fx_, slot_fy_, slot_ft_;
+  std::vector<double> m_dx_, m_dy_, m_xi_, m_vn_, m_vt_, m_delta_old_;
+  std::vector<std::uint8_t> m_state_;
   std::vector<PairSums> pair_sums_;
   std::vector<ParticleSums> particle_sums_;
   StepSample sample_;

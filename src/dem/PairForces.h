@@ -1,0 +1,116 @@
+#pragma once
+// The pair loop: contact forces of a range of listed pairs (SPEC §2 through ContactLaw.h).
+//
+// Written as one flat loop over pairs with selects instead of branches, so that the compiler
+// vectorises it (gathers of the two disks' data, then straight-line arithmetic). IEEE
+// arithmetic without contraction gives the same bits vectorised or not.
+//
+// Each pair writes the force on its owner i into the owner's slot and its opposite into the
+// partner's slot (zero when apart); both disks get the same F_t, so the same torque sign. When kCommit, the tangential history is updated
+// (and dropped for pairs that are apart). When kMeasure, the quantities that observables are
+// reduced from are stored as well.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "dem/ContactLaw.h"
+
+namespace fj::dem {
+
+enum PairState : std::uint8_t { kApart = 0, kStuck = 1, kSliding = 2 };
+
+struct PairInputs {
+  const double* x;
+  const double* y;
+  const double* vx;  // peculiar velocity p / m
+  const double* vy;
+  const double* radius;
+  const double* radius_spin;  // (d/2) w
+  const std::uint32_t* owner;
+  const std::uint32_t* partner;
+  double L, offset, strain_rate, dt;  // offset: reduced Lees-Edwards offset
+  ContactLaw law;
+};
+
+struct PairOutputs {
+  double* slot_fx;  // force slots (NeighbourList): F on the owner, -F on the partner
+  double* slot_fy;
+  double* slot_ft;  // tangential force along t, the same in both slots
+  const std::uint32_t* owner_slot;
+  const std::uint32_t* partner_slot;
+  double* delta;
+  // Stored only when measuring.
+  double *dx, *dy, *xi, *vn, *vt, *delta_old;
+  std::uint8_t* state;
+};
+
+template <bool kCommit, bool kMeasure>
+inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_t begin,
+                        std::size_t end) {
+  const double L = in.L, half = 0.5 * in.L, off = in.offset, rate = in.strain_rate, dt = in.dt;
+  const ContactLaw law = in.law;
+  const double* __restrict x = in.x;
+  const double* __restrict y = in.y;
+  const double* __restrict vx = in.vx;
+  const double* __restrict vy = in.vy;
+  const double* __restrict rad = in.radius;
+  const double* __restrict rw = in.radius_spin;
+  const std::uint32_t* __restrict owner = in.owner;
+  const std::uint32_t* __restrict partner = in.partner;
+  double* __restrict sfx = out.slot_fx;
+  double* __restrict sfy = out.slot_fy;
+  double* __restrict sft = out.slot_ft;
+  const std::uint32_t* __restrict os = out.owner_slot;
+  const std::uint32_t* __restrict ps = out.partner_slot;
+  double* __restrict delta = out.delta;
+
+#pragma omp simd
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t i = owner[k], j = partner[k];
+    // Lees-Edwards minimum image (Box::minimum_image, as selects).
+    double dx = x[i] - x[j], dy = y[i] - y[j];
+    const double sy = dy >= half ? 1.0 : (dy < -half ? -1.0 : 0.0);
+    dy -= sy * L;
+    dx -= sy * off;
+    const double sx = dx >= half ? 1.0 : (dx < -half ? -1.0 : 0.0);
+    dx -= sx * L;
+
+    const double reach = rad[i] + rad[j];
+    const double r2 = dx * dx + dy * dy;
+    const bool touching = r2 < reach * reach;
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / (r > 0.0 ? r : 1.0);  // coincident centres: n = 0, no force
+    const double nx = dx * inv_r, ny = dy * inv_r;
+    const double xi = reach - r;
+    const double ux = vx[i] - vx[j] + rate * dy;  // lab-frame relative velocity
+    const double uy = vy[i] - vy[j];
+    const double vn = ux * nx + uy * ny;
+    const double vt = uy * nx - ux * ny - (rw[i] + rw[j]);
+
+    const double d_old = delta[k];
+    double d = d_old;
+    const ContactForce f = evaluate(law, xi, vn, vt, d, dt);
+    const double fx = touching ? f.fn * nx - f.ft * ny : 0.0;
+    const double fy = touching ? f.fn * ny + f.ft * nx : 0.0;
+    const double ft = touching ? f.ft : 0.0;
+    sfx[os[k]] = fx;
+    sfy[os[k]] = fy;
+    sft[os[k]] = ft;
+    sfx[ps[k]] = -fx;
+    sfy[ps[k]] = -fy;
+    sft[ps[k]] = ft;
+    if constexpr (kCommit) delta[k] = touching ? d : 0.0;
+    if constexpr (kMeasure) {
+      out.dx[k] = dx;
+      out.dy[k] = dy;
+      out.xi[k] = xi;
+      out.vn[k] = vn;
+      out.vt[k] = vt;
+      out.delta_old[k] = d_old;
+      out.state[k] = touching ? (f.sliding ? kSliding : kStuck) : kApart;
+    }
+  }
+}
+
+}  // namespace fj::dem
