@@ -246,19 +246,7 @@ void Simulation::step(bool measure) {
   m.strain_rate = rate;
   m.measured = measure;
   if (measure) {
-    for (const PairSums& s : pair_sums_) {
-      m.wxx += s.wxx;
-      m.wxy += s.wxy;
-      m.wyx += s.wyx;
-      m.wyy += s.wyy;
-      m.elastic_normal += s.elastic_normal;
-      m.elastic_tangential += s.elastic_tangential;
-      m.dashpot_power += s.dashpot_power;
-      m.slip_power += s.slip_power;
-      m.broken_spring_energy += s.broken;
-      m.contacts += s.contacts;
-      m.sliding += s.sliding;
-    }
+    add_pair_sums(m);
   } else {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     m.wxx = m.wxy = m.wyx = m.wyy = nan;
@@ -278,6 +266,45 @@ void Simulation::step(bool measure) {
   max_disp_ = std::sqrt(max_disp2);
   box_.strain = strain_next;
   ++steps_;
+}
+
+void Simulation::add_pair_sums(StepSample& m) const {
+  for (const PairSums& s : pair_sums_) {
+    m.wxx += s.wxx;
+    m.wxy += s.wxy;
+    m.wyx += s.wyx;
+    m.wyy += s.wyy;
+    m.elastic_normal += s.elastic_normal;
+    m.elastic_tangential += s.elastic_tangential;
+    m.dashpot_power += s.dashpot_power;
+    m.slip_power += s.slip_power;
+    m.broken_spring_energy += s.broken;
+    m.contacts += s.contacts;
+    m.sliding += s.sliding;
+  }
+}
+
+StepSample Simulation::measure() {
+  if (dirty_) refresh_kinematics();
+  if (list_.stale(max_disp_, box_)) rebuild();
+  if (m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
+  StepSample m;
+  m.time = time();
+  m.strain = box_.strain;
+  m.strain_rate = shear_.active() ? shear_.rate(m.time) : 0.0;
+  m.measured = true;
+#pragma omp parallel num_threads(threads_)
+  pair_loop<false, true>(m.strain_rate);
+  add_pair_sums(m);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const double px = p_.px[i], py = p_.py[i], inv_m = inv_mass_[i];
+    m.kxx += px * px * inv_m;
+    m.kxy += px * py * inv_m;
+    m.kyy += py * py * inv_m;
+    m.kinetic_translational += 0.5 * (px * px + py * py) * inv_m;
+    m.kinetic_rotational += 0.5 * p_.inertia[i] * p_.spin[i] * p_.spin[i];
+  }
+  return m;
 }
 
 void Simulation::run(std::uint64_t steps, std::uint64_t measure_every) {

@@ -70,6 +70,11 @@ class Simulation {
   // every pair now overlapping. A Simulation made from it continues bitwise identically.
   SystemState state() const;
 
+  // The observables of the current state without advancing it or changing the history: the
+  // contact part at the current positions and half-step velocities, the kinetic part from the
+  // current (half-step) momenta.
+  StepSample measure();
+
   // Forces and torques of the current configuration, without advancing or changing history.
   void compute_forces(std::vector<double>& fx, std::vector<double>& fy,
                       std::vector<double>& torque);
@@ -113,6 +118,7 @@ class Simulation {
   template <bool kCommit, bool kMeasure>
   void pair_loop(double strain_rate);  // inside a parallel region
   PairSums reduce_pairs(std::size_t begin, std::size_t end) const;
+  void add_pair_sums(StepSample& m) const;
 
   Particles p_;
   Box box_;

@@ -1,0 +1,149 @@
+// Test 7: the cell/Verlet list finds exactly the pairs of a brute-force O(N^2) search, on
+// random sheared configurations and across the Lees-Edwards faces; and its contract: no
+// contact is ever missed between rebuilds, the tangential history survives rebuilds, is
+// dropped when a contact opens, and is saved and restored exactly.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "Packings.h"
+#include "dem/NeighbourList.h"
+#include "dem/Observables.h"
+#include "dem/Random.h"
+
+namespace fj::dem {
+namespace {
+
+using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+PairSet listed(const NeighbourList& list) {
+  PairSet s;
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    const std::uint32_t a = list.owner_of[k], b = list.partner[k];
+    EXPECT_TRUE(s.emplace(std::min(a, b), std::max(a, b)).second) << "pair listed twice";
+  }
+  return s;
+}
+
+TEST(NeighbourList, MatchesBruteForceOnRandomShearedBoxes) {
+  Random rng(3);
+  for (std::size_t n : {6u, 40u, 400u}) {  // 6 disks: a box too small for cells
+    for (double gamma : {0.0, 0.13, 0.5, 0.77, -0.31, 3.4}) {
+      SystemState s = random_placement(n, 0.8, 100 + n);
+      s.box.strain = gamma;
+      for (double skin : {0.1, 0.3}) {
+        NeighbourList list(skin);
+        list.build(s.particles, s.box);
+        const auto brute = brute_force_pairs(s.particles, s.box, skin);
+        const PairSet expected(brute.begin(), brute.end());
+        EXPECT_EQ(listed(list), expected) << "n " << n << " gamma " << gamma << " skin " << skin;
+        // Some of them straddle the y faces.
+        std::size_t across = 0;
+        for (const auto& [i, j] : expected)
+          across += std::fabs(s.particles.y[i] - s.particles.y[j]) > 0.5 * s.box.L;
+        if (n == 400) {
+          EXPECT_GT(across, 0u);
+        }
+      }
+    }
+    (void)rng;
+  }
+}
+
+TEST(NeighbourList, NeverMissesAContactUnderShear) {
+  SystemState s = testing::packed(300, 0.85, 8, 500);
+  Simulation sim(s, testing::friction(0.3), ShearProtocol{0.2, 0.01}, {0.05, 0.2, 1});
+  const auto builds = sim.neighbours().builds();
+  for (int block = 0; block < 40; ++block) {
+    sim.run(50);
+    const SystemState now = sim.state();
+    const auto touching = brute_force_pairs(now.particles, now.box, 1e-300);
+    const PairSet all = listed(sim.neighbours());
+    for (const auto& pr : touching) ASSERT_TRUE(all.count(pr)) << "contact missed by the list";
+  }
+  EXPECT_GT(sim.neighbours().builds(), builds + 3) << "rebuilds were exercised";
+}
+
+TEST(NeighbourList, HistorySurvivesRebuildsAndIsDroppedWhenAContactOpens) {
+  SystemState s = testing::packed(300, 0.85, 9, 500);
+  Simulation sim(s, testing::friction(0.3), ShearProtocol{0.1, 0.02}, {0.05, 0.2, 1});
+  std::size_t rebuilds_checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const NeighbourList before = sim.neighbours();
+    const SystemState state_before = sim.state();
+    sim.step();
+    const NeighbourList& after = sim.neighbours();
+    if (after.builds() != before.builds()) {
+      // The step began with a rebuild: every contact it started with must still carry its
+      // history in the new list (then advanced by one step, so compare the pre-step state).
+      ++rebuilds_checked;
+      for (const Contact& c : state_before.contacts) {
+        ASSERT_GE(after.find(c.i, c.j), 0);
+      }
+    }
+    // Pairs apart after this step's force evaluation have no history.
+    for (std::size_t k = 0; k < after.pair_count(); ++k) {
+      const std::uint32_t i = after.owner_of[k], j = after.partner[k];
+      const bool was_touching = std::any_of(state_before.contacts.begin(), state_before.contacts.end(),
+                                            [&](const Contact& c) {
+                                              return c.i == std::min(i, j) && c.j == std::max(i, j);
+                                            });
+      if (!was_touching) {
+        ASSERT_EQ(after.delta[k], 0.0);
+      }
+    }
+    if (rebuilds_checked >= 3) break;
+  }
+  EXPECT_GE(rebuilds_checked, 3u);
+}
+
+TEST(NeighbourList, RebuildCarriesHistoryBitwise) {
+  SystemState s = testing::packed(300, 0.85, 10, 500);
+  Simulation sim(s, testing::friction(0.3), ShearProtocol{0.05, 0.02}, {0.05, 0.3, 1});
+  sim.run(400);
+  const SystemState a = sim.state();
+  std::size_t with_history = 0;
+  for (const Contact& c : a.contacts) with_history += c.delta != 0.0;
+  ASSERT_GT(with_history, 100u);
+  NeighbourList rebuilt = sim.neighbours();
+  rebuilt.build(a.particles, a.box);
+  for (const Contact& c : a.contacts) {
+    const std::ptrdiff_t k = rebuilt.find(c.i, c.j);
+    ASSERT_GE(k, 0);
+    EXPECT_EQ(rebuilt.delta[static_cast<std::size_t>(k)], c.delta);
+  }
+}
+
+TEST(NeighbourList, SavedStateRestoresHistoryAndContinuesIdentically) {
+  SystemState s = testing::packed(300, 0.85, 12, 500);
+  const ShearProtocol shear{0.05, 0.02};
+  Simulation original(s, testing::friction(0.3), shear, {0.05, 0.3, 1});
+  original.run(777);
+  const SystemState saved = original.state();
+  Simulation restored(saved, testing::friction(0.3), shear, {0.05, 0.3, 1});
+  const SystemState again = restored.state();
+  ASSERT_EQ(again.contacts.size(), saved.contacts.size());
+  for (std::size_t c = 0; c < saved.contacts.size(); ++c) {
+    EXPECT_EQ(again.contacts[c].i, saved.contacts[c].i);
+    EXPECT_EQ(again.contacts[c].j, saved.contacts[c].j);
+    EXPECT_EQ(again.contacts[c].delta, saved.contacts[c].delta);
+  }
+  // Forces do not depend on which non-touching pairs a list holds, so the restored run, whose
+  // list was built at another time, follows the original exactly.
+  original.run(1500);
+  restored.run(1500);
+  const Particles &p = original.particles(), &q = restored.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(p.x[i], q.x[i]);
+    ASSERT_EQ(p.y[i], q.y[i]);
+    ASSERT_EQ(p.px[i], q.px[i]);
+    ASSERT_EQ(p.py[i], q.py[i]);
+    ASSERT_EQ(p.spin[i], q.spin[i]);
+  }
+  EXPECT_EQ(original.time(), restored.time());
+}
+
+}  // namespace
+}  // namespace fj::dem
