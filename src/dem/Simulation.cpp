@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/Leapfrog.h"
 #include "dem/PairForces.h"
 
 namespace fj::dem {
@@ -173,6 +174,10 @@ void Simulation::step(bool measure) {
   const double off_next = Box{L, strain_next}.reduced_offset();
 
   const std::size_t width = list_.slot_width;
+  const ParticleView view{p_.x.data(),  p_.y.data(),    p_.px.data(),          p_.py.data(),
+                          p_.spin.data(), vx_.data(),   vy_.data(),            radius_spin_.data(),
+                          radius_.data(), inv_mass_.data(), inv_inertia_.data()};
+  const LeapfrogStep lf{dt, rate, dgamma, L, off_next};
   const double* sfx = slot_fx_.data();
   const double* sfy = slot_fy_.data();
   const double* sft = slot_ft_.data();
@@ -201,38 +206,17 @@ void Simulation::step(bool measure) {
           bft[i - begin] += sft[base + i];
         }
       }
+      double pxm[kParticleBlock], pym[kParticleBlock], wm[kParticleBlock];
+      leapfrog(view, lf, begin, end, bfx, bfy, bft, pxm, pym, wm);
       for (std::size_t i = begin; i < end; ++i) {
-        const double fx = bfx[i - begin], fy = bfy[i - begin], ft = bft[i - begin];
-        const double torque = -radius_[i] * ft;
+        const std::size_t k = i - begin;
         const double inv_m = inv_mass_[i];
-
-        const double py0 = p_.py[i], px0 = p_.px[i], w0 = p_.spin[i];
-        const double py1 = py0 + dt * fy;
-        const double px1 = px0 + dt * (fx - rate * 0.5 * (py0 + py1));
-        const double w1 = w0 + dt * torque * inv_inertia_[i];
-        const double vx = px1 * inv_m, vy = py1 * inv_m;
-        const double y0 = p_.y[i];
-        double y1 = y0 + dt * vy;
-        double x1 = p_.x[i] + dt * vx + dgamma * 0.5 * (y0 + y1);
-        Box::wrap(x1, y1, L, off_next);
-
-        p_.x[i] = x1;
-        p_.y[i] = y1;
-        p_.px[i] = px1;
-        p_.py[i] = py1;
-        p_.spin[i] = w1;
-        vx_[i] = vx;
-        vy_[i] = vy;
-        radius_spin_[i] = radius_[i] * w1;
-
-        const double pxm = 0.5 * (px0 + px1), pym = 0.5 * (py0 + py1), wm = 0.5 * (w0 + w1);
-        s.kxx += pxm * pxm * inv_m;
-        s.kxy += pxm * pym * inv_m;
-        s.kyy += pym * pym * inv_m;
-        s.translational += 0.5 * (pxm * pxm + pym * pym) * inv_m;
-        s.rotational += 0.5 * p_.inertia[i] * wm * wm;
-
-        double ddx = x1 - x_ref[i], ddy = y1 - y_ref[i];
+        s.kxx += pxm[k] * pxm[k] * inv_m;
+        s.kxy += pxm[k] * pym[k] * inv_m;
+        s.kyy += pym[k] * pym[k] * inv_m;
+        s.translational += 0.5 * (pxm[k] * pxm[k] + pym[k] * pym[k]) * inv_m;
+        s.rotational += 0.5 * p_.inertia[i] * wm[k] * wm[k];
+        double ddx = p_.x[i] - x_ref[i], ddy = p_.y[i] - y_ref[i];
         Box::minimum_image(ddx, ddy, L, off_next);
         s.max_disp2 = std::max(s.max_disp2, ddx * ddx + ddy * ddy);
       }

@@ -5,8 +5,9 @@
 // sliding dissipated, plus the spring energy of contacts that opened.
 //
 // Tolerance: the leapfrog samples forces and half-step velocities at slightly different times,
-// an O(dt) error in the rates; at dt = 0.05 the imbalance stays below 1% of the work, at
-// dt = 0.0125 it falls by at least a factor of 2.
+// so the balance holds only up to the time step. Measured: 2.8e-4 of the work at dt = 0.05 and
+// 2.5e-5 at dt = 0.0125 (about second order). Asserted: below 1e-3 at dt = 0.05, and at least
+// 4 times smaller at dt/4.
 
 #include <gtest/gtest.h>
 
@@ -63,12 +64,12 @@ TEST(EnergyBalance, OneShearCycleOfAFrictionalPacking) {
   const Balance coarse = one_cycle(packing, 0.05);
   EXPECT_GT(coarse.work, 0.0) << "a dissipative cycle takes work";
   EXPECT_GT(coarse.sliding_fraction, 0.01) << "sliding is exercised";
-  EXPECT_LT(coarse.imbalance(), 0.01) << "W " << coarse.work << " D " << coarse.dissipated
+  EXPECT_LT(coarse.imbalance(), 1e-3) << "W " << coarse.work << " D " << coarse.dissipated
                                       << " dE " << coarse.energy_change;
   const Balance fine = one_cycle(packing, 0.0125);
   std::printf("energy balance over one cycle: W = %.4e, imbalance %.2e (dt 0.05), %.2e (dt 0.0125)\n",
               coarse.work, coarse.imbalance(), fine.imbalance());
-  EXPECT_LT(fine.imbalance(), coarse.imbalance() / 2.0)
+  EXPECT_LT(fine.imbalance(), coarse.imbalance() / 4.0)
       << "imbalance " << fine.imbalance() << " at dt/4 vs " << coarse.imbalance();
 }
 
