@@ -1,3 +1,5 @@
 # The library: one folder per concept.
-#   dem/       the discrete-element engine (SPEC §1-§4)
+#   dem/        the discrete-element engine (SPEC §1-§4)
+#   protocol/   the protocols of SPEC §4 built from the engine: generate, compress, shear
 add_subdirectory(dem)
+add_subdirectory(protocol)

@@ -14,3 +14,9 @@ add_executable(dem_tests
 )
 target_link_libraries(dem_tests PRIVATE fj_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(protocol_tests
+  protocol/test_protocols.cpp
+)
+target_link_libraries(protocol_tests PRIVATE fj_protocol GTest::gtest_main)
+gtest_discover_tests(protocol_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,17 @@
+#include "protocol/Generate.h"
+
+#include "dem/SpatialOrder.h"
+
+namespace fj::protocol {
+
+dem::SystemState generate(const GenerateSpec& spec) {
+  dem::Simulation sim(dem::random_placement(spec.n, spec.phi_initial, spec.seed), dem::ContactLaw{},
+                      dem::ShearProtocol{}, spec.integrator);
+  dem::relax(sim, spec.relax);
+  dem::SystemState s = dem::sorted_by_cells(sim.state());
+  s.time_origin = 0.0;
+  s.step = 0;
+  return s;
+}
+
+}  // namespace fj::protocol

@@ -1,0 +1,55 @@
+#include "protocol/ShearRun.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "dem/Observables.h"
+
+namespace fj::protocol {
+
+ShearRecord shear(const dem::SystemState& start, const ShearSpec& spec,
+                  const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  if (!(spec.omega > 0.0) || !(spec.gamma0 > 0.0) || spec.cycles < 1 || spec.sample_every < 1)
+    throw std::invalid_argument("shear: need omega > 0, gamma0 > 0, cycles >= 1, sample_every >= 1");
+  dem::SystemState s = start;
+  s.time_origin = 0.0;
+  s.step = 0;
+  s.box.strain = 0.0;
+  dem::Simulation sim(s, spec.law, dem::ShearProtocol{spec.gamma0, spec.omega}, spec.integrator);
+
+  ShearRecord r;
+  const double period = 2.0 * std::numbers::pi / spec.omega;
+  r.steps_per_cycle = static_cast<std::uint64_t>(std::llround(period / spec.integrator.dt));
+  const std::uint64_t total = r.steps_per_cycle * static_cast<std::uint64_t>(spec.cycles);
+  const double L = sim.box().L;
+
+  auto record = [&](const dem::StepSample& m) {
+    const dem::StressTensor sigma = dem::stress(m, L);
+    r.time.push_back(m.time);
+    r.strain.push_back(m.strain);
+    r.shear_stress.push_back(sigma.xy);
+    r.pressure.push_back(sigma.pressure());
+    r.sliding_fraction.push_back(dem::sliding_fraction(m));
+  };
+  auto record_cycle = [&]() {
+    const dem::SystemState now = sim.state();
+    const dem::Coordination z = dem::coordination(now, spec.law.frictional());
+    r.cycle_end_time.push_back(sim.time());
+    r.z.push_back(z.without_rattlers);
+    r.z_raw.push_back(z.raw);
+  };
+
+  // Step n evaluates forces at t_n; its sample describes t_n.
+  for (std::uint64_t n = 0; n < total; ++n) {
+    const bool sample = n % spec.sample_every == 0;
+    sim.step(sample);
+    if (sample) record(sim.sample());
+    if ((n + 1) % r.steps_per_cycle == 0) record_cycle();
+    if (progress && (n + 1) % 10000 == 0) progress(n + 1, total);
+  }
+  r.final_state = sim.state();
+  return r;
+}
+
+}  // namespace fj::protocol
