@@ -4,7 +4,7 @@
 #   make setup     install missing Debian packages (idempotent; apt-get only when needed)
 #   make build     configure (Release, -O3, -ffp-contract=off) and build into build/
 #   make test      build, then run every GoogleTest suite through ctest
-#   make bench     build, then run the engine benchmark (1 and 2 threads)
+#   make bench     build, then run the engine benchmark (1 and 2 threads in one run)
 #   make figures   every figure of the paper (PRESET=quick by default; see README)
 
 BUILD_DIR  ?= build
@@ -31,8 +31,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BUILD_DIR)/bin/bench_engine --threads 1
-	$(BUILD_DIR)/bin/bench_engine --threads 2
+	$(BUILD_DIR)/bin/bench_engine --threads 2 --scaling --repeat 5
 
 figures: build
 	@echo "make figures: the figure DAG (issue 5) is not built yet; PRESET=$(PRESET) has nothing to run." >&2

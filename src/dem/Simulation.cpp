@@ -34,6 +34,10 @@ Simulation::Simulation(SystemState state, ContactLaw law, ShearProtocol shear,
     if (v->size() != n) throw std::invalid_argument("particle arrays of unequal length");
   if (!(settings_.dt > 0.0)) throw std::invalid_argument("dt must be > 0");
   if (!(box_.L > 0.0)) throw std::invalid_argument("box side L must be > 0");
+  if (!(law_.kn > 0.0) || !(law_.eta_n >= 0.0) || !(law_.mu >= 0.0) ||
+      (law_.frictional() && (!(law_.kt > 0.0) || !(law_.eta_t >= 0.0))))
+    throw std::invalid_argument("contact law needs kn > 0, eta_n >= 0, mu >= 0, and with friction "
+                                "kt > 0, eta_t >= 0");
   threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
 
   // Continue on the state's own time grid when the step is the same.
