@@ -3,3 +3,5 @@
 #   protocol/   the protocols of SPEC §4 built from the engine: generate, compress, shear
 add_subdirectory(dem)
 add_subdirectory(protocol)
+#   interchange/  states to and from other codes' formats (LAMMPS data files)
+add_subdirectory(interchange)

@@ -20,3 +20,9 @@ add_executable(protocol_tests
 )
 target_link_libraries(protocol_tests PRIVATE fj_protocol GTest::gtest_main)
 gtest_discover_tests(protocol_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(interchange_tests
+  interchange/test_lammps_data.cpp
+)
+target_link_libraries(interchange_tests PRIVATE fj_interchange GTest::gtest_main)
+gtest_discover_tests(interchange_tests DISCOVERY_TIMEOUT 60)

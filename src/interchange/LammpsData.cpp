@@ -1,0 +1,141 @@
+#include "interchange/LammpsData.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <istream>
+#include <map>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fj::interchange {
+
+namespace {
+
+std::string g17(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6.0; }
+
+[[noreturn]] void fail(std::size_t line, const std::string& what) {
+  throw std::runtime_error("LAMMPS data file, line " + std::to_string(line) + ": " + what);
+}
+
+}  // namespace
+
+void write_lammps_data(const dem::SystemState& s, std::ostream& out) {
+  const dem::Particles& p = s.particles;
+  const double half = 0.5 * s.box.L;
+  out << "LAMMPS data file from fricjam: 2D frictional disks, strain " << g17(s.box.strain)
+      << ", time " << g17(s.time()) << "\n\n";
+  out << p.size() << " atoms\n2 atom types\n\n";
+  out << g17(-half) << ' ' << g17(half) << " xlo xhi\n";
+  out << g17(-half) << ' ' << g17(half) << " ylo yhi\n";
+  out << "-0.5 0.5 zlo zhi\n";
+  out << g17(s.box.reduced_offset()) << " 0 0 xy xz yz\n\n";
+  out << "Atoms # sphere\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int type = p.diameter[i] == dem::kLargeDiameter ? 1 : 2;
+    out << i + 1 << ' ' << type << ' ' << g17(p.diameter[i]) << ' '
+        << g17(p.mass[i] / sphere_volume(p.diameter[i])) << ' ' << g17(p.x[i]) << ' '
+        << g17(p.y[i]) << " 0 0 0 0\n";
+  }
+  out << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << i + 1 << ' ' << g17(p.px[i] / p.mass[i]) << ' ' << g17(p.py[i] / p.mass[i]) << " 0 0 0 "
+        << g17(p.spin[i]) << '\n';
+}
+
+dem::SystemState read_lammps_data(std::istream& in) {
+  struct Atom {
+    double d = 0, density = 0, x = 0, y = 0, vx = 0, vy = 0, wz = 0;
+    bool has_velocity = false;
+  };
+  std::map<long, Atom> atoms;
+  long n_atoms = -1;
+  double xlo = 0, xhi = 0, ylo = 0, yhi = 0, tilt = 0;
+  bool have_x = false, have_y = false;
+  std::string section, line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) continue;  // the title line
+    const std::string text = line.substr(0, line.find('#'));
+    std::istringstream ls(text);
+    std::vector<std::string> w;
+    for (std::string t; ls >> t;) w.push_back(t);
+    if (w.empty()) continue;
+    auto num = [&](std::size_t k) {
+      try {
+        return std::stod(w.at(k));
+      } catch (const std::exception&) {
+        fail(number, "expected a number in column " + std::to_string(k + 1));
+      }
+    };
+    if (w.size() == 1 && (w[0] == "Atoms" || w[0] == "Velocities")) {
+      section = w[0];
+      continue;
+    }
+    if (section.empty()) {
+      if (w.size() == 2 && w[1] == "atoms") n_atoms = std::stol(w[0]);
+      else if (w.size() == 4 && w[2] == "xlo") xlo = num(0), xhi = num(1), have_x = true;
+      else if (w.size() == 4 && w[2] == "ylo") ylo = num(0), yhi = num(1), have_y = true;
+      else if (w.size() == 6 && w[3] == "xy") tilt = num(0);
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(w[0][0]))) fail(number, "unsupported section " + w[0]);
+    const long id = std::stol(w[0]);
+    if (section == "Atoms") {
+      if (w.size() < 7) fail(number, "an atom_style sphere line needs 7 columns");
+      Atom& a = atoms[id];
+      a.d = num(2);
+      a.density = num(3);
+      a.x = num(4);
+      a.y = num(5);
+    } else {
+      if (w.size() < 7) fail(number, "a sphere velocity line needs 7 columns");
+      Atom& a = atoms[id];
+      a.vx = num(1);
+      a.vy = num(2);
+      a.wz = num(6);
+      a.has_velocity = true;
+    }
+  }
+  if (!have_x || !have_y) fail(number, "no xlo xhi / ylo yhi box lines");
+  const double L = xhi - xlo;
+  if (!(L > 0.0) || std::fabs((yhi - ylo) - L) > 1e-12 * L) fail(number, "the box is not square");
+  if (n_atoms >= 0 && static_cast<long>(atoms.size()) != n_atoms)
+    fail(number, "header says " + std::to_string(n_atoms) + " atoms, found " +
+                     std::to_string(atoms.size()));
+
+  dem::SystemState s;
+  s.box.L = L;
+  s.box.strain = tilt / L;
+  const double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
+  for (const auto& [id, a] : atoms) {
+    if (!(a.d > 0.0)) fail(number, "atom " + std::to_string(id) + " has no diameter");
+    double x = a.x - cx, y = a.y - cy;
+    s.box.wrap(x, y);
+    s.particles.add(x, y, a.d);
+    dem::Particles& p = s.particles;
+    const std::size_t i = p.size() - 1;
+    // density * volume gives back m = d^2 only to rounding: keep the SPEC value exactly when
+    // that is what the file means, any other mass as the file says.
+    const double m = a.density * sphere_volume(a.d);
+    p.mass[i] = std::fabs(m - a.d * a.d) <= 1e-14 * m ? a.d * a.d : m;
+    p.inertia[i] = p.mass[i] * a.d * a.d / 8.0;
+    p.px[i] = a.vx * p.mass[i];
+    p.py[i] = a.vy * p.mass[i];
+    p.spin[i] = a.wz;
+  }
+  return s;
+}
+
+}  // namespace fj::interchange
