@@ -1,0 +1,46 @@
+#pragma once
+// The rules a params file is checked against: every key the pipeline knows, its type, its
+// allowed range, its default, and what it means. One table for all stages and presets
+// (PipelineSchema.cpp), so that a key has one meaning everywhere.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fj::params {
+
+enum class Kind { kInteger, kReal, kChoice, kRealList, kIntegerList };
+
+struct Range {
+  double lo, hi;
+  bool lo_inclusive, hi_inclusive;
+  bool contains(double v) const;
+  std::string text() const;  // "(0, 0.95)", "[1, inf)"
+};
+
+struct Rule {
+  std::string key;  // dotted path, e.g. "compress.delta_phi"
+  Kind kind;
+  Range range;                       // for numbers and the elements of lists
+  std::vector<std::string> choices;  // for kChoice
+  std::optional<std::string> fallback;  // the default, as YAML text; none: required
+  std::string help;
+  bool even = false;  // integers that must be even (N)
+};
+
+class Schema {
+ public:
+  explicit Schema(std::vector<Rule> rules);
+  const Rule* find(const std::string& key) const;
+  const std::vector<Rule>& rules() const { return rules_; }
+  // The known key nearest to `key` by edit distance (for "did you mean").
+  std::string closest(const std::string& key) const;
+
+ private:
+  std::vector<Rule> rules_;
+};
+
+// The keys of this pipeline (model, integrator, relax, generate, compress, shear, ...).
+const Schema& pipeline_schema();
+
+}  // namespace fj::params
