@@ -21,8 +21,14 @@ find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+enable_language(C)  # FindHDF5 test-compiles a C program
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(stages)
 add_subdirectory(bench)
 
 enable_testing()

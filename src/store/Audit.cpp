@@ -1,0 +1,501 @@
+#include "store/Audit.h"
+
+#include <signal.h>
+
+#include <cerrno>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "store/Artifact.h"
+#include "store/BuildInfo.h"
+#include "store/CanonicalParams.h"
+#include "store/EventLog.h"
+#include "store/Sha256.h"
+#include "store/StoreIndex.h"
+#include "store/StorePaths.h"
+
+namespace fj::store {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string to_string(Severity s) { return s == Severity::kError ? "error" : "warning"; }
+
+std::size_t AuditReport::errors() const {
+  std::size_t n = 0;
+  for (const auto& f : findings) n += f.severity == Severity::kError;
+  return n;
+}
+
+std::size_t AuditReport::warnings() const { return findings.size() - errors(); }
+
+namespace {
+
+Finding error(std::string check, std::string subject, std::string message) {
+  return {Severity::kError, std::move(check), std::move(subject), std::move(message)};
+}
+Finding warning(std::string check, std::string subject, std::string message) {
+  return {Severity::kWarning, std::move(check), std::move(subject), std::move(message)};
+}
+
+std::string short_hash(const std::string& h) { return h.size() > 12 ? h.substr(0, 12) : h; }
+
+// The params line of a key text, i.e. the canonical parameters.
+std::string params_of_key_text(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("params ", 0) == 0) return line.substr(7);
+  return "";
+}
+
+bool pid_alive(std::int64_t pid) {
+  return pid > 0 && (kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+class Auditor {
+ public:
+  explicit Auditor(const AuditOptions& o) : opt_(o) {
+    report_.log_lines = 0;
+    lines_ = EventLog(log_path(opt_.root)).read(&torn_);
+    index_ = StoreIndex::project(lines_);
+    report_.log_lines = lines_.size();
+    report_.log_head = index_.log_head();
+    for (const auto& line : lines_) {
+      if (!line.event) continue;
+      const auto& e = *line.event;
+      const std::string type = e.value("type", "");
+      if (type == "started") started_by_key_[e.value("key", "")] = line.number;
+      if (type == "rendered") rendered_[e.value("figure", "")] = line.number;
+    }
+  }
+
+  void check_chain() {
+    if (auto brk = fj::store::check_chain(lines_, torn_))
+      add(error("log_chain", subject_line(brk->line), "chain broken at " + brk->problem));
+  }
+
+  void check_runs() {
+    std::map<std::string, std::size_t> open;  // run -> line of its `started`
+    for (const auto& line : lines_) {
+      if (!line.event) continue;
+      const auto& e = *line.event;
+      const std::string type = e.value("type", ""), run = e.value("run", "");
+      if (type == "started") {
+        open[run] = line.number;
+      } else if (type == "finished" || type == "failed") {
+        if (open.erase(run) == 0)
+          add(error("orphan_end", subject_line(line.number),
+                    "a `" + type + "` event of run " + run + " that has no `started`"));
+      } else if (type != "rendered") {
+        add(error("unknown_event", subject_line(line.number), "unknown event type '" + type + "'"));
+      }
+    }
+    for (const auto& [run, number] : open) {
+      const auto& e = *lines_[number - 1].event;
+      const std::string what = "stage " + e.value("stage", "?") + " key " +
+                               e.value("key", "?") + " (run " + run + ", pid " +
+                               std::to_string(e.value("pid", std::int64_t{0})) + " on " +
+                               e.value("host", "?") + ")";
+      if (e.value("host", "") == host_name() && pid_alive(e.value("pid", std::int64_t{0})))
+        add(warning("running", subject_line(number), "started and still running: " + what));
+      else
+        add(error("interrupted_run", subject_line(number),
+                  "started but never finished or failed (an interrupted run): " + what));
+    }
+  }
+
+  void check_store() {
+    std::error_code ec;
+    for (const auto& stage : fs::directory_iterator(store_dir(opt_.root), ec)) {
+      if (!stage.is_directory()) {
+        add(warning("unexpected_file", stage.path().string(), "not a stage folder"));
+        continue;
+      }
+      for (const auto& entry : fs::directory_iterator(stage.path())) {
+        const fs::path& p = entry.path();
+        if (is_temporary_name(p)) {
+          add(warning("temporary_file", p.string(),
+                      "left by an interrupted write; the next write of that key removes it"));
+        } else if (p.extension() == ".h5" && entry.is_regular_file()) {
+          const auto& c = check_artifact(p);
+          for (const auto& f : c.findings) add(f);
+          if (c.artifact)
+            for (const auto& k : c.artifact->provenance.input_keys)
+              if (!find_artifact(opt_.root, k))
+                add(error("input_missing", p.string(), "its input " + k + " is missing"));
+        } else {
+          add(warning("unexpected_file", p.string(), "not an artifact"));
+        }
+      }
+    }
+  }
+
+  void check_finished_events() {
+    for (const auto& [key, entry] : index_.entries()) {
+      const fs::path p = opt_.root / entry.path;
+      if (!fs::is_regular_file(p))
+        add(error("artifact_missing", p.string(),
+                  "the `finished` event at line " + std::to_string(entry.line) +
+                      " records this artifact, but the file is gone"));
+    }
+  }
+
+  void check_figures() {
+    for (const auto& [figure, number] : rendered_) {
+      for (const auto& f : figure_findings(number)) add(f);
+    }
+  }
+
+  void check_index_file() {
+    const fs::path p = index_path(opt_.root);
+    if (!fs::exists(p)) return;
+    try {
+      if (StoreIndex::load_json(p) != index_.to_json())
+        add(warning("index_stale", p.string(),
+                    "differs from the projection of the log; run audit --rebuild-index"));
+    } catch (const std::exception& e) {
+      add(warning("index_stale", p.string(), std::string("unreadable: ") + e.what()));
+    }
+  }
+
+  LineageNode figure_node(const fs::path& figure) {
+    LineageNode node;
+    node.kind = "figure";
+    node.file = figure.string();
+    std::size_t number = 0;
+    for (const auto& [recorded, n] : rendered_) {
+      std::error_code ec;
+      if (fs::equivalent(resolve_figure(opt_.root, recorded), figure, ec)) number = n;
+    }
+    if (number == 0) {
+      node.findings.push_back(error("figure_unrecorded", figure.string(),
+                                    "no `rendered` event in the log records this figure"));
+      return node;
+    }
+    const auto& e = *lines_[number - 1].event;
+    node.made = "rendered at line " + std::to_string(number) + ", " + e.value("time", "?") +
+                " on " + e.value("host", "?");
+    node.code = "commit " + e.value("git_commit", "?");
+    node.key = e.value("figure_sha256", "");
+    node.findings = figure_findings(number);
+    std::set<std::string> seen;
+    for (const auto& k : e.value("input_keys", std::vector<std::string>{}))
+      node.inputs.push_back(artifact_node(k, seen));
+    return node;
+  }
+
+  LineageNode artifact_node_from_file(const fs::path& file) {
+    const auto& c = check_artifact(file);
+    std::set<std::string> seen;
+    if (c.artifact) return artifact_node(c.artifact->provenance.key, seen, &file);
+    LineageNode node;
+    node.kind = "artifact";
+    node.file = file.string();
+    node.findings = c.findings;
+    return node;
+  }
+
+  LineageNode artifact_node(const std::string& key, std::set<std::string>& seen,
+                            const fs::path* file_hint = nullptr) {
+    LineageNode node;
+    node.kind = "artifact";
+    node.key = key;
+    if (!seen.insert(key).second) {
+      node.repeated = true;
+      return node;
+    }
+    std::optional<fs::path> file = file_hint ? std::optional<fs::path>(*file_hint)
+                                             : find_artifact(opt_.root, key);
+    std::vector<std::string> inputs;
+    if (file) {
+      node.file = file->string();
+      const auto& c = check_artifact(*file);
+      node.findings = c.findings;
+      if (c.artifact) {
+        const Provenance& p = c.artifact->provenance;
+        node.stage = p.stage;
+        node.parameters = params_of_key_text(p.key_text);
+        node.code = "algorithm " + std::to_string(p.algorithm_version) + ", commit " +
+                    p.git_commit + (p.git_dirty ? " (dirty)" : " (clean)") + ", executable " +
+                    fs::path(p.executable).filename().string() + " sha256 " +
+                    short_hash(p.executable_sha256);
+        node.made = p.start_time + " .. " + p.end_time + " (" + std::to_string(p.wall_seconds) +
+                    " s) on " + p.host + ", " + std::to_string(p.threads) + " thread(s)";
+        if (const auto* entry = index_.find(key))
+          node.made += ", finished at line " + std::to_string(entry->line);
+        inputs = p.input_keys;
+      }
+    } else {
+      std::string msg = "no artifact with this key in " + store_dir(opt_.root).string();
+      if (const auto* entry = index_.find(key))
+        msg += " (its `finished` event is at line " + std::to_string(entry->line) + ")";
+      node.findings.push_back(error("artifact_missing", key, msg));
+      // The log still says what it was: show that, and keep walking.
+      auto it = started_by_key_.find(key);
+      if (it != started_by_key_.end()) {
+        const auto& e = *lines_[it->second - 1].event;
+        node.stage = e.value("stage", "");
+        node.made = "from the log only: started at line " + std::to_string(it->second);
+        node.code = "algorithm " + std::to_string(e.value("algorithm_version", 0)) + ", commit " +
+                    e.value("git_commit", "?");
+        try {
+          node.parameters = canonical_params(YAML::Load(e.value("parameters", "")));
+        } catch (const std::exception&) {
+        }
+        inputs = e.value("input_keys", std::vector<std::string>{});
+      }
+    }
+    for (const auto& k : inputs) node.inputs.push_back(artifact_node(k, seen));
+    return node;
+  }
+
+  void add(Finding f) { report_.findings.push_back(std::move(f)); }
+
+  void collect(const LineageNode& node) {
+    for (const auto& f : node.findings) add(f);
+    for (const auto& in : node.inputs) collect(in);
+  }
+
+  AuditReport& report() { return report_; }
+
+ private:
+  struct ArtifactCheck {
+    std::optional<Artifact> artifact;
+    std::vector<Finding> findings;
+  };
+
+  std::string subject_line(std::size_t number) const {
+    return log_path(opt_.root).string() + ":" + std::to_string(number);
+  }
+
+  const ArtifactCheck& check_artifact(const fs::path& file) {
+    auto it = artifacts_.find(file.string());
+    if (it != artifacts_.end()) return it->second;
+    ArtifactCheck& c = artifacts_[file.string()];
+    ++report_.artifacts_checked;
+    const std::string s = file.string();
+    try {
+      c.artifact = load_artifact(file);
+    } catch (const std::exception& e) {
+      c.findings.push_back(error("artifact_invalid", s, e.what()));
+      return c;
+    }
+    const Provenance& p = c.artifact->provenance;
+    for (const auto& problem : verify_artifact(*c.artifact)) {
+      const bool hash = problem.rfind("content hash mismatch", 0) == 0;
+      c.findings.push_back(error(hash ? "artifact_modified" : "artifact_invalid", s, problem));
+    }
+    if (file.parent_path().filename() != p.stage)
+      c.findings.push_back(error("artifact_invalid", s,
+                                 "in folder " + file.parent_path().filename().string() +
+                                     " but made by stage " + p.stage));
+    const IndexEntry* entry = index_.find(p.key);
+    if (entry == nullptr) {
+      c.findings.push_back(error("artifact_unlogged", s,
+                                 "no `finished` event in the log made this artifact (copied in "
+                                 "by hand, or its event was lost)"));
+    } else {
+      if (entry->content_hash != p.content_hash)
+        c.findings.push_back(error("artifact_differs_from_log", s,
+                                   "its content hash " + short_hash(p.content_hash) +
+                                       " is not the one recorded at line " +
+                                       std::to_string(entry->line) + " (" +
+                                       short_hash(entry->content_hash) + ")"));
+      if (entry->content_hashes.size() > 1)
+        c.findings.push_back(warning("not_reproducible", s,
+                                     "its key was made " +
+                                         std::to_string(entry->content_hashes.size()) +
+                                         " times with different content"));
+    }
+    if (opt_.head_commit && p.git_commit != *opt_.head_commit)
+      c.findings.push_back(warning("other_commit", s,
+                                   "made by commit " + p.git_commit + ", HEAD is " +
+                                       *opt_.head_commit));
+    if (p.git_dirty)
+      c.findings.push_back(warning("dirty_tree", s,
+                                   "made from a work tree with uncommitted changes (commit " +
+                                       p.git_commit + ")"));
+    check_executable(p, s, c.findings);
+    return c;
+  }
+
+  void check_executable(const Provenance& p, const std::string& s, std::vector<Finding>& out) {
+    const std::string name = fs::path(p.executable).filename().string();
+    if (opt_.bin_dir.empty()) {
+      out.push_back(warning("executable_unknown", s, "no build folder given to compare " + name));
+      return;
+    }
+    const fs::path current = opt_.bin_dir / name;
+    auto it = exe_hashes_.find(current.string());
+    if (it == exe_hashes_.end()) {
+      std::string h;
+      try {
+        h = Sha256::of_file(current);
+      } catch (const std::exception&) {
+      }
+      it = exe_hashes_.emplace(current.string(), h).first;
+    }
+    if (it->second.empty())
+      out.push_back(warning("executable_unknown", s,
+                            "made by " + name + ", which is not in the current build (" +
+                                opt_.bin_dir.string() + ")"));
+    else if (it->second != p.executable_sha256)
+      out.push_back(warning("executable_changed", s,
+                            "made by an executable " + name + " whose SHA-256 (" +
+                                short_hash(p.executable_sha256) + ") differs from the current " +
+                                "build's (" + short_hash(it->second) + ")"));
+  }
+
+  std::vector<Finding> figure_findings(std::size_t number) {
+    std::vector<Finding> out;
+    const auto& e = *lines_[number - 1].event;
+    const fs::path figure = resolve_figure(opt_.root, e.value("figure", ""));
+    const std::string s = figure.string();
+    if (!fs::is_regular_file(figure)) {
+      out.push_back(error("figure_missing", s,
+                          "rendered at line " + std::to_string(number) + " but the file is gone"));
+    } else {
+      const std::string recorded = e.value("figure_sha256", "");
+      std::string actual;
+      try {
+        actual = Sha256::of_file(figure);
+      } catch (const std::exception& ex) {
+        actual = ex.what();
+      }
+      if (actual != recorded)
+        out.push_back(error("figure_modified", s,
+                            "its SHA-256 " + short_hash(actual) + " is not the " +
+                                short_hash(recorded) + " recorded when it was rendered (line " +
+                                std::to_string(number) + ")"));
+    }
+    for (const auto& k : e.value("input_keys", std::vector<std::string>{}))
+      if (!find_artifact(opt_.root, k))
+        out.push_back(error("input_missing", s, "its input " + k + " is missing"));
+    return out;
+  }
+
+  AuditOptions opt_;
+  AuditReport report_;
+  std::vector<EventLog::Line> lines_;
+  bool torn_ = false;
+  StoreIndex index_;
+  std::map<std::string, std::size_t> started_by_key_;  // key -> line of its latest `started`
+  std::map<std::string, std::size_t> rendered_;        // figure -> line of its latest `rendered`
+  std::map<std::string, ArtifactCheck> artifacts_;
+  std::map<std::string, std::string> exe_hashes_;
+};
+
+void text_node(const LineageNode& n, int depth, std::ostringstream& out) {
+  const std::string pad(static_cast<std::size_t>(2 * depth), ' ');
+  std::size_t errors = 0, warnings = 0;
+  for (const auto& f : n.findings) (f.severity == Severity::kError ? errors : warnings)++;
+  const std::string status = errors     ? "[" + std::to_string(errors) + " ERROR(S)]"
+                             : warnings ? "[OK, " + std::to_string(warnings) + " warning(s)]"
+                                        : "[OK]";
+  if (n.kind == "figure") {
+    out << pad << "figure " << n.file << "  " << status << "\n";
+    if (!n.key.empty()) out << pad << "    sha256  " << n.key << "\n";
+  } else {
+    out << pad << (n.stage.empty() ? "?" : n.stage) << " " << n.key;
+    if (n.repeated) {
+      out << "  (shown above)\n";
+      return;
+    }
+    out << "  " << status << "\n";
+    if (!n.file.empty()) out << pad << "    file    " << n.file << "\n";
+    if (!n.parameters.empty()) out << pad << "    params  " << n.parameters << "\n";
+  }
+  if (!n.code.empty()) out << pad << "    code    " << n.code << "\n";
+  if (!n.made.empty()) out << pad << "    made    " << n.made << "\n";
+  for (const auto& f : n.findings)
+    out << pad << "    " << (f.severity == Severity::kError ? "ERROR   " : "warning ") << f.check
+        << ": " << f.message << "\n";
+  if (!n.inputs.empty()) out << pad << "    inputs\n";
+  for (const auto& in : n.inputs) text_node(in, depth + 3, out);
+}
+
+json finding_json(const Finding& f) {
+  return {{"severity", to_string(f.severity)},
+          {"check", f.check},
+          {"subject", f.subject},
+          {"message", f.message}};
+}
+
+json node_json(const LineageNode& n) {
+  json findings = json::array();
+  for (const auto& f : n.findings) findings.push_back(finding_json(f));
+  json inputs = json::array();
+  for (const auto& in : n.inputs) inputs.push_back(node_json(in));
+  std::size_t errors = 0;
+  for (const auto& f : n.findings) errors += f.severity == Severity::kError;
+  return {{"kind", n.kind},   {"file", n.file},       {"stage", n.stage},
+          {"key", n.key},     {"parameters", n.parameters}, {"code", n.code},
+          {"made", n.made},   {"repeated", n.repeated}, {"ok", errors == 0},
+          {"findings", findings}, {"inputs", inputs}};
+}
+
+}  // namespace
+
+json AuditReport::to_json() const {
+  json findings_json = json::array();
+  for (const auto& f : findings) findings_json.push_back(finding_json(f));
+  return {{"ok", ok()},
+          {"errors", errors()},
+          {"warnings", warnings()},
+          {"log_lines", log_lines},
+          {"log_head", log_head},
+          {"artifacts_checked", artifacts_checked},
+          {"findings", findings_json},
+          {"lineage", lineage ? node_json(*lineage) : json(nullptr)}};
+}
+
+std::string AuditReport::to_text() const {
+  std::ostringstream out;
+  if (lineage) {
+    text_node(*lineage, 0, out);
+    out << "\n";
+  }
+  for (const auto& f : findings)
+    out << (f.severity == Severity::kError ? "ERROR   " : "warning ") << f.check << "  "
+        << f.subject << ": " << f.message << "\n";
+  out << "audit: " << log_lines << " log lines (head " << log_head.substr(0, 16) << "), "
+      << artifacts_checked << " artifacts checked, " << errors() << " error(s), " << warnings()
+      << " warning(s): " << (ok() ? "OK" : "FAILED") << "\n";
+  return out.str();
+}
+
+AuditReport audit_all(const AuditOptions& options) {
+  Auditor a(options);
+  a.check_chain();
+  a.check_runs();
+  a.check_store();
+  a.check_finished_events();
+  a.check_figures();
+  a.check_index_file();
+  return std::move(a.report());
+}
+
+AuditReport audit_target(const AuditOptions& options, const std::string& target) {
+  Auditor a(options);
+  a.check_chain();
+  const fs::path p(target);
+  LineageNode node;
+  if (fs::is_regular_file(p)) {
+    std::error_code ec;
+    const bool is_artifact = p.extension() == ".h5" || p.extension() == ".hdf5";
+    node = is_artifact ? a.artifact_node_from_file(p) : a.figure_node(p);
+  } else if (is_sha256_hex(target)) {
+    std::set<std::string> seen;
+    node = a.artifact_node(target, seen);
+  } else {
+    throw AuditInputError("no such file, and not a key: " + target);
+  }
+  a.collect(node);
+  a.report().lineage = std::move(node);
+  return std::move(a.report());
+}
+
+}  // namespace fj::store

@@ -1,0 +1,210 @@
+#include "store/EventLog.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "store/Artifact.h"
+#include "store/BuildInfo.h"
+#include "store/Sha256.h"
+
+namespace fj::store {
+namespace fs = std::filesystem;
+namespace {
+
+[[noreturn]] void sys_fail(const fs::path& file, const std::string& what) {
+  throw std::runtime_error(file.string() + ": " + what + ": " + std::strerror(errno));
+}
+
+// Holds the exclusive lock for the lifetime of the object; the fd is the log itself.
+class LockedFile {
+ public:
+  explicit LockedFile(const fs::path& file) : file_(file) {
+    fd_ = open(file.c_str(), O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) sys_fail(file, "cannot open the event log");
+    while (flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) sys_fail(file, "cannot lock the event log");
+  }
+  ~LockedFile() {
+    flock(fd_, LOCK_UN);
+    close(fd_);
+  }
+  int fd() const { return fd_; }
+
+  // The last line (without its newline); "" for an empty file. Sets *torn when the file does
+  // not end with a newline.
+  std::string last_line(bool* torn) const {
+    struct stat st;
+    if (fstat(fd_, &st) != 0) sys_fail(file_, "fstat");
+    off_t end = st.st_size;
+    *torn = false;
+    if (end == 0) return "";
+    char c;
+    if (pread(fd_, &c, 1, end - 1) != 1) sys_fail(file_, "read");
+    if (c != '\n') *torn = true;
+    off_t stop = *torn ? end : end - 1;  // exclusive end of the last line
+    std::string tail;
+    const off_t chunk = 65536;
+    off_t pos = stop;
+    while (pos > 0) {
+      const off_t from = pos > chunk ? pos - chunk : 0;
+      std::string buf(static_cast<std::size_t>(pos - from), '\0');
+      if (pread(fd_, buf.data(), buf.size(), from) != static_cast<ssize_t>(buf.size()))
+        sys_fail(file_, "read");
+      const auto nl = buf.rfind('\n');
+      if (nl != std::string::npos) return buf.substr(nl + 1) + tail;
+      tail = buf + tail;
+      pos = from;
+    }
+    return tail;
+  }
+
+ private:
+  fs::path file_;
+  int fd_ = -1;
+};
+
+}  // namespace
+
+nlohmann::json EventLog::append(nlohmann::json event) const {
+  if (!event.is_object() || !event.contains("type") || !event["type"].is_string())
+    throw std::invalid_argument("event log: an event is an object with a string type");
+  const fs::path dir = file_.parent_path().empty() ? fs::path(".") : file_.parent_path();
+  fs::create_directories(dir);
+  const bool created = !fs::exists(file_);
+  LockedFile f(file_);
+  bool torn = false;
+  const std::string last = f.last_line(&torn);
+  if (torn)
+    throw std::runtime_error(file_.string() +
+                             ": the last line is incomplete (a torn write); run audit before "
+                             "appending");
+  std::uint64_t seq = 1;
+  std::string prev = kGenesis;
+  if (!last.empty()) {
+    const auto j = nlohmann::json::parse(last, nullptr, false);
+    if (!j.is_object() || !j.contains("seq") || !j["seq"].is_number_unsigned())
+      throw std::runtime_error(file_.string() + ": the last line is not a chained event");
+    seq = j["seq"].get<std::uint64_t>() + 1;
+    prev = Sha256::of(last);
+  }
+  event["seq"] = seq;
+  event["prev"] = prev;
+  event["time"] = utc_now_iso8601();
+  // dump() escapes newlines, so this is one line; invalid UTF-8 (say in an error text) is replaced.
+  const std::string line =
+      event.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  // One write() of the whole line: O_APPEND and the lock make it atomic with respect to others.
+  const ssize_t n = write(f.fd(), line.data(), line.size());
+  if (n != static_cast<ssize_t>(line.size())) sys_fail(file_, "short write to the event log");
+  if (fdatasync(f.fd()) != 0) sys_fail(file_, "fdatasync");
+  if (created) fsync_path(dir);
+  return event;
+}
+
+std::vector<EventLog::Line> EventLog::read(bool* torn_tail) const {
+  std::vector<Line> lines;
+  if (torn_tail) *torn_tail = false;
+  std::ifstream in(file_, std::ios::binary);
+  if (!in) {
+    if (!fs::exists(file_)) return lines;
+    throw std::runtime_error("cannot read " + file_.string());
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string all = ss.str();
+  std::size_t pos = 0;
+  while (pos < all.size()) {
+    const auto nl = all.find('\n', pos);
+    const bool last = nl == std::string::npos;
+    std::string text = all.substr(pos, last ? std::string::npos : nl - pos);
+    if (last && torn_tail) *torn_tail = true;
+    auto j = nlohmann::json::parse(text, nullptr, false);
+    Line line{lines.size() + 1, std::move(text), std::nullopt};
+    if (j.is_object()) line.event = std::move(j);
+    lines.push_back(std::move(line));
+    pos = last ? all.size() : nl + 1;
+  }
+  return lines;
+}
+
+std::optional<ChainBreak> check_chain(const std::vector<EventLog::Line>& lines, bool torn_tail) {
+  std::string prev = kGenesis;
+  for (const auto& line : lines) {
+    const std::string at = "line " + std::to_string(line.number) + ": ";
+    if (!line.event)
+      return ChainBreak{line.number, at + "not a JSON object (edited or torn)"};
+    const auto& e = *line.event;
+    if (!e.contains("seq") || !e["seq"].is_number_unsigned() ||
+        e["seq"].get<std::uint64_t>() != line.number)
+      return ChainBreak{line.number,
+                        at + "sequence number " + (e.contains("seq") ? e["seq"].dump() : "missing") +
+                            " where " + std::to_string(line.number) +
+                            " was expected (a line deleted, inserted or moved)"};
+    if (!e.contains("prev") || !e["prev"].is_string() || e["prev"].get<std::string>() != prev)
+      return ChainBreak{line.number,
+                        at + "prev does not match the SHA-256 of line " +
+                            std::to_string(line.number - 1) +
+                            (line.number == 1 ? " (genesis)" : "") +
+                            " (the previous line was edited, or lines were removed or swapped)"};
+    prev = Sha256::of(line.text);
+  }
+  if (torn_tail && !lines.empty())
+    return ChainBreak{lines.back().number,
+                      "line " + std::to_string(lines.back().number) +
+                          ": no final newline (a torn or truncated write)"};
+  return std::nullopt;
+}
+
+namespace events {
+
+nlohmann::json started(const std::string& run, const std::string& stage, const std::string& key,
+                       std::int64_t algorithm_version, const std::vector<std::string>& input_keys,
+                       const std::string& parameters_yaml, const std::string& execution_yaml) {
+  const auto& b = build_info();
+  return {{"type", "started"},
+          {"run", run},
+          {"stage", stage},
+          {"key", key},
+          {"algorithm_version", algorithm_version},
+          {"input_keys", input_keys},
+          {"parameters", parameters_yaml},
+          {"execution", execution_yaml},
+          {"git_commit", b.git_commit},
+          {"git_dirty", b.git_dirty},
+          {"executable", executable_path().string()},
+          {"executable_sha256", executable_sha256()},
+          {"host", host_name()},
+          {"pid", static_cast<std::int64_t>(getpid())}};
+}
+
+nlohmann::json finished(const std::string& run, const std::string& stage, const std::string& key,
+                        const std::string& path, const std::string& content_hash,
+                        double wall_seconds) {
+  return {{"type", "finished"}, {"run", run},
+          {"stage", stage},     {"key", key},
+          {"path", path},       {"content_hash", content_hash},
+          {"wall_seconds", wall_seconds}};
+}
+
+nlohmann::json failed(const std::string& run, const std::string& stage, const std::string& key,
+                      const std::string& error) {
+  return {{"type", "failed"}, {"run", run}, {"stage", stage}, {"key", key}, {"error", error}};
+}
+
+nlohmann::json rendered(const std::string& figure, const std::string& figure_sha256,
+                        const std::vector<std::string>& input_keys) {
+  const auto& b = build_info();
+  return {{"type", "rendered"},   {"figure", figure},           {"figure_sha256", figure_sha256},
+          {"input_keys", input_keys}, {"git_commit", b.git_commit}, {"host", host_name()}};
+}
+
+}  // namespace events
+}  // namespace fj::store
