@@ -5,3 +5,24 @@ add_executable(dem_tests
 )
 target_link_libraries(dem_tests PRIVATE fj_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
+
+# The store: the tests call the library, the audit executable and a helper writer process,
+# found through their build paths.
+add_executable(store_test_writer store/store_test_writer.cpp)
+target_link_libraries(store_test_writer PRIVATE fj_store)
+
+add_executable(store_tests
+  store/test_sha256.cpp
+  store/test_canonical_params.cpp
+  store/test_state_io.cpp
+  store/test_artifact.cpp
+  store/test_event_log.cpp
+  store/test_crash.cpp
+  store/test_audit.cpp
+)
+target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
+target_compile_definitions(store_tests PRIVATE
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
+  FJ_WRITER_EXE="$<TARGET_FILE:store_test_writer>")
+add_dependencies(store_tests audit store_test_writer)
+gtest_discover_tests(store_tests DISCOVERY_TIMEOUT 60)

@@ -87,7 +87,12 @@ void write_attribute(hid_t obj, const std::string& name, const AttributeValue& v
       Hid a(check(H5Acreate2(obj, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT),
                   "attribute " + name),
             H5Aclose);
-      check_status(H5Awrite(a, mem_type, data), "attribute " + name);
+      if (data != nullptr) check_status(H5Awrite(a, mem_type, data), "attribute " + name);
+    }
+    // HDF5 refuses zero-sized attributes; an empty list is a null dataspace.
+    static Hid list_space(std::size_t n) {
+      if (n == 0) return Hid(check(H5Screate(H5S_NULL), "null space"), H5Sclose);
+      return space_for({n});
     }
     void operator()(const std::string& s) const {
       Hid t = vlen_string_type();
@@ -104,10 +109,10 @@ void write_attribute(hid_t obj, const std::string& name, const AttributeValue& v
       Hid t = vlen_string_type();
       std::vector<const char*> ptrs;
       for (const auto& s : v) ptrs.push_back(s.c_str());
-      make(t, t, space_for({v.size()}), ptrs.data());
+      make(t, t, list_space(v.size()), v.empty() ? nullptr : ptrs.data());
     }
     void operator()(const std::vector<std::int64_t>& v) const {
-      make(H5T_STD_I64LE, H5T_NATIVE_INT64, space_for({v.size()}), v.data());
+      make(H5T_STD_I64LE, H5T_NATIVE_INT64, list_space(v.size()), v.empty() ? nullptr : v.data());
     }
   };
   std::visit(W{obj, name}, value);

@@ -148,18 +148,25 @@ std::string scalar_text(const Scalar& s) {
   return "";
 }
 
-// Map entries sorted by key text, duplicates refused.
-std::vector<std::pair<std::string, YAML::Node>> sorted_entries(const YAML::Node& map) {
-  std::vector<std::pair<std::string, YAML::Node>> entries;
+// Map entries sorted by key text, duplicates refused. The nodes are never assigned: a
+// YAML::Node assignment writes through to the tree (reference semantics), so sorting pairs of
+// nodes would scramble the parameters. Sort (key, index) and keep the nodes aside.
+struct Entries {
+  std::vector<YAML::Node> nodes;
+  std::vector<std::pair<std::string, std::size_t>> order;
+};
+
+Entries sorted_entries(const YAML::Node& map) {
+  Entries e;
   for (const auto& kv : map) {
     if (!kv.first.IsScalar()) fail("map keys must be scalars");
-    entries.emplace_back(kv.first.Scalar(), kv.second);
+    e.order.emplace_back(kv.first.Scalar(), e.nodes.size());
+    e.nodes.push_back(kv.second);
   }
-  std::sort(entries.begin(), entries.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t k = 1; k < entries.size(); ++k)
-    if (entries[k].first == entries[k - 1].first) fail("duplicate key " + entries[k].first);
-  return entries;
+  std::sort(e.order.begin(), e.order.end());
+  for (std::size_t k = 1; k < e.order.size(); ++k)
+    if (e.order[k].first == e.order[k - 1].first) fail("duplicate key " + e.order[k].first);
+  return e;
 }
 
 void canonical(const YAML::Node& node, std::string& out) {
@@ -185,12 +192,13 @@ void canonical(const YAML::Node& node, std::string& out) {
     case YAML::NodeType::Map: {
       out += '{';
       bool first = true;
-      for (const auto& [k, v] : sorted_entries(node)) {
+      const Entries e = sorted_entries(node);
+      for (const auto& [k, idx] : e.order) {
         if (!first) out += ',';
         first = false;
         out += nlohmann::json(k).dump();
         out += ':';
-        canonical(v, out);
+        canonical(e.nodes[idx], out);
       }
       out += '}';
       return;
@@ -219,9 +227,10 @@ void emit(const YAML::Node& node, YAML::Emitter& out) {
       return;
     case YAML::NodeType::Map:
       out << YAML::BeginMap;
-      for (const auto& [k, v] : sorted_entries(node)) {
+      const Entries e = sorted_entries(node);
+      for (const auto& [k, idx] : e.order) {
         out << YAML::Key << YAML::DoubleQuoted << k << YAML::Value;
-        emit(v, out);
+        emit(e.nodes[idx], out);
       }
       out << YAML::EndMap;
       return;
