@@ -7,12 +7,12 @@
 // Exit status: 0 nothing wrong (warnings allowed), 1 something wrong or a runtime failure,
 // 2 bad input.
 
-#include <CLI/CLI.hpp>
+#include "store/Audit.h"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 
-#include "store/Audit.h"
 #include "store/BuildInfo.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"

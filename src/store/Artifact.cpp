@@ -4,13 +4,12 @@
 #include <hdf5.h>
 #include <signal.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cstring>
 #include <random>
 #include <set>
-
-#include <yaml-cpp/yaml.h>
 
 #include "store/CanonicalParams.h"
 #include "store/Sha256.h"
@@ -73,9 +72,9 @@ Hid vlen_string_type() {
 Hid space_for(const std::vector<std::uint64_t>& shape) {
   if (shape.empty()) return Hid(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
   std::vector<hsize_t> dims(shape.begin(), shape.end());
-  return Hid(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr),
-                   "dataspace"),
-             H5Sclose);
+  return Hid(
+      check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), "dataspace"),
+      H5Sclose);
 }
 
 void write_attribute(hid_t obj, const std::string& name, const AttributeValue& value) {
@@ -102,9 +101,7 @@ void write_attribute(hid_t obj, const std::string& name, const AttributeValue& v
     void operator()(std::int64_t i) const {
       make(H5T_STD_I64LE, H5T_NATIVE_INT64, space_for({}), &i);
     }
-    void operator()(double d) const {
-      make(H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space_for({}), &d);
-    }
+    void operator()(double d) const { make(H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, space_for({}), &d); }
     void operator()(const std::vector<std::string>& v) const {
       Hid t = vlen_string_type();
       std::vector<const char*> ptrs;
@@ -175,8 +172,7 @@ std::vector<std::string> attribute_names(hid_t obj) {
     static_cast<std::vector<std::string>*>(data)->emplace_back(n);
     return 0;
   };
-  check_status(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names),
-               "attribute list");
+  check_status(H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names), "attribute list");
   return names;
 }
 
@@ -425,12 +421,12 @@ std::vector<std::string> verify_artifact(const Artifact& art, bool check_file_na
   if (Sha256::of(p.key_text) != p.key)
     problems.push_back("key " + p.key + " is not the SHA-256 of its recorded key text");
   try {
-    const std::string expected =
-        key_text(p.stage, static_cast<int>(p.algorithm_version), YAML::Load(p.parameters),
-                 p.input_keys);
+    const std::string expected = key_text(p.stage, static_cast<int>(p.algorithm_version),
+                                          YAML::Load(p.parameters), p.input_keys);
     if (expected != p.key_text)
-      problems.push_back("recorded key text does not follow from its stage, algorithm version, "
-                         "parameters and input keys");
+      problems.push_back(
+          "recorded key text does not follow from its stage, algorithm version, "
+          "parameters and input keys");
   } catch (const std::exception& e) {
     problems.push_back(std::string("recorded parameters do not parse: ") + e.what());
   }

@@ -1,13 +1,12 @@
 #include "store/Audit.h"
 
 #include <signal.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "store/Artifact.h"
 #include "store/BuildInfo.h"
@@ -21,7 +20,9 @@ namespace fj::store {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string to_string(Severity s) { return s == Severity::kError ? "error" : "warning"; }
+std::string to_string(Severity s) {
+  return s == Severity::kError ? "error" : "warning";
+}
 
 std::size_t AuditReport::errors() const {
   std::size_t n = 0;
@@ -29,7 +30,9 @@ std::size_t AuditReport::errors() const {
   return n;
 }
 
-std::size_t AuditReport::warnings() const { return findings.size() - errors(); }
+std::size_t AuditReport::warnings() const {
+  return findings.size() - errors();
+}
 
 namespace {
 
@@ -40,7 +43,9 @@ Finding warning(std::string check, std::string subject, std::string message) {
   return {Severity::kWarning, std::move(check), std::move(subject), std::move(message)};
 }
 
-std::string short_hash(const std::string& h) { return h.size() > 12 ? h.substr(0, 12) : h; }
+std::string short_hash(const std::string& h) {
+  return h.size() > 12 ? h.substr(0, 12) : h;
+}
 
 // The params line of a key text, i.e. the canonical parameters.
 std::string params_of_key_text(const std::string& text) {
@@ -95,8 +100,8 @@ class Auditor {
     }
     for (const auto& [run, number] : open) {
       const auto& e = *lines_[number - 1].event;
-      const std::string what = "stage " + e.value("stage", "?") + " key " +
-                               e.value("key", "?") + " (run " + run + ", pid " +
+      const std::string what = "stage " + e.value("stage", "?") + " key " + e.value("key", "?") +
+                               " (run " + run + ", pid " +
                                std::to_string(e.value("pid", std::int64_t{0})) + " on " +
                                e.value("host", "?") + ")";
       if (e.value("host", "") == host_name() && pid_alive(e.value("pid", std::int64_t{0})))
@@ -207,8 +212,8 @@ class Auditor {
       node.repeated = true;
       return node;
     }
-    std::optional<fs::path> file = file_hint ? std::optional<fs::path>(*file_hint)
-                                             : find_artifact(opt_.root, key);
+    std::optional<fs::path> file =
+        file_hint ? std::optional<fs::path>(*file_hint) : find_artifact(opt_.root, key);
     std::vector<std::string> inputs;
     if (file) {
       node.file = file->string();
@@ -289,9 +294,9 @@ class Auditor {
       c.findings.push_back(error(hash ? "artifact_modified" : "artifact_invalid", s, problem));
     }
     if (file.parent_path().filename() != p.stage)
-      c.findings.push_back(error("artifact_invalid", s,
-                                 "in folder " + file.parent_path().filename().string() +
-                                     " but made by stage " + p.stage));
+      c.findings.push_back(error(
+          "artifact_invalid", s,
+          "in folder " + file.parent_path().filename().string() + " but made by stage " + p.stage));
     const IndexEntry* entry = index_.find(p.key);
     if (entry == nullptr) {
       c.findings.push_back(error("artifact_unlogged", s,
@@ -299,11 +304,10 @@ class Auditor {
                                  "by hand, or its event was lost)"));
     } else {
       if (entry->content_hash != p.content_hash)
-        c.findings.push_back(error("artifact_differs_from_log", s,
-                                   "its content hash " + short_hash(p.content_hash) +
-                                       " is not the one recorded at line " +
-                                       std::to_string(entry->line) + " (" +
-                                       short_hash(entry->content_hash) + ")"));
+        c.findings.push_back(error(
+            "artifact_differs_from_log", s,
+            "its content hash " + short_hash(p.content_hash) + " is not the one recorded at line " +
+                std::to_string(entry->line) + " (" + short_hash(entry->content_hash) + ")"));
       if (entry->content_hashes.size() > 1)
         c.findings.push_back(warning("not_reproducible", s,
                                      "its key was made " +
@@ -311,13 +315,12 @@ class Auditor {
                                          " times with different content"));
     }
     if (opt_.head_commit && p.git_commit != *opt_.head_commit)
-      c.findings.push_back(warning("other_commit", s,
-                                   "made by commit " + p.git_commit + ", HEAD is " +
-                                       *opt_.head_commit));
+      c.findings.push_back(warning(
+          "other_commit", s, "made by commit " + p.git_commit + ", HEAD is " + *opt_.head_commit));
     if (p.git_dirty)
-      c.findings.push_back(warning("dirty_tree", s,
-                                   "made from a work tree with uncommitted changes (commit " +
-                                       p.git_commit + ")"));
+      c.findings.push_back(
+          warning("dirty_tree", s,
+                  "made from a work tree with uncommitted changes (commit " + p.git_commit + ")"));
     check_executable(p, s, c.findings);
     return c;
   }
@@ -431,10 +434,17 @@ json node_json(const LineageNode& n) {
   for (const auto& in : n.inputs) inputs.push_back(node_json(in));
   std::size_t errors = 0;
   for (const auto& f : n.findings) errors += f.severity == Severity::kError;
-  return {{"kind", n.kind},   {"file", n.file},       {"stage", n.stage},
-          {"key", n.key},     {"parameters", n.parameters}, {"code", n.code},
-          {"made", n.made},   {"repeated", n.repeated}, {"ok", errors == 0},
-          {"findings", findings}, {"inputs", inputs}};
+  return {{"kind", n.kind},
+          {"file", n.file},
+          {"stage", n.stage},
+          {"key", n.key},
+          {"parameters", n.parameters},
+          {"code", n.code},
+          {"made", n.made},
+          {"repeated", n.repeated},
+          {"ok", errors == 0},
+          {"findings", findings},
+          {"inputs", inputs}};
 }
 
 }  // namespace
@@ -458,9 +468,11 @@ std::string AuditReport::to_text() const {
     text_node(*lineage, 0, out);
     out << "\n";
   }
-  for (const auto& f : findings)
+  for (std::size_t k = 0; k + lineage_findings < findings.size(); ++k) {
+    const Finding& f = findings[k];
     out << (f.severity == Severity::kError ? "ERROR   " : "warning ") << f.check << "  "
         << f.subject << ": " << f.message << "\n";
+  }
   out << "audit: " << log_lines << " log lines (head " << log_head.substr(0, 16) << "), "
       << artifacts_checked << " artifacts checked, " << errors() << " error(s), " << warnings()
       << " warning(s): " << (ok() ? "OK" : "FAILED") << "\n";
@@ -493,7 +505,9 @@ AuditReport audit_target(const AuditOptions& options, const std::string& target)
   } else {
     throw AuditInputError("no such file, and not a key: " + target);
   }
+  const std::size_t before = a.report().findings.size();
   a.collect(node);
+  a.report().lineage_findings = a.report().findings.size() - before;
   a.report().lineage = std::move(node);
   return std::move(a.report());
 }

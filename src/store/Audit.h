@@ -4,11 +4,10 @@
 // and code that made it. A library so that tests and the `audit` executable share it.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace fj::store {
 
@@ -25,9 +24,9 @@ struct LineageNode {
   std::string kind;  // "figure" or "artifact"
   std::string file;  // as found on disk ("" when missing)
   std::string stage, key;
-  std::string parameters;  // canonical one-line params
-  std::string code;        // algorithm version, commit, dirty flag, executable hash
-  std::string made;        // when, where, by which event
+  std::string parameters;         // canonical one-line params
+  std::string code;               // algorithm version, commit, dirty flag, executable hash
+  std::string made;               // when, where, by which event
   std::vector<Finding> findings;  // about this node only
   std::vector<LineageNode> inputs;
   bool repeated = false;  // already shown higher up in the tree
@@ -48,6 +47,7 @@ struct AuditReport {
   std::size_t log_lines = 0;
   std::string log_head;  // SHA-256 of the last log line: note it to detect later truncation
   std::size_t artifacts_checked = 0;
+  std::size_t lineage_findings = 0;  // the last ones of `findings`, already shown in the tree
 
   std::size_t errors() const;
   std::size_t warnings() const;

@@ -19,12 +19,9 @@ extern const char* const kGitCommit;
 extern const bool kGitDirty;
 
 const BuildInfo& build_info() {
-  static const BuildInfo info{kGitCommit,
-                              kGitDirty,
-                              std::string(kCompilerId) + " (" + __VERSION__ + ")",
-                              kCxxFlags,
-                              kBuildType,
-                              kSourceDir};
+  static const BuildInfo info{
+      kGitCommit, kGitDirty,  std::string(kCompilerId) + " (" + __VERSION__ + ")",
+      kCxxFlags,  kBuildType, kSourceDir};
   return info;
 }
 

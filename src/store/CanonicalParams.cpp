@@ -5,13 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
-
-#include <nlohmann/json.hpp>
 
 #include "store/Sha256.h"
 

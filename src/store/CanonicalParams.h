@@ -11,10 +11,10 @@
 // JSON strings, maps with sorted keys. The canonical text is itself valid YAML (JSON-like flow
 // style) and a fixed point: canonicalising its parse gives it back.
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace fj::store {
 

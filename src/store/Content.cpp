@@ -109,20 +109,20 @@ void hash_field(Sha256& h, const std::string& s) {
 
 std::string attribute_text(const AttributeValue& v) {
   struct V {
-    std::string operator()(const std::string& s) const { return "str " + s; }
-    std::string operator()(std::int64_t i) const { return "i64 " + std::to_string(i); }
+    std::string operator()(const std::string& s) const { return std::string("str ") + s; }
+    std::string operator()(std::int64_t i) const { return std::string("i64 ") + std::to_string(i); }
     std::string operator()(double d) const {
       // Bit pattern: exact and independent of formatting.
-      return "f64 " + std::to_string(std::bit_cast<std::uint64_t>(d));
+      return std::string("f64 ") + std::to_string(std::bit_cast<std::uint64_t>(d));
     }
     std::string operator()(const std::vector<std::string>& a) const {
-      std::string t = "str[] " + std::to_string(a.size());
-      for (const auto& s : a) t += "\n" + std::to_string(s.size()) + ":" + s;
+      std::string t = std::string("str[] ") + std::to_string(a.size());
+      for (const auto& s : a) t.append("\n").append(std::to_string(s.size())).append(":").append(s);
       return t;
     }
     std::string operator()(const std::vector<std::int64_t>& a) const {
-      std::string t = "i64[] " + std::to_string(a.size());
-      for (auto i : a) t += " " + std::to_string(i);
+      std::string t = std::string("i64[] ") + std::to_string(a.size());
+      for (auto i : a) t.append(" ").append(std::to_string(i));
       return t;
     }
   };
@@ -139,8 +139,8 @@ std::string content_hash(const Content& content) {
     std::string shape = ds.dtype();
     shape += " [";
     for (std::size_t k = 0; k < ds.shape.size(); ++k)
-      shape += (k ? "," : "") + std::to_string(ds.shape[k]);
-    shape += "] " + std::to_string(ds.byte_size());
+      shape.append(k ? "," : "").append(std::to_string(ds.shape[k]));
+    shape.append("] ").append(std::to_string(ds.byte_size()));
     hash_field(h, shape);
     h.update(ds.bytes(), ds.byte_size());
     h.update("\n");

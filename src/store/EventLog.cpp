@@ -139,15 +139,14 @@ std::optional<ChainBreak> check_chain(const std::vector<EventLog::Line>& lines, 
   std::string prev = kGenesis;
   for (const auto& line : lines) {
     const std::string at = "line " + std::to_string(line.number) + ": ";
-    if (!line.event)
-      return ChainBreak{line.number, at + "not a JSON object (edited or torn)"};
+    if (!line.event) return ChainBreak{line.number, at + "not a JSON object (edited or torn)"};
     const auto& e = *line.event;
     if (!e.contains("seq") || !e["seq"].is_number_unsigned() ||
         e["seq"].get<std::uint64_t>() != line.number)
-      return ChainBreak{line.number,
-                        at + "sequence number " + (e.contains("seq") ? e["seq"].dump() : "missing") +
-                            " where " + std::to_string(line.number) +
-                            " was expected (a line deleted, inserted or moved)"};
+      return ChainBreak{line.number, at + "sequence number " +
+                                         (e.contains("seq") ? e["seq"].dump() : "missing") +
+                                         " where " + std::to_string(line.number) +
+                                         " was expected (a line deleted, inserted or moved)"};
     if (!e.contains("prev") || !e["prev"].is_string() || e["prev"].get<std::string>() != prev)
       return ChainBreak{line.number,
                         at + "prev does not match the SHA-256 of line " +
@@ -157,9 +156,8 @@ std::optional<ChainBreak> check_chain(const std::vector<EventLog::Line>& lines, 
     prev = Sha256::of(line.text);
   }
   if (torn_tail && !lines.empty())
-    return ChainBreak{lines.back().number,
-                      "line " + std::to_string(lines.back().number) +
-                          ": no final newline (a torn or truncated write)"};
+    return ChainBreak{lines.back().number, "line " + std::to_string(lines.back().number) +
+                                               ": no final newline (a torn or truncated write)"};
   return std::nullopt;
 }
 
@@ -188,9 +186,12 @@ nlohmann::json started(const std::string& run, const std::string& stage, const s
 nlohmann::json finished(const std::string& run, const std::string& stage, const std::string& key,
                         const std::string& path, const std::string& content_hash,
                         double wall_seconds) {
-  return {{"type", "finished"}, {"run", run},
-          {"stage", stage},     {"key", key},
-          {"path", path},       {"content_hash", content_hash},
+  return {{"type", "finished"},
+          {"run", run},
+          {"stage", stage},
+          {"key", key},
+          {"path", path},
+          {"content_hash", content_hash},
           {"wall_seconds", wall_seconds}};
 }
 
@@ -202,8 +203,9 @@ nlohmann::json failed(const std::string& run, const std::string& stage, const st
 nlohmann::json rendered(const std::string& figure, const std::string& figure_sha256,
                         const std::vector<std::string>& input_keys) {
   const auto& b = build_info();
-  return {{"type", "rendered"},   {"figure", figure},           {"figure_sha256", figure_sha256},
-          {"input_keys", input_keys}, {"git_commit", b.git_commit}, {"host", host_name()}};
+  return {
+      {"type", "rendered"},       {"figure", figure},           {"figure_sha256", figure_sha256},
+      {"input_keys", input_keys}, {"git_commit", b.git_commit}, {"host", host_name()}};
 }
 
 }  // namespace events

@@ -9,11 +9,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace fj::store {
 
@@ -30,8 +29,8 @@ class EventLog {
   nlohmann::json append(nlohmann::json event) const;
 
   struct Line {
-    std::size_t number;  // 1-based
-    std::string text;    // without the newline
+    std::size_t number;                   // 1-based
+    std::string text;                     // without the newline
     std::optional<nlohmann::json> event;  // nullopt when the line is not a JSON object
   };
   // Every line; `torn_tail` is set when the file does not end with a newline.

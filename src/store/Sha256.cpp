@@ -18,7 +18,9 @@ Sha256::Sha256() : ctx_(std::make_unique<Ctx>()) {
     throw std::runtime_error("sha256: cannot initialise the OpenSSL digest");
 }
 
-Sha256::~Sha256() { EVP_MD_CTX_free(ctx_->md); }
+Sha256::~Sha256() {
+  EVP_MD_CTX_free(ctx_->md);
+}
 
 Sha256& Sha256::update(const void* data, std::size_t size) {
   if (finished_) throw std::logic_error("sha256: update after hex_digest");
@@ -43,7 +45,9 @@ std::string Sha256::hex_digest() {
   return hex;
 }
 
-std::string Sha256::of(std::string_view text) { return Sha256().update(text).hex_digest(); }
+std::string Sha256::of(std::string_view text) {
+  return Sha256().update(text).hex_digest();
+}
 
 std::string Sha256::of_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

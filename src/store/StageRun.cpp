@@ -18,14 +18,13 @@ namespace fs = std::filesystem;
 namespace {
 
 double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 std::string new_run_id() {
   std::random_device rd;
   std::string seed = host_name() + " " + utc_now_iso8601() + " " + std::to_string(getpid());
-  for (int k = 0; k < 4; ++k) seed += " " + std::to_string(rd());
+  for (int k = 0; k < 4; ++k) seed.append(" ").append(std::to_string(rd()));
   return Sha256::of(seed).substr(0, 32);
 }
 

@@ -9,12 +9,12 @@
 // An exception that escapes before finish() is logged as `failed` by the destructor; fail()
 // records an error explicitly. run_stage() wraps the pattern and returns the exit code.
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "store/Artifact.h"
 #include "store/Content.h"
@@ -33,9 +33,8 @@ struct ExecutionSettings {
 
 class StageRun {
  public:
-  StageRun(std::filesystem::path root, std::string stage, int algorithm_version,
-           YAML::Node params, std::vector<std::string> input_keys,
-           ExecutionSettings execution = {});
+  StageRun(std::filesystem::path root, std::string stage, int algorithm_version, YAML::Node params,
+           std::vector<std::string> input_keys, ExecutionSettings execution = {});
   ~StageRun();
   StageRun(const StageRun&) = delete;
   StageRun& operator=(const StageRun&) = delete;

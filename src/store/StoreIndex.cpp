@@ -40,12 +40,8 @@ const IndexEntry* StoreIndex::find(const std::string& key) const {
 nlohmann::json StoreIndex::to_json() const {
   nlohmann::json keys = nlohmann::json::object();
   for (const auto& [key, e] : entries_)
-    keys[key] = {{"stage", e.stage},
-                 {"path", e.path},
-                 {"content_hash", e.content_hash},
-                 {"run", e.run},
-                 {"line", e.line},
-                 {"content_hashes", e.content_hashes}};
+    keys[key] = {{"stage", e.stage}, {"path", e.path}, {"content_hash", e.content_hash},
+                 {"run", e.run},     {"line", e.line}, {"content_hashes", e.content_hashes}};
   return {{"scheme", "fricjam-index 1"},
           {"log_lines", log_lines_},
           {"log_head", log_head_},

@@ -6,12 +6,11 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "store/EventLog.h"
 
@@ -23,7 +22,7 @@ struct IndexEntry {
   std::string path;          // relative to the root, e.g. store/shear/<key>.h5
   std::string content_hash;  // of the latest finished event for the key
   std::string run;
-  std::size_t line = 0;  // the line of that event in events.jsonl
+  std::size_t line = 0;                  // the line of that event in events.jsonl
   std::set<std::string> content_hashes;  // of every finished event for the key
 };
 

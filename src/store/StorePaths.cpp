@@ -3,15 +3,21 @@
 namespace fj::store {
 namespace fs = std::filesystem;
 
-fs::path store_dir(const fs::path& root) { return root / "store"; }
+fs::path store_dir(const fs::path& root) {
+  return root / "store";
+}
 
 fs::path artifact_path(const fs::path& root, const std::string& stage, const std::string& key) {
   return store_dir(root) / stage / (key + ".h5");
 }
 
-fs::path log_path(const fs::path& root) { return root / "events.jsonl"; }
+fs::path log_path(const fs::path& root) {
+  return root / "events.jsonl";
+}
 
-fs::path index_path(const fs::path& root) { return root / "index.json"; }
+fs::path index_path(const fs::path& root) {
+  return root / "index.json";
+}
 
 std::optional<fs::path> find_artifact(const fs::path& root, const std::string& key) {
   std::error_code ec;

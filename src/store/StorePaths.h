@@ -24,6 +24,7 @@ std::optional<std::filesystem::path> find_artifact(const std::filesystem::path& 
 // the log does not depend on where the project is checked out. Absolute when outside it.
 std::string figure_record_path(const std::filesystem::path& root,
                                const std::filesystem::path& figure);
-std::filesystem::path resolve_figure(const std::filesystem::path& root, const std::string& recorded);
+std::filesystem::path resolve_figure(const std::filesystem::path& root,
+                                     const std::string& recorded);
 
 }  // namespace fj::store

@@ -2,19 +2,18 @@
 // Shared helpers of the store tests: a temporary folder, running the audit and the helper
 // writer, a random state, flipping a byte inside a dataset.
 
-#include <hdf5.h>
 #include <gtest/gtest.h>
+#include <hdf5.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "dem/SystemState.h"
 #include "store/Content.h"

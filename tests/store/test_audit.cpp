@@ -3,7 +3,6 @@
 // three warnings; the index as a projection of the log; exit codes.
 
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,10 +48,9 @@ TEST(Audit, LineageOfAFigureGoesBackToParamsAndCommits) {
   EXPECT_EQ(all.rc, 0) << all.out;
   const auto text = test::audit(p.root, test::quote(p.figure.string()));
   EXPECT_EQ(text.rc, 0) << text.out;
-  for (const auto& s : {p.generate, p.compress, p.shear1, p.shear2,
-                        std::string("\"gamma0\":1e-07"), std::string("\"dphi\":1e-04"),
-                        std::string("\"phi_initial\":7.5e-01"), std::string("commit"),
-                        std::string("algorithm 1"), build_info().git_commit})
+  for (const auto& s : {p.generate, p.compress, p.shear1, p.shear2, std::string("\"gamma0\":1e-07"),
+                        std::string("\"dphi\":1e-04"), std::string("\"phi_initial\":7.5e-01"),
+                        std::string("commit"), std::string("algorithm 1"), build_info().git_commit})
     EXPECT_NE(text.out.find(s), std::string::npos) << s << "\n" << text.out;
   EXPECT_NE(text.out.find("(shown above)"), std::string::npos);  // compress, reached twice
 

@@ -41,7 +41,9 @@ samples:
   - {seed: 2, label: b}
 )";
 
-std::string key_of(const std::string& yaml) { return compute_key("shear", 3, YAML::Load(yaml), {}); }
+std::string key_of(const std::string& yaml) {
+  return compute_key("shear", 3, YAML::Load(yaml), {});
+}
 
 bool is_float_text(const std::string& s) {
   char* end = nullptr;
@@ -162,8 +164,7 @@ TEST(CanonicalParams, TypesFollowTheYamlSpelling) {
 
 TEST(CanonicalParams, CanonicalTextIsExactAndVersioned) {
   const YAML::Node p = YAML::Load("{b: [1, 0.5, x, 'y z'], a: {d: ~, c: true}, e: 1e-300}");
-  EXPECT_EQ(canonical_params(p),
-            R"({"a":{"c":true,"d":null},"b":[1,5e-01,"x","y z"],"e":1e-300})");
+  EXPECT_EQ(canonical_params(p), R"({"a":{"c":true,"d":null},"b":[1,5e-01,"x","y z"],"e":1e-300})");
   const std::string text = key_text("shear", 2, p, {std::string(64, 'a')});
   EXPECT_EQ(text.rfind("fricjam-key-scheme 1\n", 0), 0u);
   EXPECT_EQ(text, std::string("fricjam-key-scheme 1\nstage \"shear\"\nalgorithm_version 2\n") +
@@ -175,7 +176,11 @@ TEST(CanonicalParams, CanonicalTextIsExactAndVersioned) {
 // The canonical text and the readable YAML parse back to the same canonical text.
 TEST(CanonicalParams, CanonicalTextAndReadableYamlAreFixedPoints) {
   const std::vector<std::string> inputs = {
-      kBase, "{}", "[]", "x: {}", "x: []",
+      kBase,
+      "{}",
+      "[]",
+      "x: {}",
+      "x: []",
       R"({s: "with \"quotes\", a colon: and\na newline", u: "ünïcode", t: "true", n: "1e5",
           e: "", z: [~, .nan, -.inf, 0x1f, 0o17, -9223372036854775808]})"};
   for (const auto& in : inputs) {

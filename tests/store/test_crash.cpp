@@ -2,7 +2,6 @@
 // final name; the next run writes it cleanly (and removes the dead writer's temporary file).
 
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,7 +55,8 @@ TEST(Crash, SigkillMidWriteLeavesNoFinalFileAndTheNextRunWritesCleanly) {
   const fs::path final_path = artifact_path(root.path(), "crash", key);
 
   int fd = -1;
-  const pid_t pid = spawn_writer({"write", root.path().string(), std::to_string(n), "particles/all/mass"}, &fd);
+  const pid_t pid =
+      spawn_writer({"write", root.path().string(), std::to_string(n), "particles/all/mass"}, &fd);
   ASSERT_GT(pid, 0);
   ASSERT_EQ(read_line(fd), "paused");  // diameter, inertia, mass written; more to come
   std::vector<fs::path> temporaries;
@@ -85,8 +85,7 @@ TEST(Crash, SigkillMidWriteLeavesNoFinalFileAndTheNextRunWritesCleanly) {
   ASSERT_EQ(again.rc, 0) << again.out;
   EXPECT_NE(again.out.find("key " + key), std::string::npos);
   const Artifact art = read_artifact(final_path);
-  EXPECT_EQ(art.content.at("particles/all/position").shape,
-            (std::vector<std::uint64_t>{n, 2}));
+  EXPECT_EQ(art.content.at("particles/all/position").shape, (std::vector<std::uint64_t>{n, 2}));
   EXPECT_FALSE(fs::exists(temporaries[0]));  // the dead writer's file was removed
   // Only the first, killed run is still reported; the store itself is clean.
   const auto after = test::audit_json(root.path(), "--all", &rc);

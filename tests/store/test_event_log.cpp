@@ -58,8 +58,8 @@ TEST(EventLog, StageRunWritesStartedThenFinished) {
   EXPECT_EQ(s["key"], key);
   EXPECT_EQ(f["key"], key);
   EXPECT_EQ(f["path"], "store/generate/" + key + ".h5");
-  EXPECT_EQ(f["content_hash"], read_artifact(root / f["path"].get<std::string>())
-                                   .provenance.content_hash);
+  EXPECT_EQ(f["content_hash"],
+            read_artifact(root / f["path"].get<std::string>()).provenance.content_hash);
   for (const char* field : {"stage", "algorithm_version", "input_keys", "parameters", "execution",
                             "git_commit", "git_dirty", "executable_sha256", "host", "pid", "time"})
     EXPECT_TRUE(s.contains(field)) << field;
@@ -87,8 +87,8 @@ TEST(EventLog, AnEditedLineBreaksTheNextLink) {
   make_log(root.path(), 5);  // 10 lines
   const fs::path file = log_path(root.path());
   auto lines = test::read_lines(file);
-  lines[3] = std::regex_replace(lines[3], std::regex("\"stage\":\"generate\""),
-                                "\"stage\":\"generatf\"");
+  lines[3] =
+      std::regex_replace(lines[3], std::regex("\"stage\":\"generate\""), "\"stage\":\"generatf\"");
   ASSERT_NE(lines[3], test::read_lines(file)[3]);
   test::write_lines(file, lines);
   const Break b = audit_chain(root.path());

@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 void expect_same_content(const Content& a, const Content& b) {
@@ -132,9 +133,11 @@ TEST(StateIO, H5dumpAndH5lsReadTheFile) {
   EXPECT_NE(dump.out.find("ATTRIBUTE \"parameters\""), std::string::npos);
   const auto ls = test::run("h5ls -r " + f);
   EXPECT_EQ(ls.rc, 0) << ls.out;
-  EXPECT_TRUE(std::regex_search(ls.out, std::regex(R"(/particles/all/position +Dataset \{10, 2\})")))
+  EXPECT_TRUE(
+      std::regex_search(ls.out, std::regex(R"(/particles/all/position +Dataset \{10, 2\})")))
       << ls.out;
-  EXPECT_TRUE(std::regex_search(ls.out, std::regex(R"(/connectivity/contacts/delta +Dataset \{5\})")))
+  EXPECT_TRUE(
+      std::regex_search(ls.out, std::regex(R"(/connectivity/contacts/delta +Dataset \{5\})")))
       << ls.out;
   EXPECT_NE(ls.out.find("/h5md"), std::string::npos) << ls.out;
 }
