@@ -6,13 +6,14 @@
 #   make test      build, then run every GoogleTest suite through ctest
 #   make bench     build, then run the engine benchmark (1 and 2 threads)
 #   make figures   every figure of the paper (PRESET=quick by default; see README)
+#   make audit     check the whole store and event log under results/ (docs/store.md)
 
 BUILD_DIR  ?= build
 BUILD_TYPE ?= Release
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 PRESET     ?= quick
 
-.PHONY: all setup configure build test bench figures clean format
+.PHONY: all setup configure build test bench figures audit clean format
 
 all: build
 
@@ -37,6 +38,9 @@ bench: build
 figures: build
 	@echo "make figures: the figure DAG (issue 5) is not built yet; PRESET=$(PRESET) has nothing to run." >&2
 	@exit 1
+
+audit: build
+	$(BUILD_DIR)/bin/audit --all --root results
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
