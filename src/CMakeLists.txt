@@ -1,7 +1,9 @@
 # The library: one folder per concept.
-#   dem/        the discrete-element engine (SPEC §1-§4)
-#   protocol/   the protocols of SPEC §4 built from the engine: generate, compress, shear
+#   dem/          the discrete-element engine (SPEC §1-§4)
+#   protocol/     the protocols of SPEC §4 built from the engine: generate, compress, shear
+#   store/        content-hashed artifacts, the event log and the audit (docs/store.md)
+#   interchange/  states to and from other codes' formats (LAMMPS data files)
 add_subdirectory(dem)
 add_subdirectory(protocol)
-#   interchange/  states to and from other codes' formats (LAMMPS data files)
+add_subdirectory(store)
 add_subdirectory(interchange)
