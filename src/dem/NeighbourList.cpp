@@ -31,8 +31,7 @@ NeighbourList::NeighbourList(double skin) : skin_(skin) {
 }
 
 bool NeighbourList::stale(double max_displacement, const Box& box) const {
-  if (box.L != L_ref) return true;
-  return 2.0 * max_displacement + std::fabs(box.strain * box.L - offset_ref) >= skin_;
+  return box.L != L_ref || stale(max_displacement, box.strain * box.L, offset_ref);
 }
 
 void NeighbourList::build(const Particles& p, const Box& box) {

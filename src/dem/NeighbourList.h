@@ -22,6 +22,7 @@
 // over to the new list for every pair listed in both.
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -36,8 +37,12 @@ class NeighbourList {
 
   void build(const Particles& p, const Box& box);
 
-  // True when the list may miss a contact: 2 max_disp + |offset drift| >= skin.
+  // True when the list may miss a contact: 2 max_disp + |offset drift| >= skin (or L changed).
   bool stale(double max_displacement, const Box& box) const;
+  // The same rule against a given reference offset (strain * L at the last build).
+  bool stale(double max_displacement, double offset, double reference_offset) const {
+    return 2.0 * max_displacement + std::fabs(offset - reference_offset) >= skin_;
+  }
 
   double skin() const { return skin_; }
   std::size_t pair_count() const { return partner.size(); }

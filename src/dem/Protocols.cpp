@@ -1,5 +1,6 @@
 #include "dem/Protocols.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -26,13 +27,28 @@ SystemState random_placement(std::size_t n, double phi, std::uint64_t seed) {
 RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {
   const std::size_t n = sim.particles().size();
   const double dt = sim.settings().dt;
-  for (std::uint64_t k = 1; k <= settings.max_steps; ++k) {
-    sim.step();
-    const double T = temperature(sim.sample(), n);
-    if (settings.progress && settings.report_every && k % settings.report_every == 0)
-      settings.progress(k, T);
-    if (static_cast<double>(k) * dt >= settings.min_time && T < settings.temperature_threshold)
-      return {k, T};
+  // Stop at the first step k with k dt >= min_time and T < T_th.
+  const auto min_steps =
+      static_cast<std::uint64_t>(std::max(1.0, std::ceil(settings.min_time / dt)));
+  const std::uint64_t cap = settings.max_steps;
+  const std::uint64_t chunk = settings.report_every ? settings.report_every : cap;
+  const double threshold = settings.temperature_threshold;
+  auto cold = [n, threshold](const StepSample& m) { return temperature(m, n) < threshold; };
+  auto report = [&](std::uint64_t k) {
+    if (settings.progress && settings.report_every) settings.progress(k, temperature(sim.sample(), n));
+  };
+  std::uint64_t k = 0;
+  while (k + 1 < min_steps && k < cap) {  // these steps may not end the relaxation
+    const std::uint64_t todo = std::min({chunk, min_steps - 1 - k, cap - k});
+    sim.run(todo);
+    k += todo;
+    report(k);
+  }
+  while (k < cap) {
+    const std::uint64_t todo = std::min(chunk, cap - k);
+    k += sim.run_until(todo, 0, cold);
+    if (cold(sim.sample())) return {k, temperature(sim.sample(), n)};
+    report(k);
   }
   std::ostringstream msg;
   msg << "relaxation did not reach T < " << settings.temperature_threshold << " within "

@@ -112,11 +112,11 @@ void Simulation::rescale(double s) {
 }
 
 template <bool kCommit, bool kMeasure>
-void Simulation::pair_loop(double strain_rate) {
+void Simulation::pair_loop(double strain_rate, double offset) {
   const PairInputs in{p_.x.data(),        p_.y.data(),           vx_.data(),
                       vy_.data(),         radius_.data(),        radius_spin_.data(),
                       list_.owner_of.data(), list_.partner.data(), box_.L,
-                      box_.reduced_offset(), strain_rate,        settings_.dt,
+                      offset,                strain_rate,        settings_.dt,
                       law_};
   const PairOutputs out{slot_fx_.data(),        slot_fy_.data(),     slot_ft_.data(),
                         list_.owner_slot.data(), list_.partner_slot.data(), list_.delta.data(),
@@ -162,75 +162,70 @@ Simulation::PairSums Simulation::reduce_pairs(std::size_t begin, std::size_t end
   return s;
 }
 
-void Simulation::step(bool measure) {
-  if (dirty_) refresh_kinematics();
-  if (list_.stale(max_disp_, box_)) rebuild();
-  if (measure && m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
+void Simulation::step(bool measure) { advance(1, measure ? 1 : 0, nullptr); }
 
+void Simulation::run(std::uint64_t steps, std::uint64_t measure_every) {
+  advance(steps, measure_every, nullptr);
+}
+
+std::uint64_t Simulation::run_until(std::uint64_t max_steps, std::uint64_t measure_every,
+                                    const std::function<bool(const StepSample&)>& done) {
+  return advance(max_steps, measure_every, &done);
+}
+
+// The particle pass of one step for blocks of particles, inside the parallel region: gather the
+// force slots, kick and drift, and the block sums of the kinetic observables and displacements.
+void Simulation::particle_pass(const LeapfrogStep& lf) {
   const std::size_t n = p_.size();
   const std::size_t nb = blocks(n, kParticleBlock);
-  const double dt = settings_.dt, L = box_.L;
-  const double t = time();
-  const double rate = shear_.active() ? shear_.rate(t) : 0.0;
-  const double t_next = t0_ + static_cast<double>(steps_ + 1) * dt;
-  const double strain_next = shear_.active() ? shear_.strain(t_next) : box_.strain;
-  const double dgamma = strain_next - box_.strain;
-  const double off_next = Box{L, strain_next}.reduced_offset();
-
   const std::size_t width = list_.slot_width;
-  const ParticleView view{p_.x.data(),  p_.y.data(),    p_.px.data(),          p_.py.data(),
-                          p_.spin.data(), vx_.data(),   vy_.data(),            radius_spin_.data(),
-                          radius_.data(), inv_mass_.data(), inv_inertia_.data()};
-  const LeapfrogStep lf{dt, rate, dgamma, L, off_next};
   const double* sfx = slot_fx_.data();
   const double* sfy = slot_fy_.data();
   const double* sft = slot_ft_.data();
   const double* x_ref = list_.x_ref.data();
   const double* y_ref = list_.y_ref.data();
-
-#pragma omp parallel num_threads(threads_)
-  {
-    if (measure)
-      pair_loop<true, true>(rate);
-    else
-      pair_loop<true, false>(rate);  // both end with a barrier
-
+  const ParticleView view{p_.x.data(),    p_.y.data(),      p_.px.data(),  p_.py.data(),
+                          p_.spin.data(), vx_.data(),       vy_.data(),    radius_spin_.data(),
+                          radius_.data(), inv_mass_.data(), inv_inertia_.data()};
 #pragma omp for schedule(static)
-    for (std::size_t b = 0; b < nb; ++b) {
-      ParticleSums s;
-      const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-      // Sum each particle's force slots in slot order (vectorised across particles).
-      double bfx[kParticleBlock], bfy[kParticleBlock], bft[kParticleBlock];
-      for (std::size_t i = begin; i < end; ++i) bfx[i - begin] = bfy[i - begin] = bft[i - begin] = 0.0;
-      for (std::size_t slot = 0; slot < width; ++slot) {
-        const std::size_t base = slot * n;
-        for (std::size_t i = begin; i < end; ++i) {
-          bfx[i - begin] += sfx[base + i];
-          bfy[i - begin] += sfy[base + i];
-          bft[i - begin] += sft[base + i];
-        }
-      }
-      double pxm[kParticleBlock], pym[kParticleBlock], wm[kParticleBlock];
-      leapfrog(view, lf, begin, end, bfx, bfy, bft, pxm, pym, wm);
+  for (std::size_t b = 0; b < nb; ++b) {
+    ParticleSums s;
+    const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
+    // Sum each particle's force slots in slot order (vectorised across particles).
+    double bfx[kParticleBlock], bfy[kParticleBlock], bft[kParticleBlock];
+    for (std::size_t i = begin; i < end; ++i) bfx[i - begin] = bfy[i - begin] = bft[i - begin] = 0.0;
+    for (std::size_t slot = 0; slot < width; ++slot) {
+      const std::size_t base = slot * n;
       for (std::size_t i = begin; i < end; ++i) {
-        const std::size_t k = i - begin;
-        const double inv_m = inv_mass_[i];
-        s.kxx += pxm[k] * pxm[k] * inv_m;
-        s.kxy += pxm[k] * pym[k] * inv_m;
-        s.kyy += pym[k] * pym[k] * inv_m;
-        s.translational += 0.5 * (pxm[k] * pxm[k] + pym[k] * pym[k]) * inv_m;
-        s.rotational += 0.5 * p_.inertia[i] * wm[k] * wm[k];
-        double ddx = p_.x[i] - x_ref[i], ddy = p_.y[i] - y_ref[i];
-        Box::minimum_image(ddx, ddy, L, off_next);
-        s.max_disp2 = std::max(s.max_disp2, ddx * ddx + ddy * ddy);
+        bfx[i - begin] += sfx[base + i];
+        bfy[i - begin] += sfy[base + i];
+        bft[i - begin] += sft[base + i];
       }
-      particle_sums_[b] = s;
     }
+    double pxm[kParticleBlock], pym[kParticleBlock], wm[kParticleBlock];
+    leapfrog(view, lf, begin, end, bfx, bfy, bft, pxm, pym, wm);
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t k = i - begin;
+      const double inv_m = inv_mass_[i];
+      s.kxx += pxm[k] * pxm[k] * inv_m;
+      s.kxy += pxm[k] * pym[k] * inv_m;
+      s.kyy += pym[k] * pym[k] * inv_m;
+      s.translational += 0.5 * (pxm[k] * pxm[k] + pym[k] * pym[k]) * inv_m;
+      s.rotational += 0.5 * p_.inertia[i] * wm[k] * wm[k];
+      double ddx = p_.x[i] - x_ref[i], ddy = p_.y[i] - y_ref[i];
+      Box::minimum_image(ddx, ddy, lf.L, lf.offset_next);
+      s.max_disp2 = std::max(s.max_disp2, ddx * ddx + ddy * ddy);
+    }
+    particle_sums_[b] = s;
   }
+}
 
+// The sample of the step just done, from the block sums, in block order.
+StepSample Simulation::collect(bool measure, double t, double strain, double rate,
+                               double& max_disp) const {
   StepSample m;
   m.time = t;
-  m.strain = box_.strain;
+  m.strain = strain;
   m.strain_rate = rate;
   m.measured = measure;
   if (measure) {
@@ -250,10 +245,81 @@ void Simulation::step(bool measure) {
     m.kinetic_rotational += s.rotational;
     max_disp2 = std::max(max_disp2, s.max_disp2);
   }
-  sample_ = m;
-  max_disp_ = std::sqrt(max_disp2);
-  box_.strain = strain_next;
-  ++steps_;
+  max_disp = std::sqrt(max_disp2);
+  return m;
+}
+
+// Many steps in one parallel region. Per step there are two barriers (after the pair loop and
+// after the particle pass); the bookkeeping in between is done by every thread on its own copy
+// of the clock, from the same block sums, so all threads take the same decisions (rebuild,
+// stop) without a third. Rebuilds run on one thread.
+std::uint64_t Simulation::advance(std::uint64_t steps, std::uint64_t measure_every,
+                                  const std::function<bool(const StepSample&)>* done) {
+  if (dirty_) refresh_kinematics();
+  if (steps == 0) return 0;
+  const bool any_measure = measure_every != 0 && measure_every <= steps;
+  if (any_measure && m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
+  std::uint64_t taken = 0;
+  // Decided before the region: inside, the list is rewritten by one thread while another may
+  // still be deciding whether to rebuild, so the decisions read only copies.
+  const bool stale_at_start = list_.stale(max_disp_, box_);
+  const double offset_ref_at_start = list_.offset_ref;
+
+#pragma omp parallel num_threads(threads_)
+  {
+    std::uint64_t step = steps_;
+    double strain = box_.strain, max_disp = max_disp_;
+    const double dt = settings_.dt, L = box_.L;
+    bool list_stale = stale_at_start;
+    double offset_ref = offset_ref_at_start;
+    for (std::uint64_t s = 1; s <= steps; ++s) {
+      const bool measure = measure_every != 0 && s % measure_every == 0;
+      if (list_stale) {
+#pragma omp single
+        {
+          box_.strain = strain;
+          rebuild();
+          if (any_measure) resize_pair_buffers(true);
+        }
+        offset_ref = list_.offset_ref;  // after the single's barrier
+        max_disp = 0.0;
+      }
+      const double t = t0_ + static_cast<double>(step) * dt;
+      const double t_next = t0_ + static_cast<double>(step + 1) * dt;
+      const double rate = shear_.active() ? shear_.rate(t) : 0.0;
+      const double strain_next = shear_.active() ? shear_.strain(t_next) : strain;
+      const double offset = Box{L, strain}.reduced_offset();
+      const LeapfrogStep lf{dt, rate, strain_next - strain, L, Box{L, strain_next}.reduced_offset()};
+
+      if (measure)
+        pair_loop<true, true>(rate, offset);
+      else
+        pair_loop<true, false>(rate, offset);  // both end with a barrier
+      particle_pass(lf);                       // ends with a barrier
+
+      const StepSample m = collect(measure, t, strain, rate, max_disp);
+      strain = strain_next;
+      ++step;
+      list_stale = list_.stale(max_disp, strain * L, offset_ref);
+#pragma omp master
+      {
+        sample_ = m;
+        taken = s;
+      }
+      // The next pair loop overwrites the pair sums that collect() just read.
+      if (measure) {
+#pragma omp barrier
+      }
+      if (done && (*done)(m)) break;
+    }
+#pragma omp master
+    {
+      steps_ = step;
+      box_.strain = strain;
+      max_disp_ = max_disp;
+    }
+  }
+  return taken;
 }
 
 void Simulation::add_pair_sums(StepSample& m) const {
@@ -282,7 +348,7 @@ StepSample Simulation::measure() {
   m.strain_rate = shear_.active() ? shear_.rate(m.time) : 0.0;
   m.measured = true;
 #pragma omp parallel num_threads(threads_)
-  pair_loop<false, true>(m.strain_rate);
+  pair_loop<false, true>(m.strain_rate, box_.reduced_offset());
   add_pair_sums(m);
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double px = p_.px[i], py = p_.py[i], inv_m = inv_mass_[i];
@@ -295,9 +361,6 @@ StepSample Simulation::measure() {
   return m;
 }
 
-void Simulation::run(std::uint64_t steps, std::uint64_t measure_every) {
-  for (std::uint64_t s = 1; s <= steps; ++s) step(measure_every && s % measure_every == 0);
-}
 
 void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy,
                                 std::vector<double>& torque) {
@@ -306,7 +369,7 @@ void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy
   const std::size_t n = p_.size();
   const double rate = shear_.active() ? shear_.rate(time()) : 0.0;
 #pragma omp parallel num_threads(threads_)
-  pair_loop<false, false>(rate);
+  pair_loop<false, false>(rate, box_.reduced_offset());
   fx.assign(n, 0.0);
   fy.assign(n, 0.0);
   torque.assign(n, 0.0);

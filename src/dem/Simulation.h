@@ -21,9 +21,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "dem/ContactLaw.h"
+#include "dem/Leapfrog.h"
 #include "dem/NeighbourList.h"
 #include "dem/ShearProtocol.h"
 #include "dem/SystemState.h"
@@ -65,6 +67,11 @@ class Simulation {
   void step(bool measure = false);
   // `steps` steps, measuring every `measure_every`-th (0: none).
   void run(std::uint64_t steps, std::uint64_t measure_every = 0);
+  // Steps until `done(sample)` holds after a step, at most max_steps; returns the steps taken.
+  // `done` is called by every thread with the same sample, so it must only read its argument
+  // and data that do not change during the run.
+  std::uint64_t run_until(std::uint64_t max_steps, std::uint64_t measure_every,
+                          const std::function<bool(const StepSample&)>& done);
 
   // The exact state: positions, half-step momenta and spins, box, time, and the history of
   // every pair now overlapping. A Simulation made from it continues bitwise identically.
@@ -115,8 +122,12 @@ class Simulation {
   void refresh_kinematics();
   void rebuild();
   void resize_pair_buffers(bool measure);
+  std::uint64_t advance(std::uint64_t steps, std::uint64_t measure_every,
+                        const std::function<bool(const StepSample&)>* done);
   template <bool kCommit, bool kMeasure>
-  void pair_loop(double strain_rate);  // inside a parallel region
+  void pair_loop(double strain_rate, double offset);  // inside a parallel region
+  void particle_pass(const LeapfrogStep& lf);  // inside a parallel region
+  StepSample collect(bool measure, double t, double strain, double rate, double& max_disp) const;
   PairSums reduce_pairs(std::size_t begin, std::size_t end) const;
   void add_pair_sums(StepSample& m) const;
 
