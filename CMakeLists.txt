@@ -28,6 +28,7 @@ find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(GSL REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(bench)

@@ -14,3 +14,15 @@ add_executable(dem_tests
 )
 target_link_libraries(dem_tests PRIVATE fj_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(analysis_tests
+  analysis/test_moduli.cpp
+  analysis/test_linear_extrapolation.cpp
+  analysis/test_nonlinear_least_squares.cpp
+  analysis/test_scaling_fit.cpp
+  analysis/test_g0_fit.cpp
+  analysis/test_line_through_origin.cpp
+  analysis/test_jamming_point.cpp
+)
+target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
+gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)

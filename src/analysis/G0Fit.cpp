@@ -1,0 +1,142 @@
+#include "analysis/G0Fit.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace fj::analysis {
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+// Weighted linear least squares of y = G0 + A t for fixed t = dphi^a; returns chi^2.
+double linear_subproblem(std::span<const double> t, std::span<const double> y,
+                         std::span<const double> w, double& g0, double& amp) {
+  double s = 0, st = 0, stt = 0, sy = 0, sty = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    s += w[i];
+    st += w[i] * t[i];
+    stt += w[i] * t[i] * t[i];
+    sy += w[i] * y[i];
+    sty += w[i] * t[i] * y[i];
+  }
+  const double det = s * stt - st * st;
+  if (!(det > 0.0)) return std::numeric_limits<double>::infinity();
+  amp = (s * sty - st * sy) / det;
+  g0 = (sy - amp * st) / s;
+  double chi2 = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double e = y[i] - g0 - amp * t[i];
+    chi2 += w[i] * e * e;
+  }
+  return chi2;
+}
+
+}  // namespace
+
+G0FitResult fit_g0(std::span<const double> dphi, std::span<const double> g_lin,
+                   std::span<const double> errors, const G0FitOptions& options) {
+  const std::string what = "fit_g0: ";
+  const std::size_t n = dphi.size();
+  if (g_lin.size() != n) {
+    throw std::invalid_argument(what + std::to_string(n) + " values of phi - phi_c but " +
+                                std::to_string(g_lin.size()) + " of G_lin");
+  }
+  if (!errors.empty() && errors.size() != n) {
+    throw std::invalid_argument(what + std::to_string(errors.size()) + " errors for " +
+                                std::to_string(n) + " points");
+  }
+  if (n < 4) {
+    throw std::invalid_argument(what + std::to_string(n) +
+                                " points for 3 parameters; need at least 4");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(dphi[i]) || !(dphi[i] > 0.0)) {
+      throw std::invalid_argument(what + "phi - phi_c = " + fmt(dphi[i]) + " at point " +
+                                  std::to_string(i) + "; need > 0");
+    }
+    if (!std::isfinite(g_lin[i])) {
+      throw std::invalid_argument(what + "G_lin = " + fmt(g_lin[i]) + " at point " +
+                                  std::to_string(i) + " is not finite");
+    }
+    if (!errors.empty() && (!std::isfinite(errors[i]) || !(errors[i] > 0.0))) {
+      throw std::invalid_argument(what + "error = " + fmt(errors[i]) + " at point " +
+                                  std::to_string(i) + "; need > 0");
+    }
+  }
+  std::vector<double> inv_err(n, 1.0), weight(n, 1.0), ln_dphi(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!errors.empty()) inv_err[i] = 1.0 / errors[i];
+    weight[i] = inv_err[i] * inv_err[i];
+    ln_dphi[i] = std::log(dphi[i]);
+  }
+
+  // Start from the best a of a grid (the model is linear in G0 and A at fixed a).
+  double best_chi2 = std::numeric_limits<double>::infinity();
+  double start[3] = {0.0, 0.0, 0.5};
+  std::vector<double> t(n);
+  for (int k = 1; k <= 60; ++k) {
+    const double a = 0.05 * k;
+    for (std::size_t i = 0; i < n; ++i) t[i] = std::exp(a * ln_dphi[i]);
+    double g0 = 0.0, amp = 0.0;
+    const double chi2 = linear_subproblem(t, g_lin, weight, g0, amp);
+    if (chi2 < best_chi2) {
+      best_chi2 = chi2;
+      start[0] = g0;
+      start[1] = amp;
+      start[2] = a;
+    }
+  }
+  if (!std::isfinite(best_chi2)) {
+    throw std::invalid_argument(what + "all phi - phi_c are equal; the fit needs distinct values");
+  }
+
+  LeastSquaresProblem problem;
+  problem.n_residuals = n;
+  problem.n_params = 3;
+  problem.residuals = [&](std::span<const double> q, std::span<double> r) {
+    for (std::size_t i = 0; i < n; ++i) {
+      r[i] = inv_err[i] * (g_lin[i] - q[0] - q[1] * std::exp(q[2] * ln_dphi[i]));
+    }
+  };
+  problem.jacobian = [&](std::span<const double> q, std::span<double> J) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double p = std::exp(q[2] * ln_dphi[i]);
+      J[3 * i + 0] = -inv_err[i];
+      J[3 * i + 1] = -inv_err[i] * p;
+      J[3 * i + 2] = -inv_err[i] * q[1] * p * ln_dphi[i];
+    }
+  };
+  LeastSquaresOptions solver = options.solver;
+  solver.scale_covariance = errors.empty();
+  NonlinearLeastSquares nls(std::move(problem), solver);
+  const LeastSquaresResult fit = nls.solve(start);
+
+  G0FitResult out;
+  out.g0 = fit.params[0];
+  out.amplitude = fit.params[1];
+  out.exponent = fit.params[2];
+  if (fit.std_errors.size() == 3) {
+    out.g0_error = fit.std_errors[0];
+    out.amplitude_error = fit.std_errors[1];
+    out.exponent_error = fit.std_errors[2];
+  } else {
+    out.g0_error = out.amplitude_error = out.exponent_error =
+        std::numeric_limits<double>::quiet_NaN();
+  }
+  out.covariance = fit.covariance;
+  out.chi2 = fit.chi2;
+  out.dof = fit.dof;
+  out.iterations = fit.iterations;
+  out.converged = fit.converged;
+  out.message = "G0 fit: " + fit.message;
+  return out;
+}
+
+}  // namespace fj::analysis
