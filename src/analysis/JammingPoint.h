@@ -25,9 +25,9 @@
 namespace fj::analysis {
 
 struct JammingScanOptions {
-  double g_threshold = 1e-3;       // G_th (k_n units); "exceeds" is G > G_th
-  std::size_t coarse_stride = 0;   // s; 0: ceil(sqrt(grid size))
-  std::size_t confirm_above = 2;   // grid points above phi_c checked to be > G_th
+  double g_threshold = 1e-3;      // G_th (k_n units); "exceeds" is G > G_th
+  std::size_t coarse_stride = 0;  // s; 0: ceil(sqrt(grid size))
+  std::size_t confirm_above = 2;  // grid points above phi_c checked to be > G_th
 };
 
 enum class ScanPhase { kCoarse, kFine, kConfirm };
@@ -40,11 +40,11 @@ struct JammingTrial {
 };
 
 struct JammingPointResult {
-  bool found = false;        // some tried G exceeded G_th
-  double phi_c = 0.0;        // valid when found
-  std::size_t index = 0;     // grid index of phi_c
-  bool at_grid_start = false;  // phi_c is the first grid point: the transition may lie below
-  bool step_confirmed = false; // all confirm points above phi_c exceeded G_th as well
+  bool found = false;           // some tried G exceeded G_th
+  double phi_c = 0.0;           // valid when found
+  std::size_t index = 0;        // grid index of phi_c
+  bool at_grid_start = false;   // phi_c is the first grid point: the transition may lie below
+  bool step_confirmed = false;  // all confirm points above phi_c exceeded G_th as well
   std::vector<JammingTrial> trials;
   std::string message;
 };

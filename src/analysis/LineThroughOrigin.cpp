@@ -43,8 +43,8 @@ OriginLineFit fit_line_through_origin(std::span<const double> x, std::span<const
   }
   out.slope_error = std::sqrt(out.rss / (n - 1.0) / sxx);
   out.r_squared = 1.0 - out.rss / syy;
-  out.r_squared_centered = ss_centred > 0.0 ? 1.0 - out.rss / ss_centred
-                                            : std::numeric_limits<double>::quiet_NaN();
+  out.r_squared_centered =
+      ss_centred > 0.0 ? 1.0 - out.rss / ss_centred : std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 

@@ -195,7 +195,9 @@ CycleModuli cycle_moduli(std::span<const double> sigma, const Grid& g, const Osc
 
 }  // namespace
 
-double OscillatoryShear::period() const { return 2.0 * std::numbers::pi / omega; }
+double OscillatoryShear::period() const {
+  return 2.0 * std::numbers::pi / omega;
+}
 
 double OscillatoryShear::strain(double t) const {
   const double s = std::sin(0.5 * omega * (t - t0));
@@ -238,11 +240,10 @@ StressStrainLoop stress_strain_loop(std::span<const double> t, std::span<const d
     cycle = end - 1;
   }
   if (cycle < first || cycle >= end) {
-    throw std::invalid_argument("stress_strain_loop: cycle " + std::to_string(cycle) +
-                                " is not completely covered by the samples (complete cycles: " +
-                                std::to_string(first) + " .. " +
-                                (end > first ? std::to_string(end - 1) : std::string("none")) +
-                                ")");
+    throw std::invalid_argument(
+        "stress_strain_loop: cycle " + std::to_string(cycle) +
+        " is not completely covered by the samples (complete cycles: " + std::to_string(first) +
+        " .. " + (end > first ? std::to_string(end - 1) : std::string("none")) + ")");
   }
   const double T = shear.period();
   const double t_begin = shear.t0 + static_cast<double>(cycle) * T;

@@ -64,8 +64,8 @@ int jacobian_trampoline(const gsl_vector* x, void* data, gsl_matrix* J) {
       const double v = ctx.jacobian[i * p + j];
       if (!std::isfinite(v) && !ctx.failed) {
         ctx.failed = true;
-        ctx.failure = "Jacobian entry (" + std::to_string(i) + ", " + std::to_string(j) +
-                      ") is not finite";
+        ctx.failure =
+            "Jacobian entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not finite";
       }
       gsl_matrix_set(J, i, j, v);
     }
@@ -101,7 +101,8 @@ struct NonlinearLeastSquares::Workspace {
 NonlinearLeastSquares::NonlinearLeastSquares(LeastSquaresProblem problem,
                                              LeastSquaresOptions options)
     : problem_(std::move(problem)), options_(options), workspace_(std::make_unique<Workspace>()) {
-  if (!problem_.residuals) throw std::invalid_argument("NonlinearLeastSquares: no residual function");
+  if (!problem_.residuals)
+    throw std::invalid_argument("NonlinearLeastSquares: no residual function");
   if (problem_.n_params == 0) throw std::invalid_argument("NonlinearLeastSquares: 0 parameters");
   // GSL aborts the program (its default error handler) when n < p; we refuse first, and also
   // n == p, for which no standard error can be estimated.
@@ -209,8 +210,8 @@ LeastSquaresResult NonlinearLeastSquares::solve(std::span<const double> initial)
     result.std_errors[i] = std::sqrt(result.covariance[i * p + i]);
   }
   result.converged = true;
-  result.message = stop_reason(info) + " after " + std::to_string(result.iterations) +
-                   " iterations";
+  result.message =
+      stop_reason(info) + " after " + std::to_string(result.iterations) + " iterations";
   return result;
 }
 

@@ -20,7 +20,9 @@ std::string describe(std::size_t i, const ScalingPoint& p) {
 }
 
 // ln(1 + e^u) and e^u / (1 + e^u), stable for any u.
-double softplus(double u) { return u > 0.0 ? u + std::log1p(std::exp(-u)) : std::log1p(std::exp(u)); }
+double softplus(double u) {
+  return u > 0.0 ? u + std::log1p(std::exp(-u)) : std::log1p(std::exp(u));
+}
 double logistic(double u) {
   return u > 0.0 ? 1.0 / (1.0 + std::exp(-u)) : std::exp(u) / (1.0 + std::exp(u));
 }
@@ -96,10 +98,9 @@ ScalingFitResult fit_scaling(std::span<const ScalingPoint> points,
     }
   }
   if (result.used.size() < 5) {
-    throw std::invalid_argument("fit_scaling: " + std::to_string(result.used.size()) +
-                                " points left after excluding " +
-                                std::to_string(result.excluded.size()) +
-                                "; need at least 5 for 4 parameters");
+    throw std::invalid_argument(
+        "fit_scaling: " + std::to_string(result.used.size()) + " points left after excluding " +
+        std::to_string(result.excluded.size()) + "; need at least 5 for 4 parameters");
   }
 
   // Per used point: ln gamma0, ln mu, ln dphi, y = G/G_lin and the divisor of its residual.

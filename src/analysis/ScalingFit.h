@@ -30,11 +30,11 @@
 namespace fj::analysis {
 
 struct ScalingPoint {
-  double mu = 0.0;       // > 0
-  double dphi = 0.0;     // phi - phi_c > 0
-  double gamma0 = 0.0;   // > 0
-  double g = 0.0;        // G(gamma0, mu, phi)
-  double g_lin = 0.0;    // G_lin(mu, phi) > 0
+  double mu = 0.0;      // > 0
+  double dphi = 0.0;    // phi - phi_c > 0
+  double gamma0 = 0.0;  // > 0
+  double g = 0.0;       // G(gamma0, mu, phi)
+  double g_lin = 0.0;   // G_lin(mu, phi) > 0
   // G(gamma0, mu = 0, phi); NaN when not known (the plateau rule then does not apply).
   double g_frictionless = std::numeric_limits<double>::quiet_NaN();
   // Error of the residual: of G/G_lin (absolute residual) or of ln(G/G_lin), i.e. the relative

@@ -26,8 +26,8 @@ TEST(LineThroughOrigin, ExactProportionality) {
 // Hand-computed: x = (1, 2, 3), y = (1, 3, 2): s = 13/14, RSS = 14 - 169/14 = 27/14,
 // SE = sqrt(27/14 / 2 / 14), R^2 = 1 - (27/14)/14, R^2_centred = 1 - (27/14)/2.
 TEST(LineThroughOrigin, HandComputedValues) {
-  const OriginLineFit r = fit_line_through_origin(std::vector<double>{1, 2, 3},
-                                                  std::vector<double>{1, 3, 2});
+  const OriginLineFit r =
+      fit_line_through_origin(std::vector<double>{1, 2, 3}, std::vector<double>{1, 3, 2});
   EXPECT_NEAR(r.slope, 13.0 / 14.0, 1e-15);
   EXPECT_NEAR(r.rss, 27.0 / 14.0, 1e-14);
   EXPECT_NEAR(r.slope_error, std::sqrt(27.0 / 14.0 / 2.0 / 14.0), 1e-15);

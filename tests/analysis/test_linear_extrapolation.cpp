@@ -72,7 +72,8 @@ TEST(LinearExtrapolation, NoisyPlateauGivesTheMean) {
   std::size_t plateaus = 0;
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<double> g;
-    for (std::size_t i = 0; i < gamma0.size(); ++i) g.push_back(g_lin * (1.0 + 0.01 * noise.normal()));
+    for (std::size_t i = 0; i < gamma0.size(); ++i)
+      g.push_back(g_lin * (1.0 + 0.01 * noise.normal()));
     const LinearLimit r = extrapolate_to_zero_amplitude(gamma0, g);
     if (r.method != LinearLimitMethod::kPlateauMean) continue;
     ++plateaus;
@@ -107,9 +108,11 @@ TEST(LinearExtrapolation, RejectsTooFewAmplitudesAndBadValues) {
         << e.what();
   }
   std::vector<double> neg = {1e-7, -2e-7, 5e-7};
-  EXPECT_THROW((void)extrapolate_to_zero_amplitude(neg, std::vector<double>{1, 1, 1}), std::invalid_argument);
+  EXPECT_THROW((void)extrapolate_to_zero_amplitude(neg, std::vector<double>{1, 1, 1}),
+               std::invalid_argument);
   std::vector<double> same = {1e-7, 1e-7, 1e-7};
-  EXPECT_THROW((void)extrapolate_to_zero_amplitude(same, std::vector<double>{1, 2, 3}), std::invalid_argument);
+  EXPECT_THROW((void)extrapolate_to_zero_amplitude(same, std::vector<double>{1, 2, 3}),
+               std::invalid_argument);
   EXPECT_THROW((void)extrapolate_to_zero_amplitude(gamma0, g, {1e-7, 2, 2.0}),
                std::invalid_argument);
 }

@@ -1,6 +1,7 @@
 // Storage and loss moduli from a sampled stress series (SPEC §4).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -75,6 +76,29 @@ TEST(Moduli, NonIntegerSamplesPerPeriodAndOffsetRecord) {
     EXPECT_NEAR(m.loss, g2, 1e-6 * g) << "cycle " << m.cycle;
     EXPECT_NEAR(m.t_end - m.t_begin, s.period(), 1e-9 * s.period());
   }
+}
+
+// The non-aligned rule is fourth order: the error falls from ~1e-6 at 31 samples per period to
+// ~1e-9 at 126. The residual stress of 1e4 G gamma0 does not enter (the cycle mean is taken out
+// before integrating; left in, its quadrature error would be 1e4 times larger than these bounds).
+TEST(Moduli, NonAlignedRuleIsFourthOrder) {
+  const OscillatoryShear s{1e-7, 1e-4, 0.0};
+  const double g = 0.21, g2 = 3e-3, c = 1e4 * g * s.gamma0;
+  auto worst = [&](double per_period) {
+    const double h = s.period() / per_period;
+    const Series d = linear_response(s, g, g2, c, 0.1 * s.period(), h,
+                                     static_cast<std::size_t>(3.5 * per_period));
+    double e = 0.0;
+    for (const auto& m : moduli_per_cycle(d.t, d.sigma, s)) {
+      EXPECT_FALSE(m.exact_rule);
+      e = std::max({e, std::abs(m.storage - g) / g, std::abs(m.loss - g2) / g});
+    }
+    return e;
+  };
+  const double coarse = worst(31.4159), fine = worst(125.664);
+  EXPECT_LT(coarse, 1e-5);
+  EXPECT_LT(fine, 1e-8);
+  EXPECT_GT(coarse / fine, 4.0 * 4.0 * 4.0 * 4.0 / 2.0);  // h^4 or better
 }
 
 // Per-cycle values follow a modulus that changes from cycle to cycle (convergence can be seen).
@@ -156,19 +180,20 @@ TEST(Moduli, RejectsBadInputNamingTheValue) {
   bad.t[40] += 0.01 * h;  // not uniform
   EXPECT_NE(message([&] { (void)moduli_per_cycle(bad.t, bad.sigma, s); }).find("sample 40"),
             std::string::npos);
-  EXPECT_NE(message([&] { (void)moduli_per_cycle(d.t, d.sigma, {0.0, 1e-4, 0.0}); })
-                .find("gamma0 = 0"),
+  EXPECT_NE(message([&] {
+              (void)moduli_per_cycle(d.t, d.sigma, {0.0, 1e-4, 0.0});
+            }).find("gamma0 = 0"),
             std::string::npos);
-  std::vector<double> short_t(d.t.begin(), d.t.begin() + 40), short_s(d.sigma.begin(),
-                                                                       d.sigma.begin() + 40);
+  std::vector<double> short_t(d.t.begin(), d.t.begin() + 40),
+      short_s(d.sigma.begin(), d.sigma.begin() + 40);
   EXPECT_NE(message([&] { (void)moduli_per_cycle(short_t, short_s, s); }).find("no complete"),
             std::string::npos);
   std::vector<double> sparse_t = {0.0, 0.3 * s.period(), 0.6 * s.period(), 0.9 * s.period(),
                                   1.2 * s.period()};
   std::vector<double> sparse_s(5, 0.0);
-  EXPECT_NE(message([&] { (void)moduli_per_cycle(sparse_t, sparse_s, s); })
-                .find("samples per period"),
-            std::string::npos);
+  EXPECT_NE(
+      message([&] { (void)moduli_per_cycle(sparse_t, sparse_s, s); }).find("samples per period"),
+      std::string::npos);
   bad = d;
   bad.sigma[7] = std::nan("");
   EXPECT_NE(message([&] { (void)moduli_per_cycle(bad.t, bad.sigma, s); }).find("sample 7"),

@@ -159,8 +159,8 @@ TEST(ScalingFit, SecondPlateauPointsAreExcluded) {
   EXPECT_TRUE(biased.excluded.empty());
   double worst = 0.0;
   for (int k = 0; k < 4; ++k) {
-    worst = std::max(worst, std::abs(param(biased.params, k) - param(kTruth, k)) /
-                                param(biased.std_errors, k));
+    worst = std::max(
+        worst, std::abs(param(biased.params, k) - param(kTruth, k)) / param(biased.std_errors, k));
   }
   EXPECT_GT(worst, 5.0);
 }
