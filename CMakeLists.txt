@@ -33,6 +33,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(GSL REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(stages)

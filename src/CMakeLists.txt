@@ -2,8 +2,10 @@
 #   dem/          the discrete-element engine (SPEC §1-§4)
 #   protocol/     the protocols of SPEC §4 built from the engine: generate, compress, shear
 #   store/        content-hashed artifacts, the event log and the audit (docs/store.md)
+#   analysis/     moduli from sigma(t), G_lin, the scaling and G0 fits, phi_c scan (SPEC §4)
 #   interchange/  states to and from other codes' formats (LAMMPS data files)
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
+add_subdirectory(analysis)
 add_subdirectory(interchange)
