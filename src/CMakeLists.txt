@@ -4,8 +4,10 @@
 #   store/        content-hashed artifacts, the event log and the audit (docs/store.md)
 #   analysis/     moduli from sigma(t), G_lin, the scaling and G0 fits, phi_c scan (SPEC §4)
 #   interchange/  states to and from other codes' formats (LAMMPS data files)
+#   params/       strict params files: the schema of every key, loading, --set overrides
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
 add_subdirectory(analysis)
 add_subdirectory(interchange)
+add_subdirectory(params)

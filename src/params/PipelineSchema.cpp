@@ -17,6 +17,7 @@ Range left_open(double lo, double hi) { return {lo, hi, false, true}; }
 
 const Schema& pipeline_schema() {
   static const Schema schema({
+      {"preset", Kind::kName, {}, {}, std::nullopt, "name of the preset (smoke, quick, paper)"},
       // Model (SPEC §1-§2). The paper's values are the defaults.
       {"model.kn", Kind::kReal, above(0), {}, "1.0", "normal spring k_n (unit of force/length)"},
       {"model.kt", Kind::kReal, above(0), {}, "1.0", "tangential spring k_t"},

@@ -9,7 +9,8 @@
 
 namespace fj::params {
 
-enum class Kind { kInteger, kReal, kChoice, kRealList, kIntegerList };
+// kName: a word of [A-Za-z0-9_.-] only (it may end up in file names and make rules).
+enum class Kind { kInteger, kReal, kChoice, kName, kRealList, kIntegerList };
 
 struct Range {
   double lo, hi;

@@ -1,0 +1,31 @@
+# paper: the protocol of Otsuki & Hayakawa, PRE 95, 062902 (2017), as SPEC §1-§5 states it.
+# Far too large for a 2-core machine (`plan` will print its cost); the first stages run.
+preset: paper
+model:
+  kn: 1.0
+  kt: 1.0
+  eta_n: 1.0                # sqrt(m0 kn): restitution e = 0.043 for two large disks
+  eta_t: 1.0
+  tangential_rule: frozen   # the paper's rule: delta frozen while slipping
+integrator:
+  dt: 0.05
+  skin: 0.3
+relax:
+  T_th: 1.0e-8
+  t_relax_min: 1000.0       # SPEC §4: 50 tau gives transient packings at mu = 1
+  max_steps: 100000000
+generate:
+  N: 4000
+  phi_I: 0.75
+  seeds: [1, 2, 3, 4]
+compress:
+  mu: [0.0, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
+  delta_phi: 1.0e-4
+  phi_max: 0.9
+shear:
+  omega: 1.0e-4
+  cycles: 2
+  samples_per_cycle: 1000
+find_phic:
+  gamma0: 1.0e-7
+  G_th: 1.0e-3

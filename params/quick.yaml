@@ -1,0 +1,27 @@
+# quick: the default of `make figures`. Sizes are chosen with the figure DAG (issue 5); until
+# then this preset runs the same protocol as paper.yaml on a small system.
+preset: quick
+model:
+  tangential_rule: frozen
+integrator:
+  dt: 0.05
+  skin: 0.3
+relax:
+  T_th: 1.0e-8
+  t_relax_min: 100.0
+  max_steps: 50000000
+generate:
+  N: 500
+  phi_I: 0.75
+  seeds: [1, 2]
+compress:
+  mu: [0.0, 1.0e-4, 1.0e-2, 0.1, 1.0]
+  delta_phi: 1.0e-3
+  phi_max: 0.88
+shear:
+  omega: 1.0e-3
+  cycles: 2
+  samples_per_cycle: 500
+find_phic:
+  gamma0: 1.0e-7
+  G_th: 1.0e-3

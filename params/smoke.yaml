@@ -1,0 +1,30 @@
+# smoke: a tiny system that runs every stage in seconds; used by the tests.
+preset: smoke
+model:
+  kn: 1.0
+  kt: 1.0
+  eta_n: 1.0
+  eta_t: 1.0
+  tangential_rule: frozen
+integrator:
+  dt: 0.05
+  skin: 0.3
+relax:
+  T_th: 1.0e-8
+  t_relax_min: 5.0        # short: the smoke packings are not meant to be physics
+  max_steps: 2000000
+generate:
+  N: 64
+  phi_I: 0.75
+  seeds: [1, 2]
+compress:
+  mu: [0.0, 0.01]
+  delta_phi: 2.0e-3
+  phi_max: 0.86
+shear:
+  omega: 1.0e-2
+  cycles: 2
+  samples_per_cycle: 200
+find_phic:
+  gamma0: 1.0e-7
+  G_th: 1.0e-3

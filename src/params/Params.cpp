@@ -1,0 +1,281 @@
+#include "params/Params.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace fj::params {
+
+namespace {
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::kInteger: return "an integer";
+    case Kind::kReal: return "a number";
+    case Kind::kChoice: return "one of the choices";
+    case Kind::kName: return "a name of letters, digits, '_', '-' and '.'";
+    case Kind::kRealList: return "a list of numbers";
+    case Kind::kIntegerList: return "a list of integers";
+  }
+  return "?";
+}
+
+bool parse_real(std::string s, double& out) {
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, out);
+  return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
+}
+
+bool parse_integer(std::string s, std::int64_t& out) {
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, out);
+  if (r.ec == std::errc() && r.ptr == end) return true;
+  double d;  // 1e8 is accepted where it is a whole number
+  if (parse_real(s, d) && d == std::floor(d) && std::fabs(d) < 9.2e18) {
+    out = static_cast<std::int64_t>(d);
+    return true;
+  }
+  return false;
+}
+
+bool is_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return false;
+  return true;
+}
+
+std::string shown(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+class Problems {
+ public:
+  void add(const std::string& where, const std::string& what) { lines_.push_back(where + ": " + what); }
+  void throw_if_any() const {
+    if (lines_.empty()) return;
+    std::string all;
+    for (const auto& l : lines_) all += l + "\n";
+    all.pop_back();
+    throw ParamError(all);
+  }
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+}  // namespace
+
+Params Params::load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                    const Schema& schema) {
+  std::ifstream in(file);
+  if (!in) throw ParamError(file.string() + ": cannot open the params file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), file.string(), overrides, schema);
+}
+
+Params Params::parse(const std::string& text, const std::string& source,
+                     const std::vector<std::string>& overrides, const Schema& schema) {
+  Params p;
+  p.source_ = source;
+  p.schema_ = &schema;
+  Problems problems;
+
+  // Converts one YAML value for `rule`; reports into `problems` under `where`.
+  auto convert = [&](const Rule& rule, const YAML::Node& node, const std::string& where) {
+    Value v;
+    v.kind = rule.kind;
+    v.origin = where;
+    const std::string range = rule.range.text();
+    auto bad = [&](const std::string& why) {
+      problems.add(where, rule.key + " = " + shown(node) + " " + why + " (" + rule.help + ")");
+    };
+    auto number = [&](const YAML::Node& n, bool integral, double& real, std::int64_t& integer) {
+      if (!n.IsScalar()) return false;
+      if (integral) {
+        if (!parse_integer(n.Scalar(), integer)) return false;
+        real = static_cast<double>(integer);
+      } else if (!parse_real(n.Scalar(), real)) {
+        return false;
+      }
+      return true;
+    };
+    switch (rule.kind) {
+      case Kind::kInteger:
+      case Kind::kReal: {
+        const bool integral = rule.kind == Kind::kInteger;
+        if (!number(node, integral, v.real, v.integer)) return bad("is not " + std::string(kind_name(rule.kind))), false;
+        if (!rule.range.contains(v.real)) return bad("is out of range: allowed " + range), false;
+        if (rule.even && v.integer % 2 != 0) return bad("must be even"), false;
+        break;
+      }
+      case Kind::kChoice:
+      case Kind::kName: {
+        if (!node.IsScalar()) return bad("is not " + std::string(kind_name(rule.kind))), false;
+        v.text = node.Scalar();
+        if (rule.kind == Kind::kName && !is_name(v.text)) return bad("is not " + std::string(kind_name(rule.kind))), false;
+        if (rule.kind == Kind::kChoice) {
+          bool ok = false;
+          std::string list;
+          for (const auto& c : rule.choices) ok = ok || c == v.text, list += (list.empty() ? "" : ", ") + c;
+          if (!ok) return bad("is not one of: " + list), false;
+        }
+        break;
+      }
+      case Kind::kRealList:
+      case Kind::kIntegerList: {
+        const bool integral = rule.kind == Kind::kIntegerList;
+        std::vector<YAML::Node> items;
+        if (node.IsSequence())
+          for (const auto& item : node) items.push_back(item);
+        else
+          items.push_back(node);  // a single value is a list of one
+        if (items.empty()) return bad("is an empty list"), false;
+        for (const auto& item : items) {
+          double r;
+          std::int64_t i;
+          if (!number(item, integral, r, i)) return bad("is not " + std::string(kind_name(rule.kind))), false;
+          if (!rule.range.contains(r)) return bad("has " + shown(item) + " out of range: allowed " + range), false;
+          v.reals.push_back(r);
+          if (integral) v.integers.push_back(i);
+        }
+        break;
+      }
+    }
+    p.values_[rule.key] = std::move(v);
+    return true;
+  };
+
+  // The file: walk the maps; every leaf must be a known key.
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ParamError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsNull() && !root.IsMap()) throw ParamError(source + ": the params file must be a map of keys");
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map,
+                                                                        const std::string& prefix) {
+    for (const auto& kv : map) {
+      const std::string key = prefix + kv.first.as<std::string>();
+      const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1);
+      if (const Rule* rule = schema.find(key)) {
+        convert(*rule, kv.second, where);
+      } else if (kv.second.IsMap()) {
+        walk(kv.second, key + ".");
+      } else {
+        problems.add(where, "unknown key '" + key + "'; did you mean '" + schema.closest(key) + "'?");
+      }
+    }
+  };
+  if (root.IsMap()) walk(root, "");
+
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('=');
+    const std::string key = o.substr(0, eq);
+    const Rule* rule = schema.find(key);
+    if (eq == std::string::npos || key.empty()) {
+      problems.add("--set " + o, "expected key=value");
+    } else if (!rule) {
+      problems.add("--set " + o, "unknown key '" + key + "'; did you mean '" + schema.closest(key) + "'?");
+    } else {
+      YAML::Node value;
+      try {
+        value = YAML::Load(o.substr(eq + 1));
+      } catch (const YAML::Exception& e) {
+        problems.add("--set " + o, "the value is not valid YAML: " + e.msg);
+        continue;
+      }
+      convert(*rule, value, "--set " + o);
+    }
+  }
+
+  for (const Rule& rule : schema.rules()) {
+    if (p.values_.count(rule.key)) continue;
+    if (rule.fallback)
+      convert(rule, YAML::Load(*rule.fallback), "default");
+    else
+      problems.add(source, "missing required key '" + rule.key + "' (" + rule.help + ")");
+  }
+  problems.throw_if_any();
+  return p;
+}
+
+const Params::Value& Params::get(const std::string& key, Kind kind) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw std::logic_error("params: no key " + key + " in the schema");
+  if (it->second.kind != kind) throw std::logic_error("params: " + key + " read as the wrong kind");
+  return it->second;
+}
+
+double Params::real(const std::string& key) const { return get(key, Kind::kReal).real; }
+std::int64_t Params::integer(const std::string& key) const {
+  return get(key, Kind::kInteger).integer;
+}
+const std::string& Params::text(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end() || (it->second.kind != Kind::kChoice && it->second.kind != Kind::kName))
+    throw std::logic_error("params: " + key + " is not a choice or a name");
+  return it->second.text;
+}
+const std::vector<double>& Params::reals(const std::string& key) const {
+  return get(key, Kind::kRealList).reals;
+}
+const std::vector<std::int64_t>& Params::integers(const std::string& key) const {
+  return get(key, Kind::kIntegerList).integers;
+}
+const std::string& Params::origin(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw std::logic_error("params: no key " + key);
+  return it->second.origin;
+}
+
+YAML::Node Params::resolved(const std::vector<std::string>& keys) const {
+  YAML::Node root(YAML::NodeType::Map);
+  auto real_node = [](double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+    return YAML::Node(std::string(buf, r.ptr));  // always with an exponent: a double
+  };
+  for (const std::string& key : keys) {
+    const auto it = values_.find(key);
+    if (it == values_.end()) throw std::logic_error("params: no key " + key);
+    const Value& v = it->second;
+    YAML::Node leaf;
+    switch (v.kind) {
+      case Kind::kInteger: leaf = YAML::Node(std::to_string(v.integer)); break;
+      case Kind::kReal: leaf = real_node(v.real); break;
+      case Kind::kChoice:
+      case Kind::kName: leaf = YAML::Node(v.text); break;
+      case Kind::kRealList:
+        leaf = YAML::Node(YAML::NodeType::Sequence);
+        for (double r : v.reals) leaf.push_back(real_node(r));
+        break;
+      case Kind::kIntegerList:
+        leaf = YAML::Node(YAML::NodeType::Sequence);
+        for (std::int64_t i : v.integers) leaf.push_back(YAML::Node(std::to_string(i)));
+        break;
+    }
+    // Nest along the dots.
+    std::vector<std::string> parts;
+    std::stringstream ss(key);
+    for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+    YAML::Node node = root;
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      if (!node[parts[k]]) node[parts[k]] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[parts[k]]);
+    }
+    node[parts.back()] = leaf;
+  }
+  return root;
+}
+
+}  // namespace fj::params

@@ -1,0 +1,65 @@
+#pragma once
+// A params file, checked strictly against the schema (Schema.h): every key must be known, every
+// value of the right type and in range, or loading fails with the file, the line, the key and
+// the allowed range, before any work is done. `--set key=value` overrides are checked the same
+// way. Keys the file leaves out take the schema's default; a required key left out is an error.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "params/Schema.h"
+
+namespace fj::params {
+
+// Bad input: the stages exit with code 2 on it. what() lists every problem, one per line.
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Params {
+ public:
+  static Params load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
+                     const Schema& schema = pipeline_schema());
+  // The same from text; `source` names it in messages.
+  static Params parse(const std::string& text, const std::string& source,
+                      const std::vector<std::string>& overrides = {},
+                      const Schema& schema = pipeline_schema());
+
+  double real(const std::string& key) const;
+  std::int64_t integer(const std::string& key) const;
+  const std::string& text(const std::string& key) const;  // kChoice and kName
+  const std::vector<double>& reals(const std::string& key) const;
+  const std::vector<std::int64_t>& integers(const std::string& key) const;
+
+  // The values of `keys` as a YAML map nested along the dots, typed by the schema (a real is
+  // always a double, so 0.1, 1e-1 and 1.0e-1 are one value): what a stage puts into its key.
+  YAML::Node resolved(const std::vector<std::string>& keys) const;
+  // Where a value came from: "file:line", "--set", or "default".
+  const std::string& origin(const std::string& key) const;
+  const std::string& source() const { return source_; }
+
+ private:
+  struct Value {
+    Kind kind;
+    double real = 0.0;
+    std::int64_t integer = 0;
+    std::string text;
+    std::vector<double> reals;
+    std::vector<std::int64_t> integers;
+    std::string origin;
+  };
+  const Value& get(const std::string& key, Kind kind) const;
+
+  std::string source_;
+  const Schema* schema_ = nullptr;
+  std::map<std::string, Value> values_;
+};
+
+}  // namespace fj::params
