@@ -21,6 +21,8 @@ generate:
 compress:
   mu: [0.0, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
   delta_phi: 1.0e-4
+  save_coarse: 0.01
+  save_fine: [0.82, 0.86]
   phi_max: 0.9
 shear:
   omega: 1.0e-4

@@ -17,6 +17,8 @@ generate:
 compress:
   mu: [0.0, 1.0e-4, 1.0e-2, 0.1, 1.0]
   delta_phi: 1.0e-3
+  save_coarse: 0.01
+  save_fine: [0.82, 0.86]
   phi_max: 0.88
 shear:
   omega: 1.0e-3

@@ -20,6 +20,8 @@ generate:
 compress:
   mu: [0.0, 0.01]
   delta_phi: 2.0e-3
+  save_coarse: 0.02
+  save_fine: [0.83, 0.86]
   phi_max: 0.86
 shear:
   omega: 1.0e-2

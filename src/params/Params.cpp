@@ -238,13 +238,15 @@ const std::string& Params::origin(const std::string& key) const {
   return it->second.origin;
 }
 
+YAML::Node real_value(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  return YAML::Node(std::string(buf, r.ptr));  // always with an exponent: a double
+}
+
 YAML::Node Params::resolved(const std::vector<std::string>& keys) const {
   YAML::Node root(YAML::NodeType::Map);
-  auto real_node = [](double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-    return YAML::Node(std::string(buf, r.ptr));  // always with an exponent: a double
-  };
+  const auto real_node = real_value;
   for (const std::string& key : keys) {
     const auto it = values_.find(key);
     if (it == values_.end()) throw std::logic_error("params: no key " + key);

@@ -23,6 +23,10 @@ class ParamError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A double as a YAML scalar in shortest round-trip scientific form: the spelling resolved()
+// uses, for values a stage adds to its key from its own command line.
+YAML::Node real_value(double v);
+
 class Params {
  public:
   static Params load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},

@@ -53,6 +53,10 @@ const Schema& pipeline_schema() {
        "compression increment Delta phi"},
       {"compress.phi_max", Kind::kReal, open(0, 0.95), {}, std::nullopt,
        "last packing fraction of the compression"},
+      {"compress.save_coarse", Kind::kReal, left_open(0, 0.1), {}, "0.01",
+       "save the relaxed state every this much in phi (rounded to whole Delta phi steps)"},
+      {"compress.save_fine", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.85]",
+       "[lo, hi]: save every relaxed state with lo <= phi <= hi (around phi_c)"},
       // shear (SPEC §4).
       {"shear.omega", Kind::kReal, left_open(0, 1.0), {}, "1.0e-4",
        "angular frequency of gamma(t) = gamma0 (1 - cos omega t), 1/tau"},

@@ -21,7 +21,10 @@ ShearRecord shear(const dem::SystemState& start, const ShearSpec& spec,
   ShearRecord r;
   const double period = 2.0 * std::numbers::pi / spec.omega;
   r.steps_per_cycle = static_cast<std::uint64_t>(std::llround(period / spec.integrator.dt));
-  const std::uint64_t total = r.steps_per_cycle * static_cast<std::uint64_t>(spec.cycles);
+  // A few samples past the last cycle's end, so that an integration rule with end corrections
+  // (analysis/Moduli.h) has the points it needs around it.
+  const std::uint64_t total =
+      r.steps_per_cycle * static_cast<std::uint64_t>(spec.cycles) + 3 * spec.sample_every + 1;
   const double L = sim.box().L;
 
   auto record = [&](const dem::StepSample& m) {
@@ -45,7 +48,8 @@ ShearRecord shear(const dem::SystemState& start, const ShearSpec& spec,
     const bool sample = n % spec.sample_every == 0;
     sim.step(sample);
     if (sample) record(sim.sample());
-    if ((n + 1) % r.steps_per_cycle == 0) record_cycle();
+    if ((n + 1) % r.steps_per_cycle == 0 && r.z.size() < static_cast<std::size_t>(spec.cycles))
+      record_cycle();
     if (progress && (n + 1) % 10000 == 0) progress(n + 1, total);
   }
   r.final_state = sim.state();

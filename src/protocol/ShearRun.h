@@ -30,8 +30,9 @@ struct ShearRecord {
 };
 
 // The clock and the strain start at zero. The run lasts cycles * steps_per_cycle steps, with
-// steps_per_cycle = round(2 pi / (omega dt)); samples are taken at steps that are multiples of
-// sample_every, the first at step 0 (before any shear).
+// steps_per_cycle = round(2 pi / (omega dt)), plus 3 sample intervals and a step, so that the
+// samples cover the last cycle with room for end corrections; samples are taken at steps that
+// are multiples of sample_every, the first at step 0 (before any shear).
 ShearRecord shear(const dem::SystemState& start, const ShearSpec& spec,
                   const std::function<void(std::uint64_t step, std::uint64_t total)>& progress = {});
 

@@ -85,7 +85,9 @@ TEST(Shear, RecordsCyclesAndAnElasticResponse) {
   const ShearRecord r = shear(prep.state(), spec);
   const double period_steps = 2.0 * std::numbers::pi / 0.01 / 0.05;
   EXPECT_EQ(r.steps_per_cycle, static_cast<std::uint64_t>(std::llround(period_steps)));
-  EXPECT_EQ(r.time.size(), (2 * r.steps_per_cycle + 4) / 5);
+  const std::uint64_t steps = 2 * r.steps_per_cycle + 3 * 5 + 1;
+  EXPECT_EQ(r.time.size(), (steps + 4) / 5);
+  EXPECT_GE(r.time.back(), 2.0 * 2.0 * std::numbers::pi / 0.01);
   EXPECT_EQ(r.z.size(), 2u);
   EXPECT_EQ(r.time[0], 0.0);
   EXPECT_EQ(r.strain[0], 0.0);

@@ -1,0 +1,88 @@
+#include "pipeline/StageCli.h"
+
+#include <omp.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "store/StorePaths.h"
+
+namespace fj::pipeline {
+
+namespace fs = std::filesystem;
+
+void add_common_options(CLI::App& app, StageOptions& o) {
+  app.add_option("--params", o.params_file, "params file (YAML), e.g. params/smoke.yaml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--set", o.sets, "override one parameter, key=value (repeatable)");
+  app.add_option("--root", o.root, "results folder holding the store and the event log")
+      ->capture_default_str();
+  app.add_option("--threads", o.threads, "OpenMP threads (0: every core); never changes results")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--out", o.out, "also copy the artifact to this path");
+}
+
+store::Artifact read_input(const fs::path& root, const std::string& path_or_key) {
+  fs::path file = path_or_key;
+  if (!fs::exists(file)) {
+    const auto found = store::find_artifact(root, path_or_key);
+    if (!found) throw InputError("no input artifact '" + path_or_key + "' (neither a file nor a key in " + (root / "store").string() + ")");
+    file = *found;
+  }
+  return store::read_artifact(file);
+}
+
+int threads_used(const StageOptions& o) { return o.threads > 0 ? o.threads : omp_get_max_threads(); }
+
+store::ExecutionSettings execution(const StageOptions& o) {
+  store::ExecutionSettings e;
+  e.threads = threads_used(o);
+  e.extra = YAML::Node(YAML::NodeType::Map);
+  e.extra["params_file"] = o.params_file;
+  e.extra["root"] = o.root;
+  if (!o.out.empty()) e.extra["out"] = o.out;
+  return e;
+}
+
+int stage_main(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return body();
+  } catch (const params::ParamError& e) {
+    std::cerr << app.get_name() << ": bad params:\n" << e.what() << "\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << app.get_name() << ": " << e.what() << "\n";
+    return 2;
+  } catch (const store::ArtifactError& e) {
+    std::cerr << app.get_name() << ": input refused: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << app.get_name() << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int finish_stage(store::StageRun& run, const StageOptions& o,
+                 const std::function<store::Content()>& compute) {
+  const int code = store::run_stage(run, compute);
+  if (code == 0) {
+    std::cout << run.output_path().string() << "\n";
+    if (!o.out.empty()) {
+      const fs::path tmp = fs::path(o.out).string() + ".tmp";
+      fs::copy_file(run.output_path(), tmp, fs::copy_options::overwrite_existing);
+      store::fsync_path(tmp);
+      fs::rename(tmp, o.out);
+    }
+  }
+  return code;
+}
+
+}  // namespace fj::pipeline

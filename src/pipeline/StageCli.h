@@ -1,0 +1,51 @@
+#pragma once
+// What every stage executable shares: the common options (--params, --set, --root, --threads,
+// --out), loading the params strictly, finding input artifacts by path or key, and the exit
+// codes: 0 ok, 1 runtime failure, 2 bad input (bad params, bad command line, missing input).
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "params/Params.h"
+#include "store/Artifact.h"
+#include "store/StageRun.h"
+
+namespace fj::pipeline {
+
+struct StageOptions {
+  std::string params_file;
+  std::vector<std::string> sets;
+  std::string root = "results";
+  int threads = 0;  // 0: every core
+  std::string out;  // also copy the artifact here
+};
+
+void add_common_options(CLI::App& app, StageOptions& options);
+
+// Bad input that is not a params error (a missing or unreadable input artifact): exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An input artifact named by its file or by its key (looked up in the store); verified.
+store::Artifact read_input(const std::filesystem::path& root, const std::string& path_or_key);
+
+// The threads a run uses (--threads, or every core), and the execution settings of this run
+// (recorded, never in the key).
+int threads_used(const StageOptions& options);
+store::ExecutionSettings execution(const StageOptions& options);
+
+// Parses the command line and runs `body`; maps exceptions to exit codes with a message on
+// stderr. `body` returns the exit code.
+int stage_main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+// Runs the stage through the store, then copies the artifact to options.out if given.
+int finish_stage(store::StageRun& run, const StageOptions& options,
+                 const std::function<store::Content()>& compute);
+
+}  // namespace fj::pipeline

@@ -1,0 +1,46 @@
+// generate: N disks placed at random at phi_I from a seed, relaxed to T < T_th (SPEC §4).
+//
+//   build/bin/generate --params params/smoke.yaml --seed 1
+
+#include <cstdio>
+
+#include "pipeline/StageCli.h"
+#include "protocol/Generate.h"
+#include "store/StateIO.h"
+
+using namespace fj;
+
+int main(int argc, char** argv) {
+  CLI::App app{"generate: random placement of N bidisperse disks at phi_I from a seed, relaxed "
+               "by the damped dynamics (no shear, no friction) until T < T_th. Writes one state "
+               "artifact; prints its path.", "generate"};
+  pipeline::StageOptions options;
+  pipeline::add_common_options(app, options);
+  std::int64_t seed = 0;
+  app.add_option("--seed", seed, "placement seed (one sample)")->required()->check(CLI::NonNegativeNumber);
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    const params::Params p = params::Params::load(options.params_file, options.sets);
+    YAML::Node key = p.resolved({"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
+                                 "model.kn", "model.eta_n"});
+    key["generate"]["seed"] = std::to_string(seed);
+
+    protocol::GenerateSpec spec;
+    spec.n = static_cast<std::size_t>(p.integer("generate.N"));
+    spec.phi_initial = p.real("generate.phi_I");
+    spec.seed = static_cast<std::uint64_t>(seed);
+    spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), options.threads};
+    spec.relax.temperature_threshold = p.real("relax.T_th");
+    spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
+    spec.relax.report_every = 100000;
+    spec.relax.progress = [](std::uint64_t step, double T) {
+      std::fprintf(stderr, "[generate] step %llu, T = %.3e\n", static_cast<unsigned long long>(step), T);
+    };
+    store::StageRun run(options.root, "generate", 1, key, {}, pipeline::execution(options));
+    return pipeline::finish_stage(run, options, [&] {
+      store::Content out;
+      store::put_state(out, protocol::generate(spec));
+      return out;
+    });
+  });
+}

@@ -1,0 +1,113 @@
+// shear: oscillatory shear of a saved state (SPEC §4): gamma(t) = gamma0 (1 - cos omega t) for
+// a number of cycles; stores sigma(t), G and G'' per cycle, the last cycle's stress-strain loop,
+// Z and the sliding fraction.
+//
+//   build/bin/shear --params params/smoke.yaml --in <compress key or file> --phi 0.86 --gamma0 1e-6
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/Moduli.h"
+#include "pipeline/StageCli.h"
+#include "protocol/ShearRun.h"
+#include "store/FitResult.h"
+#include "store/StateIO.h"
+#include "store/Table.h"
+
+using namespace fj;
+
+int main(int argc, char** argv) {
+  CLI::App app{"shear: oscillatory shear gamma(t) = gamma0 (1 - cos omega t) of the relaxed "
+               "state at phi from a compress artifact; stores sigma(t), G and G'' per cycle, the "
+               "last cycle's loop, Z and the sliding fraction. Prints the artifact path.", "shear"};
+  pipeline::StageOptions options;
+  pipeline::add_common_options(app, options);
+  std::string input;
+  double phi = 0.0, gamma0 = 0.0;
+  app.add_option("--in", input, "a compress artifact: file or key")->required();
+  app.add_option("--phi", phi, "packing fraction of the saved state to shear")->required();
+  app.add_option("--gamma0", gamma0, "strain amplitude")->required()->check(CLI::PositiveNumber);
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const store::Artifact in = pipeline::read_input(options.root, input);
+    if (in.provenance.stage != "compress")
+      throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage);
+    // The saved state nearest to phi, which must be within 1e-9.
+    const store::Table index = store::get_table(in.content, "states/index");
+    const auto& phis = index.column("phi");
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < phis.size(); ++k)
+      if (std::fabs(phis[k] - phi) < std::fabs(phis[best] - phi)) best = k;
+    if (phis.empty() || std::fabs(phis[best] - phi) > 1e-9) {
+      char msg[160];
+      std::snprintf(msg, sizeof msg, "the compress artifact has no state at phi = %.6g (nearest %.6g)",
+                    phi, phis.empty() ? 0.0 : phis[best]);
+      throw pipeline::InputError(msg);
+    }
+    const dem::SystemState state = store::get_state(in.content, "states/" + std::to_string(best) + "/");
+    const YAML::Node compress_params = YAML::Load(in.provenance.parameters);
+    const double mu = compress_params["compress"]["mu"].as<double>();
+
+    YAML::Node key = p.resolved({"shear.omega", "shear.cycles", "shear.samples_per_cycle",
+                                 "integrator.dt", "model.kn", "model.kt", "model.eta_n",
+                                 "model.eta_t", "model.tangential_rule"});
+    key["shear"]["phi"] = params::real_value(phis[best]);
+    key["shear"]["gamma0"] = params::real_value(gamma0);
+
+    protocol::ShearSpec spec;
+    spec.law.kn = p.real("model.kn");
+    spec.law.kt = p.real("model.kt");
+    spec.law.eta_n = p.real("model.eta_n");
+    spec.law.eta_t = p.real("model.eta_t");
+    spec.law.mu = mu;
+    spec.law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
+                                                                : dem::TangentialRule::kFrozen;
+    spec.gamma0 = gamma0;
+    spec.omega = p.real("shear.omega");
+    spec.cycles = static_cast<int>(p.integer("shear.cycles"));
+    spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), options.threads};
+    const double steps_per_cycle = 2.0 * M_PI / spec.omega / spec.integrator.dt;
+    spec.sample_every = static_cast<std::uint64_t>(
+        std::max(1.0, std::floor(steps_per_cycle / static_cast<double>(p.integer("shear.samples_per_cycle")))));
+
+    store::StageRun run(options.root, "shear", 1, key, {in.provenance.key},
+                        pipeline::execution(options));
+    return pipeline::finish_stage(run, options, [&] {
+      const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
+        if (done % 1000000 == 0)
+          std::fprintf(stderr, "[shear] step %llu of %llu\n", static_cast<unsigned long long>(done),
+                       static_cast<unsigned long long>(total));
+      });
+      const analysis::OscillatoryShear shear{gamma0, spec.omega, 0.0};
+      const auto cycles = analysis::moduli_per_cycle(r.time, r.shear_stress, shear);
+      const auto loop = analysis::stress_strain_loop(r.time, r.shear_stress, shear);
+
+      store::Content out;
+      store::Table series({"time", "strain", "shear_stress", "pressure", "sliding_fraction"});
+      for (std::size_t k = 0; k < r.time.size(); ++k)
+        series.add_row({r.time[k], r.strain[k], r.shear_stress[k], r.pressure[k], r.sliding_fraction[k]});
+      store::put_table(out, "observables/shear", series);
+      store::Table per_cycle({"cycle", "G", "G_loss", "Z", "Z_raw"});
+      for (std::size_t c = 0; c < cycles.size(); ++c)
+        per_cycle.add_row({static_cast<double>(cycles[c].cycle), cycles[c].storage, cycles[c].loss,
+                           c < r.z.size() ? r.z[c] : NAN, c < r.z_raw.size() ? r.z_raw[c] : NAN});
+      store::put_table(out, "observables/cycles", per_cycle);
+      store::Table loop_table({"strain", "stress_change"});
+      for (std::size_t k = 0; k < loop.gamma.size(); ++k) loop_table.add_row({loop.gamma[k], loop.dsigma[k]});
+      store::put_table(out, "observables/loop", loop_table);
+      if (cycles.empty()) throw std::runtime_error("shear: no complete cycle recorded");
+      store::FitResult moduli;
+      moduli.add("G", cycles.back().storage, 0.0);
+      moduli.add("G_loss", cycles.back().loss, 0.0);
+      moduli.add("mu", mu, 0.0);
+      moduli.add("phi", phis[best], 0.0);
+      moduli.add("gamma0", gamma0, 0.0);
+      store::put_fit(out, "results/moduli", moduli);
+      store::put_state(out, r.final_state, "final/");
+      std::fprintf(stderr, "[shear] G = %.6e, G'' = %.6e (last cycle)\n", cycles.back().storage,
+                   cycles.back().loss);
+      return out;
+    });
+  });
+}
