@@ -64,3 +64,14 @@ add_executable(params_tests params/test_params.cpp)
 target_link_libraries(params_tests PRIVATE fj_params fj_store GTest::gtest_main)
 target_compile_definitions(params_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)
+
+# The stages run by hand, as a user would, on the smoke preset.
+add_executable(state_stage_tests stages/test_state_stages.cpp)
+target_link_libraries(state_stage_tests PRIVATE fj_store GTest::gtest_main)
+target_compile_definitions(state_stage_tests PRIVATE
+  FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
+  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>")
+add_dependencies(state_stage_tests generate compress shear)
+gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,130 @@
+// Integration: the stages generate -> compress -> shear run by hand on the smoke preset in a
+// temporary folder, as a user would; every artifact passes the store's reader, bad input exits
+// with 2, and a rerun gives the same key and content.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "store/Artifact.h"
+#include "store/FitResult.h"
+#include "store/StateIO.h"
+#include "store/Table.h"
+
+namespace fs = std::filesystem;
+using namespace fj;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+// Runs a stage executable with arguments; returns its exit code, stdout and stderr.
+Result run(const std::string& exe, const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = "'" + exe + "' " + args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const fs::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  return s;
+}
+
+class StateStages : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fj_stages_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string common() const {
+    return "--params '" + std::string(FJ_SOURCE_DIR) + "/params/smoke.yaml' --root '" +
+           (dir_ / "results").string() + "' --threads 1";
+  }
+  fs::path dir_;
+};
+
+TEST_F(StateStages, GenerateCompressShearByHand) {
+  const Result g = run(FJ_GENERATE_EXE, common() + " --seed 1", dir_);
+  ASSERT_EQ(g.code, 0) << g.err;
+  const store::Artifact generated = store::read_artifact(trim(g.out));
+  EXPECT_EQ(generated.provenance.stage, "generate");
+  const dem::SystemState s0 = store::get_state(generated.content);
+  EXPECT_EQ(s0.particles.size(), 64u);
+  EXPECT_NEAR(s0.packing_fraction(), 0.75, 1e-12);
+
+  const Result c = run(FJ_COMPRESS_EXE, common() + " --in " + trim(g.out) + " --mu 0.01", dir_);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const store::Artifact compressed = store::read_artifact(trim(c.out));
+  EXPECT_EQ(compressed.provenance.input_keys, std::vector<std::string>{generated.provenance.key});
+  const store::Table index = store::get_table(compressed.content, "states/index");
+  ASSERT_GE(index.rows(), 5u);
+  EXPECT_NEAR(index.column("phi").back(), 0.86, 1e-12);
+  const dem::SystemState last =
+      store::get_state(compressed.content, "states/" + std::to_string(index.rows() - 1) + "/");
+  EXPECT_NEAR(last.packing_fraction(), 0.86, 1e-12);
+
+  const Result sh =
+      run(FJ_SHEAR_EXE, common() + " --in " + compressed.provenance.key + " --phi 0.86 --gamma0 1e-6", dir_);
+  ASSERT_EQ(sh.code, 0) << sh.err;
+  const store::Artifact sheared = store::read_artifact(trim(sh.out));
+  const store::FitResult moduli = store::get_fit(sheared.content, "results/moduli");
+  EXPECT_GT(moduli.at("G").value, 0.0) << "a jammed packing at phi = 0.86 has rigidity";
+  EXPECT_EQ(moduli.at("mu").value, 0.01);
+  const store::Table cycles = store::get_table(sheared.content, "observables/cycles");
+  EXPECT_EQ(cycles.rows(), 2u);
+  EXPECT_GT(store::get_table(sheared.content, "observables/shear").rows(), 400u);
+
+  // A rerun is a cache hit in name and bitwise in content.
+  const Result again = run(FJ_SHEAR_EXE, common() + " --in " + trim(c.out) + " --phi 0.86 --gamma0 1e-6", dir_);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(trim(again.out), trim(sh.out));
+  EXPECT_EQ(store::read_artifact(trim(again.out)).provenance.content_hash,
+            sheared.provenance.content_hash);
+}
+
+TEST_F(StateStages, BadInputExitsWithTwoAndWritesNothing) {
+  const Result bad_set = run(FJ_GENERATE_EXE, common() + " --seed 1 --set generate.N=63", dir_);
+  EXPECT_EQ(bad_set.code, 2);
+  EXPECT_NE(bad_set.err.find("generate.N = 63 must be even"), std::string::npos) << bad_set.err;
+  const Result unknown = run(FJ_GENERATE_EXE, common() + " --seed 1 --set generate.phi=0.7", dir_);
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("did you mean 'generate.phi_I'?"), std::string::npos) << unknown.err;
+  const Result missing = run(FJ_COMPRESS_EXE, common() + " --in deadbeef --mu 0.1", dir_);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "results" / "store"));
+
+  const Result g = run(FJ_GENERATE_EXE, common() + " --seed 2", dir_);
+  ASSERT_EQ(g.code, 0);
+  const Result wrong = run(FJ_SHEAR_EXE, common() + " --in " + trim(g.out) + " --phi 0.75 --gamma0 1e-6", dir_);
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("must be a compress artifact"), std::string::npos) << wrong.err;
+}
+
+TEST_F(StateStages, EveryStageExplainsItself) {
+  for (const char* exe : {FJ_GENERATE_EXE, FJ_COMPRESS_EXE, FJ_SHEAR_EXE}) {
+    const Result h = run(exe, "--help", dir_);
+    EXPECT_EQ(h.code, 0);
+    EXPECT_NE(h.out.find("--params"), std::string::npos) << exe;
+    EXPECT_NE(h.out.find("--set"), std::string::npos) << exe;
+  }
+}
+
+}  // namespace
