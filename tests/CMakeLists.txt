@@ -72,6 +72,7 @@ target_compile_definitions(state_stage_tests PRIVATE
   FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
   FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
-  FJ_SHEAR_EXE="$<TARGET_FILE:shear>")
-add_dependencies(state_stage_tests generate compress shear)
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_CONVERT_EXE="$<TARGET_FILE:convert>")
+add_dependencies(state_stage_tests generate compress shear convert)
 gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)

@@ -118,6 +118,23 @@ TEST_F(StateStages, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_NE(wrong.err.find("must be a compress artifact"), std::string::npos) << wrong.err;
 }
 
+TEST_F(StateStages, ConvertToLammpsAndBackKeepsPositions) {
+  const Result g = run(FJ_GENERATE_EXE, common() + " --seed 3", dir_);
+  ASSERT_EQ(g.code, 0) << g.err;
+  const fs::path data = dir_ / "pack.data";
+  const Result to = run(FJ_CONVERT_EXE, "to-lammps --in " + trim(g.out) + " --out " + data.string(), dir_);
+  ASSERT_EQ(to.code, 0) << to.err;
+  const Result back = run(FJ_CONVERT_EXE, "from-lammps --in " + data.string() + " --root " +
+                                              (dir_ / "results").string(), dir_);
+  ASSERT_EQ(back.code, 0) << back.err;
+  const dem::SystemState a = store::get_state(store::read_artifact(trim(g.out)).content);
+  const dem::SystemState b = store::get_state(store::read_artifact(trim(back.out)).content);
+  EXPECT_EQ(a.particles.x, b.particles.x);
+  EXPECT_EQ(a.particles.y, b.particles.y);
+  EXPECT_EQ(a.particles.diameter, b.particles.diameter);
+  EXPECT_EQ(a.box.L, b.box.L);
+}
+
 TEST_F(StateStages, EveryStageExplainsItself) {
   for (const char* exe : {FJ_GENERATE_EXE, FJ_COMPRESS_EXE, FJ_SHEAR_EXE}) {
     const Result h = run(exe, "--help", dir_);

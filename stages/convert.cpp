@@ -1,0 +1,70 @@
+// convert: a state artifact to a LAMMPS data file and back (src/interchange/LammpsData.h).
+//
+//   build/bin/convert to-lammps --in <artifact or key> [--state states/3/] --out pack.data
+//   build/bin/convert from-lammps --in pack.data --root results     (a `convert` artifact)
+
+#include <fstream>
+#include <iostream>
+
+#include "interchange/LammpsData.h"
+#include "pipeline/StageCli.h"
+#include "store/Sha256.h"
+#include "store/StateIO.h"
+
+using namespace fj;
+
+int main(int argc, char** argv) {
+  CLI::App app{"convert: a state artifact to a LAMMPS data file (2D, atom_style sphere, the "
+               "box with its xy tilt), or a LAMMPS data file to a state artifact. Positions "
+               "round-trip exactly; contact history is not carried (LAMMPS data files have no "
+               "place for it).", "convert"};
+  app.require_subcommand(1);
+  std::string root = "results", input, output, prefix;
+  auto* to = app.add_subcommand("to-lammps", "state artifact -> LAMMPS data file");
+  to->add_option("--in", input, "state artifact: file or key")->required();
+  to->add_option("--state", prefix,
+                 "prefix of the state inside the artifact, e.g. states/3/ for a compress "
+                 "artifact, final/ for a shear artifact (default: the artifact's only state)");
+  to->add_option("--out", output, "LAMMPS data file to write")->required();
+  to->add_option("--root", root, "results folder, to find an artifact by key")->capture_default_str();
+  auto* from = app.add_subcommand("from-lammps", "LAMMPS data file -> state artifact in the store");
+  from->add_option("--in", input, "LAMMPS data file")->required()->check(CLI::ExistingFile);
+  from->add_option("--root", root, "results folder")->capture_default_str();
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    if (to->parsed()) {
+      const store::Artifact in = pipeline::read_input(root, input);
+      dem::SystemState s;
+      try {
+        s = store::get_state(in.content, prefix);
+      } catch (const std::exception& e) {
+        throw pipeline::InputError("no state under '" + prefix + "' in " + in.file.string() +
+                                   " (a compress artifact holds states/<k>/, listed in its "
+                                   "table states/index; a shear artifact final/): " + e.what());
+      }
+      const std::string tmp = output + ".tmp";
+      {
+        std::ofstream f(tmp);
+        if (!f) throw pipeline::InputError("cannot write " + output);
+        interchange::write_lammps_data(s, f);
+        if (!f) throw std::runtime_error("write failed: " + output);
+      }
+      std::filesystem::rename(tmp, output);
+      std::cout << output << "\n";
+      return 0;
+    }
+    std::ifstream f(input);
+    const dem::SystemState s = interchange::read_lammps_data(f);
+    // The artifact is named by the file's content: the same data file gives the same key.
+    YAML::Node key(YAML::NodeType::Map);
+    key["lammps_data_sha256"] = store::Sha256::of_file(input);
+    pipeline::StageOptions options;
+    options.root = root;
+    store::StageRun run(root, "convert", 1, key, {}, store::ExecutionSettings{});
+    return pipeline::finish_stage(run, options, [&] {
+      store::Content out;
+      store::put_state(out, s);
+      return out;
+    });
+  });
+}
