@@ -147,3 +147,28 @@ TEST(NeighbourList, SavedStateRestoresHistoryAndContinuesIdentically) {
 
 }  // namespace
 }  // namespace fj::dem
+
+namespace fj::dem {
+namespace {
+
+// Forces do not depend on which non-touching pairs are listed, so the skin (which only sets how
+// many are listed and how often the list is rebuilt) never changes a result: that is why it is
+// an execution setting, outside artifact keys.
+TEST(NeighbourList, TheSkinNeverChangesTheTrajectory) {
+  const SystemState s = testing::packed(300, 0.85, 13, 500);
+  Simulation thin(s, testing::friction(0.3), ShearProtocol{0.05, 0.02}, {0.05, 0.12, 1});
+  Simulation thick(s, testing::friction(0.3), ShearProtocol{0.05, 0.02}, {0.05, 0.45, 1});
+  thin.run(3000);
+  thick.run(3000);
+  EXPECT_NE(thin.neighbours().builds(), thick.neighbours().builds());
+  const Particles &a = thin.particles(), &b = thick.particles();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.x[i], b.x[i]);
+    ASSERT_EQ(a.y[i], b.y[i]);
+    ASSERT_EQ(a.px[i], b.px[i]);
+    ASSERT_EQ(a.spin[i], b.spin[i]);
+  }
+}
+
+}  // namespace
+}  // namespace fj::dem
