@@ -61,16 +61,10 @@ int main(int argc, char** argv) {
     key["compress"]["mu"] = params::real_value(mu);
 
     protocol::CompressSpec spec;
-    spec.law.kn = p.real("model.kn");
-    spec.law.kt = p.real("model.kt");
-    spec.law.eta_n = p.real("model.eta_n");
-    spec.law.eta_t = p.real("model.eta_t");
-    spec.law.mu = mu;
-    spec.law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
-                                                                : dem::TangentialRule::kFrozen;
+    spec.law = pipeline::contact_law(p, mu);
     spec.delta_phi = p.real("compress.delta_phi");
     spec.save = grid;
-    spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), options.threads};
+    spec.integrator = pipeline::integrator(p, options);
     spec.relax.temperature_threshold = p.real("relax.T_th");
     spec.relax.min_time = p.real("relax.t_relax_min");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));

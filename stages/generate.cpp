@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     spec.n = static_cast<std::size_t>(p.integer("generate.N"));
     spec.phi_initial = p.real("generate.phi_I");
     spec.seed = static_cast<std::uint64_t>(seed);
-    spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), options.threads};
+    spec.integrator = pipeline::integrator(p, options);
     spec.relax.temperature_threshold = p.real("relax.T_th");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
     spec.relax.report_every = 100000;

@@ -56,17 +56,11 @@ int main(int argc, char** argv) {
     key["shear"]["gamma0"] = params::real_value(gamma0);
 
     protocol::ShearSpec spec;
-    spec.law.kn = p.real("model.kn");
-    spec.law.kt = p.real("model.kt");
-    spec.law.eta_n = p.real("model.eta_n");
-    spec.law.eta_t = p.real("model.eta_t");
-    spec.law.mu = mu;
-    spec.law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
-                                                                : dem::TangentialRule::kFrozen;
+    spec.law = pipeline::contact_law(p, mu);
     spec.gamma0 = gamma0;
     spec.omega = p.real("shear.omega");
     spec.cycles = static_cast<int>(p.integer("shear.cycles"));
-    spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), options.threads};
+    spec.integrator = pipeline::integrator(p, options);
     const double steps_per_cycle = 2.0 * M_PI / spec.omega / spec.integrator.dt;
     spec.sample_every = static_cast<std::uint64_t>(
         std::max(1.0, std::floor(steps_per_cycle / static_cast<double>(p.integer("shear.samples_per_cycle")))));

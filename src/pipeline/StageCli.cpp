@@ -46,6 +46,22 @@ store::ExecutionSettings execution(const StageOptions& o) {
   return e;
 }
 
+dem::ContactLaw contact_law(const params::Params& p, double mu) {
+  dem::ContactLaw law;
+  law.kn = p.real("model.kn");
+  law.kt = p.real("model.kt");
+  law.eta_n = p.real("model.eta_n");
+  law.eta_t = p.real("model.eta_t");
+  law.mu = mu;
+  law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
+                                                         : dem::TangentialRule::kFrozen;
+  return law;
+}
+
+dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& o) {
+  return {p.real("integrator.dt"), p.real("integrator.skin"), o.threads};
+}
+
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<int()>& body) {
   try {
     app.parse(argc, argv);

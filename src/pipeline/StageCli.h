@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "dem/ContactLaw.h"
+#include "dem/Simulation.h"
 #include "params/Params.h"
 #include "store/Artifact.h"
 #include "store/StageRun.h"
@@ -39,6 +41,13 @@ store::Artifact read_input(const std::filesystem::path& root, const std::string&
 // (recorded, never in the key).
 int threads_used(const StageOptions& options);
 store::ExecutionSettings execution(const StageOptions& options);
+
+// The contact law of the model.* keys with friction mu, and the integrator settings.
+dem::ContactLaw contact_law(const params::Params& p, double mu);
+dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& options);
+// The model.* keys that a frictional stage's key must hold (the contact law's parameters).
+inline const std::vector<std::string> kModelKeys = {"model.kn", "model.kt", "model.eta_n",
+                                                    "model.eta_t", "model.tangential_rule"};
 
 // Parses the command line and runs `body`; maps exceptions to exit codes with a message on
 // stderr. `body` returns the exit code.
