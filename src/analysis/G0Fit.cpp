@@ -1,4 +1,5 @@
 #include "analysis/G0Fit.h"
+#include "analysis/Format.h"
 
 #include <cmath>
 #include <limits>
@@ -7,13 +8,6 @@
 
 namespace fj::analysis {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 // Weighted linear least squares of y = G0 + A t for fixed t = dphi^a; returns chi^2.
 double linear_subproblem(std::span<const double> t, std::span<const double> y,

@@ -1,4 +1,5 @@
 #include "analysis/JammingPoint.h"
+#include "analysis/Format.h"
 
 #include <cmath>
 #include <optional>
@@ -6,17 +7,6 @@
 #include <stdexcept>
 
 namespace fj::analysis {
-namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
-
 JammingPointResult find_jamming_point(std::span<const double> grid,
                                       const std::function<double(double)>& g_of_phi,
                                       const JammingScanOptions& options) {

@@ -1,4 +1,5 @@
 #include "analysis/LinearExtrapolation.h"
+#include "analysis/Format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,17 +9,6 @@
 #include <string>
 
 namespace fj::analysis {
-namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
-
 LinearLimit extrapolate_to_zero_amplitude(std::span<const double> gamma0, std::span<const double> g,
                                           const LinearLimitOptions& options) {
   const std::string what = "extrapolate_to_zero_amplitude: ";

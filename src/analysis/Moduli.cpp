@@ -1,4 +1,5 @@
 #include "analysis/Moduli.h"
+#include "analysis/Format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,13 +14,6 @@ namespace {
 constexpr double kUniformTolerance = 1e-6;  // |t_k - (t_0 + k h)| <= this * h
 constexpr double kAlignTolerance = 1e-9;    // a cycle end within this * h of a sample is on it
 constexpr std::size_t kMinSamplesPerPeriod = 8;
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
 
 // A validated uniform time grid t_k = t_first + k h.
 struct Grid {

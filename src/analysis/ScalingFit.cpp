@@ -1,4 +1,5 @@
 #include "analysis/ScalingFit.h"
+#include "analysis/Format.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,13 +7,6 @@
 
 namespace fj::analysis {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 std::string describe(std::size_t i, const ScalingPoint& p) {
   return "point " + std::to_string(i) + " (mu = " + fmt(p.mu) + ", phi - phi_c = " + fmt(p.dphi) +
