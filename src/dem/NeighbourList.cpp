@@ -43,8 +43,8 @@ void NeighbourList::build(const Particles& p, const Box& box) {
   row_start.assign(1, 0);
   row_start.reserve(n + 1);
   partner.clear();
-  const double reach = max_diameter(p) + skin_;
-  const auto cells = static_cast<std::size_t>(std::floor(box.L / reach));
+  const double cell_reach = max_diameter(p) + skin_;
+  const auto cells = static_cast<std::size_t>(std::floor(box.L / cell_reach));
   if (cells >= 3)
     collect_with_cells(p, box, cells);
   else
@@ -52,9 +52,13 @@ void NeighbourList::build(const Particles& p, const Box& box) {
 
   carry_history(old_start, old_partner, old_delta);
   owner_of.resize(partner.size());
+  reach.resize(partner.size());
   for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       owner_of[k] = static_cast<std::uint32_t>(i);
+      // The same sum as d_i/2 + d_j/2 anywhere else, so contact tests agree bitwise.
+      reach[k] = 0.5 * p.diameter[i] + 0.5 * p.diameter[partner[k]];
+    }
   assign_slots(n);
   x_ref = p.x;
   y_ref = p.y;
@@ -188,7 +192,7 @@ std::ptrdiff_t NeighbourList::find(std::size_t i, std::size_t j) const {
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (owner_of.capacity() + row_start.capacity() + partner.capacity() +
                                   owner_slot.capacity() + partner_slot.capacity()) +
-         sizeof(double) * (delta.capacity() + x_ref.capacity() + y_ref.capacity());
+         sizeof(double) * (delta.capacity() + reach.capacity() + x_ref.capacity() + y_ref.capacity());
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> brute_force_pairs(const Particles& p,

@@ -62,6 +62,7 @@ class NeighbourList {
   // Pairs: owner and partner of pair k; the pairs of owner i are k in [row_start[i], row_start[i+1]).
   std::vector<std::uint32_t> owner_of, partner, row_start;
   std::vector<double> delta;  // tangential spring of each pair; 0 when not in contact
+  std::vector<double> reach;  // contact distance (d_i + d_j)/2 of each pair
   // Force slots of pair k in its owner and in its partner (s * N + i), and slots per particle.
   std::vector<std::uint32_t> owner_slot, partner_slot;
   std::size_t slot_width = 0;

@@ -29,6 +29,7 @@ struct PairInputs {
   const double* radius_spin;  // (d/2) w
   const std::uint32_t* owner;
   const std::uint32_t* partner;
+  const double* reach;  // (d_i + d_j)/2 of each pair, stored at build: one load, not two gathers
   double L, offset, strain_rate, dt;  // offset: reduced Lees-Edwards offset
   ContactLaw law;
 };
@@ -54,10 +55,10 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
   const double* __restrict y = in.y;
   const double* __restrict vx = in.vx;
   const double* __restrict vy = in.vy;
-  const double* __restrict rad = in.radius;
   const double* __restrict rw = in.radius_spin;
   const std::uint32_t* __restrict owner = in.owner;
   const std::uint32_t* __restrict partner = in.partner;
+  const double* __restrict reach_of = in.reach;
   double* __restrict sfx = out.slot_fx;
   double* __restrict sfy = out.slot_fy;
   double* __restrict sft = out.slot_ft;
@@ -76,7 +77,7 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
     const double sx = dx >= half ? 1.0 : (dx < -half ? -1.0 : 0.0);
     dx -= sx * L;
 
-    const double reach = rad[i] + rad[j];
+    const double reach = reach_of[k];
     const double r2 = dx * dx + dy * dy;
     const bool touching = r2 < reach * reach;
     const double r = std::sqrt(r2);
