@@ -22,10 +22,17 @@ int main(int argc, char** argv) {
                "last cycle's loop, Z and the sliding fraction. Prints the artifact path.", "shear"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input;
-  double phi = 0.0, gamma0 = 0.0;
+  std::string input, phic_input;
+  double phi = 0.0, dphi = 0.0, gamma0 = 0.0;
   app.add_option("--in", input, "a compress artifact: file or key")->required();
-  app.add_option("--phi", phi, "packing fraction of the saved state to shear")->required();
+  auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear");
+  auto* phic_opt = app.add_option("--phic", phic_input,
+                                  "a find_phic artifact of the same compression: shear at its "
+                                  "phi_c + --dphi instead of at --phi");
+  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic");
+  phi_opt->excludes(phic_opt);
+  phic_opt->needs(dphi_opt);
+  dphi_opt->needs(phic_opt);
   app.add_option("--gamma0", gamma0, "strain amplitude")->required()->check(CLI::PositiveNumber);
 
   return pipeline::stage_main(app, argc, argv, [&] {
@@ -33,6 +40,17 @@ int main(int argc, char** argv) {
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage);
+    std::vector<std::string> inputs = {in.provenance.key};
+    if (!phic_input.empty()) {
+      const store::Artifact phic = pipeline::read_input(options.root, phic_input);
+      if (phic.provenance.stage != "find_phic" || phic.provenance.input_keys.empty() ||
+          phic.provenance.input_keys[0] != in.provenance.key)
+        throw pipeline::InputError("--phic must be a find_phic artifact made from the --in compress artifact");
+      phi = store::get_fit(phic.content, "fit/scalars").at("phi_c").value + dphi;
+      inputs.push_back(phic.provenance.key);
+    } else if (phi_opt->count() == 0) {
+      throw pipeline::InputError("give --phi, or --phic with --dphi");
+    }
     // The saved state nearest to phi, which must be within 1e-9.
     const store::Table index = store::get_table(in.content, "states/index");
     const auto& phis = index.column("phi");
@@ -65,8 +83,7 @@ int main(int argc, char** argv) {
     spec.sample_every = static_cast<std::uint64_t>(
         std::max(1.0, std::floor(steps_per_cycle / static_cast<double>(p.integer("shear.samples_per_cycle")))));
 
-    store::StageRun run(options.root, "shear", 1, key, {in.provenance.key},
-                        pipeline::execution(options));
+    store::StageRun run(options.root, "shear", 1, key, inputs, pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
         if (done % 1000000 == 0)
