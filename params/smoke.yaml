@@ -30,3 +30,8 @@ shear:
 find_phic:
   gamma0: 1.0e-7
   G_th: 1.0e-3
+fit:
+  gamma0_min: 1.0e-7
+  lin_points: 3
+  plateau_rtol: 0.05
+  max_frictionless_ratio: 0.9

@@ -6,3 +6,9 @@ foreach(stage generate compress shear)
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline)
 endforeach()
+
+# find_phic, fit_scaling, fit_g0_dz (docs/fit-stages.md).
+foreach(stage find_phic fit_scaling fit_g0_dz)
+  add_executable(${stage} ${stage}.cpp)
+  target_link_libraries(${stage} PRIVATE fj_pipeline)
+endforeach()

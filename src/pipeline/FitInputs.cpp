@@ -1,0 +1,204 @@
+#include "pipeline/FitInputs.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "pipeline/StageCli.h"
+#include "store/CanonicalParams.h"
+#include "store/FitResult.h"
+
+namespace fj::pipeline {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
+
+// The shear params that must agree between shears that are compared: all but phi and gamma0.
+std::string shared_shear_params(const store::Artifact& a) {
+  YAML::Node params = YAML::Load(a.provenance.parameters);
+  if (params["shear"]) {
+    params["shear"].remove("phi");
+    params["shear"].remove("gamma0");
+  }
+  return "algorithm_version " + std::to_string(a.provenance.algorithm_version) + " " +
+         store::canonical_params(params);
+}
+
+const std::string& sample_of(const store::Artifact& a) {
+  if (a.provenance.input_keys.size() != 1)
+    throw InputError(a.file.string() + ": a " + a.provenance.stage +
+                     " artifact should have one input (its compress artifact), not " +
+                     std::to_string(a.provenance.input_keys.size()));
+  return a.provenance.input_keys[0];
+}
+
+}  // namespace
+
+std::vector<std::string> FitInputs::keys() const {
+  std::vector<std::string> k;
+  for (const auto& s : shears) k.push_back(s.key);
+  for (const auto& f : phic) k.push_back(f.key);
+  return k;
+}
+
+std::size_t FitInputs::sample_index(const std::string& compress_key) const {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), compress_key);
+  if (it == samples.end() || *it != compress_key)
+    throw std::logic_error("unknown sample " + compress_key);
+  return static_cast<std::size_t>(it - samples.begin());
+}
+
+FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
+                          const std::vector<std::string>& phic) {
+  if (shears.empty()) throw InputError("no shear artifacts given (--in)");
+  FitInputs inputs;
+  std::set<std::string> seen;
+  std::string reference_params, reference_file;
+  for (const auto& name : shears) {
+    const store::Artifact a = read_input(root, name);
+    if (a.provenance.stage != "shear")
+      throw InputError("--in takes shear artifacts; " + a.file.string() + " is a " +
+                       a.provenance.stage + " artifact");
+    if (!seen.insert(a.provenance.key).second) continue;
+    const std::string shared = shared_shear_params(a);
+    if (reference_file.empty()) {
+      reference_params = shared;
+      reference_file = a.file.string();
+    } else if (shared != reference_params) {
+      throw InputError("shear artifacts with different shear params (other than phi, gamma0) "
+                       "cannot be compared: " + reference_file + " has " + reference_params +
+                       ", " + a.file.string() + " has " + shared);
+    }
+    const store::FitResult m = store::get_fit(a.content, "results/moduli");
+    inputs.shears.push_back({a.provenance.key, sample_of(a), a.file, m.at("mu").value,
+                             m.at("phi").value, m.at("gamma0").value, m.at("G").value,
+                             m.at("G_loss").value});
+  }
+  for (const auto& name : phic) {
+    const store::Artifact a = read_input(root, name);
+    if (a.provenance.stage != "find_phic")
+      throw InputError("--phic takes find_phic artifacts; " + a.file.string() + " is a " +
+                       a.provenance.stage + " artifact");
+    if (!seen.insert(a.provenance.key).second) continue;
+    const store::FitResult s = store::get_fit(a.content, "fit/scalars");
+    inputs.phic.push_back({a.provenance.key, sample_of(a), a.file, s.at("mu").value,
+                           s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value});
+  }
+  std::sort(inputs.shears.begin(), inputs.shears.end(),
+            [](const auto& a, const auto& b) { return a.key < b.key; });
+  std::sort(inputs.phic.begin(), inputs.phic.end(),
+            [](const auto& a, const auto& b) { return a.key < b.key; });
+  std::set<std::string> samples;
+  for (const auto& s : inputs.shears) samples.insert(s.sample);
+  for (const auto& f : inputs.phic) samples.insert(f.sample);
+  inputs.samples.assign(samples.begin(), samples.end());
+  // Two find_phic of one sample (other params) would make phi_c ambiguous.
+  std::map<std::string, const PhicInput*> by_sample;
+  for (const auto& f : inputs.phic) {
+    const auto [it, fresh] = by_sample.emplace(f.sample, &f);
+    if (!fresh)
+      throw InputError("two find_phic artifacts of one compress artifact " + f.sample + ": " +
+                       it->second->file.string() + " and " + f.file.string());
+  }
+  return inputs;
+}
+
+std::vector<Sweep> make_sweeps(const FitInputs& inputs, const analysis::LinearLimitOptions& options) {
+  std::map<std::tuple<double, std::string, double>, Sweep> by_state;
+  for (std::size_t k = 0; k < inputs.shears.size(); ++k) {
+    const ShearInput& s = inputs.shears[k];
+    Sweep& w = by_state[{s.mu, s.sample, s.phi}];
+    w.sample = s.sample;
+    w.mu = s.mu;
+    w.phi = s.phi;
+    w.shears.push_back(k);
+  }
+  std::vector<Sweep> sweeps;
+  for (auto& [state, w] : by_state) {
+    std::sort(w.shears.begin(), w.shears.end(), [&](std::size_t a, std::size_t b) {
+      return inputs.shears[a].gamma0 < inputs.shears[b].gamma0;
+    });
+    for (std::size_t k = 1; k < w.shears.size(); ++k)
+      if (close(inputs.shears[w.shears[k]].gamma0, inputs.shears[w.shears[k - 1]].gamma0))
+        throw InputError("two shear artifacts of one state (mu = " + fmt(w.mu) + ", phi = " +
+                         fmt(w.phi) + ") at one gamma0: " +
+                         inputs.shears[w.shears[k - 1]].file.string() + " and " +
+                         inputs.shears[w.shears[k]].file.string());
+    // phi_c: the sample's own, else the mean over the samples of this mu.
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const auto& f : inputs.phic) {
+      if (f.sample == w.sample) {
+        w.phi_c = f.phi_c;
+        w.phi_c_own = true;
+        w.phi_c_samples = 1;
+        break;
+      }
+      if (f.mu == w.mu) {
+        sum += f.phi_c;
+        ++n;
+      }
+    }
+    if (!w.phi_c_own && n > 0) {
+      w.phi_c = sum / static_cast<double>(n);
+      w.phi_c_samples = n;
+    }
+    w.has_phi_c = w.phi_c_samples > 0;
+    std::vector<double> gamma0, g;
+    for (std::size_t k : w.shears) {
+      gamma0.push_back(inputs.shears[k].gamma0);
+      g.push_back(inputs.shears[k].g);
+    }
+    try {
+      w.g_lin = analysis::extrapolate_to_zero_amplitude(gamma0, g, options);
+      w.has_g_lin = true;
+    } catch (const std::invalid_argument& e) {
+      w.g_lin_problem = e.what();
+    }
+    sweeps.push_back(std::move(w));
+  }
+  return sweeps;
+}
+
+store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& sweeps) {
+  store::Table t({"sample", "mu", "phi", "phi_c", "phi_c_own", "phi_c_samples", "dphi",
+                  "amplitudes", "G_lin", "G_lin_error", "slope", "plateau", "n_used",
+                  "relative_drop"});
+  for (const Sweep& w : sweeps) {
+    const bool g = w.has_g_lin;
+    t.add_row({static_cast<double>(inputs.sample_index(w.sample)), w.mu, w.phi,
+               w.has_phi_c ? w.phi_c : NAN, w.phi_c_own ? 1.0 : 0.0,
+               static_cast<double>(w.phi_c_samples), w.has_phi_c ? w.dphi() : NAN,
+               static_cast<double>(w.shears.size()), g ? w.g_lin.g_lin : NAN,
+               g ? w.g_lin.uncertainty : NAN, g ? w.g_lin.slope : NAN,
+               g ? (w.g_lin.method == analysis::LinearLimitMethod::kPlateauMean ? 1.0 : 0.0) : NAN,
+               g ? static_cast<double>(w.g_lin.used.size()) : 0.0,
+               g ? w.g_lin.relative_drop : NAN});
+  }
+  return t;
+}
+
+double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& s : inputs.shears)
+    if (s.mu == 0.0 && std::fabs(s.phi - phi) <= 1e-9 && close(s.gamma0, gamma0)) {
+      sum += s.g;
+      ++n;
+    }
+  return n > 0 ? sum / static_cast<double>(n) : NAN;
+}
+
+}  // namespace fj::pipeline

@@ -1,0 +1,74 @@
+#pragma once
+// The inputs of the fit stages (fit_scaling, fit_g0_dz): shear artifacts (G at one mu, phi,
+// gamma0) and find_phic artifacts (phi_c and Z0 of one (mu, sample)), read, checked, matched and
+// grouped into amplitude sweeps, each with its G_lin (SPEC §4, docs/fit-stages.md).
+//
+// - A sample is a compress artifact: a shear's and a find_phic's input key. A sweep is the
+//   shears of one sample at one phi (every gamma0): one state, one G_lin.
+// - phi_c of a sweep: its own sample's find_phic when given; otherwise the mean phi_c of the
+//   find_phic artifacts at the same mu (phi_c_samples says how many; phi_c_own = false).
+// - Inputs are deduplicated by key and sorted (shears first, then find_phic), because their
+//   order enters the key.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "analysis/LinearExtrapolation.h"
+#include "store/Table.h"
+
+namespace fj::pipeline {
+
+struct ShearInput {
+  std::string key;
+  std::string sample;  // the compress key
+  std::filesystem::path file;
+  double mu = 0.0, phi = 0.0, gamma0 = 0.0, g = 0.0, g_loss = 0.0;
+};
+
+struct PhicInput {
+  std::string key;
+  std::string sample;
+  std::filesystem::path file;
+  double mu = 0.0, phi_c = 0.0, z0 = 0.0, z0_raw = 0.0;
+};
+
+struct FitInputs {
+  std::vector<ShearInput> shears;  // sorted by key
+  std::vector<PhicInput> phic;     // sorted by key
+  std::vector<std::string> samples;  // sorted compress keys of all inputs: the `sample` column
+  std::vector<std::string> keys() const;  // shear keys, then find_phic keys
+  std::size_t sample_index(const std::string& compress_key) const;
+};
+
+// Reads every artifact (file or key); InputError (exit 2) for a missing artifact, a wrong
+// stage, shear artifacts whose shear params (other than phi and gamma0) differ, or no inputs.
+FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
+                          const std::vector<std::string>& phic);
+
+struct Sweep {
+  std::string sample;
+  double mu = 0.0, phi = 0.0;
+  std::vector<std::size_t> shears;  // indices into FitInputs::shears, ascending gamma0
+  bool has_phi_c = false;
+  double phi_c = 0.0;
+  bool phi_c_own = false;         // the sample's own find_phic
+  std::size_t phi_c_samples = 0;  // find_phic artifacts averaged
+  bool has_g_lin = false;
+  analysis::LinearLimit g_lin;
+  std::string g_lin_problem;  // why there is no G_lin
+  double dphi() const { return phi - phi_c; }
+};
+
+// The sweeps, sorted by (mu, sample, phi), with phi_c where a find_phic of that mu is given and
+// G_lin where the amplitudes allow (extrapolate_to_zero_amplitude with `options`).
+std::vector<Sweep> make_sweeps(const FitInputs& inputs, const analysis::LinearLimitOptions& options);
+
+// One row per sweep: sample, mu, phi, phi_c, phi_c_own, phi_c_samples, dphi, amplitudes, G_lin,
+// G_lin_error, slope, plateau (1 when the mean of a plateau), n_used, relative_drop.
+store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& sweeps);
+
+// The mean G of the mu = 0 shears at this phi and gamma0 (to 1e-9), NaN when there is none.
+double frictionless_g(const FitInputs& inputs, double phi, double gamma0);
+
+}  // namespace fj::pipeline

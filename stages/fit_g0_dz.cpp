@@ -1,0 +1,165 @@
+// fit_g0_dz: per mu, the fit G_lin = G0 + A (phi - phi_c)^a over the states available (SPEC §4,
+// paper Eq. 8), then G0 against Z0 - Z_iso as a line through the origin (Fig S6), Z_iso = 3 for
+// frictional disks (docs/fit-stages.md).
+//
+//   build/bin/fit_g0_dz --params params/smoke.yaml --in <shear>... --phic <find_phic>...
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "analysis/G0Fit.h"
+#include "analysis/LineThroughOrigin.h"
+#include "pipeline/FitInputs.h"
+#include "pipeline/StageCli.h"
+#include "store/FitResult.h"
+#include "store/Table.h"
+
+using namespace fj;
+
+namespace {
+
+constexpr double kZIsoFrictional = 3.0;  // SPEC §4; the line uses mu > 0 only
+constexpr std::size_t kMinPoints = 4;     // fit_g0: 3 parameters and dof >= 1
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+struct MuGroup {
+  std::vector<std::size_t> sweeps;  // with G_lin and phi > phi_c
+  double phi_c_sum = 0.0, z0_sum = 0.0, z0_raw_sum = 0.0;
+  std::size_t samples = 0;  // find_phic artifacts at this mu
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "fit_g0_dz: per mu, G_lin of each state (G extrapolated to gamma0 -> 0 from its "
+      "fit.lin_points smallest amplitudes >= fit.gamma0_min) against phi - phi_c (phi_c of the "
+      "state's own find_phic, else the mean at that mu), fitted as G_lin = G0 + A (phi - "
+      "phi_c)^a (at least 4 states per mu); then G0 = s (Z0 - Z_iso) through the origin over "
+      "the mu > 0 (Z_iso = 3, Z0 the mean over the find_phic artifacts of that mu). Stores the "
+      "tables per_mu and g_lin and fit/line (slope, R^2); prints the artifact path.",
+      "fit_g0_dz"};
+  pipeline::StageOptions options;
+  pipeline::add_common_options(app, options);
+  std::vector<std::string> shear_inputs, phic_inputs;
+  app.add_option("--in", shear_inputs, "shear artifacts: files or keys")->required();
+  app.add_option("--phic", phic_inputs, "find_phic artifacts: files or keys")->required();
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const pipeline::FitInputs inputs = pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
+    const YAML::Node key = p.resolved({"fit.gamma0_min", "fit.lin_points"});
+    analysis::LinearLimitOptions lin;
+    lin.gamma0_min = p.real("fit.gamma0_min");
+    lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
+    const std::vector<pipeline::Sweep> sweeps = pipeline::make_sweeps(inputs, lin);
+
+    std::map<double, MuGroup> groups;
+    std::vector<double> used(sweeps.size(), 0.0);
+    for (std::size_t w = 0; w < sweeps.size(); ++w) {
+      const pipeline::Sweep& sw = sweeps[w];
+      if (!sw.has_phi_c)
+        throw pipeline::InputError("no find_phic artifact with mu = " + fmt(sw.mu) +
+                                   " among --phic, needed by " +
+                                   inputs.shears[sw.shears.front()].file.string());
+      MuGroup& g = groups[sw.mu];
+      if (sw.has_g_lin && sw.dphi() > 0.0) {
+        g.sweeps.push_back(w);
+        used[w] = 1.0;
+      }
+    }
+    for (const auto& f : inputs.phic) {
+      const auto it = groups.find(f.mu);
+      if (it == groups.end()) continue;  // a find_phic without shears: not needed
+      it->second.phi_c_sum += f.phi_c;
+      it->second.z0_sum += f.z0;
+      it->second.z0_raw_sum += f.z0_raw;
+      ++it->second.samples;
+    }
+    std::size_t fittable = 0;
+    std::string counts;
+    for (const auto& [mu, g] : groups) {
+      if (mu > 0.0 && g.sweeps.size() >= kMinPoints) ++fittable;
+      counts += (counts.empty() ? "" : ", ") + ("mu = " + fmt(mu) + ": " +
+                                                std::to_string(g.sweeps.size()));
+    }
+    if (fittable < 2)
+      throw pipeline::InputError(
+          "fit_g0_dz needs at least 2 values of mu > 0 with at least 4 states each that have a "
+          "G_lin and phi > phi_c; states per mu: " + counts);
+
+    store::StageRun run(options.root, "fit_g0_dz", 1, key, inputs.keys(),
+                        pipeline::execution(options));
+    return pipeline::finish_stage(run, options, [&] {
+      store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ",
+                           "G0", "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof",
+                           "converged", "in_line"});
+      std::vector<double> dz, g0;
+      for (const auto& [mu, g] : groups) {
+        const double n = static_cast<double>(g.samples);
+        const double z0 = g.z0_sum / n;
+        // The frictionless Z_iso = 4 is recorded, but the line is over mu > 0 (SPEC §4).
+        const double z_iso = mu > 0.0 ? kZIsoFrictional : 4.0;
+        analysis::G0FitResult fit;
+        bool fitted = false;
+        if (g.sweeps.size() >= kMinPoints) {
+          std::vector<double> dphi, g_lin;
+          for (std::size_t w : g.sweeps) {
+            dphi.push_back(sweeps[w].dphi());
+            g_lin.push_back(sweeps[w].g_lin.g_lin);
+          }
+          fit = analysis::fit_g0(dphi, g_lin);
+          fitted = true;
+          std::fprintf(stderr, "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
+                       "a = %.4f +- %.4f%s\n", fmt(mu).c_str(), g.sweeps.size(), fit.g0,
+                       fit.g0_error, fit.amplitude, fit.exponent, fit.exponent_error,
+                       fit.converged ? "" : (" (NOT CONVERGED: " + fit.message + ")").c_str());
+        } else {
+          std::fprintf(stderr, "[fit_g0_dz] mu = %s: only %zu states, no fit\n", fmt(mu).c_str(),
+                       g.sweeps.size());
+        }
+        const bool in_line = fitted && fit.converged && mu > 0.0;
+        if (in_line) {
+          dz.push_back(z0 - z_iso);
+          g0.push_back(fit.g0);
+        }
+        per_mu.add_row({mu, static_cast<double>(g.sweeps.size()), n, g.phi_c_sum / n, z0,
+                        g.z0_raw_sum / n, z_iso, z0 - z_iso, fitted ? fit.g0 : NAN,
+                        fitted ? fit.g0_error : NAN, fitted ? fit.amplitude : NAN,
+                        fitted ? fit.amplitude_error : NAN, fitted ? fit.exponent : NAN,
+                        fitted ? fit.exponent_error : NAN, fitted ? fit.chi2 : NAN,
+                        fitted ? static_cast<double>(fit.dof) : NAN,
+                        fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0});
+      }
+      if (dz.size() < 2)
+        throw std::runtime_error("the G0 fit converged for " + std::to_string(dz.size()) +
+                                 " value(s) of mu > 0; the line G0 = s (Z0 - Z_iso) needs 2");
+      const analysis::OriginLineFit line = analysis::fit_line_through_origin(dz, g0);
+      std::fprintf(stderr, "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
+                   "%.4f (centred %.4f)\n", line.slope, line.slope_error, line.n, line.r_squared,
+                   line.r_squared_centered);
+
+      store::Content out;
+      store::put_table(out, "per_mu", per_mu);
+      store::FitResult r;
+      r.add("slope", line.slope, line.slope_error);
+      r.add("r_squared", line.r_squared, NAN);
+      r.add("r_squared_centered", line.r_squared_centered, NAN);
+      r.add("rss", line.rss, NAN);
+      r.add("n", static_cast<double>(line.n), NAN);
+      store::put_fit(out, "fit/line", r);
+      out.set_attribute("fit/line", "model", std::string("G0 = slope (Z0 - Z_iso), mu > 0"));
+      store::Table t = pipeline::g_lin_table(inputs, sweeps);
+      t.add_column("used", used);
+      store::put_table(out, "g_lin", t);
+      out.set_attribute("g_lin", "samples", inputs.samples);
+      return out;
+    });
+  });
+}

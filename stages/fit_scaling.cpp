@@ -1,0 +1,171 @@
+// fit_scaling: the scaling collapse of SPEC §4 (paper Eq. 3): G_lin(mu, phi) by extrapolation to
+// gamma0 -> 0 of each amplitude sweep, then the Levenberg-Marquardt fit of
+// G / G_lin = F(x) = 1 / (1 + exp(A0 + A1 ln x)), x = gamma0 / (mu^b1 (phi - phi_c)^b2),
+// for b1, b2, A0, A1 (= c), excluding the second plateau (docs/fit-stages.md).
+//
+//   build/bin/fit_scaling --params params/smoke.yaml --in <shear>... --phic <find_phic>...
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "analysis/ScalingFit.h"
+#include "pipeline/FitInputs.h"
+#include "pipeline/StageCli.h"
+#include "store/FitResult.h"
+#include "store/Table.h"
+
+using namespace fj;
+
+namespace {
+
+// Why a point is not in the fit (the `reason` column).
+enum Reason { kUsed = 0, kSecondPlateau = 1, kNoGLin = 2, kNotAbovePhiC = 3, kNonPositiveG = 4 };
+const std::vector<std::string> kReasonNames = {"0 used", "1 second plateau (G at the mu = 0 value)",
+                                               "2 no G_lin (too few amplitudes >= fit.gamma0_min)",
+                                               "3 phi <= phi_c", "4 G <= 0 or G_lin <= 0"};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "fit_scaling: the scaling fit of SPEC §4. Groups the shear artifacts by state (compress "
+      "artifact and phi); G_lin of each state is G extrapolated to gamma0 -> 0 from its "
+      "fit.lin_points smallest amplitudes >= fit.gamma0_min; phi_c from the find_phic artifact "
+      "of the same compress artifact, else the mean phi_c of the find_phic artifacts at that mu. "
+      "Fits G/G_lin = 1/(1 + exp(A0 + A1 ln x)), x = gamma0/(mu^b1 (phi - phi_c)^b2), over the "
+      "mu > 0 shears; mu = 0 shears at the same phi and gamma0 serve as the frictionless "
+      "reference of the second-plateau exclusion (fit.plateau_rtol, fit.max_frictionless_ratio). "
+      "Stores fit/scaling (b1, b2, A0, A1 = c with standard errors, chi2, dof, converged), the "
+      "tables points and g_lin; prints the artifact path.",
+      "fit_scaling"};
+  pipeline::StageOptions options;
+  pipeline::add_common_options(app, options);
+  std::vector<std::string> shear_inputs, phic_inputs;
+  app.add_option("--in", shear_inputs, "shear artifacts: files or keys")->required();
+  app.add_option("--phic", phic_inputs, "find_phic artifacts: files or keys")->required();
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const pipeline::FitInputs inputs = pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
+    const YAML::Node key = p.resolved({"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol",
+                                       "fit.max_frictionless_ratio"});
+    analysis::LinearLimitOptions lin;
+    lin.gamma0_min = p.real("fit.gamma0_min");
+    lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
+    const std::vector<pipeline::Sweep> sweeps = pipeline::make_sweeps(inputs, lin);
+
+    // The candidate points: every mu > 0 shear; its sweep gives phi_c and G_lin.
+    struct Row {
+      std::size_t shear, sweep;
+      int reason;
+      double g_fl;
+    };
+    std::vector<Row> rows;
+    std::vector<analysis::ScalingPoint> points;
+    std::vector<std::size_t> point_row;
+    std::set<double> averaged_mu;
+    for (std::size_t w = 0; w < sweeps.size(); ++w) {
+      const pipeline::Sweep& sw = sweeps[w];
+      if (sw.mu == 0.0) continue;
+      if (!sw.has_phi_c)
+        throw pipeline::InputError("no find_phic artifact with mu = " + fmt(sw.mu) +
+                                   " among --phic, needed by " +
+                                   inputs.shears[sw.shears.front()].file.string());
+      if (!sw.phi_c_own) averaged_mu.insert(sw.mu);
+      for (std::size_t k : sw.shears) {
+        const pipeline::ShearInput& s = inputs.shears[k];
+        Row row{k, w, kUsed, pipeline::frictionless_g(inputs, s.phi, s.gamma0)};
+        if (!sw.has_g_lin) row.reason = kNoGLin;
+        else if (!(sw.dphi() > 0.0)) row.reason = kNotAbovePhiC;
+        else if (!(s.g > 0.0) || !(sw.g_lin.g_lin > 0.0)) row.reason = kNonPositiveG;
+        if (row.reason == kUsed) {
+          points.push_back({s.mu, sw.dphi(), s.gamma0, s.g, sw.g_lin.g_lin, row.g_fl, 0.0});
+          point_row.push_back(rows.size());
+        }
+        rows.push_back(row);
+      }
+    }
+    for (double mu : averaged_mu)
+      std::fprintf(stderr, "[fit_scaling] mu = %s: no find_phic of the shears' own compress "
+                   "artifact; phi_c is the mean over the find_phic artifacts at this mu\n",
+                   fmt(mu).c_str());
+    if (points.size() < 5) {
+      std::size_t counts[5] = {};
+      for (const Row& r : rows) ++counts[r.reason];
+      throw pipeline::InputError(
+          "fit_scaling needs at least 5 points with G_lin, phi > phi_c and G > 0; the mu > 0 "
+          "shears give " + std::to_string(points.size()) + " (of " + std::to_string(rows.size()) +
+          "; without G_lin " + std::to_string(counts[kNoGLin]) + ", phi <= phi_c " +
+          std::to_string(counts[kNotAbovePhiC]) + ", G <= 0 " +
+          std::to_string(counts[kNonPositiveG]) + ")");
+    }
+
+    analysis::ScalingFitOptions fit_options;
+    fit_options.second_plateau.plateau_rtol = p.real("fit.plateau_rtol");
+    fit_options.second_plateau.max_frictionless_ratio = p.real("fit.max_frictionless_ratio");
+
+    store::StageRun run(options.root, "fit_scaling", 1, key, inputs.keys(),
+                        pipeline::execution(options));
+    return pipeline::finish_stage(run, options, [&] {
+      const analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
+      for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = kSecondPlateau;
+      std::fprintf(stderr, "[fit_scaling] %zu points, %zu used: b1 = %.4f +- %.4f, b2 = %.4f +- "
+                   "%.4f, A0 = %.4f +- %.4f, c = A1 = %.4f +- %.4f%s\n",
+                   rows.size(), fit.used.size(), fit.params.b1, fit.std_errors.b1, fit.params.b2,
+                   fit.std_errors.b2, fit.params.a0, fit.std_errors.a0, fit.params.a1,
+                   fit.std_errors.a1, fit.converged ? "" : " (NOT CONVERGED)");
+      if (!fit.converged) std::fprintf(stderr, "[fit_scaling] %s\n", fit.message.c_str());
+
+      store::Content out;
+      store::FitResult r;
+      r.add("b1", fit.params.b1, fit.std_errors.b1);
+      r.add("b2", fit.params.b2, fit.std_errors.b2);
+      r.add("A0", fit.params.a0, fit.std_errors.a0);
+      r.add("A1", fit.params.a1, fit.std_errors.a1);
+      r.add("c", fit.params.a1, fit.std_errors.a1);
+      r.add("chi2", fit.chi2, NAN);
+      r.add("dof", static_cast<double>(fit.dof), NAN);
+      r.add("reduced_chi2", fit.reduced_chi2, NAN);
+      r.add("iterations", static_cast<double>(fit.iterations), NAN);
+      r.add("converged", fit.converged ? 1.0 : 0.0, NAN);
+      r.add("points", static_cast<double>(rows.size()), NAN);
+      r.add("used", static_cast<double>(fit.used.size()), NAN);
+      r.add("second_plateau", static_cast<double>(fit.excluded.size()), NAN);
+      r.add("phi_c_averaged_mu", static_cast<double>(averaged_mu.size()), NAN);
+      store::put_fit(out, "fit/scaling", r);
+      out.set_attribute("fit/scaling", "message", fit.message);
+      out.set_attribute("fit/scaling", "residual", std::string("log: ln(G/G_lin) - ln F(x)"));
+      out.put("fit/covariance", std::vector<double>(fit.covariance), {4, 4});
+      out.set_attribute("fit/covariance", "order", std::vector<std::string>{"b1", "b2", "A0", "A1"});
+
+      // Every mu > 0 shear, for Fig 4: x and F with the fitted b1, b2, A0, A1.
+      store::Table t({"sample", "mu", "phi", "phi_c", "dphi", "gamma0", "G", "G_lin", "x",
+                      "G_over_G_lin", "F", "G_frictionless", "used", "reason"});
+      for (const Row& row : rows) {
+        const pipeline::ShearInput& s = inputs.shears[row.shear];
+        const pipeline::Sweep& sw = sweeps[row.sweep];
+        const double g_lin = sw.has_g_lin ? sw.g_lin.g_lin : NAN;
+        const double x = sw.dphi() > 0.0
+                             ? analysis::scaling_variable({s.mu, sw.dphi(), s.gamma0}, fit.params)
+                             : NAN;
+        t.add_row({static_cast<double>(inputs.sample_index(s.sample)), s.mu, s.phi, sw.phi_c,
+                   sw.dphi(), s.gamma0, s.g, g_lin, x, s.g / g_lin,
+                   std::isnan(x) ? NAN : analysis::scaling_function(x, fit.params.a0, fit.params.a1),
+                   row.g_fl, row.reason == kUsed ? 1.0 : 0.0, static_cast<double>(row.reason)});
+      }
+      store::put_table(out, "points", t);
+      out.set_attribute("points", "reason_codes", kReasonNames);
+      out.set_attribute("points", "samples", inputs.samples);
+      store::put_table(out, "g_lin", pipeline::g_lin_table(inputs, sweeps));
+      out.set_attribute("g_lin", "samples", inputs.samples);
+      return out;
+    });
+  });
+}
