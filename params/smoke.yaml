@@ -28,7 +28,9 @@ shear:
   cycles: 2
   samples_per_cycle: 200
 find_phic:
-  gamma0: 1.0e-7
+  # Not the paper's 1e-7: in 64 disks the kinetic stress of an unjammed state (T ~ T_th) gives
+  # |G| ~ 0.1 at gamma0 = 1e-7 and ~1e-3 at 1e-5, above G_th; at 1e-4 it is ~1e-4.
+  gamma0: 1.0e-4
   G_th: 1.0e-3
 fit:
   gamma0_min: 1.0e-7

@@ -64,3 +64,22 @@ add_executable(params_tests params/test_params.cpp)
 target_link_libraries(params_tests PRIVATE fj_params fj_store GTest::gtest_main)
 target_compile_definitions(params_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)
+
+# The stages run by hand through their executables (smoke preset) and on synthetic artifacts.
+add_executable(stage_tests
+  stages/test_find_phic_stage.cpp
+  stages/test_fit_stages.cpp
+  stages/test_smoke_chain.cpp
+)
+target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
+target_compile_definitions(stage_tests PRIVATE
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
+  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
+  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
+  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
+  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
+add_dependencies(stage_tests audit generate compress shear find_phic fit_scaling fit_g0_dz)
+gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
