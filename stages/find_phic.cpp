@@ -31,9 +31,12 @@ std::string fmt(double v) {
 
 double phase_code(analysis::ScanPhase phase) {
   switch (phase) {
-    case analysis::ScanPhase::kCoarse: return 0.0;
-    case analysis::ScanPhase::kFine: return 1.0;
-    case analysis::ScanPhase::kConfirm: return 2.0;
+    case analysis::ScanPhase::kCoarse:
+      return 0.0;
+    case analysis::ScanPhase::kFine:
+      return 1.0;
+    case analysis::ScanPhase::kConfirm:
+      return 2.0;
   }
   return NAN;
 }
@@ -81,10 +84,17 @@ int main(int argc, char** argv) {
       const auto g_of_phi = [&](double phi) {
         const auto it = std::lower_bound(grid.begin(), grid.end(), phi);
         const std::size_t k = static_cast<std::size_t>(it - grid.begin());
-        const dem::SystemState state = store::get_state(in.content, "states/" + std::to_string(k) + "/");
-        const protocol::ShearRecord r = protocol::shear(state, spec);
-        const auto cycles = analysis::moduli_per_cycle(r.time, r.shear_stress,
-                                                       {gamma0, spec.omega, 0.0});
+        const dem::SystemState state =
+            store::get_state(in.content, "states/" + std::to_string(k) + "/");
+        const protocol::ShearRecord r =
+            protocol::shear(state, spec, [&](std::uint64_t step, std::uint64_t total) {
+              if (step % 1000000 == 0 && step > 0)  // the paper's shears are ~2.5e6 steps
+                std::fprintf(stderr, "[find_phic] phi = %.5f: step %llu of %llu\n", phi,
+                             static_cast<unsigned long long>(step),
+                             static_cast<unsigned long long>(total));
+            });
+        const auto cycles =
+            analysis::moduli_per_cycle(r.time, r.shear_stress, {gamma0, spec.omega, 0.0});
         g_loss[phi] = cycles.back().loss;
         std::fprintf(stderr, "[find_phic] mu = %s, shear %d: phi = %.5f, G = %.4e (G_th %.1e)\n",
                      fmt(mu).c_str(), ++done, phi, cycles.back().storage, g_th);
@@ -95,11 +105,10 @@ int main(int argc, char** argv) {
       if (!jp.found) {
         const auto best = std::max_element(jp.trials.begin(), jp.trials.end(),
                                            [](const auto& a, const auto& b) { return a.g < b.g; });
-        throw std::runtime_error("no saved phi of " + in.file.string() + " jams (mu = " +
-                                 fmt(mu) + ", phi " + fmt(grid.front()) + ".." +
-                                 fmt(grid.back()) + "): the largest G found is " +
-                                 fmt(best->g) + " at phi = " + fmt(best->phi) + ", G_th = " +
-                                 fmt(g_th) + "; " + jp.message);
+        throw std::runtime_error("no saved phi of " + in.file.string() + " jams (mu = " + fmt(mu) +
+                                 ", phi " + fmt(grid.front()) + ".." + fmt(grid.back()) +
+                                 "): the largest G found is " + fmt(best->g) + " at phi = " +
+                                 fmt(best->phi) + ", G_th = " + fmt(g_th) + "; " + jp.message);
       }
       std::fprintf(stderr, "[find_phic] %s\n", jp.message.c_str());
 

@@ -20,7 +20,7 @@ using namespace fj;
 namespace {
 
 constexpr double kZIsoFrictional = 3.0;  // SPEC §4; the line uses mu > 0 only
-constexpr std::size_t kMinPoints = 4;     // fit_g0: 3 parameters and dof >= 1
+constexpr std::size_t kMinPoints = 4;    // fit_g0: 3 parameters and dof >= 1
 
 std::string fmt(double v) {
   char buf[32];
@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    const pipeline::FitInputs inputs = pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
+    const pipeline::FitInputs inputs =
+        pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
     const YAML::Node key = p.resolved({"fit.gamma0_min", "fit.lin_points"});
     analysis::LinearLimitOptions lin;
     lin.gamma0_min = p.real("fit.gamma0_min");
@@ -86,20 +87,21 @@ int main(int argc, char** argv) {
     std::string counts;
     for (const auto& [mu, g] : groups) {
       if (mu > 0.0 && g.sweeps.size() >= kMinPoints) ++fittable;
-      counts += (counts.empty() ? "" : ", ") + ("mu = " + fmt(mu) + ": " +
-                                                std::to_string(g.sweeps.size()));
+      counts += (counts.empty() ? "" : ", ") +
+                ("mu = " + fmt(mu) + ": " + std::to_string(g.sweeps.size()));
     }
     if (fittable < 2)
       throw pipeline::InputError(
           "fit_g0_dz needs at least 2 values of mu > 0 with at least 4 states each that have a "
-          "G_lin and phi > phi_c; states per mu: " + counts);
+          "G_lin and phi > phi_c; states per mu: " +
+          counts);
 
     store::StageRun run(options.root, "fit_g0_dz", 1, key, inputs.keys(),
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
-      store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ",
-                           "G0", "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof",
-                           "converged", "in_line"});
+      store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ", "G0",
+                           "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof", "converged",
+                           "in_line"});
       std::vector<double> dz, g0;
       for (const auto& [mu, g] : groups) {
         const double n = static_cast<double>(g.samples);
@@ -116,9 +118,11 @@ int main(int argc, char** argv) {
           }
           fit = analysis::fit_g0(dphi, g_lin);
           fitted = true;
-          std::fprintf(stderr, "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
-                       "a = %.4f +- %.4f%s\n", fmt(mu).c_str(), g.sweeps.size(), fit.g0,
-                       fit.g0_error, fit.amplitude, fit.exponent, fit.exponent_error,
+          std::fprintf(stderr,
+                       "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
+                       "a = %.4f +- %.4f%s\n",
+                       fmt(mu).c_str(), g.sweeps.size(), fit.g0, fit.g0_error, fit.amplitude,
+                       fit.exponent, fit.exponent_error,
                        fit.converged ? "" : (" (NOT CONVERGED: " + fit.message + ")").c_str());
         } else {
           std::fprintf(stderr, "[fit_g0_dz] mu = %s: only %zu states, no fit\n", fmt(mu).c_str(),
@@ -141,9 +145,10 @@ int main(int argc, char** argv) {
         throw std::runtime_error("the G0 fit converged for " + std::to_string(dz.size()) +
                                  " value(s) of mu > 0; the line G0 = s (Z0 - Z_iso) needs 2");
       const analysis::OriginLineFit line = analysis::fit_line_through_origin(dz, g0);
-      std::fprintf(stderr, "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
-                   "%.4f (centred %.4f)\n", line.slope, line.slope_error, line.n, line.r_squared,
-                   line.r_squared_centered);
+      std::fprintf(stderr,
+                   "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
+                   "%.4f (centred %.4f)\n",
+                   line.slope, line.slope_error, line.n, line.r_squared, line.r_squared_centered);
 
       store::Content out;
       store::put_table(out, "per_mu", per_mu);

@@ -53,9 +53,10 @@ int main(int argc, char** argv) {
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    const pipeline::FitInputs inputs = pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
-    const YAML::Node key = p.resolved({"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol",
-                                       "fit.max_frictionless_ratio"});
+    const pipeline::FitInputs inputs =
+        pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
+    const YAML::Node key = p.resolved(
+        {"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol", "fit.max_frictionless_ratio"});
     analysis::LinearLimitOptions lin;
     lin.gamma0_min = p.real("fit.gamma0_min");
     lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
@@ -82,9 +83,12 @@ int main(int argc, char** argv) {
       for (std::size_t k : sw.shears) {
         const pipeline::ShearInput& s = inputs.shears[k];
         Row row{k, w, kUsed, pipeline::frictionless_g(inputs, s.phi, s.gamma0)};
-        if (!sw.has_g_lin) row.reason = kNoGLin;
-        else if (!(sw.dphi() > 0.0)) row.reason = kNotAbovePhiC;
-        else if (!(s.g > 0.0) || !(sw.g_lin.g_lin > 0.0)) row.reason = kNonPositiveG;
+        if (!sw.has_g_lin)
+          row.reason = kNoGLin;
+        else if (!(sw.dphi() > 0.0))
+          row.reason = kNotAbovePhiC;
+        else if (!(s.g > 0.0) || !(sw.g_lin.g_lin > 0.0))
+          row.reason = kNonPositiveG;
         if (row.reason == kUsed) {
           points.push_back({s.mu, sw.dphi(), s.gamma0, s.g, sw.g_lin.g_lin, row.g_fl, 0.0});
           point_row.push_back(rows.size());
@@ -93,7 +97,8 @@ int main(int argc, char** argv) {
       }
     }
     for (double mu : averaged_mu)
-      std::fprintf(stderr, "[fit_scaling] mu = %s: no find_phic of the shears' own compress "
+      std::fprintf(stderr,
+                   "[fit_scaling] mu = %s: no find_phic of the shears' own compress "
                    "artifact; phi_c is the mean over the find_phic artifacts at this mu\n",
                    fmt(mu).c_str());
     if (points.size() < 5) {
@@ -101,7 +106,8 @@ int main(int argc, char** argv) {
       for (const Row& r : rows) ++counts[r.reason];
       throw pipeline::InputError(
           "fit_scaling needs at least 5 points with G_lin, phi > phi_c and G > 0; the mu > 0 "
-          "shears give " + std::to_string(points.size()) + " (of " + std::to_string(rows.size()) +
+          "shears give " +
+          std::to_string(points.size()) + " (of " + std::to_string(rows.size()) +
           "; without G_lin " + std::to_string(counts[kNoGLin]) + ", phi <= phi_c " +
           std::to_string(counts[kNotAbovePhiC]) + ", G <= 0 " +
           std::to_string(counts[kNonPositiveG]) + ")");
@@ -116,7 +122,8 @@ int main(int argc, char** argv) {
     return pipeline::finish_stage(run, options, [&] {
       const analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
       for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = kSecondPlateau;
-      std::fprintf(stderr, "[fit_scaling] %zu points, %zu used: b1 = %.4f +- %.4f, b2 = %.4f +- "
+      std::fprintf(stderr,
+                   "[fit_scaling] %zu points, %zu used: b1 = %.4f +- %.4f, b2 = %.4f +- "
                    "%.4f, A0 = %.4f +- %.4f, c = A1 = %.4f +- %.4f%s\n",
                    rows.size(), fit.used.size(), fit.params.b1, fit.std_errors.b1, fit.params.b2,
                    fit.std_errors.b2, fit.params.a0, fit.std_errors.a0, fit.params.a1,
@@ -143,7 +150,8 @@ int main(int argc, char** argv) {
       out.set_attribute("fit/scaling", "message", fit.message);
       out.set_attribute("fit/scaling", "residual", std::string("log: ln(G/G_lin) - ln F(x)"));
       out.put("fit/covariance", std::vector<double>(fit.covariance), {4, 4});
-      out.set_attribute("fit/covariance", "order", std::vector<std::string>{"b1", "b2", "A0", "A1"});
+      out.set_attribute("fit/covariance", "order",
+                        std::vector<std::string>{"b1", "b2", "A0", "A1"});
 
       // Every mu > 0 shear, for Fig 4: x and F with the fitted b1, b2, A0, A1.
       store::Table t({"sample", "mu", "phi", "phi_c", "dphi", "gamma0", "G", "G_lin", "x",
@@ -155,10 +163,11 @@ int main(int argc, char** argv) {
         const double x = sw.dphi() > 0.0
                              ? analysis::scaling_variable({s.mu, sw.dphi(), s.gamma0}, fit.params)
                              : NAN;
-        t.add_row({static_cast<double>(inputs.sample_index(s.sample)), s.mu, s.phi, sw.phi_c,
-                   sw.dphi(), s.gamma0, s.g, g_lin, x, s.g / g_lin,
-                   std::isnan(x) ? NAN : analysis::scaling_function(x, fit.params.a0, fit.params.a1),
-                   row.g_fl, row.reason == kUsed ? 1.0 : 0.0, static_cast<double>(row.reason)});
+        t.add_row(
+            {static_cast<double>(inputs.sample_index(s.sample)), s.mu, s.phi, sw.phi_c, sw.dphi(),
+             s.gamma0, s.g, g_lin, x, s.g / g_lin,
+             std::isnan(x) ? NAN : analysis::scaling_function(x, fit.params.a0, fit.params.a1),
+             row.g_fl, row.reason == kUsed ? 1.0 : 0.0, static_cast<double>(row.reason)});
       }
       store::put_table(out, "points", t);
       out.set_attribute("points", "reason_codes", kReasonNames);

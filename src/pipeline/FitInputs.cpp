@@ -23,7 +23,9 @@ std::string fmt(double v) {
   return buf;
 }
 
-bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b)); }
+bool close(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
+}
 
 // The shear params that must agree between shears that are compared: all but phi and gamma0.
 std::string shared_shear_params(const store::Artifact& a) {
@@ -77,9 +79,10 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
       reference_params = shared;
       reference_file = a.file.string();
     } else if (shared != reference_params) {
-      throw InputError("shear artifacts with different shear params (other than phi, gamma0) "
-                       "cannot be compared: " + reference_file + " has " + reference_params +
-                       ", " + a.file.string() + " has " + shared);
+      throw InputError(
+          "shear artifacts with different shear params (other than phi, gamma0) "
+          "cannot be compared: " +
+          reference_file + " has " + reference_params + ", " + a.file.string() + " has " + shared);
     }
     const store::FitResult m = store::get_fit(a.content, "results/moduli");
     inputs.shears.push_back({a.provenance.key, sample_of(a), a.file, m.at("mu").value,
@@ -115,7 +118,8 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
   return inputs;
 }
 
-std::vector<Sweep> make_sweeps(const FitInputs& inputs, const analysis::LinearLimitOptions& options) {
+std::vector<Sweep> make_sweeps(const FitInputs& inputs,
+                               const analysis::LinearLimitOptions& options) {
   std::map<std::tuple<double, std::string, double>, Sweep> by_state;
   for (std::size_t k = 0; k < inputs.shears.size(); ++k) {
     const ShearInput& s = inputs.shears[k];
@@ -132,10 +136,10 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs, const analysis::LinearLi
     });
     for (std::size_t k = 1; k < w.shears.size(); ++k)
       if (close(inputs.shears[w.shears[k]].gamma0, inputs.shears[w.shears[k - 1]].gamma0))
-        throw InputError("two shear artifacts of one state (mu = " + fmt(w.mu) + ", phi = " +
-                         fmt(w.phi) + ") at one gamma0: " +
-                         inputs.shears[w.shears[k - 1]].file.string() + " and " +
-                         inputs.shears[w.shears[k]].file.string());
+        throw InputError("two shear artifacts of one state (mu = " + fmt(w.mu) +
+                         ", phi = " + fmt(w.phi) +
+                         ") at one gamma0: " + inputs.shears[w.shears[k - 1]].file.string() +
+                         " and " + inputs.shears[w.shears[k]].file.string());
     // phi_c: the sample's own, else the mean over the samples of this mu.
     double sum = 0.0;
     std::size_t n = 0;
@@ -178,14 +182,13 @@ store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& swee
                   "relative_drop"});
   for (const Sweep& w : sweeps) {
     const bool g = w.has_g_lin;
-    t.add_row({static_cast<double>(inputs.sample_index(w.sample)), w.mu, w.phi,
-               w.has_phi_c ? w.phi_c : NAN, w.phi_c_own ? 1.0 : 0.0,
-               static_cast<double>(w.phi_c_samples), w.has_phi_c ? w.dphi() : NAN,
-               static_cast<double>(w.shears.size()), g ? w.g_lin.g_lin : NAN,
-               g ? w.g_lin.uncertainty : NAN, g ? w.g_lin.slope : NAN,
-               g ? (w.g_lin.method == analysis::LinearLimitMethod::kPlateauMean ? 1.0 : 0.0) : NAN,
-               g ? static_cast<double>(w.g_lin.used.size()) : 0.0,
-               g ? w.g_lin.relative_drop : NAN});
+    t.add_row(
+        {static_cast<double>(inputs.sample_index(w.sample)), w.mu, w.phi,
+         w.has_phi_c ? w.phi_c : NAN, w.phi_c_own ? 1.0 : 0.0, static_cast<double>(w.phi_c_samples),
+         w.has_phi_c ? w.dphi() : NAN, static_cast<double>(w.shears.size()),
+         g ? w.g_lin.g_lin : NAN, g ? w.g_lin.uncertainty : NAN, g ? w.g_lin.slope : NAN,
+         g ? (w.g_lin.method == analysis::LinearLimitMethod::kPlateauMean ? 1.0 : 0.0) : NAN,
+         g ? static_cast<double>(w.g_lin.used.size()) : 0.0, g ? w.g_lin.relative_drop : NAN});
   }
   return t;
 }

@@ -34,9 +34,9 @@ struct PhicInput {
 };
 
 struct FitInputs {
-  std::vector<ShearInput> shears;  // sorted by key
-  std::vector<PhicInput> phic;     // sorted by key
-  std::vector<std::string> samples;  // sorted compress keys of all inputs: the `sample` column
+  std::vector<ShearInput> shears;         // sorted by key
+  std::vector<PhicInput> phic;            // sorted by key
+  std::vector<std::string> samples;       // sorted compress keys of all inputs: the `sample` column
   std::vector<std::string> keys() const;  // shear keys, then find_phic keys
   std::size_t sample_index(const std::string& compress_key) const;
 };
@@ -62,7 +62,8 @@ struct Sweep {
 
 // The sweeps, sorted by (mu, sample, phi), with phi_c where a find_phic of that mu is given and
 // G_lin where the amplitudes allow (extrapolate_to_zero_amplitude with `options`).
-std::vector<Sweep> make_sweeps(const FitInputs& inputs, const analysis::LinearLimitOptions& options);
+std::vector<Sweep> make_sweeps(const FitInputs& inputs,
+                               const analysis::LinearLimitOptions& options);
 
 // One row per sweep: sample, mu, phi, phi_c, phi_c_own, phi_c_samples, dphi, amplitudes, G_lin,
 // G_lin_error, slope, plateau (1 when the mean of a plateau), n_used, relative_drop.

@@ -8,8 +8,9 @@ namespace fj::pipeline {
 
 const std::vector<std::string>& shear_param_keys() {
   static const std::vector<std::string> keys = {
-      "shear.omega", "shear.cycles", "shear.samples_per_cycle", "integrator.dt", "model.kn",
-      "model.kt",    "model.eta_n",  "model.eta_t",             "model.tangential_rule"};
+      "shear.omega",   "shear.cycles", "shear.samples_per_cycle",
+      "integrator.dt", "model.kn",     "model.kt",
+      "model.eta_n",   "model.eta_t",  "model.tangential_rule"};
   return keys;
 }
 
@@ -21,7 +22,7 @@ protocol::ShearSpec shear_spec(const params::Params& p, double mu, double gamma0
   spec.law.eta_t = p.real("model.eta_t");
   spec.law.mu = mu;
   spec.law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
-                                                              : dem::TangentialRule::kFrozen;
+                                                               : dem::TangentialRule::kFrozen;
   spec.gamma0 = gamma0;
   spec.omega = p.real("shear.omega");
   spec.cycles = static_cast<int>(p.integer("shear.cycles"));

@@ -51,8 +51,12 @@ inline RunResult run(const std::string& exe, const std::vector<std::string>& arg
                      const fs::path& scratch) {
   const fs::path err_file = scratch / "stderr.txt";
   std::string cmd = quote(exe);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " 2>" + quote(err_file.string());
+  for (const auto& a : args) {
+    cmd += ' ';  // appended piecewise: "x" + string trips GCC 12's -Wrestrict false positive
+    cmd += quote(a);
+  }
+  cmd += " 2>";
+  cmd += quote(err_file.string());
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -67,8 +71,10 @@ inline RunResult run(const std::string& exe, const std::vector<std::string>& arg
 }
 
 // A stage run with the smoke params, one thread, under `root`.
-inline RunResult stage(const std::string& exe, const fs::path& root, std::vector<std::string> args) {
-  args.insert(args.begin(), {"--params", FJ_SMOKE_PARAMS, "--root", root.string(), "--threads", "1"});
+inline RunResult stage(const std::string& exe, const fs::path& root,
+                       std::vector<std::string> args) {
+  args.insert(args.begin(),
+              {"--params", FJ_SMOKE_PARAMS, "--root", root.string(), "--threads", "1"});
   return run(exe, args, root.parent_path());
 }
 

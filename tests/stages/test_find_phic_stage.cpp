@@ -75,8 +75,8 @@ TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
   const double g_phi_c = trials.column("G")[at_phi_c - trials.column("phi").begin()];
   char phi_text[32];
   std::snprintf(phi_text, sizeof phi_text, "%.17g", phi_c);
-  const RunResult sh = stage(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", phi_text,
-                                                  "--gamma0", "1e-4"});
+  const RunResult sh =
+      stage(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", phi_text, "--gamma0", "1e-4"});
   ASSERT_EQ(sh.rc, 0) << sh.err;
   ASSERT_EQ(scalar(a, "gamma0"), 1e-4);  // the smoke preset's find_phic.gamma0
   EXPECT_EQ(store::get_fit(store::read_artifact(sh.path()).content, "results/moduli").at("G").value,
@@ -93,9 +93,10 @@ TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
   const std::size_t events = read_lines(log).size();
   const RunResult wrong = stage(FJ_FIND_PHIC_EXE, root, {"--in", gen.path()});
   EXPECT_EQ(wrong.rc, 2);
-  EXPECT_NE(wrong.err.find("must be a compress artifact, not generate"), std::string::npos) << wrong.err;
-  const RunResult bad_set = stage(FJ_FIND_PHIC_EXE, root, {"--in", comp.path(), "--set",
-                                                           "find_phic.G_th=-1"});
+  EXPECT_NE(wrong.err.find("must be a compress artifact, not generate"), std::string::npos)
+      << wrong.err;
+  const RunResult bad_set =
+      stage(FJ_FIND_PHIC_EXE, root, {"--in", comp.path(), "--set", "find_phic.G_th=-1"});
   EXPECT_EQ(bad_set.rc, 2);
   EXPECT_NE(bad_set.err.find("find_phic.G_th"), std::string::npos) << bad_set.err;
   const RunResult missing = stage(FJ_FIND_PHIC_EXE, root, {"--in", std::string(64, 'a')});
@@ -103,8 +104,8 @@ TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
   EXPECT_EQ(read_lines(log).size(), events);
 
   // Nothing jams: exit 1, the message names the largest G, and a `failed` event.
-  const RunResult none = stage(FJ_FIND_PHIC_EXE, root, {"--in", comp.path(), "--set",
-                                                        "find_phic.G_th=100"});
+  const RunResult none =
+      stage(FJ_FIND_PHIC_EXE, root, {"--in", comp.path(), "--set", "find_phic.G_th=100"});
   EXPECT_EQ(none.rc, 1);
   EXPECT_NE(none.err.find("the largest G found is"), std::string::npos) << none.err;
   const auto lines = read_lines(log);

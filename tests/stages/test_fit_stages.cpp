@@ -58,9 +58,12 @@ std::string write_phic(const fs::path& root, const std::string& sample, double m
   return run.output_path().string();
 }
 
-std::string sample_key(const std::string& name) { return store::Sha256::of("compress " + name); }
+std::string sample_key(const std::string& name) {
+  return store::Sha256::of("compress " + name);
+}
 
-std::vector<std::string> with_inputs(std::vector<std::string> args, const std::vector<std::string>& in,
+std::vector<std::string> with_inputs(std::vector<std::string> args,
+                                     const std::vector<std::string>& in,
                                      const std::vector<std::string>& phic) {
   args.push_back("--in");
   args.insert(args.end(), in.begin(), in.end());
@@ -74,7 +77,9 @@ constexpr analysis::ScalingParams kTrue{1.00, 0.90, -1.13, 1.13};
 const std::vector<double> kAmplitudes = {1e-7, 2e-7, 5e-7, 1e-6, 3e-6, 1e-5, 3e-5,
                                          1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1};
 
-double g_lin_of(double dphi) { return 0.3 + 2.0 * std::sqrt(dphi); }
+double g_lin_of(double dphi) {
+  return 0.3 + 2.0 * std::sqrt(dphi);
+}
 
 double g_scaling(double mu, double dphi, double gamma0) {
   const double x = analysis::scaling_variable({mu, dphi, gamma0}, kTrue);
@@ -190,7 +195,8 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
     for (double dphi : dphis) {
       const double g_lin = g0 + amplitude * std::pow(dphi, exponent);
       for (double gamma0 : {1e-7, 2e-7, 5e-7})
-        out.push_back(write_shear(root, s, mu, phi_c + dphi, gamma0, g_lin * (1.0 - 50.0 * gamma0)));
+        out.push_back(
+            write_shear(root, s, mu, phi_c + dphi, gamma0, g_lin * (1.0 - 50.0 * gamma0)));
     }
   };
   std::vector<std::string> shears, phic;
@@ -234,7 +240,8 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
 
   // The sample without find_phic is marked as using the mean phi_c.
   const store::Table gl = store::get_table(a.content, "g_lin");
-  const auto& samples = std::get<std::vector<std::string>>(*a.content.attribute("g_lin", "samples"));
+  const auto& samples =
+      std::get<std::vector<std::string>>(*a.content.attribute("g_lin", "samples"));
   for (std::size_t k = 0; k < gl.rows(); ++k) {
     const std::string& s = samples.at(static_cast<std::size_t>(gl.column("sample")[k]));
     EXPECT_EQ(gl.column("phi_c_own")[k], s == sample_key("b2") ? 0.0 : 1.0);

@@ -31,8 +31,8 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
     const double phi_c =
         store::get_fit(store::read_artifact(fp.path()).content, "fit/scalars").at("phi_c").value;
     // Four states at phi_c + 0.002 * 2^k, a geometric ladder like the paper's phi - phi_c.
-    const auto grid = store::get_table(store::read_artifact(comp.path()).content, "states/index")
-                          .column("phi");
+    const auto grid =
+        store::get_table(store::read_artifact(comp.path()).content, "states/index").column("phi");
     std::size_t states = 0;
     for (double dphi : {0.002, 0.004, 0.008, 0.016}) {
       const auto it = std::find_if(grid.begin(), grid.end(), [&](double phi) {
@@ -43,8 +43,8 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
       char phi_text[32];
       std::snprintf(phi_text, sizeof phi_text, "%.17g", *it);
       for (const char* gamma0 : {"1e-7", "2e-7", "5e-7", "1e-4"}) {
-        const RunResult sh = stage(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", phi_text,
-                                                        "--gamma0", gamma0});
+        const RunResult sh =
+            stage(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", phi_text, "--gamma0", gamma0});
         ASSERT_EQ(sh.rc, 0) << sh.err;
         shears.push_back(sh.path());
       }
