@@ -37,3 +37,13 @@ fit:
   lin_points: 3
   plateau_rtol: 0.05
   max_frictionless_ratio: 0.9
+figures:                    # a token of each figure, for the DAG tests
+  fig1: {phi: 0.86, mu: [1.0e-2, 0.0], gamma0: [1.0e-6, 1.0e-4]}
+  fig2: {phi: 0.86, gamma0: 1.0e-6, mu: [1.0e-2, 0.0]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-4]}
+  fig4: {mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-4], dphi: [1.0e-2]}
+  fig5: {mu: [1.0e-2]}
+  S1: {mu: 1.0e-2, gamma0: 1.0e-4, dphi: [1.0e-2], omega: [1.0e-2]}
+  S3: {mu: 1.0e-2, phi: 0.86, gamma0: [1.0e-4], frictionless_gamma0: 1.0e-4}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-4}
+  S8: {mu: [1.0e-2]}
