@@ -16,6 +16,7 @@
 #include "dem/Observables.h"
 #include "dem/Protocols.h"
 #include "dem/Simulation.h"
+#include "dem/ThreadPinning.h"
 
 int main(int argc, char** argv) {
   using namespace fj::dem;
@@ -87,6 +88,10 @@ int main(int argc, char** argv) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
+  // With --scaling both counts run pinned (a team of several threads pins itself, see
+  // ThreadPinning.h; the one-thread runs are pinned here too), so that the speed-up compares
+  // like with like. Without --scaling a single thread runs as the scheduler places it.
+  if (scaling) fj::dem::pin_this_thread(0);
   std::vector<double> one, many;
   for (int r = 0; r < repeat; ++r) {  // interleaved, so both see the same machine load
     if (scaling) one.push_back(timed(1, false));

@@ -5,6 +5,7 @@ add_library(fj_dem
   Observables.cpp
   Protocols.cpp
   SpatialOrder.cpp
+  ThreadPinning.cpp
 )
 target_include_directories(fj_dem PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_dem PUBLIC OpenMP::OpenMP_CXX)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dem/Leapfrog.h"
+#include "dem/ThreadPinning.h"
 #include "dem/PairForces.h"
 
 namespace fj::dem {
@@ -39,6 +40,7 @@ Simulation::Simulation(SystemState state, ContactLaw law, ShearProtocol shear,
     throw std::invalid_argument("contact law needs kn > 0, eta_n >= 0, mu >= 0, and with friction "
                                 "kt > 0, eta_t >= 0");
   threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
+  if (settings_.pin_threads) pin_openmp_threads(threads_);
 
   // Continue on the state's own time grid when the step is the same.
   if (state.dt == settings_.dt) {

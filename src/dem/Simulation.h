@@ -36,6 +36,7 @@ struct IntegratorSettings {
   double dt = 0.05;   // tau
   double skin = 0.3;  // d0
   int threads = 0;    // 0: OpenMP's default
+  bool pin_threads = true;  // with more than one thread, one CPU each (ThreadPinning.h)
 };
 
 // What a step measured at t_n (forces of x_n; momenta averaged over the step). The kinetic
