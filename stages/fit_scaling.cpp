@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
   std::vector<std::string> shear_inputs, phic_inputs;
-  app.add_option("--in", shear_inputs, "shear artifacts: files or keys")->required();
-  app.add_option("--phic", phic_inputs, "find_phic artifacts: files or keys")->required();
+  pipeline::add_fit_input_options(app, shear_inputs, phic_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);

@@ -1,4 +1,5 @@
 include(GoogleTest)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})  # tests/common/
 
 add_executable(dem_tests
   dem/test_restitution.cpp

@@ -204,4 +204,10 @@ double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {
   return n > 0 ? sum / static_cast<double>(n) : NAN;
 }
 
+void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
+                           std::vector<std::string>& phic) {
+  app.add_option("--in", shears, "shear artifacts: files or keys")->required();
+  app.add_option("--phic", phic, "find_phic artifacts: files or keys")->required();
+}
+
 }  // namespace fj::pipeline

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "analysis/LinearExtrapolation.h"
 #include "store/Table.h"
 
@@ -45,6 +47,10 @@ struct FitInputs {
 // stage, shear artifacts whose shear params (other than phi and gamma0) differ, or no inputs.
 FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
                           const std::vector<std::string>& phic);
+
+// The fit stages' input options: --in (shear artifacts) and --phic (find_phic artifacts).
+void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
+                           std::vector<std::string>& phic);
 
 struct Sweep {
   std::string sample;

@@ -2,6 +2,7 @@
 // Shared helpers of the stage tests: a temporary results folder, running a stage executable
 // (found through the build paths the test target defines), reading the event log.
 
+#include "common/TempDir.h"
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,29 +16,8 @@ namespace fj::stages::test {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "fj_stage_test_XXXXXX").string();
-    if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path root() const { return path_ / "results"; }
-
- private:
-  fs::path path_;
-};
-
-inline std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using fj::test_support::quote;
+using fj::test_support::TempDir;
 
 struct RunResult {
   int rc = -1;

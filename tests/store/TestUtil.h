@@ -2,6 +2,7 @@
 // Shared helpers of the store tests: a temporary folder, running the audit and the helper
 // writer, a random state, flipping a byte inside a dataset.
 
+#include "common/TempDir.h"
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <yaml-cpp/yaml.h>
@@ -24,29 +25,8 @@ namespace fj::store::test {
 
 namespace fs = std::filesystem;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "fj_store_test_XXXXXX").string();
-    if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& s) const { return path_ / s; }
-
- private:
-  fs::path path_;
-};
-
-inline std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using fj::test_support::quote;
+using fj::test_support::TempDir;
 
 struct RunResult {
   int rc;
