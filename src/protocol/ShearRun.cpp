@@ -1,5 +1,6 @@
 #include "protocol/ShearRun.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -43,14 +44,29 @@ ShearRecord shear(const dem::SystemState& start, const ShearSpec& spec,
     r.z_raw.push_back(z.raw);
   };
 
-  // Step n evaluates forces at t_n; its sample describes t_n.
-  for (std::uint64_t n = 0; n < total; ++n) {
-    const bool sample = n % spec.sample_every == 0;
-    sim.step(sample);
-    if (sample) record(sim.sample());
-    if ((n + 1) % r.steps_per_cycle == 0 && r.z.size() < static_cast<std::size_t>(spec.cycles))
-      record_cycle();
-    if (progress && (n + 1) % 10000 == 0) progress(n + 1, total);
+  // Step n evaluates forces at t_n; its sample describes t_n. Samples are taken at the steps
+  // n = 0, k, 2k, ... (k = sample_every); the steps in between run as one batch (one parallel
+  // region), cut at cycle ends, where Z is recorded.
+  const std::uint64_t every = spec.sample_every, spc = r.steps_per_cycle;
+  const auto cycles = static_cast<std::size_t>(spec.cycles);
+  std::uint64_t n = 0, reported = 0;
+  auto after_steps = [&]() {
+    if (n % spc == 0 && r.z.size() < cycles) record_cycle();
+    if (progress && n - reported >= 10000) progress(reported = n, total);
+  };
+  while (n < total) {
+    if (n % every == 0) {
+      sim.step(true);
+      record(sim.sample());
+      ++n;
+    } else {
+      const std::uint64_t next_sample = (n / every + 1) * every;
+      const std::uint64_t next_cycle_end = (n / spc + 1) * spc;
+      const std::uint64_t batch = std::min({next_sample, next_cycle_end, total}) - n;
+      sim.run(batch);
+      n += batch;
+    }
+    after_steps();
   }
   r.final_state = sim.state();
   return r;
