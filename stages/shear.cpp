@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "analysis/Moduli.h"
+#include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
 #include "protocol/ShearRun.h"
 #include "store/FitResult.h"
@@ -67,21 +68,11 @@ int main(int argc, char** argv) {
     const YAML::Node compress_params = YAML::Load(in.provenance.parameters);
     const double mu = compress_params["compress"]["mu"].as<double>();
 
-    YAML::Node key = p.resolved({"shear.omega", "shear.cycles", "shear.samples_per_cycle",
-                                 "integrator.dt", "model.kn", "model.kt", "model.eta_n",
-                                 "model.eta_t", "model.tangential_rule"});
+    YAML::Node key = p.resolved(pipeline::shear_param_keys());
     key["shear"]["phi"] = params::real_value(phis[best]);
     key["shear"]["gamma0"] = params::real_value(gamma0);
 
-    protocol::ShearSpec spec;
-    spec.law = pipeline::contact_law(p, mu);
-    spec.gamma0 = gamma0;
-    spec.omega = p.real("shear.omega");
-    spec.cycles = static_cast<int>(p.integer("shear.cycles"));
-    spec.integrator = pipeline::integrator(p, options);
-    const double steps_per_cycle = 2.0 * M_PI / spec.omega / spec.integrator.dt;
-    spec.sample_every = static_cast<std::uint64_t>(
-        std::max(1.0, std::floor(steps_per_cycle / static_cast<double>(p.integer("shear.samples_per_cycle")))));
+    const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
     store::StageRun run(options.root, "shear", 1, key, inputs, pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

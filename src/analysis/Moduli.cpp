@@ -215,14 +215,7 @@ std::vector<CycleModuli> moduli_per_cycle(std::span<const double> t, std::span<c
 
 CycleModuli last_cycle_moduli(std::span<const double> t, std::span<const double> sigma,
                               const OscillatoryShear& shear) {
-  const Grid g = validate(t, sigma, shear);
-  const auto [first, end] = complete_cycles(g, shear);
-  if (end <= first) {
-    throw std::invalid_argument("moduli: the samples (t = " + fmt(t.front()) + " .. " +
-                                fmt(t.back()) + ") cover no complete cycle of period " +
-                                fmt(shear.period()));
-  }
-  return cycle_moduli(sigma, g, shear, end - 1);
+  return moduli_per_cycle(t, sigma, shear).back();  // throws when no cycle is complete
 }
 
 StressStrainLoop stress_strain_loop(std::span<const double> t, std::span<const double> sigma,

@@ -25,7 +25,6 @@ struct PairInputs {
   const double* y;
   const double* vx;  // peculiar velocity p / m
   const double* vy;
-  const double* radius;
   const double* radius_spin;  // (d/2) w
   const std::uint32_t* owner;
   const std::uint32_t* partner;

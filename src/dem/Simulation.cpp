@@ -116,7 +116,7 @@ void Simulation::rescale(double s) {
 template <bool kCommit, bool kMeasure>
 void Simulation::pair_loop(double strain_rate, double offset) {
   const PairInputs in{p_.x.data(),        p_.y.data(),           vx_.data(),
-                      vy_.data(),         radius_.data(),        radius_spin_.data(),
+                      vy_.data(),         radius_spin_.data(),
                       list_.owner_of.data(), list_.partner.data(), list_.reach.data(), box_.L,
                       offset,                strain_rate,        settings_.dt,
                       law_};

@@ -1,5 +1,7 @@
 #include "pipeline/ShearSettings.h"
 
+#include "pipeline/StageCli.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -16,18 +18,14 @@ const std::vector<std::string>& shear_param_keys() {
 
 protocol::ShearSpec shear_spec(const params::Params& p, double mu, double gamma0, int threads) {
   protocol::ShearSpec spec;
-  spec.law.kn = p.real("model.kn");
-  spec.law.kt = p.real("model.kt");
-  spec.law.eta_n = p.real("model.eta_n");
-  spec.law.eta_t = p.real("model.eta_t");
-  spec.law.mu = mu;
-  spec.law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
-                                                               : dem::TangentialRule::kFrozen;
+  spec.law = contact_law(p, mu);
   spec.gamma0 = gamma0;
   spec.omega = p.real("shear.omega");
   spec.cycles = static_cast<int>(p.integer("shear.cycles"));
-  spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), threads};
-  // As stages/shear.cpp: the whole steps between samples that give about samples_per_cycle.
+  StageOptions options;
+  options.threads = threads;
+  spec.integrator = integrator(p, options);
+  // The whole steps between samples that give about samples_per_cycle.
   const double steps_per_cycle = 2.0 * std::numbers::pi / spec.omega / spec.integrator.dt;
   const double per_cycle = static_cast<double>(p.integer("shear.samples_per_cycle"));
   spec.sample_every =

@@ -1,8 +1,8 @@
 #pragma once
 // The shear run a stage builds from the params (SPEC §4): the contact law (model.*), omega,
-// cycles, the stress sampling interval and the integrator. stages/shear.cpp builds the same spec
-// by hand; find_phic runs shears in process through this, so that its G(phi) are those the
-// shear stage would compute for the same params.
+// cycles, the stress sampling interval and the integrator. The shear stage and find_phic (which
+// runs shears in process) both build theirs here, so that find_phic's G(phi) are those the shear
+// stage computes for the same params.
 
 #include <string>
 #include <vector>

@@ -45,9 +45,6 @@ store::ExecutionSettings execution(const StageOptions& options);
 // The contact law of the model.* keys with friction mu, and the integrator settings.
 dem::ContactLaw contact_law(const params::Params& p, double mu);
 dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& options);
-// The model.* keys that a frictional stage's key must hold (the contact law's parameters).
-inline const std::vector<std::string> kModelKeys = {"model.kn", "model.kt", "model.eta_n",
-                                                    "model.eta_t", "model.tangential_rule"};
 
 // Parses the command line and runs `body`; maps exceptions to exit codes with a message on
 // stderr. `body` returns the exit code.
