@@ -3,7 +3,8 @@
 // part is `--steps` steps, neighbour-list rebuilds included.
 //
 //   build/bin/bench_engine --threads 1             particle-steps/s of one thread
-//   build/bin/bench_engine --threads 2 --scaling   1 and 2 threads in one run, and the speed-up
+//   build/bin/bench_engine --threads 2 --scaling   1 and 2 threads in one run, the speed-up, and
+//                                                  the ceiling the machine allows (ParallelCeiling.h)
 //
 // Compare with ../shared/bench/lammps/particle_steps_per_s.sh 4000 on the same machine.
 
@@ -17,6 +18,7 @@
 #include "dem/Protocols.h"
 #include "dem/Simulation.h"
 #include "dem/ThreadPinning.h"
+#include "ParallelCeiling.h"
 
 int main(int argc, char** argv) {
   using namespace fj::dem;
@@ -92,16 +94,19 @@ int main(int argc, char** argv) {
   // ThreadPinning.h; the one-thread runs are pinned here too), so that the speed-up compares
   // like with like. Without --scaling a single thread runs as the scheduler places it.
   if (scaling) fj::dem::pin_this_thread(0);
-  std::vector<double> one, many;
-  for (int r = 0; r < repeat; ++r) {  // interleaved, so both see the same machine load
+  std::vector<double> one, many, ceiling;
+  for (int r = 0; r < repeat; ++r) {  // interleaved, so all see the same machine load
     if (scaling) one.push_back(timed(1, false));
     many.push_back(timed(threads, r == 0));
+    if (scaling) ceiling.push_back(fj::bench::parallel_ceiling(threads));
   }
   std::printf("runs: %d (median reported)\n", repeat);
   if (scaling) {
     std::printf("particle-steps/s (1 thread): %.4e\n", median(one));
     std::printf("particle-steps/s (%d threads): %.4e\n", threads, median(many));
     std::printf("speed-up: %.2f\n", median(many) / median(one));
+    // What independent FP work gets from the same threads (ParallelCeiling.h): the bound.
+    std::printf("ceiling (independent FP work, %d threads): %.2f\n", threads, median(ceiling));
     return 0;
   }
   std::printf("particle-steps/s: %.4e\n", median(many));
