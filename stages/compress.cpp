@@ -9,30 +9,13 @@
 
 #include "dem/Observables.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
 #include "protocol/Progress.h"
 #include "store/StateIO.h"
 #include "store/Table.h"
 
 using namespace fj;
-
-// The save grid: every save_coarse in phi from phi_I, every step in [lo, hi], and phi_max.
-std::vector<double> save_grid(double phi_i, const params::Params& p) {
-  const double dphi = p.real("compress.delta_phi"), phi_max = p.real("compress.phi_max");
-  const auto& fine = p.reals("compress.save_fine");
-  if (fine.size() != 2 || !(fine[0] <= fine[1]))
-    throw params::ParamError("compress.save_fine must be [lo, hi] with lo <= hi");
-  if (!(phi_max > phi_i)) throw params::ParamError("compress.phi_max must exceed generate.phi_I");
-  const long last = std::lround((phi_max - phi_i) / dphi);
-  const long coarse = std::max(1L, std::lround(p.real("compress.save_coarse") / dphi));
-  std::vector<double> grid;
-  for (long k = 0; k <= last; ++k) {
-    const double phi = phi_i + static_cast<double>(k) * dphi;
-    if (k % coarse == 0 || k == last || (phi >= fine[0] - 1e-12 && phi <= fine[1] + 1e-12))
-      grid.push_back(phi);
-  }
-  return grid;
-}
 
 int main(int argc, char** argv) {
   CLI::App app{"compress: from a generated state, with friction mu on, repeat (scale L and "
@@ -52,13 +35,9 @@ int main(int argc, char** argv) {
     if (in.provenance.stage != "generate")
       throw pipeline::InputError("--in must be a generate artifact, not " + in.provenance.stage);
     const dem::SystemState start = store::get_state(in.content);
-    const std::vector<double> grid = save_grid(start.packing_fraction(), p);
+    const std::vector<double> grid = pipeline::save_grid(start.packing_fraction(), p);
 
-    YAML::Node key = p.resolved({"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
-                                 "compress.save_fine", "relax.T_th", "relax.t_relax_min",
-                                 "integrator.dt", "model.kn", "model.kt", "model.eta_n",
-                                 "model.eta_t", "model.tangential_rule"});
-    key["compress"]["mu"] = params::real_value(mu);
+    const pipeline::RunKey key = pipeline::compress_key(p, mu, in.provenance.key);
 
     protocol::CompressSpec spec;
     spec.law = pipeline::contact_law(p, mu);
@@ -69,7 +48,7 @@ int main(int argc, char** argv) {
     spec.relax.min_time = p.real("relax.t_relax_min");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
 
-    store::StageRun run(options.root, "compress", 1, key, {in.provenance.key},
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       store::Content out;

@@ -14,6 +14,7 @@
 #include "analysis/Moduli.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "protocol/ShearRun.h"
 #include "store/FitResult.h"
 #include "store/StateIO.h"
@@ -71,12 +72,10 @@ int main(int argc, char** argv) {
     const double gamma0 = p.real("find_phic.gamma0");
     const double g_th = p.real("find_phic.G_th");
 
-    std::vector<std::string> keys = pipeline::shear_param_keys();
-    keys.insert(keys.end(), {"find_phic.gamma0", "find_phic.G_th"});
-    const YAML::Node key = p.resolved(keys);
+    const pipeline::RunKey key = pipeline::find_phic_key(p, in.provenance.key);
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
-    store::StageRun run(options.root, "find_phic", 1, key, {in.provenance.key},
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       std::map<double, double> g_loss;  // by phi, for the trials table

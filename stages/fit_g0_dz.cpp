@@ -12,6 +12,7 @@
 #include "analysis/LineThroughOrigin.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 
@@ -54,7 +55,8 @@ int main(int argc, char** argv) {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const pipeline::FitInputs inputs =
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
-    const YAML::Node key = p.resolved({"fit.gamma0_min", "fit.lin_points"});
+    const pipeline::RunKey key =
+        pipeline::fit_g0_dz_key(p, inputs.shear_keys(), inputs.phic_keys());
     analysis::LinearLimitOptions lin;
     lin.gamma0_min = p.real("fit.gamma0_min");
     lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
@@ -95,7 +97,7 @@ int main(int argc, char** argv) {
           "G_lin and phi > phi_c; states per mu: " +
           counts);
 
-    store::StageRun run(options.root, "fit_g0_dz", 1, key, inputs.keys(),
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ", "G0",
@@ -140,14 +142,23 @@ int main(int argc, char** argv) {
                         fitted ? static_cast<double>(fit.dof) : NAN,
                         fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0});
       }
-      if (dz.size() < 2)
-        throw std::runtime_error("the G0 fit converged for " + std::to_string(dz.size()) +
-                                 " value(s) of mu > 0; the line G0 = s (Z0 - Z_iso) needs 2");
-      const analysis::OriginLineFit line = analysis::fit_line_through_origin(dz, g0);
-      std::fprintf(stderr,
-                   "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
-                   "%.4f (centred %.4f)\n",
-                   line.slope, line.slope_error, line.n, line.r_squared, line.r_squared_centered);
+      // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so
+      // that figures and the report can say "not resolved" (the per_mu table says why).
+      analysis::OriginLineFit line;
+      line.slope = line.slope_error = line.r_squared = line.r_squared_centered = line.rss = NAN;
+      line.n = dz.size();
+      if (dz.size() >= 2) {
+        line = analysis::fit_line_through_origin(dz, g0);
+        std::fprintf(stderr,
+                     "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
+                     "%.4f (centred %.4f)\n",
+                     line.slope, line.slope_error, line.n, line.r_squared, line.r_squared_centered);
+      } else {
+        std::fprintf(stderr,
+                     "[fit_g0_dz] warning: the G0 fit converged for %zu value(s) of mu > 0; the "
+                     "line G0 = s (Z0 - Z_iso) needs 2: stored as NaN\n",
+                     dz.size());
+      }
 
       store::Content out;
       store::put_table(out, "per_mu", per_mu);

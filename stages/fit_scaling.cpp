@@ -12,6 +12,7 @@
 #include "analysis/ScalingFit.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 
@@ -54,8 +55,8 @@ int main(int argc, char** argv) {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const pipeline::FitInputs inputs =
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
-    const YAML::Node key = p.resolved(
-        {"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol", "fit.max_frictionless_ratio"});
+    const pipeline::RunKey key =
+        pipeline::fit_scaling_key(p, inputs.shear_keys(), inputs.phic_keys());
     analysis::LinearLimitOptions lin;
     lin.gamma0_min = p.real("fit.gamma0_min");
     lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
     fit_options.second_plateau.plateau_rtol = p.real("fit.plateau_rtol");
     fit_options.second_plateau.max_frictionless_ratio = p.real("fit.max_frictionless_ratio");
 
-    store::StageRun run(options.root, "fit_scaling", 1, key, inputs.keys(),
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       const analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);

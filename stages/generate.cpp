@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "protocol/Generate.h"
 #include "store/StateIO.h"
 
@@ -21,9 +22,7 @@ int main(int argc, char** argv) {
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    YAML::Node key = p.resolved({"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
-                                 "model.kn", "model.eta_n"});
-    key["generate"]["seed"] = std::to_string(seed);
+    const pipeline::RunKey key = pipeline::generate_key(p, seed);
 
     protocol::GenerateSpec spec;
     spec.n = static_cast<std::size_t>(p.integer("generate.N"));
@@ -36,7 +35,8 @@ int main(int argc, char** argv) {
     spec.relax.progress = [](std::uint64_t step, double T) {
       std::fprintf(stderr, "[generate] step %llu, T = %.3e\n", static_cast<unsigned long long>(step), T);
     };
-    store::StageRun run(options.root, "generate", 1, key, {}, pipeline::execution(options));
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
+                        pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       store::Content out;
       store::put_state(out, protocol::generate(spec));

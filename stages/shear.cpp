@@ -10,6 +10,7 @@
 #include "analysis/Moduli.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "protocol/ShearRun.h"
 #include "store/FitResult.h"
 #include "store/StateIO.h"
@@ -41,14 +42,14 @@ int main(int argc, char** argv) {
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage);
-    std::vector<std::string> inputs = {in.provenance.key};
+    std::string phic_key;
     if (!phic_input.empty()) {
       const store::Artifact phic = pipeline::read_input(options.root, phic_input);
       if (phic.provenance.stage != "find_phic" || phic.provenance.input_keys.empty() ||
           phic.provenance.input_keys[0] != in.provenance.key)
         throw pipeline::InputError("--phic must be a find_phic artifact made from the --in compress artifact");
       phi = store::get_fit(phic.content, "fit/scalars").at("phi_c").value + dphi;
-      inputs.push_back(phic.provenance.key);
+      phic_key = phic.provenance.key;
     } else if (phi_opt->count() == 0) {
       throw pipeline::InputError("give --phi, or --phic with --dphi");
     }
@@ -68,13 +69,15 @@ int main(int argc, char** argv) {
     const YAML::Node compress_params = YAML::Load(in.provenance.parameters);
     const double mu = compress_params["compress"]["mu"].as<double>();
 
-    YAML::Node key = p.resolved(pipeline::shear_param_keys());
-    key["shear"]["phi"] = params::real_value(phis[best]);
-    key["shear"]["gamma0"] = params::real_value(gamma0);
+    // The key holds the question as asked: --phi, or the find_phic artifact and --dphi.
+    const pipeline::RunKey key =
+        phic_key.empty() ? pipeline::shear_key_at_phi(p, in.provenance.key, phi, gamma0)
+                         : pipeline::shear_key_at_dphi(p, in.provenance.key, phic_key, dphi, gamma0);
 
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
-    store::StageRun run(options.root, "shear", 1, key, inputs, pipeline::execution(options));
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
+                        pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
         if (done % 1000000 == 0)

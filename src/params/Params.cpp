@@ -238,11 +238,13 @@ const std::string& Params::origin(const std::string& key) const {
   return it->second.origin;
 }
 
-YAML::Node real_value(double v) {
+std::string real_text(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-  return YAML::Node(std::string(buf, r.ptr));  // always with an exponent: a double
+  return std::string(buf, r.ptr);  // always with an exponent: a double
 }
+
+YAML::Node real_value(double v) { return YAML::Node(real_text(v)); }
 
 YAML::Node Params::resolved(const std::vector<std::string>& keys) const {
   YAML::Node root(YAML::NodeType::Map);

@@ -26,6 +26,8 @@ class ParamError : public std::runtime_error {
 // A double as a YAML scalar in shortest round-trip scientific form: the spelling resolved()
 // uses, for values a stage adds to its key from its own command line.
 YAML::Node real_value(double v);
+// The same spelling as text (1e-07, 8.7e-01): for command lines and manifests.
+std::string real_text(double v);
 
 class Params {
  public:

@@ -1,3 +1,3 @@
-add_library(fj_pipeline StageCli.cpp ShearSettings.cpp FitInputs.cpp)
+add_library(fj_pipeline StageCli.cpp ShearSettings.cpp FitInputs.cpp Manifest.cpp StageKeys.cpp)
 target_include_directories(fj_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_pipeline PUBLIC fj_params fj_store fj_protocol fj_analysis CLI11::CLI11 OpenMP::OpenMP_CXX)

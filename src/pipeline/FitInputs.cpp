@@ -55,6 +55,18 @@ std::vector<std::string> FitInputs::keys() const {
   return k;
 }
 
+std::vector<std::string> FitInputs::shear_keys() const {
+  std::vector<std::string> k;
+  for (const auto& s : shears) k.push_back(s.key);
+  return k;
+}
+
+std::vector<std::string> FitInputs::phic_keys() const {
+  std::vector<std::string> k;
+  for (const auto& f : phic) k.push_back(f.key);
+  return k;
+}
+
 std::size_t FitInputs::sample_index(const std::string& compress_key) const {
   const auto it = std::lower_bound(samples.begin(), samples.end(), compress_key);
   if (it == samples.end() || *it != compress_key)

@@ -40,6 +40,8 @@ struct FitInputs {
   std::vector<PhicInput> phic;            // sorted by key
   std::vector<std::string> samples;       // sorted compress keys of all inputs: the `sample` column
   std::vector<std::string> keys() const;  // shear keys, then find_phic keys
+  std::vector<std::string> shear_keys() const;
+  std::vector<std::string> phic_keys() const;
   std::size_t sample_index(const std::string& compress_key) const;
 };
 

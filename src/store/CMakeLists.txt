@@ -24,6 +24,7 @@ add_custom_target(fj_git_info
   VERBATIM)
 
 add_library(fj_store
+  AtomicFile.cpp
   Sha256.cpp
   CanonicalParams.cpp
   Content.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "store/Artifact.h"
+#include "store/AtomicFile.h"
 #include "store/Sha256.h"
 #include "store/StorePaths.h"
 
@@ -49,17 +50,7 @@ nlohmann::json StoreIndex::to_json() const {
 }
 
 void StoreIndex::save(const fs::path& file) const {
-  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  fs::create_directories(dir);
-  const fs::path tmp = dir / (file.filename().string() + ".tmp-" + std::to_string(getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << to_json().dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fsync_path(tmp);
-  fs::rename(tmp, file);
-  fsync_path(dir);
+  write_file_atomically(file, to_json().dump(2) + "\n");
 }
 
 nlohmann::json StoreIndex::load_json(const fs::path& file) {

@@ -70,24 +70,22 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
     EXPECT_TRUE(std::isfinite(fit.at(name).value)) << name;
 
   // 64 disks give a G_lin(phi) that is mostly noise, and G0 + A dphi^a may not converge on it
-  // (it does not for seed 1: the fit runs to a -> 0). The stage must then fail loudly, with
-  // exit 1 and a `failed` event, instead of storing a line through unconverged G0s.
+  // (it does not for seed 1: the fit runs to a -> 0). The stage still stores its artifact (the
+  // pipeline's figures and report say "not resolved"): the line is NaN exactly when fewer than
+  // two mu > 0 converged, and the warning says so.
   const RunResult g0_run = stage(FJ_FIT_G0_DZ_EXE, root, args);
-  if (g0_run.rc == 0) {
-    const store::Artifact g0 = store::read_artifact(g0_run.path());
-    const store::Table per_mu = store::get_table(g0.content, "per_mu");
-    ASSERT_EQ(per_mu.rows(), 2u);
-    EXPECT_EQ(per_mu.column("states")[0] + per_mu.column("states")[1],
-              static_cast<double>(expected_states));
-    EXPECT_TRUE(std::isfinite(store::get_fit(g0.content, "fit/line").at("slope").value));
-  } else {
-    EXPECT_EQ(g0_run.rc, 1) << g0_run.err;
-    EXPECT_NE(g0_run.err.find("NOT CONVERGED"), std::string::npos) << g0_run.err;
-    EXPECT_NE(g0_run.err.find("the line G0 = s (Z0 - Z_iso) needs 2"), std::string::npos);
-    const auto lines = read_lines(root / "events.jsonl");
-    EXPECT_NE(lines.back().find("\"stage\":\"fit_g0_dz\""), std::string::npos);
-    EXPECT_NE(lines.back().find("\"type\":\"failed\""), std::string::npos) << lines.back();
-  }
+  ASSERT_EQ(g0_run.rc, 0) << g0_run.err;
+  const store::Artifact g0 = store::read_artifact(g0_run.path());
+  const store::Table per_mu = store::get_table(g0.content, "per_mu");
+  ASSERT_EQ(per_mu.rows(), 2u);
+  EXPECT_EQ(per_mu.column("states")[0] + per_mu.column("states")[1],
+            static_cast<double>(expected_states));
+  double in_line = 0.0;
+  for (double v : per_mu.column("in_line")) in_line += v;
+  const double slope = store::get_fit(g0.content, "fit/line").at("slope").value;
+  EXPECT_EQ(std::isfinite(slope), in_line >= 2.0) << g0_run.err;
+  if (in_line < 2.0)
+    EXPECT_NE(g0_run.err.find("needs 2: stored as NaN"), std::string::npos) << g0_run.err;
 
   const RunResult audit = run(FJ_AUDIT_EXE, {"--all", "--root", root.string()}, dir.path());
   EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;

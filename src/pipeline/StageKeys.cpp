@@ -1,0 +1,97 @@
+#include "pipeline/StageKeys.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pipeline/ShearSettings.h"
+#include "store/CanonicalParams.h"
+
+namespace fj::pipeline {
+
+namespace {
+
+std::vector<std::string> sorted_unique(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+std::string RunKey::key() const { return store::compute_key(stage, version, params, inputs); }
+
+RunKey generate_key(const params::Params& p, std::int64_t seed) {
+  YAML::Node key = p.resolved({"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
+                               "model.kn", "model.eta_n"});
+  key["generate"]["seed"] = std::to_string(seed);
+  return {"generate", 1, key, {}};
+}
+
+RunKey compress_key(const params::Params& p, double mu, const std::string& generate) {
+  YAML::Node key = p.resolved({"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
+                               "compress.save_fine", "relax.T_th", "relax.t_relax_min",
+                               "integrator.dt", "model.kn", "model.kt", "model.eta_n",
+                               "model.eta_t", "model.tangential_rule"});
+  key["compress"]["mu"] = params::real_value(mu);
+  return {"compress", 1, key, {generate}};
+}
+
+RunKey find_phic_key(const params::Params& p, const std::string& compress) {
+  std::vector<std::string> keys = shear_param_keys();
+  keys.insert(keys.end(), {"find_phic.gamma0", "find_phic.G_th"});
+  return {"find_phic", 1, p.resolved(keys), {compress}};
+}
+
+RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,
+                        double gamma0) {
+  YAML::Node key = p.resolved(shear_param_keys());
+  key["shear"]["phi"] = params::real_value(phi);
+  key["shear"]["gamma0"] = params::real_value(gamma0);
+  return {"shear", 1, key, {compress}};
+}
+
+RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
+                         const std::string& find_phic, double dphi, double gamma0) {
+  YAML::Node key = p.resolved(shear_param_keys());
+  key["shear"]["dphi"] = params::real_value(dphi);
+  key["shear"]["gamma0"] = params::real_value(gamma0);
+  return {"shear", 1, key, {compress, find_phic}};
+}
+
+RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
+                       std::vector<std::string> find_phic) {
+  return {"fit_scaling", 1,
+          p.resolved({"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol",
+                      "fit.max_frictionless_ratio"}),
+          concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic)))};
+}
+
+RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
+                     std::vector<std::string> find_phic) {
+  return {"fit_g0_dz", 1, p.resolved({"fit.gamma0_min", "fit.lin_points"}),
+          concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic)))};
+}
+
+std::vector<double> save_grid(double phi_i, const params::Params& p) {
+  const double dphi = p.real("compress.delta_phi"), phi_max = p.real("compress.phi_max");
+  const auto& fine = p.reals("compress.save_fine");
+  if (fine.size() != 2 || !(fine[0] <= fine[1]))
+    throw params::ParamError("compress.save_fine must be [lo, hi] with lo <= hi");
+  if (!(phi_max > phi_i)) throw params::ParamError("compress.phi_max must exceed generate.phi_I");
+  const long last = std::lround((phi_max - phi_i) / dphi);
+  const long coarse = std::max(1L, std::lround(p.real("compress.save_coarse") / dphi));
+  std::vector<double> grid;
+  for (long k = 0; k <= last; ++k) {
+    const double phi = phi_i + static_cast<double>(k) * dphi;
+    if (k % coarse == 0 || k == last || (phi >= fine[0] - 1e-12 && phi <= fine[1] + 1e-12))
+      grid.push_back(phi);
+  }
+  return grid;
+}
+
+}  // namespace fj::pipeline

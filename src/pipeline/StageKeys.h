@@ -1,0 +1,45 @@
+#pragma once
+// What each stage puts into its artifact's key (docs/store.md, "The key"): the stage name, its
+// algorithm version, the resolved params it reads and the keys of its inputs. The stages build
+// their StageRun from these, and `plan` computes every key of a preset from them without running
+// anything, so the two cannot drift apart.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "params/Params.h"
+
+namespace fj::pipeline {
+
+struct RunKey {
+  std::string stage;
+  int version = 1;
+  YAML::Node params;
+  std::vector<std::string> inputs;
+
+  std::string key() const;  // store::compute_key of the above
+};
+
+RunKey generate_key(const params::Params& p, std::int64_t seed);
+RunKey compress_key(const params::Params& p, double mu, const std::string& generate);
+RunKey find_phic_key(const params::Params& p, const std::string& compress);
+// A shear at a saved phi, or at phi_c + dphi of a find_phic artifact of the same compression.
+RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,
+                        double gamma0);
+RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
+                         const std::string& find_phic, double dphi, double gamma0);
+// The fits take shear keys and find_phic keys; each list is deduplicated and sorted (the order of
+// the command line must not change the key).
+RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
+                       std::vector<std::string> find_phic);
+RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
+                     std::vector<std::string> find_phic);
+
+// The compress stage's save grid: every compress.save_coarse in phi from phi_I, every step in
+// compress.save_fine = [lo, hi], and phi_max. ParamError when the keys are inconsistent.
+std::vector<double> save_grid(double phi_initial, const params::Params& p);
+
+}  // namespace fj::pipeline

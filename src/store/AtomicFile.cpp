@@ -1,0 +1,37 @@
+#include "store/AtomicFile.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "store/Artifact.h"
+
+namespace fj::store {
+
+namespace fs = std::filesystem;
+
+void write_file_atomically(const fs::path& file, const std::string& bytes) {
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  fs::create_directories(dir);
+  const fs::path tmp = dir / (file.filename().string() + ".tmp-" + std::to_string(getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << bytes;
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fsync_path(tmp);
+  fs::rename(tmp, file);
+  fsync_path(dir);
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace fj::store
