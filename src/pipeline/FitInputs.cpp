@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -27,26 +28,46 @@ bool close(double a, double b) {
   return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
 }
 
-// The shear params that must agree between shears that are compared: all but phi and gamma0.
+// The shear params that must agree between shears that are compared: all but the state (phi, or
+// dphi above a find_phic) and gamma0.
 std::string shared_shear_params(const store::Artifact& a) {
   YAML::Node params = YAML::Load(a.provenance.parameters);
   if (params["shear"]) {
     params["shear"].remove("phi");
     params["shear"].remove("gamma0");
+    params["shear"].remove("dphi");
   }
   return "algorithm_version " + std::to_string(a.provenance.algorithm_version) + " " +
          store::canonical_params(params);
 }
 
+// The compress artifact: the first input (a shear at phi_c + dphi also has its find_phic).
 const std::string& sample_of(const store::Artifact& a) {
-  if (a.provenance.input_keys.size() != 1)
+  const std::size_t allowed = a.provenance.stage == "shear" ? 2 : 1;
+  if (a.provenance.input_keys.empty() || a.provenance.input_keys.size() > allowed)
     throw InputError(a.file.string() + ": a " + a.provenance.stage +
-                     " artifact should have one input (its compress artifact), not " +
-                     std::to_string(a.provenance.input_keys.size()));
+                     " artifact should have its compress artifact as first input; it has " +
+                     std::to_string(a.provenance.input_keys.size()) + " inputs");
   return a.provenance.input_keys[0];
 }
 
 }  // namespace
+
+ShearInput shear_input(const store::Artifact& a) {
+  const store::FitResult m = store::get_fit(a.content, "results/moduli");
+  const YAML::Node params = YAML::Load(a.provenance.parameters);
+  const double omega = params["shear"] && params["shear"]["omega"]
+                           ? params["shear"]["omega"].as<double>()
+                           : std::numeric_limits<double>::quiet_NaN();
+  return {a.provenance.key, sample_of(a), a.file, m.at("mu").value, m.at("phi").value,
+          m.at("gamma0").value, m.at("G").value, m.at("G_loss").value, omega};
+}
+
+PhicInput phic_input(const store::Artifact& a) {
+  const store::FitResult s = store::get_fit(a.content, "fit/scalars");
+  return {a.provenance.key, sample_of(a), a.file, s.at("mu").value,
+          s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value};
+}
 
 std::vector<std::string> FitInputs::keys() const {
   std::vector<std::string> k;
@@ -96,10 +117,7 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
           "cannot be compared: " +
           reference_file + " has " + reference_params + ", " + a.file.string() + " has " + shared);
     }
-    const store::FitResult m = store::get_fit(a.content, "results/moduli");
-    inputs.shears.push_back({a.provenance.key, sample_of(a), a.file, m.at("mu").value,
-                             m.at("phi").value, m.at("gamma0").value, m.at("G").value,
-                             m.at("G_loss").value});
+    inputs.shears.push_back(shear_input(a));
   }
   for (const auto& name : phic) {
     const store::Artifact a = read_input(root, name);
@@ -107,9 +125,7 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
       throw InputError("--phic takes find_phic artifacts; " + a.file.string() + " is a " +
                        a.provenance.stage + " artifact");
     if (!seen.insert(a.provenance.key).second) continue;
-    const store::FitResult s = store::get_fit(a.content, "fit/scalars");
-    inputs.phic.push_back({a.provenance.key, sample_of(a), a.file, s.at("mu").value,
-                           s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value});
+    inputs.phic.push_back(phic_input(a));
   }
   std::sort(inputs.shears.begin(), inputs.shears.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/LinearExtrapolation.h"
+#include "store/Artifact.h"
 #include "store/Table.h"
 
 namespace fj::pipeline {
@@ -26,6 +27,7 @@ struct ShearInput {
   std::string sample;  // the compress key
   std::filesystem::path file;
   double mu = 0.0, phi = 0.0, gamma0 = 0.0, g = 0.0, g_loss = 0.0;
+  double omega = 0.0;
 };
 
 struct PhicInput {
@@ -44,6 +46,11 @@ struct FitInputs {
   std::vector<std::string> phic_keys() const;
   std::size_t sample_index(const std::string& compress_key) const;
 };
+
+// One verified artifact as a row (no checks of its stage): for figures and the report, which
+// also compare shears of different omega.
+ShearInput shear_input(const store::Artifact& shear);
+PhicInput phic_input(const store::Artifact& find_phic);
 
 // Reads every artifact (file or key); InputError (exit 2) for a missing artifact, a wrong
 // stage, shear artifacts whose shear params (other than phi and gamma0) differ, or no inputs.

@@ -71,6 +71,13 @@ double Manifest::param(const std::string& name) const {
   throw std::runtime_error("manifest of " + product + ": no param '" + name + "'");
 }
 
+std::vector<double> Manifest::param_list(const std::string& name) const {
+  std::vector<double> v;
+  for (const auto& p : params)
+    if (p.first == name) v.push_back(p.second);
+  return v;
+}
+
 std::string Manifest::text() const {
   std::ostringstream s;
   s << kHeader << "\nproduct " << product << "\npreset " << preset << "\n";

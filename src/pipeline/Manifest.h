@@ -38,8 +38,10 @@ struct Manifest {
   // The keys of one group, in order; every key once (the rendered event's inputs).
   std::vector<std::string> keys(const std::string& group) const;
   std::vector<std::string> all_keys() const;
-  // A param by name; throws std::runtime_error naming the manifest when absent.
+  // A param by name (the first of that name); throws std::runtime_error naming the manifest when
+  // absent. A list is the same name repeated: param_list gives every value in order.
   double param(const std::string& name) const;
+  std::vector<double> param_list(const std::string& name) const;
   bool has_param(const std::string& name) const;
 
   std::string text() const;
