@@ -1,21 +1,53 @@
 # The user's entry point. `make figures` and `make test` work from a fresh clone on Debian 12
 # (as root): each installs what is missing (`make setup`), configures CMake and builds first.
 #
-#   make setup     install missing Debian packages (idempotent; apt-get only when needed)
-#   make build     configure (Release, -O3, -ffp-contract=off) and build into build/
-#   make test      build, then run every GoogleTest suite through ctest
-#   make bench     build, then run the engine benchmark (1 and 2 threads in one run)
-#   make figures   every figure of the paper (PRESET=quick by default; see README)
-#   make audit     check the whole store and event log under results/ (docs/store.md)
+#   make setup      install missing Debian packages (idempotent; apt-get only when needed)
+#   make build      configure (Release, -O3, -ffp-contract=off) and build into build/
+#   make test       build, then run every GoogleTest suite through ctest
+#   make bench      build, then run the engine benchmark (1 and 2 threads in one run)
+#
+# The figure DAG of a preset (docs/dag.md); PRESET=quick by default, smoke and paper alike:
+#   make -j2 figures  every figure of the paper and the report, running only what is stale
+#   make report       results/<preset>/report.md: our numbers beside the paper's
+#   make cost         runs per stage, particle-steps, CPU hours at this build's speed
+#   make explain      why each stale target is stale
+#   make audit        audit every figure and the report of the preset back to params and code
+#   make audit-all    audit the whole store and event log
+#   make gc           remove artifacts no preset's plan references (make gc DRY_RUN=1: list)
+#   make first-stages the generate runs of the preset (PRESET=paper: what this machine can do)
+#
+# Every stage command of the DAG goes through $(LAUNCH) (e.g. LAUNCH="srun -n1" on a cluster)
+# and runs with --threads $(STAGE_THREADS); `make -jN` runs N stages at once.
 
-BUILD_DIR  ?= build
-BUILD_TYPE ?= Release
-JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
-PRESET     ?= quick
+BUILD_DIR     ?= build
+BUILD_TYPE    ?= Release
+JOBS          ?= $(shell nproc 2>/dev/null || echo 2)
+PRESET        ?= quick
+PARAMS        ?= params/$(PRESET).yaml
+RESULTS       ?= results
+FIGDIR        ?= figures/$(PRESET)
+LAUNCH        ?=
+STAGE_THREADS ?= 1
+DRY_RUN       ?=
+BIN           := $(BUILD_DIR)/bin
+DAG           := $(RESULTS)/$(PRESET)/dag.mk
+PLAN          := $(BIN)/plan --params $(PARAMS) --preset $(PRESET) --root $(RESULTS) --figures $(FIGDIR)
 
-.PHONY: all setup configure build test bench figures audit clean format
+.PHONY: all setup configure build quiet-build test bench figures report cost explain audit \
+        audit-all gc first-stages clean format FORCE
 
 all: build
+
+# The DAG goals read the rules plan writes; plan runs on every such make (it is cheap and
+# rewrites dag.mk and the manifests only when their text changes).
+DAG_GOALS := figures report cost explain audit gc first-stages
+ifneq ($(filter $(DAG_GOALS),$(MAKECMDGOALS)),)
+include $(DAG)
+endif
+
+$(DAG): FORCE
+	@$(MAKE) --no-print-directory quiet-build
+	@$(PLAN) --write
 
 setup:
 	@bash scripts/setup-debian.sh
@@ -28,18 +60,42 @@ configure: $(BUILD_DIR)/CMakeCache.txt
 build: setup configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The same, printing the compiler's output only when something fails.
+quiet-build: setup configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) > $(BUILD_DIR)/last-build.log 2>&1 || \
+	  { cat $(BUILD_DIR)/last-build.log; exit 1; }
+
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
 	$(BUILD_DIR)/bin/bench_engine --threads 2 --scaling --repeat 5
 
-figures: build
-	@echo "make figures: the figure DAG (issue 5) is not built yet; PRESET=$(PRESET) has nothing to run." >&2
-	@exit 1
+figures: $(DAG_FIGURES) $(DAG_REPORT)
+	@echo "figures of preset $(PRESET) in $(FIGDIR)/, report in $(DAG_REPORT)"
 
-audit: build
-	$(BUILD_DIR)/bin/audit --all --root results
+report: $(DAG_REPORT)
+	@echo "$(DAG_REPORT)"
+
+cost:
+	@$(PLAN) --cost
+
+explain:
+	@$(PLAN) --explain
+
+audit:
+	@rc=0; for f in $(DAG_FIGURES) $(DAG_REPORT); do \
+	  if [ -f "$$f" ]; then $(BIN)/audit "$$f" --root $(RESULTS) >/dev/null 2>&1 && echo "audit ok: $$f" || \
+	    { $(BIN)/audit "$$f" --root $(RESULTS); rc=1; }; \
+	  else echo "audit: $$f is not rendered (make figures)"; rc=1; fi; done; exit $$rc
+
+audit-all: build
+	$(BIN)/audit --all --root $(RESULTS)
+
+gc:
+	@$(PLAN) --gc $(if $(DRY_RUN),--dry-run) $(addprefix --keep-presets ,$(filter-out $(PARAMS),$(wildcard params/*.yaml)))
+
+first-stages: $(filter $(RESULTS)/store/generate/%,$(DAG_ARTIFACTS))
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

@@ -40,10 +40,12 @@ fit:
 figures:                    # a token of each figure, for the DAG tests
   fig1: {phi: 0.86, mu: [1.0e-2, 0.0], gamma0: [1.0e-6, 1.0e-4]}
   fig2: {phi: 0.86, gamma0: 1.0e-6, mu: [1.0e-2, 0.0]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-4]}
-  fig4: {mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-4], dphi: [1.0e-2]}
-  fig5: {mu: [1.0e-2]}
-  S1: {mu: 1.0e-2, gamma0: 1.0e-4, dphi: [1.0e-2], omega: [1.0e-2]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-4], phi: [0.84, 0.85, 0.86]}
+  fig4: {mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4], dphi: [2.0e-3, 4.0e-3]}
+  fig5: {mu: [1.0e-2], dphi: [2.0e-3, 4.0e-3], gamma0: [1.0e-6, 1.0e-5, 1.0e-4]}
+  S1: {mu: 1.0e-2, gamma0: 1.0e-4, dphi: [2.0e-3], omega: [1.0e-2, 3.0e-2]}
   S3: {mu: 1.0e-2, phi: 0.86, gamma0: [1.0e-4], frictionless_gamma0: 1.0e-4}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-4}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-4, phi: [0.84, 0.86]}
   S8: {mu: [1.0e-2]}
+report:
+  t_relax_min: [2.0]        # the protocol comparison of the report, at smoke size

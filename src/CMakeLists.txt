@@ -5,7 +5,8 @@
 #   analysis/     moduli from sigma(t), G_lin, the scaling and G0 fits, phi_c scan (SPEC §4)
 #   interchange/  states to and from other codes' formats (LAMMPS data files)
 #   params/       strict params files: the schema of every key, loading, --set overrides
-#   pipeline/     what the stage executables share: options, inputs, exit codes
+#   pipeline/     what the stage executables share: options, inputs, keys, manifests, exit codes
+#   dag/          a preset as make rules: the plan, its cost, staleness, garbage collection
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
@@ -13,3 +14,4 @@ add_subdirectory(analysis)
 add_subdirectory(interchange)
 add_subdirectory(params)
 add_subdirectory(pipeline)
+add_subdirectory(dag)

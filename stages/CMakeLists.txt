@@ -7,3 +7,7 @@ foreach(stage generate compress shear find_phic fit_scaling fit_g0_dz convert)
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange)
 endforeach()
+
+# The DAG of a preset (docs/dag.md).
+add_executable(plan plan.cpp)
+target_link_libraries(plan PRIVATE fj_dag)

@@ -85,12 +85,18 @@ const Schema& pipeline_schema() {
       {"figures.fig2.mu", Kind::kRealList, at_least(0), {}, "[1.0e-4, 1.0e-5, 1.0e-6, 0.0]", "Fig 2: friction values"},
       {"figures.fig3.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig 3: G vs phi at this mu"},
       {"figures.fig3.gamma0", Kind::kRealList, above(0), {}, "[1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 3: amplitudes"},
+      {"figures.fig3.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
+       "Fig 3: packing fractions (saved states of the compression)"},
       {"figures.fig4.mu", Kind::kRealList, above(0), {}, "[1.0e-3, 1.0e-2, 1.0e-1]", "Fig 4: friction values"},
       {"figures.fig4.gamma0", Kind::kRealList, above(0), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
       {"figures.fig4.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
        "Fig 4 (and S8): phi - phi_c values"},
       {"figures.fig5.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]",
        "Figs 5, S5, S6, S7: friction values"},
+      {"figures.fig5.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
+       "Figs 5, S6, S8: phi - phi_c of the states whose G_lin enters G_lin = G0 + A dphi^a"},
+      {"figures.fig5.gamma0", Kind::kRealList, above(0), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
+       "Figs 5, S6, S8: amplitudes sheared at each state to extrapolate G_lin (>= fit.gamma0_min)"},
       {"figures.S1.mu", Kind::kReal, above(0), {}, "1.0", "Figs S1, S2: friction"},
       {"figures.S1.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "Figs S1, S2: amplitude"},
       {"figures.S1.dphi", Kind::kRealList, open(0, 0.2), {}, "[0.03, 0.003, 0.0003]",
@@ -104,7 +110,13 @@ const Schema& pipeline_schema() {
        "Fig S3: amplitude of the dotted frictionless loop"},
       {"figures.S4.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig S4: G vs phi, two samples"},
       {"figures.S4.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "Fig S4: amplitude"},
+      {"figures.S4.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
+       "Fig S4: packing fractions"},
       {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
+      // The report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
+      {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
+       "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
+       "each, and the report sets their phi_c(mu) and Z0(mu) beside the preset's"},
   });
   return schema;
 }

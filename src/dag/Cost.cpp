@@ -1,0 +1,108 @@
+#include "dag/Cost.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "dag/Plan.h"
+#include "dem/Protocols.h"
+#include "dem/Simulation.h"
+#include "pipeline/StageKeys.h"
+
+namespace fj::dag {
+
+namespace {
+
+// Measured on this project's presets (README, "What a preset costs"): generate relaxes a random
+// placement at phi_I = 0.75 to T < 1e-8 in ~1-3e5 steps at N = 500; compress needs about
+// kCompressExtraSteps beyond t_relax_min per step near and above jamming.
+constexpr double kGenerateSteps = 3.0e5;
+constexpr double kCompressExtraSteps = 2.0e3;
+
+double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
+
+double steps_per_shear(const params::Params& p, double cycles) {
+  return cycles * 2.0 * std::numbers::pi / (p.real("shear.omega") * p.real("integrator.dt"));
+}
+
+}  // namespace
+
+double generate_steps(const params::Params& p) { return n_disks(p) * kGenerateSteps; }
+
+double compress_steps(const params::Params& p) {
+  const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
+                                  p.real("compress.delta_phi"));
+  return n_disks(p) * steps *
+         (p.real("relax.t_relax_min") / p.real("integrator.dt") + kCompressExtraSteps);
+}
+
+double shear_steps(const params::Params& p) {
+  return n_disks(p) * steps_per_shear(p, static_cast<double>(p.integer("shear.cycles")));
+}
+
+double find_phic_steps(const params::Params& p) {
+  const double grid =
+      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
+  return 2.0 * std::ceil(std::sqrt(grid)) * shear_steps(p);
+}
+
+std::vector<StageCost> cost_by_stage(const Plan& plan) {
+  std::vector<StageCost> out;
+  for (const char* stage : {"generate", "compress", "find_phic", "shear", "fit_scaling", "fit_g0_dz"})
+    out.push_back({stage});
+  for (const Job& j : plan.jobs)
+    for (StageCost& c : out)
+      if (c.stage == j.stage) {
+        ++c.runs;
+        c.particle_steps += j.particle_steps;
+        if (!std::filesystem::exists(plan.artifact(j))) {
+          ++c.stale;
+          c.stale_particle_steps += j.particle_steps;
+        }
+      }
+  return out;
+}
+
+double measure_throughput(std::size_t n) {
+  using namespace dem;
+  n = std::max<std::size_t>(64, std::min<std::size_t>(n, 4000)) & ~std::size_t{1};
+  ContactLaw law;
+  law.mu = 0.1;
+  Simulation sim(random_placement(n, 0.86, 1), law, ShearProtocol{1e-4, 1e-3}, {0.05, 0.3, 1});
+  sim.run(200, 0);  // first touch, the first list
+  const std::uint64_t steps = std::max<std::uint64_t>(200, 4000000 / n);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(steps, 100);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(n) * static_cast<double>(steps) / s;
+}
+
+std::string cost_report(const Plan& plan, double throughput, bool measured) {
+  std::ostringstream o;
+  char line[200];
+  o << "cost of preset " << plan.preset << " (" << plan.paths.params.string() << "):\n";
+  std::snprintf(line, sizeof line, "  %-12s %6s %6s %14s %14s\n", "stage", "runs", "stale",
+                "particle-steps", "stale p-steps");
+  o << line;
+  double total = 0.0, stale = 0.0;
+  for (const StageCost& c : cost_by_stage(plan)) {
+    std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e\n", c.stage.c_str(), c.runs,
+                  c.stale, c.particle_steps, c.stale_particle_steps);
+    o << line;
+    total += c.particle_steps;
+    stale += c.stale_particle_steps;
+  }
+  std::snprintf(line, sizeof line,
+                "  total %.3e particle-steps = %.3g CPU hours (%.3g still to run) at %.3g "
+                "particle-steps/s per process (%s)\n",
+                total, total / throughput / 3600.0, stale / throughput / 3600.0, throughput,
+                measured ? "measured now, one thread of this build" : "given");
+  o << line;
+  o << "  (shears exact; generate, compress and find_phic estimated: src/dag/Cost.h)\n";
+  return o.str();
+}
+
+}  // namespace fj::dag

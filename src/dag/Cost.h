@@ -1,0 +1,42 @@
+#pragma once
+// What a preset costs before it runs: particle-steps per job from the protocol's own numbers,
+// and CPU hours at the throughput of this build, measured on the spot (a short run of the
+// engine at the preset's N) or given.
+//
+// Exact for shears (cycles x 2 pi / (omega dt) steps). Estimates elsewhere, stated as such:
+// - generate: relaxing a random placement is a cooling gas; kGenerateSteps steps (SPEC §4 says
+//   ~1e6 at N = 1000; measured here: see Cost.cpp).
+// - compress: every Delta phi step relaxes for t_relax_min and then until T < T_th; the second
+//   part is taken as kCompressExtraSteps per step.
+// - find_phic: a coarse-then-fine scan shears ~2 sqrt(grid size) states.
+
+#include <string>
+#include <vector>
+
+#include "params/Params.h"
+
+namespace fj::dag {
+
+struct Plan;
+
+double generate_steps(const params::Params& p);
+double compress_steps(const params::Params& p);
+double shear_steps(const params::Params& p);
+double find_phic_steps(const params::Params& p);
+
+struct StageCost {
+  std::string stage;
+  std::size_t runs = 0, stale = 0;
+  double particle_steps = 0.0, stale_particle_steps = 0.0;
+};
+
+// Per stage, in pipeline order; `stale` counts jobs whose artifact is not in the store.
+std::vector<StageCost> cost_by_stage(const Plan& plan);
+
+// Particle-steps per second of one thread of this build on `n` disks near jamming (~0.2 s).
+double measure_throughput(std::size_t n);
+
+// The cost table as text, with CPU hours at `throughput` particle-steps/s per process.
+std::string cost_report(const Plan& plan, double throughput, bool measured);
+
+}  // namespace fj::dag

@@ -1,0 +1,343 @@
+#include "dag/Plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "dag/Cost.h"
+#include "pipeline/StageKeys.h"
+#include "store/CanonicalParams.h"
+#include "store/StorePaths.h"
+
+namespace fj::dag {
+
+namespace fs = std::filesystem;
+using params::ParamError;
+using params::Params;
+using params::real_text;
+
+namespace {
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Builds the jobs on demand, each key once, inputs before their users.
+class Builder {
+ public:
+  explicit Builder(const PlanPaths& paths)
+      : paths_(paths), p_(Params::load(paths.params, paths.sets)) {
+    plan_.paths = paths;
+    plan_.preset = p_.text("preset");
+    if (plan_.paths.figures.empty()) plan_.paths.figures = fs::path("figures") / plan_.preset;
+    require_plain_path(plan_.paths.params, "the params file");
+    require_plain_path(plan_.paths.root, "the results folder");
+    require_plain_path(plan_.paths.figures, "the figures folder");
+    require_plain_path(plan_.paths.scripts, "the scripts folder");
+    seeds_ = p_.integers("generate.seeds");
+    if (seeds_.empty()) throw ParamError(where("generate.seeds") + ": needs at least one seed");
+  }
+
+  Plan build();
+
+ private:
+  std::string where(const std::string& key) const { return p_.origin(key) + ": " + key; }
+
+  // The params with extra overrides, as the stage will load them.
+  const Params& with(const std::vector<std::string>& sets) {
+    if (sets.empty()) return p_;
+    std::string id;
+    for (const auto& s : sets) id += s + "\n";
+    auto it = variants_.find(id);
+    if (it == variants_.end()) {
+      std::vector<std::string> all = paths_.sets;
+      all.insert(all.end(), sets.begin(), sets.end());
+      it = variants_.emplace(id, Params::load(paths_.params, all)).first;
+    }
+    return it->second;
+  }
+
+  std::string add(Job job, const pipeline::RunKey& key) {
+    const std::string k = key.key();
+    job.key = k;
+    job.params_yaml = store::params_yaml(key.params);
+    if (plan_.job_of_key.count(k) == 0) {
+      plan_.job_of_key[k] = plan_.jobs.size();
+      plan_.jobs.push_back(std::move(job));
+    }
+    return k;
+  }
+
+  void require_mu(double mu, const std::string& key) {
+    const auto& mus = p_.reals("compress.mu");
+    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return m == mu; }))
+      throw ParamError(where(key) + ": mu = " + g(mu) +
+                       " is not compressed; add it to compress.mu (" + p_.origin("compress.mu") +
+                       ")");
+  }
+
+  void require_saved_phi(double phi, const std::string& key) {
+    const auto grid = pipeline::save_grid(p_.real("generate.phi_I"), p_);
+    if (std::none_of(grid.begin(), grid.end(), [&](double s) { return std::fabs(s - phi) <= 1e-9; }))
+      throw ParamError(where(key) + ": phi = " + g(phi) +
+                       " is not a saved state of the compression (the save grid: every "
+                       "compress.save_coarse from generate.phi_I, every compress.delta_phi in "
+                       "compress.save_fine, and compress.phi_max)");
+  }
+
+  std::size_t require_samples(std::size_t n, const std::string& key) {
+    if (seeds_.size() < n)
+      throw ParamError(where(key) + " needs " + std::to_string(n) +
+                       " samples; generate.seeds has " + std::to_string(seeds_.size()));
+    return n;
+  }
+
+  std::string generate(std::size_t sample) {
+    Job j{"generate", "", {"--seed", std::to_string(seeds_[sample])}, {}, {},
+          "generate seed=" + std::to_string(seeds_[sample]), generate_steps(p_), ""};
+    return add(j, pipeline::generate_key(p_, seeds_[sample]));
+  }
+
+  std::vector<std::string> relax_sets(std::optional<double> t_relax) {
+    if (!t_relax) return {};
+    return {"relax.t_relax_min=" + real_text(*t_relax)};
+  }
+
+  std::string compress(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
+    const std::string gen = generate(sample);
+    const auto sets = relax_sets(t_relax);
+    const Params& q = with(sets);
+    Job j{"compress", "", {"--in", gen, "--mu", real_text(mu)}, sets, {gen},
+          "compress mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              (t_relax ? " t_relax_min=" + g(*t_relax) : ""),
+          compress_steps(q), ""};
+    return add(j, pipeline::compress_key(q, mu, gen));
+  }
+
+  std::string find_phic(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
+    const std::string c = compress(mu, sample, t_relax);
+    const auto sets = relax_sets(t_relax);
+    const Params& q = with(sets);
+    Job j{"find_phic", "", {"--in", c}, sets, {c},
+          "find_phic mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              (t_relax ? " t_relax_min=" + g(*t_relax) : ""),
+          find_phic_steps(q), ""};
+    return add(j, pipeline::find_phic_key(q, c));
+  }
+
+  std::string shear_at_phi(double mu, std::size_t sample, double phi, double gamma0) {
+    const std::string c = compress(mu, sample);
+    Job j{"shear", "", {"--in", c, "--phi", real_text(phi), "--gamma0", real_text(gamma0)}, {}, {c},
+          "shear mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) + " phi=" + g(phi) +
+              " gamma0=" + g(gamma0),
+          shear_steps(p_), ""};
+    return add(j, pipeline::shear_key_at_phi(p_, c, phi, gamma0));
+  }
+
+  std::string shear_at_dphi(double mu, std::size_t sample, double dphi, double gamma0,
+                            std::optional<double> omega = {}) {
+    const std::string c = compress(mu, sample);
+    const std::string f = find_phic(mu, sample);
+    std::vector<std::string> sets;
+    if (omega) sets.push_back("shear.omega=" + real_text(*omega));
+    const Params& q = with(sets);
+    Job j{"shear", "",
+          {"--in", c, "--phic", f, "--dphi", real_text(dphi), "--gamma0", real_text(gamma0)}, sets,
+          {c, f},
+          "shear mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) + " phi_c+" + g(dphi) +
+              " gamma0=" + g(gamma0) + (omega ? " omega=" + g(*omega) : ""),
+          shear_steps(q), ""};
+    return add(j, pipeline::shear_key_at_dphi(q, c, f, dphi, gamma0));
+  }
+
+  Product& product(const std::string& name, bool figure = true) {
+    Product pr;
+    pr.name = name;
+    pr.manifest.product = name;
+    pr.manifest.preset = plan_.preset;
+    if (figure) {
+      pr.output = plan_.paths.figures / (name + ".png");
+      pr.script = plan_.paths.scripts / (name + ".gp");
+    } else {
+      pr.output = plan_.paths.root / plan_.preset / (name + ".md");
+    }
+    plan_.products.push_back(std::move(pr));
+    return plan_.products.back();
+  }
+
+  const PlanPaths& paths_;
+  Params p_;
+  Plan plan_;
+  std::map<std::string, Params> variants_;
+  std::vector<std::int64_t> seeds_;
+};
+
+Plan Builder::build() {
+  const std::size_t all = seeds_.size();
+  auto mus = [&](const std::string& key) {
+    const auto& v = p_.reals(key);
+    for (double mu : v) require_mu(mu, key);
+    return v;
+  };
+  auto phis = [&](const std::string& key) {
+    const auto& v = p_.reals(key);
+    for (double phi : v) require_saved_phi(phi, key);
+    return v;
+  };
+
+  {  // Fig 1: G vs gamma0 at one phi.
+    const double phi = p_.real("figures.fig1.phi");
+    require_saved_phi(phi, "figures.fig1.phi");
+    Product& f = product("fig1");
+    f.manifest.param("phi", phi);
+    for (double mu : mus("figures.fig1.mu"))
+      for (double g0 : p_.reals("figures.fig1.gamma0"))
+        f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+  }
+  {  // Fig 2: stress-strain loops at one gamma0.
+    const double phi = p_.real("figures.fig2.phi"), g0 = p_.real("figures.fig2.gamma0");
+    require_saved_phi(phi, "figures.fig2.phi");
+    Product& f = product("fig2");
+    f.manifest.param("phi", phi);
+    f.manifest.param("gamma0", g0);
+    for (double mu : mus("figures.fig2.mu")) f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+  }
+  {  // Fig 3: G vs phi at one mu.
+    const double mu = p_.real("figures.fig3.mu");
+    require_mu(mu, "figures.fig3.mu");
+    Product& f = product("fig3");
+    f.manifest.param("mu", mu);
+    for (double g0 : p_.reals("figures.fig3.gamma0"))
+      for (double phi : phis("figures.fig3.phi"))
+        f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+    f.manifest.add("phic", "find_phic", find_phic(mu, 0));
+  }
+  // Fig 4: the scaling fit over every sample.
+  std::vector<std::string> scaling_shears, scaling_phic;
+  for (double mu : mus("figures.fig4.mu"))
+    for (std::size_t s = 0; s < all; ++s) {
+      scaling_phic.push_back(find_phic(mu, s));
+      for (double dphi : p_.reals("figures.fig4.dphi"))
+        for (double g0 : p_.reals("figures.fig4.gamma0"))
+          scaling_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
+    }
+  {
+    Job j{"fit_scaling", "", {}, {}, {}, "fit_scaling", 0.0, ""};
+    for (const auto& k : scaling_shears) j.args.insert(j.args.end(), {"--in", k});
+    for (const auto& k : scaling_phic) j.args.insert(j.args.end(), {"--phic", k});
+    const auto key = pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic);
+    j.inputs = key.inputs;
+    const std::string fit = add(j, key);
+    product("fig4").manifest.add("scaling", "fit_scaling", fit);
+  }
+  // Figs 5, S6, S8: G_lin = G0 + A dphi^a per mu, then G0 vs Z0 - 3.
+  std::vector<double> g0_mus = mus("figures.fig5.mu");
+  for (double mu : mus("figures.S8.mu"))
+    if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end()) g0_mus.push_back(mu);
+  std::vector<std::string> g0_shears, g0_phic;
+  for (double mu : g0_mus)
+    for (std::size_t s = 0; s < all; ++s) {
+      g0_phic.push_back(find_phic(mu, s));
+      for (double dphi : p_.reals("figures.fig5.dphi"))
+        for (double g0 : p_.reals("figures.fig5.gamma0"))
+          g0_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
+    }
+  std::string g0_fit;
+  {
+    Job j{"fit_g0_dz", "", {}, {}, {}, "fit_g0_dz", 0.0, ""};
+    for (const auto& k : g0_shears) j.args.insert(j.args.end(), {"--in", k});
+    for (const auto& k : g0_phic) j.args.insert(j.args.end(), {"--phic", k});
+    const auto key = pipeline::fit_g0_dz_key(p_, g0_shears, g0_phic);
+    j.inputs = key.inputs;
+    g0_fit = add(j, key);
+  }
+  product("fig5").manifest.add("g0", "fit_g0_dz", g0_fit);
+  for (const char* name : {"S1", "S2"}) {  // G and G'' vs omega
+    const double mu = p_.real("figures.S1.mu"), g0 = p_.real("figures.S1.gamma0");
+    require_mu(mu, "figures.S1.mu");
+    Product& f = product(name);
+    f.manifest.param("mu", mu);
+    f.manifest.param("gamma0", g0);
+    for (double dphi : p_.reals("figures.S1.dphi"))
+      for (double omega : p_.reals("figures.S1.omega"))
+        f.manifest.add("shear", "shear", shear_at_dphi(mu, 0, dphi, g0, omega));
+    f.manifest.add("phic", "find_phic", find_phic(mu, 0));
+  }
+  {  // S3: loops at small mu, and one frictionless loop.
+    const double mu = p_.real("figures.S3.mu"), phi = p_.real("figures.S3.phi");
+    require_mu(mu, "figures.S3.mu");
+    require_mu(0.0, "figures.S3.frictionless_gamma0");
+    require_saved_phi(phi, "figures.S3.phi");
+    Product& f = product("S3");
+    f.manifest.param("mu", mu);
+    f.manifest.param("phi", phi);
+    for (double g0 : p_.reals("figures.S3.gamma0")) f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+    f.manifest.add("frictionless", "shear",
+                   shear_at_phi(0.0, 0, phi, p_.real("figures.S3.frictionless_gamma0")));
+  }
+  {  // S4: G vs phi for two samples.
+    const double mu = p_.real("figures.S4.mu"), g0 = p_.real("figures.S4.gamma0");
+    require_mu(mu, "figures.S4.mu");
+    Product& f = product("S4");
+    f.manifest.param("mu", mu);
+    f.manifest.param("gamma0", g0);
+    for (std::size_t s = 0; s < require_samples(2, "figures.S4"); ++s) {
+      for (double phi : phis("figures.S4.phi")) f.manifest.add("shear", "shear", shear_at_phi(mu, s, phi, g0));
+      f.manifest.add("phic", "find_phic", find_phic(mu, s));
+    }
+  }
+  for (const char* name : {"S5", "S7"}) {  // phi_c and Z0 vs mu
+    Product& f = product(name);
+    for (double mu : mus("figures.fig5.mu"))
+      for (std::size_t s = 0; s < all; ++s) f.manifest.add("phic", "find_phic", find_phic(mu, s));
+  }
+  product("S6").manifest.add("g0", "fit_g0_dz", g0_fit);
+  {
+    Product& f = product("S8");
+    for (double mu : p_.reals("figures.S8.mu")) f.manifest.param("mu", mu);
+    f.manifest.add("g0", "fit_g0_dz", g0_fit);
+  }
+  // The report: every figure's inputs, and the phi_c of other relaxation times.
+  pipeline::Manifest report;
+  for (const Product& f : plan_.products) {
+    for (const auto& [name, value] : f.manifest.params) report.param(f.name + "." + name, value);
+    for (const auto& in : f.manifest.inputs) report.add(f.name + "." + in.group, in.stage, in.key);
+  }
+  for (double t : p_.reals("report.t_relax_min"))
+    for (double mu : mus("figures.fig5.mu"))
+      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, t));
+  Product& r = product("report", false);
+  report.product = r.manifest.product;
+  report.preset = r.manifest.preset;
+  r.manifest = report;
+  return std::move(plan_);
+}
+
+}  // namespace
+
+void require_plain_path(const fs::path& path, const std::string& what) {
+  const std::string s = path.string();
+  bool ok = !s.empty();
+  for (char c : s)
+    ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                c == '_' || c == '.' || c == '/' || c == '-');
+  for (const auto& part : path)
+    if (part == "..") ok = false;
+  if (!ok)
+    throw ParamError(what + " '" + s +
+                     "' must be a plain path: only [A-Za-z0-9_./-] and no '..', because it is "
+                     "written into make rules");
+}
+
+fs::path Plan::artifact(const Job& j) const { return store::artifact_path(paths.root, j.stage, j.key); }
+fs::path Plan::manifest_file(const Product& p) const {
+  return paths.root / preset / "manifests" / (p.name + ".txt");
+}
+fs::path Plan::dag_file() const { return paths.root / preset / "dag.mk"; }
+
+Plan make_plan(const PlanPaths& paths) { return Builder(paths).build(); }
+
+}  // namespace fj::dag

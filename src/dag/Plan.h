@@ -1,0 +1,65 @@
+#pragma once
+// The plan of a preset: every artifact the figures and the report need (one Job per artifact,
+// named by its key, computed without running anything: pipeline/StageKeys.h) and every product
+// (a figure or the report, with the manifest of its inputs). `plan` turns it into make rules
+// (MakeRules.h), a cost (Cost.h), reasons for staleness (Staleness.h) and the list of keys that
+// garbage collection keeps (Collect.h). docs/dag.md explains the whole.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "params/Params.h"
+#include "pipeline/Manifest.h"
+
+namespace fj::dag {
+
+// Where things are, as the rules name them (relative to the project folder unless absolute).
+struct PlanPaths {
+  std::filesystem::path params;                // the preset file
+  std::filesystem::path root = "results";      // the store and the log
+  std::filesystem::path figures;               // rendered figures; default figures/<preset>
+  std::filesystem::path scripts = "figures";   // the gnuplot scripts
+  std::vector<std::string> sets;               // --set overrides of the preset (key=value)
+};
+
+struct Job {
+  std::string stage, key;
+  std::vector<std::string> args;    // the stage's own options (validated numbers, keys, names)
+  std::vector<std::string> sets;    // extra --set overrides (key=number)
+  std::vector<std::string> inputs;  // keys of the jobs it reads
+  std::string label;                // for people: "shear mu=0.01 seed=1 phi=0.87 gamma0=1e-06"
+  double particle_steps = 0.0;      // estimated work (Cost.h)
+  std::string params_yaml;          // the params in its key, for explanations
+};
+
+struct Product {
+  std::string name;                 // fig1 ... S8, report
+  std::filesystem::path output;     // the file make builds (the PNG, or report.md)
+  std::filesystem::path script;     // the gnuplot script; empty for the report
+  pipeline::Manifest manifest;
+};
+
+struct Plan {
+  std::string preset;
+  PlanPaths paths;
+  std::vector<Job> jobs;            // in dependency order (inputs first), each key once
+  std::vector<Product> products;
+  std::map<std::string, std::size_t> job_of_key;
+
+  const Job& job(const std::string& key) const { return jobs.at(job_of_key.at(key)); }
+  std::filesystem::path artifact(const Job& j) const;  // <root>/store/<stage>/<key>.h5
+  std::filesystem::path manifest_file(const Product& p) const;  // <root>/<preset>/manifests/
+  std::filesystem::path dag_file() const;                       // <root>/<preset>/dag.mk
+};
+
+// The plan of the params at paths.params (loaded strictly, with paths.sets). Throws
+// params::ParamError for values the plan cannot use (a figure's mu not in compress.mu, a phi not
+// on the save grid, a path outside the plain alphabet), naming the key.
+Plan make_plan(const PlanPaths& paths);
+
+// Paths written into dag.mk must be plain: [A-Za-z0-9_./-], no "..". Throws ParamError.
+void require_plain_path(const std::filesystem::path& path, const std::string& what);
+
+}  // namespace fj::dag

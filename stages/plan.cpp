@@ -1,0 +1,106 @@
+// plan: a preset as a make DAG (docs/dag.md). Computes the key of every artifact the preset's
+// figures and report need (without running anything), and
+//   --write    writes <root>/<preset>/dag.mk and one manifest per product (each rewritten only
+//              when its text changes, so make sees a change only where there is one);
+//   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed;
+//   --explain  says for each stale target why it is stale;
+//   --gc       removes store artifacts that no preset's plan references (--dry-run: lists them).
+//
+//   build/bin/plan --params params/quick.yaml --write --cost
+
+#include <cstdio>
+#include <set>
+
+#include "dag/Collect.h"
+#include "dag/Cost.h"
+#include "dag/MakeRules.h"
+#include "dag/Plan.h"
+#include "dag/Staleness.h"
+#include "pipeline/StageCli.h"
+#include "store/AtomicFile.h"
+
+using namespace fj;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"plan: the make DAG of a preset. Computes every artifact key the figures and the "
+               "report need and writes <root>/<preset>/dag.mk and the products' manifests "
+               "(--write), prints the cost (--cost), why targets are stale (--explain), or "
+               "collects unreferenced artifacts (--gc).", "plan"};
+  dag::PlanPaths paths;
+  std::string params, figures, scripts = "figures", root = "results";
+  std::vector<std::string> sets, gc_presets;
+  bool write = false, cost = false, explain = false, gc = false, dry_run = false;
+  double throughput = 0.0;
+  std::string preset;
+  app.add_option("--params", params, "the preset's params file")->required();
+  app.add_option("--preset", preset, "the preset name the params file must declare (make's PRESET)");
+  app.add_option("--set", sets, "override a key: key=value (repeatable)");
+  app.add_option("--root", root, "results folder (store, log, dag.mk)")->capture_default_str();
+  app.add_option("--figures", figures, "folder of the rendered figures (default figures/<preset>)");
+  app.add_option("--scripts", scripts, "folder of the gnuplot scripts")->capture_default_str();
+  app.add_flag("--write", write, "write dag.mk and the manifests");
+  app.add_flag("--cost", cost, "print runs, particle-steps and CPU hours per stage");
+  app.add_option("--throughput", throughput,
+                 "particle-steps/s per process for --cost (default: measured now)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--explain", explain, "say why each stale target is stale");
+  app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");
+  app.add_option("--keep-presets", gc_presets, "with --gc: other params files whose plans are kept");
+  app.add_flag("--dry-run", dry_run, "with --gc: list, remove nothing");
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    paths.params = params;
+    paths.sets = sets;
+    paths.root = root;
+    paths.figures = figures;
+    paths.scripts = scripts;
+    const dag::Plan plan = dag::make_plan(paths);
+    if (!preset.empty() && preset != plan.preset)
+      throw params::ParamError(params + ": preset is '" + plan.preset + "', but PRESET=" + preset +
+                               " (the DAG of " + preset + " would be written elsewhere)");
+
+    if (write) {
+      std::size_t changed = 0;
+      for (const dag::Product& p : plan.products) changed += p.manifest.write_if_changed(plan.manifest_file(p));
+      const std::string rules = dag::make_rules(plan);
+      const fs::path dag_file = plan.dag_file();
+      std::string old;
+      try {
+        old = store::read_file(dag_file);
+      } catch (const std::exception&) {
+      }
+      // Unchanged: left alone, so that make does not restart on a dag.mk it already read.
+      if (old != rules) store::write_file_atomically(dag_file, rules);
+      std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
+                   plan.preset.c_str(), plan.jobs.size(), plan.products.size(),
+                   dag_file.string().c_str(), old != rules ? " written" : " unchanged", changed);
+    }
+    if (cost) {
+      const bool measure = throughput <= 0.0;
+      if (measure) {
+        const params::Params p = params::Params::load(paths.params, paths.sets);
+        throughput = dag::measure_throughput(static_cast<std::size_t>(p.integer("generate.N")));
+      }
+      std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
+    }
+    if (explain) std::fputs(dag::explain_text(plan).c_str(), stdout);
+    if (gc) {
+      std::set<std::string> keep;
+      for (const auto& j : plan.jobs) keep.insert(j.key);
+      for (const auto& other : gc_presets) {
+        dag::PlanPaths q = paths;
+        q.params = other;
+        q.figures.clear();
+        for (const auto& j : dag::make_plan(q).jobs) keep.insert(j.key);
+      }
+      const dag::Garbage garbage = dag::find_garbage(paths.root, keep);
+      if (!dry_run) dag::collect(paths.root, garbage);
+      std::fputs(dag::garbage_text(garbage, dry_run).c_str(), stdout);
+    }
+    if (!write && !cost && !explain && !gc)
+      std::printf("%zu artifacts, %zu products (give --write, --cost, --explain or --gc)\n",
+                  plan.jobs.size(), plan.products.size());
+    return 0;
+  });
+}
