@@ -7,3 +7,7 @@ foreach(stage generate compress shear find_phic fit_scaling fit_g0_dz convert)
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange)
 endforeach()
+
+# Figures from manifests (docs/figures.md).
+add_executable(render render.cpp)
+target_link_libraries(render PRIVATE fj_figures)

@@ -96,3 +96,20 @@ target_compile_definitions(stage_tests PRIVATE
   FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
 add_dependencies(stage_tests audit generate compress shear find_phic fit_scaling fit_g0_dz)
 gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
+
+# render on smoke artifacts made by the stages (tests/figures).
+add_executable(figure_tests figures/test_render.cpp)
+target_link_libraries(figure_tests PRIVATE fj_figures GTest::gtest_main)
+target_compile_definitions(figure_tests PRIVATE
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+  FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures"
+  FJ_RENDER_EXE="$<TARGET_FILE:render>"
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
+  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
+  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
+  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
+  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
+add_dependencies(figure_tests render audit generate compress shear find_phic fit_scaling fit_g0_dz)
+gtest_discover_tests(figure_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,17 @@
+# Fig. S1: G against omega at one (mu, gamma0), one series per phi - phi_c (phi_c of each
+# shear's own sample), log-log.
+# Data: datadir/G.dat, one block per phi - phi_c (first line the title), columns:
+#   omega G G_loss dphi phi phi_c mu gamma0 key
+load scriptdir.'/style.gp'
+F = datadir.'/G.dat'
+stats F using 0 nooutput name "B"
+stats F using (lpos($1)):(lpos($2)) nooutput name "V"
+if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata }
+
+set logscale xy
+set format x logfmt
+set format y logfmt
+set xlabel "angular frequency ω τ"
+set ylabel "storage modulus G / k_n"
+set key bottom right
+plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with linespoints lt i+1 title columnheader(1)

@@ -1,0 +1,20 @@
+# Fig. S2: the loss modulus G'' against omega at one (mu, gamma0), one series per phi - phi_c,
+# log-log; the dashed line is G'' proportional to omega (Kelvin-Voigt), through the geometric
+# mean of G''/omega over all points.
+# Data: datadir/G.dat as Fig. S1: omega G G_loss dphi phi phi_c mu gamma0 key
+load scriptdir.'/style.gp'
+F = datadir.'/G.dat'
+stats F using 0 nooutput name "B"
+stats F using (lpos($1)):(lpos($3)) nooutput name "V"
+if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-4:1]; @nodata }
+stats F using (lpos($1) == lpos($1) ? lpos($3 / $1) : NaN) nooutput name "R"
+ref = exists("R_mean") ? 10**R_mean : NaN
+
+set logscale xy
+set format x logfmt
+set format y logfmt
+set xlabel "angular frequency ω τ"
+set ylabel "loss modulus G'' / k_n"
+set key top left
+plot for [i=0:B_blocks-1] F index i using 1:(pos($3)) with linespoints lt i+1 title columnheader(1), \
+     ref * x with lines dt 2 lw 1.5 lc rgb 'black' title "G'' ∝ ω"

@@ -1,0 +1,27 @@
+# Fig. S4: G against phi at one (mu, gamma0) for two samples (initial configurations), log y;
+# each sample's phi_c is a dashed vertical line in its colour.
+# Data: datadir/G.dat, one block per sample in the manifest's order (first line the title),
+#   columns: phi G G_loss sample mu gamma0 key
+# datadir/phic.dat, one row per sample: sample phi_c Z0 key (NaN when not given)
+load scriptdir.'/style.gp'
+F = datadir.'/G.dat'
+stats F using 0 nooutput name "B"
+stats F using 1:(lpos($2)) nooutput name "V"
+if (!exists("V_records")) { set xrange [0.8:0.9]; set yrange [1e-4:1]; @nodata }
+array PC[B_blocks]
+do for [k = 1:B_blocks] { PC[k] = NaN }
+stats datadir.'/phic.dat' using (k = int($1), (k >= 1 && k <= B_blocks ? PC[k] = $2 : 0), 0) \
+  nooutput name "P"
+do for [k = 1:B_blocks] {
+  if (finite(PC[k])) {
+    set arrow k from PC[k], graph 0 to PC[k], graph 1 nohead dt 2 lw 1.5 lt k back
+  }
+}
+
+set logscale y
+set format y logfmt
+set xlabel "packing fraction φ"
+set ylabel "storage modulus G / k_n"
+set key bottom right
+plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with linespoints lt i+1 title columnheader(1), \
+     NaN with lines dt 2 lw 1.5 lc rgb 'black' title "phi_c of each sample"

@@ -1,0 +1,44 @@
+# Shared styling of every figure, loaded first by each figures/<product>.gp.
+# render passes: scriptdir (this folder), datadir (the figure's tables), outfile, terminal
+# ('pdf' or 'png'). Sizes are for one journal column.
+if (terminal eq 'pdf') {
+  set terminal pdfcairo enhanced color size 4in,3in font "Helvetica,9" linewidth 1.2
+} else {
+  set terminal pngcairo enhanced color size 800,600 font "Helvetica,16" linewidth 2
+}
+set output outfile
+set encoding utf8
+
+# Okabe-Ito colours (readable for colour-blind readers and in grey), one symbol per series.
+set linetype 1 lc rgb '#0072B2' pt 7 ps 1.3 lw 1.5
+set linetype 2 lc rgb '#D55E00' pt 5 ps 1.3 lw 1.5
+set linetype 3 lc rgb '#009E73' pt 9 ps 1.5 lw 1.5
+set linetype 4 lc rgb '#CC79A7' pt 13 ps 1.5 lw 1.5
+set linetype 5 lc rgb '#E69F00' pt 11 ps 1.5 lw 1.5
+set linetype 6 lc rgb '#56B4E9' pt 15 ps 1.5 lw 1.5
+set linetype 7 lc rgb '#000000' pt 7 ps 1.3 lw 1.5
+set linetype 8 lc rgb '#999999' pt 5 ps 1.3 lw 1.5
+set linetype cycle 8
+# open symbol of linetype k's filled one: pt + 1 for 5..15 (gnuplot's cairo symbols)
+open(k) = (k - 1) % 8 + 1 == 1 || (k - 1) % 8 + 1 == 7 ? 6 : \
+          (k - 1) % 8 + 1 == 2 || (k - 1) % 8 + 1 == 8 ? 4 : \
+          (k - 1) % 8 + 1 == 3 ? 8 : (k - 1) % 8 + 1 == 4 ? 12 : (k - 1) % 8 + 1 == 5 ? 10 : 14
+
+set border lw 1
+set tics front
+set mxtics default
+set key samplen 2 spacing 1.1
+set key noenhanced   # series titles are plain text ("mu = 1e-2")
+set bars small
+logfmt = "10^{%L}"   # tick labels of a log axis
+set format x "%h"
+set format y "%h"
+set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05
+
+# Values a log axis can show (NaN otherwise), and a finite test (NaN != NaN).
+pos(v) = (v > 0 ? v : NaN)
+lpos(v) = (v > 0 ? log10(v) : NaN)
+finite(v) = (v == v && abs(v) < 1e300)
+
+# When a figure has nothing to show (a small preset), keep the axes and say so.
+nodata = 'set label 99 "no data to plot" at graph 0.5, graph 0.5 center front'

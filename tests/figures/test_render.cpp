@@ -1,0 +1,430 @@
+// The render stage on real smoke artifacts, through the executables: the stages run by hand
+// into a temporary results folder once for the suite (two samples at mu = 0.01, one at 0.1 and
+// 0, shears at fixed phi and at phi_c + dphi, both fits), then manifests written by hand.
+// Checks what render promises: the figure files, the data table's rows, the `rendered` events
+// and the audit; exit 2 for bad manifests and exit 1 for a failing gnuplot, with no figure
+// left; and that every one of the 13 scripts runs on these (tiny, noisy) data.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "common/TempDir.h"
+#include "pipeline/Manifest.h"
+#include "store/Artifact.h"
+#include "store/FitResult.h"
+#include "store/StorePaths.h"
+#include "store/Table.h"
+
+namespace fj::figures::test {
+namespace {
+
+namespace fs = std::filesystem;
+using fj::test_support::quote;
+using fj::test_support::TempDir;
+
+struct RunResult {
+  int rc = -1;
+  std::string out, err;
+  std::string path() const { return out.substr(0, out.find('\n')); }
+};
+
+RunResult run(const std::string& exe, const std::vector<std::string>& args, const fs::path& scratch) {
+  const fs::path err_file = scratch / "stderr.txt";
+  std::string cmd = quote(exe);
+  for (const auto& a : args) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
+  cmd += " 2>";
+  cmd += quote(err_file.string());
+  RunResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+std::string key_of(const std::string& artifact_path) { return fs::path(artifact_path).stem().string(); }
+
+std::string read_bytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+// The smoke artifacts every test renders from, made once.
+struct Smoke {
+  TempDir dir;
+  fs::path root;
+  std::string error;  // set when building them failed
+  std::map<std::string, std::string> compress, phic;  // "mu/seed" -> key
+  std::map<std::string, double> phi_c;                // "mu/seed" -> phi_c
+  std::vector<std::string> fixed_phi;    // mu 0.01 and 0, seed 1, phi 0.86, gamma0 1e-6 and 1e-4
+  std::vector<std::string> fig3_shears;  // mu 0.01, seed 1, phi 0.85 and 0.86, gamma0 1e-4
+  std::vector<std::string> s4_shears;    // mu 0.01, seeds 1 and 2, phi 0.85 and 0.86, 1e-4
+  std::vector<std::string> ladder;       // mu 0.01 and 0.1, seed 1, phi_c + dphi, 4 gamma0
+  std::vector<std::string> omega_shears; // mu 0.01, seed 1, phi_c + 0.004, gamma0 1e-4, 2 omega
+  std::string scaling, g0;
+  std::map<std::string, std::string> phi_text;  // shear key -> its phi, for the checks
+
+  RunResult stage(const char* exe, std::vector<std::string> args) {
+    args.insert(args.begin(), {"--params", FJ_SMOKE_PARAMS, "--root", root.string(), "--threads", "1"});
+    return run(exe, args, dir.path());
+  }
+  bool ok(const RunResult& r, const std::string& what) {
+    if (r.rc == 0) return true;
+    error = what + " exited " + std::to_string(r.rc) + ": " + r.err;
+    return false;
+  }
+  std::string shear(const std::string& comp, const std::string& phi, const std::string& gamma0,
+                    std::vector<std::string> extra = {}) {
+    std::vector<std::string> a = {"--in", comp, "--phi", phi, "--gamma0", gamma0};
+    a.insert(a.end(), extra.begin(), extra.end());
+    const RunResult r = stage(FJ_SHEAR_EXE, a);
+    if (!ok(r, "shear " + phi + " " + gamma0)) return "";
+    return key_of(r.path());
+  }
+
+  Smoke() {
+    root = dir.root();
+    for (const char* seed : {"1", "2"}) {
+      const RunResult gen = stage(FJ_GENERATE_EXE, {"--seed", seed});
+      if (!ok(gen, "generate")) return;
+      for (const char* mu : {"0.01", "0.1", "0"}) {
+        if (std::string(seed) == "2" && std::string(mu) != "0.01") continue;
+        const std::string id = std::string(mu) + "/" + seed;
+        const RunResult comp = stage(FJ_COMPRESS_EXE, {"--in", gen.path(), "--mu", mu});
+        if (!ok(comp, "compress " + id)) return;
+        compress[id] = key_of(comp.path());
+        if (std::string(mu) == "0") continue;  // its find_phic is not needed
+        const RunResult fp = stage(FJ_FIND_PHIC_EXE, {"--in", comp.path()});
+        if (!ok(fp, "find_phic " + id)) return;
+        phic[id] = key_of(fp.path());
+        phi_c[id] = store::get_fit(store::read_artifact(fp.path()).content, "fit/scalars")
+                        .at("phi_c")
+                        .value;
+      }
+    }
+    for (const char* mu : {"0.01/1", "0/1"})
+      for (const char* g : {"1e-6", "1e-4"}) fixed_phi.push_back(shear(compress[mu], "0.86", g));
+    for (const char* phi : {"0.85", "0.86"}) {
+      fig3_shears.push_back(shear(compress["0.01/1"], phi, "1e-4"));
+      s4_shears.push_back(fig3_shears.back());
+      s4_shears.push_back(shear(compress["0.01/2"], phi, "1e-4"));
+    }
+    // The phi_c + dphi ladder of the fits, as tests/stages/test_smoke_chain.cpp.
+    for (const char* mu : {"0.01/1", "0.1/1"}) {
+      for (double dphi : {0.002, 0.004, 0.008, 0.016})
+        for (const char* g : {"1e-7", "2e-7", "5e-7", "1e-4"})
+          ladder.push_back(shear(compress[mu], num(phi_c[mu] + dphi), g));
+    }
+    for (const char* omega : {"1e-2", "2e-2"})
+      omega_shears.push_back(shear(compress["0.01/1"], num(phi_c["0.01/1"] + 0.004), "1e-4",
+                                   {"--set", std::string("shear.omega=") + omega}));
+    if (!error.empty()) return;
+    std::vector<std::string> fit_args = {"--in"};
+    fit_args.insert(fit_args.end(), ladder.begin(), ladder.end());
+    fit_args.push_back("--phic");
+    fit_args.push_back(phic["0.01/1"]);
+    fit_args.push_back(phic["0.1/1"]);
+    const RunResult fs_run = stage(FJ_FIT_SCALING_EXE, fit_args);
+    if (!ok(fs_run, "fit_scaling")) return;
+    scaling = key_of(fs_run.path());
+    const RunResult g0_run = stage(FJ_FIT_G0_DZ_EXE, fit_args);
+    if (!ok(g0_run, "fit_g0_dz")) return;
+    g0 = key_of(g0_run.path());
+  }
+};
+
+class Render : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { smoke_ = new Smoke(); }
+  static void TearDownTestSuite() {
+    delete smoke_;
+    smoke_ = nullptr;
+  }
+  void SetUp() override { ASSERT_TRUE(smoke_->error.empty()) << smoke_->error; }
+
+  Smoke& s() { return *smoke_; }
+  fs::path out_dir() { return s().dir / ("figures-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())); }
+
+  fs::path write_manifest(const pipeline::Manifest& m) {
+    const fs::path f = s().dir / ("manifest-" + m.product + ".txt");
+    fs::remove(f);
+    m.write_if_changed(f);
+    return f;
+  }
+  RunResult render(const fs::path& manifest, const std::string& product,
+                   const fs::path& script = {}) {
+    const fs::path sc = script.empty() ? fs::path(FJ_FIGURES_DIR) / (product + ".gp") : script;
+    return run(FJ_RENDER_EXE,
+               {"--manifest", manifest.string(), "--script", sc.string(), "--out-dir",
+                out_dir().string(), "--root", s().root.string()},
+               s().dir.path());
+  }
+  pipeline::Manifest fig1_manifest() {
+    pipeline::Manifest m;
+    m.product = "fig1";
+    m.preset = "smoke";
+    m.param("phi", 0.86);
+    for (const auto& k : s().fixed_phi) m.add("shear", "shear", k);
+    return m;
+  }
+  // No finished-looking figure and no temporary left in the out dir.
+  void expect_no_figure(const std::string& product) {
+    EXPECT_FALSE(fs::exists(out_dir() / (product + ".png")));
+    EXPECT_FALSE(fs::exists(out_dir() / (product + ".pdf")));
+    if (!fs::exists(out_dir())) return;
+    for (const auto& e : fs::directory_iterator(out_dir()))
+      EXPECT_TRUE(e.is_directory()) << "left behind: " << e.path();
+  }
+  std::vector<nlohmann::json> rendered_events() {
+    std::vector<nlohmann::json> ev;
+    std::ifstream in(store::log_path(s().root));
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("type", "") == "rendered") ev.push_back(j);
+    }
+    return ev;
+  }
+
+  static Smoke* smoke_;
+};
+
+Smoke* Render::smoke_ = nullptr;
+
+TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
+  const pipeline::Manifest m = fig1_manifest();
+  const std::size_t events_before = rendered_events().size();
+  const RunResult r = render(write_manifest(m), "fig1");
+  ASSERT_EQ(r.rc, 0) << r.err;
+
+  const fs::path png = out_dir() / "fig1.png", pdf = out_dir() / "fig1.pdf";
+  const std::string png_bytes = read_bytes(png), pdf_bytes = read_bytes(pdf);
+  ASSERT_GT(png_bytes.size(), 1000u);
+  EXPECT_EQ(png_bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  ASSERT_GT(pdf_bytes.size(), 1000u);
+  EXPECT_EQ(pdf_bytes.substr(0, 5), "%PDF-");
+  EXPECT_NE(r.out.find(png.string()), std::string::npos) << r.out;
+
+  // One row per input shear, with exactly the G of its artifact (the key is the last column).
+  std::ifstream table(out_dir() / "data" / "fig1" / "G.dat");
+  std::string line;
+  ASSERT_TRUE(std::getline(table, line));
+  EXPECT_EQ(line, "# gamma0 G G_loss mu phi key");
+  std::map<std::string, double> g_of;
+  std::size_t titles = 0;
+  while (std::getline(table, line)) {
+    if (line.empty()) continue;
+    if (line.front() == '"') {
+      ++titles;
+      continue;
+    }
+    std::istringstream row(line);
+    double gamma0, g, g_loss, mu, phi;
+    std::string key;
+    ASSERT_TRUE(row >> gamma0 >> g >> g_loss >> mu >> phi >> key) << line;
+    EXPECT_TRUE(g_of.emplace(key, g).second) << "two rows for " << key;
+  }
+  EXPECT_EQ(titles, 2u);  // mu = 0.01 and mu = 0
+  ASSERT_EQ(g_of.size(), s().fixed_phi.size());
+  for (const auto& k : s().fixed_phi) {
+    const auto f = store::find_artifact(s().root, k);
+    ASSERT_TRUE(f);
+    const double g = store::get_fit(store::read_artifact(*f).content, "results/moduli").at("G").value;
+    ASSERT_TRUE(g_of.count(k)) << k;
+    EXPECT_EQ(g_of[k], g) << k;  // bit for bit: %.17g round-trips
+  }
+
+  // Two `rendered` events, one per file, each with the manifest's keys.
+  const auto ev = rendered_events();
+  ASSERT_EQ(ev.size(), events_before + 2);
+  std::vector<std::string> figures;
+  for (std::size_t e = events_before; e < ev.size(); ++e) {
+    figures.push_back(ev[e]["figure"].get<std::string>());
+    EXPECT_EQ(ev[e]["input_keys"].get<std::vector<std::string>>(), m.all_keys());
+  }
+  std::sort(figures.begin(), figures.end());
+  EXPECT_NE(figures[0].find("fig1.pdf"), std::string::npos);
+  EXPECT_NE(figures[1].find("fig1.png"), std::string::npos);
+
+  const RunResult audit = run(FJ_AUDIT_EXE, {png.string(), "--root", s().root.string()}, s().dir.path());
+  EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
+  EXPECT_NE(audit.out.find(s().fixed_phi.front()), std::string::npos) << audit.out;
+}
+
+TEST_F(Render, MissingKeyExitsTwoAndWritesNoFigure) {
+  pipeline::Manifest m = fig1_manifest();
+  m.add("shear", "shear", std::string(64, 'a'));
+  const RunResult r = render(write_manifest(m), "fig1");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find(std::string(64, 'a')), std::string::npos) << r.err;
+  expect_no_figure("fig1");
+}
+
+TEST_F(Render, WrongStageInAGroupExitsTwoNamingManifestGroupAndKey) {
+  // A find_phic artifact listed (truthfully) in fig1's shear group.
+  pipeline::Manifest m = fig1_manifest();
+  const std::string bad = s().phic.at("0.01/1");
+  m.add("shear", "find_phic", bad);
+  const fs::path file = write_manifest(m);
+  const RunResult r = render(file, "fig1");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'shear'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(bad), std::string::npos) << r.err;
+  expect_no_figure("fig1");
+
+  // A compress artifact listed as a shear: the artifact's own stage is checked too.
+  pipeline::Manifest lying = fig1_manifest();
+  lying.add("shear", "shear", s().compress.at("0.01/1"));
+  const RunResult r2 = render(write_manifest(lying), "fig1");
+  EXPECT_EQ(r2.rc, 2) << r2.err;
+  EXPECT_NE(r2.err.find("compress"), std::string::npos) << r2.err;
+  expect_no_figure("fig1");
+}
+
+TEST_F(Render, UnknownProductAndUnreadableManifestExitTwo) {
+  pipeline::Manifest m = fig1_manifest();
+  m.product = "fig9";
+  const RunResult r = render(write_manifest(m), "fig1");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("fig9"), std::string::npos) << r.err;
+  const fs::path junk = s().dir / "junk.txt";
+  std::ofstream(junk) << "not a manifest\n";
+  EXPECT_EQ(render(junk, "fig1").rc, 2);
+  EXPECT_EQ(render(s().dir / "absent.txt", "fig1").rc, 2);
+  expect_no_figure("fig1");
+}
+
+TEST_F(Render, FailingGnuplotExitsOneAndLeavesNoFigure) {
+  const fs::path manifest = write_manifest(fig1_manifest());
+  const fs::path syntax = s().dir / "syntax_error.gp";
+  std::ofstream(syntax) << "load scriptdir.'/style.gp'\nplot [ this is not gnuplot\n";
+  // style.gp is found through scriptdir, the script's folder: copy it next to the script.
+  fs::copy_file(fs::path(FJ_FIGURES_DIR) / "style.gp", s().dir / "style.gp",
+                fs::copy_options::overwrite_existing);
+  const RunResult r = render(manifest, "fig1", syntax);
+  EXPECT_EQ(r.rc, 1) << r.err;
+  EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("syntax_error.gp"), std::string::npos) << r.err;
+  expect_no_figure("fig1");
+
+  // gnuplot killed halfway (it has begun the output file): still no figure.
+  const fs::path killed = s().dir / "killed.gp";
+  std::ofstream(killed) << "load scriptdir.'/style.gp'\nplot x\nsystem('kill -9 $PPID')\n";
+  const RunResult k = render(manifest, "fig1", killed);
+  EXPECT_EQ(k.rc, 1) << k.err;
+  EXPECT_NE(k.err.find("signal 9"), std::string::npos) << k.err;
+  expect_no_figure("fig1");
+}
+
+TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
+  auto& S = s();
+  std::map<std::string, pipeline::Manifest> ms;
+  auto make = [&](const std::string& product) -> pipeline::Manifest& {
+    pipeline::Manifest& m = ms[product];
+    m.product = product;
+    m.preset = "smoke";
+    return m;
+  };
+  {
+    auto& m = make("fig1");
+    m = fig1_manifest();
+  }
+  {
+    auto& m = make("fig2");
+    m.param("phi", 0.86);
+    m.param("gamma0", 1e-6);
+    m.add("shear", "shear", S.fixed_phi[0]);  // mu = 0.01, gamma0 = 1e-6
+    m.add("shear", "shear", S.fixed_phi[2]);  // mu = 0
+  }
+  {
+    auto& m = make("fig3");
+    m.param("mu", 0.01);
+    for (const auto& k : S.fig3_shears) m.add("shear", "shear", k);
+    m.add("shear", "shear", S.fixed_phi[0]);
+    m.add("phic", "find_phic", S.phic["0.01/1"]);
+  }
+  make("fig4").add("scaling", "fit_scaling", S.scaling);
+  make("fig5").add("g0", "fit_g0_dz", S.g0);
+  for (const char* p : {"S1", "S2"}) {
+    auto& m = make(p);
+    m.param("mu", 0.01);
+    m.param("gamma0", 1e-4);
+    for (const auto& k : S.omega_shears) m.add("shear", "shear", k);
+    for (std::size_t k = 3; k < 16; k += 4) m.add("shear", "shear", S.ladder[k]);  // 1e-4 rows
+    m.add("phic", "find_phic", S.phic["0.01/1"]);
+  }
+  {
+    auto& m = make("S3");
+    m.param("mu", 0.01);
+    m.param("phi", 0.86);
+    m.add("shear", "shear", S.fixed_phi[0]);
+    m.add("shear", "shear", S.fixed_phi[1]);
+    m.add("frictionless", "shear", S.fixed_phi[3]);
+  }
+  {
+    auto& m = make("S4");
+    m.param("mu", 0.01);
+    m.param("gamma0", 1e-4);
+    for (const auto& k : S.s4_shears) m.add("shear", "shear", k);
+    m.add("phic", "find_phic", S.phic["0.01/1"]);
+    m.add("phic", "find_phic", S.phic["0.01/2"]);
+  }
+  for (const char* p : {"S5", "S7"}) {
+    auto& m = make(p);
+    for (const auto& [id, k] : S.phic) m.add("phic", "find_phic", k);
+  }
+  make("S6").add("g0", "fit_g0_dz", S.g0);
+  {
+    auto& m = make("S8");
+    m.param("mu", 0.01);
+    m.param("mu", 0.1);
+    m.add("g0", "fit_g0_dz", S.g0);
+  }
+  ASSERT_EQ(ms.size(), 13u);
+  for (const auto& [product, m] : ms) {
+    const RunResult r = render(write_manifest(m), product);
+    EXPECT_EQ(r.rc, 0) << product << ": " << r.err;
+    for (const char* ext : {".png", ".pdf"}) {
+      const fs::path f = out_dir() / (product + ext);
+      EXPECT_TRUE(fs::is_regular_file(f) && fs::file_size(f) > 1000) << f;
+    }
+    // Keep the gallery of the test for a person to look at, when asked.
+    if (const char* keep = std::getenv("FJ_KEEP_FIGURES"); keep != nullptr && *keep != '\0') {
+      fs::create_directories(keep);
+      for (const char* ext : {".png", ".pdf"})
+        fs::copy_file(out_dir() / (product + ext), fs::path(keep) / (product + ext),
+                      fs::copy_options::overwrite_existing);
+    }
+  }
+  // S1's table: phi - phi_c from the sample's own phi_c, one series per offset.
+  std::ifstream t(out_dir() / "data" / "S1" / "G.dat");
+  std::string text((std::istreambuf_iterator<char>(t)), {});
+  EXPECT_NE(text.find("\"phi - phi_c = 4e-3\""), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace fj::figures::test
