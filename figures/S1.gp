@@ -3,14 +3,12 @@
 # Data: datadir/G.dat, one block per phi - phi_c (first line the title), columns:
 #   omega G G_loss dphi phi phi_c mu gamma0 key
 load scriptdir.'/style.gp'
+@logxy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):(lpos($2)) nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata }
 
-set logscale xy
-set format x logfmt
-set format y logfmt
 set xlabel "angular frequency ω τ"
 set ylabel "storage modulus G / k_n"
 set key bottom right

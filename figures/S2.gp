@@ -3,6 +3,7 @@
 # mean of G''/omega over all points.
 # Data: datadir/G.dat as Fig. S1: omega G G_loss dphi phi phi_c mu gamma0 key
 load scriptdir.'/style.gp'
+@logxy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):(lpos($3)) nooutput name "V"
@@ -10,9 +11,6 @@ if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-4:1]; @nodata
 stats F using (lpos($1) == lpos($1) ? lpos($3 / $1) : NaN) nooutput name "R"
 ref = exists("R_mean") ? 10**R_mean : NaN
 
-set logscale xy
-set format x logfmt
-set format y logfmt
 set xlabel "angular frequency ω τ"
 set ylabel "loss modulus G'' / k_n"
 set key top left

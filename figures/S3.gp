@@ -10,11 +10,16 @@ FL = datadir.'/frictionless.dat'
 stats F using 0 nooutput name "B"
 stats FL using 0 nooutput name "BF"
 stats F using 1:2 nooutput name "V"
-if (!exists("V_records")) { set xrange [0:6e-6]; set yrange [-1e-6:1e-6]; @nodata }
+if (!exists("V_records")) { set xrange [0:6]; set yrange [-1:1]; @nodata }
 
-set xlabel "strain γ"
-set ylabel "σ(γ) − σ(0)  [k_n]"
+# Both axes in units of a power of ten of their largest value.
+ex = exists("V_records") ? exp10(abs(V_max_x) > abs(V_min_x) ? abs(V_max_x) : abs(V_min_x)) : 0
+ey = exists("V_records") ? exp10(abs(V_max_y) > abs(V_min_y) ? abs(V_max_y) : abs(V_min_y)) : 0
+set format x "%g"
+set format y "%g"
+set xlabel sprintf("strain γ / 10^{%d}", ex)
+set ylabel sprintf("(σ(γ) − σ(0)) / (10^{%d} k_n)", ey)
 set key top left
-plot for [i=0:B_blocks-1] F index i using 1:2 with lines lw 2 lt i+1 title columnheader(1), \
-     for [i=0:BF_blocks-1] FL index i using 1:2 with lines dt 3 lw 2.5 lc rgb 'black' \
+plot for [i=0:B_blocks-1] F index i using ($1 / 10.0**ex):($2 / 10.0**ey) with lines lw 2 lt i+1 title columnheader(1), \
+     for [i=0:BF_blocks-1] FL index i using ($1 / 10.0**ex):($2 / 10.0**ey) with lines dt 3 lw 2.5 lc rgb 'black' \
        title columnheader(1)

@@ -4,11 +4,19 @@
 #   columns: phi G G_loss sample mu gamma0 key
 # datadir/phic.dat, one row per sample: sample phi_c Z0 key (NaN when not given)
 load scriptdir.'/style.gp'
+@logy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using 1:(lpos($2)) nooutput name "V"
 if (!exists("V_records")) { set xrange [0.8:0.9]; set yrange [1e-4:1]; @nodata }
 array PC[B_blocks]
+stats datadir.'/phic.dat' using 2 nooutput name "PS"
+# a phi_c may lie left of every state shown: widen the x range to hold it.
+if (exists("V_records") && exists("PS_min")) {
+  lo = V_min_x < PS_min ? V_min_x : PS_min
+  hi = V_max_x > PS_max ? V_max_x : PS_max
+  set xrange [lo - 0.05 * (hi - lo) : hi + 0.05 * (hi - lo)]
+}
 do for [k = 1:B_blocks] { PC[k] = NaN }
 stats datadir.'/phic.dat' using (k = int($1), (k >= 1 && k <= B_blocks ? PC[k] = $2 : 0), 0) \
   nooutput name "P"
@@ -18,8 +26,6 @@ do for [k = 1:B_blocks] {
   }
 }
 
-set logscale y
-set format y logfmt
 set xlabel "packing fraction φ"
 set ylabel "storage modulus G / k_n"
 set key bottom right

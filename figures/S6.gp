@@ -7,7 +7,11 @@ load scriptdir.'/style.gp'
 F = datadir.'/G0.dat'
 stats F using 1:2 nooutput name "V"
 if (!exists("V_records")) { set xrange [0:1]; set yrange [0:0.1]; @nodata } \
-else { set xrange [(V_min_x < 0 ? V_min_x * 1.1 : 0):*]; set yrange [(V_min_y < 0 ? V_min_y * 1.1 : 0):*] }
+else {
+  # the origin belongs in the figure: the line goes through it
+  set xrange [(V_min_x < 0 ? 1.1 * V_min_x : 0) : (V_max_x > 0 ? 1.1 * V_max_x : 0.1)]
+  set yrange [(V_min_y < 0 ? 1.1 * V_min_y : 0) : (V_max_y > 0 ? 1.1 * V_max_y : 0.1)]
+}
 s = se = NaN
 stats datadir.'/line.dat' using (s = $1, se = $2, 0) nooutput name "L"
 
@@ -18,4 +22,4 @@ set title (finite(s) ? sprintf("G_0 = s (Z_0 − Z_{iso}),  s = %.3g ± %.1g", s
            "line through the origin not resolved") font ",14"
 plot F using 1:($5 == 1 ? $2 : NaN):3 with yerrorbars lt 1 title "in the line", \
      '' using 1:($5 == 1 ? NaN : $2):3 with yerrorbars lt 2 pt 4 title "not in the line", \
-     (finite(s) ? s * x : NaN) with lines lw 2 lc rgb 'black' title "G_0 ∝ Z_0 - Z_iso"
+     (finite(s) ? s * x : NaN) with lines lw 2 lc rgb 'black' title "G_0 ∝ Z_0 − Z_{iso}" enhanced

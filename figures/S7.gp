@@ -4,14 +4,13 @@
 # Data: datadir/Z0.dat, one row per mu: mu mean min max std_error samples
 # datadir/samples.dat, one row per find_phic artifact: mu Z0 key
 load scriptdir.'/style.gp'
+@logx
 F = datadir.'/Z0.dat'
 stats F using (lpos($1)):2 nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-2:1]; set yrange [3:4]; @nodata }
 stats F using ($1 == 0 ? $2 : NaN) nooutput name "FL"
 fl = exists("FL_mean") ? FL_mean : NaN
 
-set logscale x
-set format x logfmt
 set format y "%.2f"
 set xlabel "friction coefficient μ"
 set ylabel "coordination number Z_0 at φ_c"
@@ -20,4 +19,4 @@ plot F using (pos($1)):2:3:4 with yerrorbars lt 1 title "sample mean (bars: min 
      '' using (pos($1)):2 with lines lt 1 notitle, \
      datadir.'/samples.dat' using (pos($1)):2 with points pt 6 ps 0.8 lc rgb '#999999' \
        title "samples", \
-     fl with lines dt 3 lw 2 lc rgb 'black' title "mu = 0 (frictionless)"
+     fl with lines dt 3 lw 2 lc rgb 'black' title (finite(fl) ? "mu = 0 (frictionless)" : "")

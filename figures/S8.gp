@@ -5,18 +5,16 @@
 #   dphi dG G_lin G0 used mu phi sample
 # datadir/a.dat, one row per mu of the fit: mu a a_error converged
 load scriptdir.'/style.gp'
+@logxy
 F = datadir.'/dG.dat'
 A = datadir.'/a.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):($5 == 1 ? lpos($2) : NaN) nooutput name "V"
-if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata }
+if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata; set label 99 at graph 0.3, graph 0.6 }
 stats F using ($5 == 1 ? lpos($2) - 0.5 * lpos($1) : NaN) nooutput name "R"
 ref = exists("R_mean") ? 10**R_mean : NaN
 
 set multiplot
-set logscale xy
-set format x logfmt
-set format y logfmt
 set xlabel "φ − φ_c"
 set ylabel "(G^{(lin)} − G_0) / k_n"
 set key top left
@@ -38,7 +36,10 @@ set ylabel font ",12"
 set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
 unset key
 stats A using (lpos($1)):($4 == 1 ? $2 : NaN) nooutput name "VA"
-if (!exists("VA_records")) { set xrange [1e-2:1]; set yrange [0:1] } else { set autoscale xy }
+if (!exists("VA_records")) {
+  set xrange [1e-2:1]; set yrange [0:1]
+  set label 98 "no converged fit" at graph 0.5, graph 0.75 center front font ",11"
+} else { set autoscale xyfix }
 set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb 'white' fs solid noborder
 plot A using (pos($1)):($4 == 1 ? $2 : NaN):3 with yerrorbars lt 1 ps 0.8, \
      0.5 with lines dt 2 lc rgb 'black'

@@ -3,14 +3,12 @@
 # Data: datadir/G.dat, one block per mu (blocks separated by two blank lines, the block's first
 # line is its title), columns: gamma0 G G_loss mu phi key. G <= 0 cannot sit on the log axis.
 load scriptdir.'/style.gp'
+@logxy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):(lpos($2)) nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-8:1e-2]; set yrange [1e-3:1]; @nodata }
 
-set logscale xy
-set format x logfmt
-set format y logfmt
 set xlabel "strain amplitude γ_0"
 set ylabel "storage modulus G / k_n"
 set key bottom left

@@ -4,6 +4,7 @@
 #   phi G G_loss gamma0 mu key
 # datadir/phic.dat, one row per find_phic artifact: phi_c Z0 mu key
 load scriptdir.'/style.gp'
+@logy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using 1:(lpos($2)) nooutput name "V"
@@ -12,10 +13,14 @@ stats datadir.'/phic.dat' using 1 nooutput name "PC"
 if (exists("PC_mean") && finite(PC_mean)) {
   set arrow 1 from PC_mean, graph 0 to PC_mean, graph 1 nohead dt 2 lw 1.5 lc rgb 'black' back
   set label 1 "φ_c" at PC_mean, graph 0.93 offset 0.6, 0 left
+  # phi_c may lie left of every state shown: widen the x range to hold it.
+  if (exists("V_records")) {
+    lo = V_min_x < PC_min ? V_min_x : PC_min
+    hi = V_max_x > PC_max ? V_max_x : PC_max
+    set xrange [lo - 0.05 * (hi - lo) : hi + 0.05 * (hi - lo)]
+  }
 }
 
-set logscale y
-set format y logfmt
 set xlabel "packing fraction φ"
 set ylabel "storage modulus G / k_n"
 set key bottom right

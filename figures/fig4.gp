@@ -6,6 +6,7 @@
 # datadir/fit.dat, one row: b1 b1_error b2 b2_error A0 A0_error A1 A1_error c c_error
 #   converged used points
 load scriptdir.'/style.gp'
+@logxy
 F = datadir.'/points.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):(lpos($2)) nooutput name "V"
@@ -15,14 +16,11 @@ stats datadir.'/fit.dat' using (b1 = $1, b1e = $2, b2 = $3, b2e = $4, A0 = $5, A
                                 c = $9, ce = $10, 0) nooutput name "FIT"
 Fx(x) = finite(A0) && finite(A1) ? 1.0 / (1.0 + exp(A0 + A1 * log(x))) : NaN
 
-set logscale xy
-set format x logfmt
-set format y logfmt
 set xlabel "x = γ_0 / (μ^{b_1} (φ − φ_c)^{b_2})"
 set ylabel "G / G^{(lin)}"
 set title sprintf("b_1 = %.2f ± %.2f,  b_2 = %.2f ± %.2f,  c = %.2f ± %.2f", \
                   b1, b1e, b2, b2e, c, ce) font ",14"
-set key bottom left
+set key bottom left title "(γ_0, μ)" enhanced maxrows 5 width -2 font ",13"
 set samples 300
 plot for [i=0:B_blocks-1] F index i using 1:($3 == 1 ? pos($2) : NaN) \
        with points lt i+1 title columnheader(1), \

@@ -5,13 +5,12 @@
 # edge at G0 = 0.
 # Data: datadir/G0.dat, one row per mu of the fit_g0_dz artifact: mu G0 G0_error converged states
 load scriptdir.'/style.gp'
+@logx
 F = datadir.'/G0.dat'
 stats F using (lpos($1)):($4 == 1 ? $2 : NaN) nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-2:1]; set yrange [0:0.1]; @nodata } \
 else { set yrange [0:*] }
 
-set logscale x
-set format x logfmt
 set xlabel "friction coefficient μ"
 set ylabel "G_0 / k_n"
 set key top right

@@ -33,7 +33,14 @@ set bars small
 logfmt = "10^{%L}"   # tick labels of a log axis
 set format x "%h"
 set format y "%h"
-set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05
+# Linear axes: autoscale to the data, with a margin. Log axes (logy, logxy below) extend to whole
+# decades instead, so that they always carry labelled ticks, and take no margin; the mu axis of
+# logx (Figs. 5, S5, S7: mu = 0.01..1) is short, so it keeps a margin.
+set autoscale fix
+set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
+logx = 'set logscale x; set format x logfmt; set autoscale xfix; set offsets graph 0.06, graph 0.06, graph 0.08, graph 0.08'
+logy = 'set logscale y; set format y logfmt; set autoscale y; set offsets graph 0.05, graph 0.05, 0, 0'
+logxy = 'set logscale xy; set format x logfmt; set format y logfmt; set autoscale xy; set offsets 0, 0, 0, 0'
 
 # Values a log axis can show (NaN otherwise), and a finite test (NaN != NaN).
 pos(v) = (v > 0 ? v : NaN)
@@ -42,3 +49,8 @@ finite(v) = (v == v && abs(v) < 1e300)
 
 # When a figure has nothing to show (a small preset), keep the axes and say so.
 nodata = 'set label 99 "no data to plot" at graph 0.5, graph 0.5 center front'
+
+# Linear axes of tiny numbers (strain, stress change ~ 1e-6) read best as a plain number times a
+# power of ten given in the label: pow10(m) is the power of ten at or below |m|.
+pow10(m) = (m > 0 ? 10**floor(log10(m) + 1e-9) : 1)
+exp10(m) = (m > 0 ? int(floor(log10(m) + 1e-9)) : 0)

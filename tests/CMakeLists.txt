@@ -112,4 +112,7 @@ target_compile_definitions(figure_tests PRIVATE
   FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
   FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
 add_dependencies(figure_tests render audit generate compress shear find_phic fit_scaling fit_g0_dz)
-gtest_discover_tests(figure_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# One ctest entry for the whole suite: the smoke artifacts are made once per process (~15 s),
+# which per-test discovery would repeat for each test.
+add_test(NAME figure_tests COMMAND figure_tests)
+set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)

@@ -175,7 +175,7 @@ std::vector<DataTable> fig4(const FigureInputs& in) {
   }
   std::sort(pairs.begin(), pairs.end());
   for (const auto& [g0, mu] : pairs) {
-    t.add_series("(gamma0, mu) = (" + legend_number(g0) + ", " + legend_number(mu) + ")");
+    t.add_series(legend_number(g0) + ", " + legend_number(mu));  // the key title says (gamma0, mu)
     for (std::size_t k = 0; k < p.rows(); ++k)
       if (same(p.column("gamma0")[k], g0) && same(p.column("mu")[k], mu))
         t.add_row({p.column("x")[k], p.column("G_over_G_lin")[k], p.column("used")[k],

@@ -414,10 +414,12 @@ TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
     }
     // Keep the gallery of the test for a person to look at, when asked.
     if (const char* keep = std::getenv("FJ_KEEP_FIGURES"); keep != nullptr && *keep != '\0') {
-      fs::create_directories(keep);
+      fs::create_directories(fs::path(keep) / "data" / product);
       for (const char* ext : {".png", ".pdf"})
         fs::copy_file(out_dir() / (product + ext), fs::path(keep) / (product + ext),
                       fs::copy_options::overwrite_existing);
+      fs::copy(out_dir() / "data" / product, fs::path(keep) / "data" / product,
+               fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     }
   }
   // S1's table: phi - phi_c from the sample's own phi_c, one series per offset.
