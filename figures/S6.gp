@@ -19,7 +19,7 @@ set xlabel "Z_0 − Z_{iso}"
 set ylabel "G_0 / k_n"
 set key top left
 set title (finite(s) ? sprintf("G_0 = s (Z_0 − Z_{iso}),  s = %.3g ± %.1g", s, se) : \
-           "line through the origin not resolved") font ",14"
+           "line through the origin not resolved") font f14
 plot F using 1:($5 == 1 ? $2 : NaN):3 with yerrorbars lt 1 title "in the line", \
      '' using 1:($5 == 1 ? NaN : $2):3 with yerrorbars lt 2 pt 4 title "not in the line", \
      (finite(s) ? s * x : NaN) with lines lw 2 lc rgb 'black' title "G_0 ∝ Z_0 − Z_{iso}" enhanced

@@ -30,15 +30,15 @@ unset logscale y
 set format y "%.2f"
 set xlabel "μ" offset 0, 0.8
 set ylabel "a" offset 1.5, 0
-set tics scale 0.6 font ",11"
-set xlabel font ",12"
-set ylabel font ",12"
+set tics scale 0.6 font f11
+set xlabel font f12
+set ylabel font f12
 set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
 unset key
 stats A using (lpos($1)):($4 == 1 ? $2 : NaN) nooutput name "VA"
 if (!exists("VA_records")) {
   set xrange [1e-2:1]; set yrange [0:1]
-  set label 98 "no converged fit" at graph 0.5, graph 0.75 center front font ",11"
+  set label 98 "no converged fit" at graph 0.5, graph 0.75 center front font f11
 } else { set autoscale xfix; set autoscale yfix }
 set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb 'white' fs solid noborder
 plot A using (pos($1)):($4 == 1 ? $2 : NaN):3 with yerrorbars lt 1 ps 0.8, \

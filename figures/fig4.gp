@@ -19,8 +19,8 @@ Fx(x) = finite(A0) && finite(A1) ? 1.0 / (1.0 + exp(A0 + A1 * log(x))) : NaN
 set xlabel "x = γ_0 / (μ^{b_1} (φ − φ_c)^{b_2})"
 set ylabel "G / G^{(lin)}"
 set title sprintf("b_1 = %.2f ± %.2f,  b_2 = %.2f ± %.2f,  c = %.2f ± %.2f", \
-                  b1, b1e, b2, b2e, c, ce) font ",14"
-set key bottom left title "(γ_0, μ)" enhanced maxrows 5 width -2 font ",13"
+                  b1, b1e, b2, b2e, c, ce) font f14
+set key bottom left title "(γ_0, μ)" enhanced maxrows 5 width -2 font f13
 set samples 300
 plot for [i=0:B_blocks-1] F index i using 1:($3 == 1 ? pos($2) : NaN) \
        with points lt i+1 title columnheader(1), \

@@ -1,11 +1,16 @@
 # Shared styling of every figure, loaded first by each figures/<product>.gp.
 # render passes: scriptdir (this folder), datadir (the figure's tables), outfile, terminal
 # ('pdf' or 'png'). Sizes are for one journal column.
+# Font sizes in the scripts are given for the png (base 16) and scaled by fnt() for the pdf.
 if (terminal eq 'pdf') {
-  set terminal pdfcairo enhanced color size 4in,3in font "Helvetica,9" linewidth 1.2
+  set terminal pdfcairo enhanced color size 4in,3in font "Helvetica,9" linewidth 1.2 pointscale 0.45
+  fscale = 9.0 / 16
 } else {
   set terminal pngcairo enhanced color size 800,600 font "Helvetica,16" linewidth 2
+  fscale = 1.0
 }
+fnt(n) = sprintf(",%g", n * fscale)
+f11 = fnt(11); f12 = fnt(12); f13 = fnt(13); f14 = fnt(14)
 set output outfile
 set encoding utf8
 
