@@ -7,6 +7,8 @@
 #   params/       strict params files: the schema of every key, loading, --set overrides
 #   pipeline/     what the stage executables share: options, inputs, keys, manifests, exit codes
 #   dag/          a preset as make rules: the plan, its cost, staleness, garbage collection
+#   pipeline/     what the stage executables share: options, inputs, exit codes
+#   figures/      data tables of a product from its manifest, and running gnuplot on them
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
@@ -15,3 +17,4 @@ add_subdirectory(interchange)
 add_subdirectory(params)
 add_subdirectory(pipeline)
 add_subdirectory(dag)
+add_subdirectory(figures)

@@ -11,3 +11,6 @@ endforeach()
 # The DAG of a preset (docs/dag.md).
 add_executable(plan plan.cpp)
 target_link_libraries(plan PRIVATE fj_dag)
+# Figures from manifests (docs/figures.md).
+add_executable(render render.cpp)
+target_link_libraries(render PRIVATE fj_figures)

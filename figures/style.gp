@@ -1,0 +1,61 @@
+# Shared styling of every figure, loaded first by each figures/<product>.gp.
+# render passes: scriptdir (this folder), datadir (the figure's tables), outfile, terminal
+# ('pdf' or 'png'). Sizes are for one journal column.
+# Font sizes in the scripts are given for the png (base 16) and scaled by fnt() for the pdf.
+if (terminal eq 'pdf') {
+  set terminal pdfcairo enhanced color size 4in,3in font "Helvetica,9" linewidth 1.2 pointscale 0.45
+  fscale = 9.0 / 16
+} else {
+  set terminal pngcairo enhanced color size 800,600 font "Helvetica,16" linewidth 2
+  fscale = 1.0
+}
+fnt(n) = sprintf(",%g", n * fscale)
+f11 = fnt(11); f12 = fnt(12); f13 = fnt(13); f14 = fnt(14)
+set output outfile
+set encoding utf8
+
+# Okabe-Ito colours (readable for colour-blind readers and in grey), one symbol per series.
+set linetype 1 lc rgb '#0072B2' pt 7 ps 1.3 lw 1.5
+set linetype 2 lc rgb '#D55E00' pt 5 ps 1.3 lw 1.5
+set linetype 3 lc rgb '#009E73' pt 9 ps 1.5 lw 1.5
+set linetype 4 lc rgb '#CC79A7' pt 13 ps 1.5 lw 1.5
+set linetype 5 lc rgb '#E69F00' pt 11 ps 1.5 lw 1.5
+set linetype 6 lc rgb '#56B4E9' pt 15 ps 1.5 lw 1.5
+set linetype 7 lc rgb '#000000' pt 7 ps 1.3 lw 1.5
+set linetype 8 lc rgb '#999999' pt 5 ps 1.3 lw 1.5
+set linetype cycle 8
+# open symbol of linetype k's filled one: pt + 1 for 5..15 (gnuplot's cairo symbols)
+open(k) = (k - 1) % 8 + 1 == 1 || (k - 1) % 8 + 1 == 7 ? 6 : \
+          (k - 1) % 8 + 1 == 2 || (k - 1) % 8 + 1 == 8 ? 4 : \
+          (k - 1) % 8 + 1 == 3 ? 8 : (k - 1) % 8 + 1 == 4 ? 12 : (k - 1) % 8 + 1 == 5 ? 10 : 14
+
+set border lw 1
+set tics front
+set mxtics default
+set key samplen 2 spacing 1.1
+set key noenhanced   # series titles are plain text ("mu = 1e-2")
+set bars small
+logfmt = "10^{%L}"   # tick labels of a log axis
+set format x "%h"
+set format y "%h"
+# Linear axes: autoscale to the data, with a margin. Log axes (logy, logxy below) extend to whole
+# decades instead, so that they always carry labelled ticks, and take no margin; the mu axis of
+# logx (Figs. 5, S5, S7: mu = 0.01..1) is short, so it keeps a margin.
+set autoscale fix
+set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
+logx = 'set logscale x; set format x logfmt; set autoscale xfix; set offsets graph 0.06, graph 0.06, graph 0.08, graph 0.08'
+logy = 'set logscale y; set format y logfmt; set autoscale y; set offsets graph 0.05, graph 0.05, 0, 0'
+logxy = 'set logscale xy; set format x logfmt; set format y logfmt; set autoscale xy; set offsets 0, 0, 0, 0'
+
+# Values a log axis can show (NaN otherwise), and a finite test (NaN != NaN).
+pos(v) = (v > 0 ? v : NaN)
+lpos(v) = (v > 0 ? log10(v) : NaN)
+finite(v) = (v == v && abs(v) < 1e300)
+
+# When a figure has nothing to show (a small preset), keep the axes and say so.
+nodata = 'set label 99 "no data to plot" at graph 0.5, graph 0.5 center front'
+
+# Linear axes of tiny numbers (strain, stress change ~ 1e-6) read best as a plain number times a
+# power of ten given in the label: pow10(m) is the power of ten at or below |m|.
+pow10(m) = (m > 0 ? 10**floor(log10(m) + 1e-9) : 1)
+exp10(m) = (m > 0 ? int(floor(log10(m) + 1e-9)) : 0)
