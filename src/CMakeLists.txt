@@ -6,6 +6,7 @@
 #   interchange/  states to and from other codes' formats (LAMMPS data files)
 #   params/       strict params files: the schema of every key, loading, --set overrides
 #   pipeline/     what the stage executables share: options, inputs, exit codes
+#   report/       the report's claim rules and its Markdown (docs/report.md)
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
@@ -13,3 +14,4 @@ add_subdirectory(analysis)
 add_subdirectory(interchange)
 add_subdirectory(params)
 add_subdirectory(pipeline)
+add_subdirectory(report)

@@ -96,3 +96,23 @@ target_compile_definitions(stage_tests PRIVATE
   FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
 add_dependencies(stage_tests audit generate compress shear find_phic fit_scaling fit_g0_dz)
 gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
+
+# The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
+# smoke artifacts made by running the stages by hand.
+add_executable(report_tests
+  report/test_claims.cpp
+  report/test_markdown.cpp
+  report/test_report_stage.cpp
+)
+target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
+  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
+  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
+  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
+  FJ_REPORT_EXE="$<TARGET_FILE:report>")
+add_dependencies(report_tests audit generate compress shear find_phic fit_scaling report)
+gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,84 @@
+#include "report/Markdown.h"
+
+#include <sstream>
+
+namespace fj::report {
+
+namespace {
+
+std::string cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out.empty() ? " " : out;
+}
+
+}  // namespace
+
+std::string table(const std::vector<std::string>& header,
+                  const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream s;
+  s << "|";
+  for (const auto& h : header) s << " " << cell(h) << " |";
+  s << "\n|";
+  for (std::size_t k = 0; k < header.size(); ++k) s << "---|";
+  s << "\n";
+  for (const auto& r : rows) {
+    s << "|";
+    for (std::size_t k = 0; k < header.size(); ++k) s << " " << cell(k < r.size() ? r[k] : "") << " |";
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string short_key(const std::string& key) { return key.substr(0, 12); }
+
+std::string render(const Header& h, const std::vector<ClaimRow>& claims,
+                   const std::vector<ProtocolRow>& protocol) {
+  std::ostringstream s;
+  s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
+  s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
+    << "\n- code commit(s): " << h.commits << "\n- input artifacts: " << h.artifacts << "\n\n";
+  s << "Verdict rules: docs/report.md. Claim numbers in brackets are those of SPEC §6.\n\n";
+  s << "## Our numbers beside the paper's\n\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& c : claims) rows.push_back({c.quantity, c.paper, c.ours, c.verdict.text()});
+  s << table({"quantity", "paper", "ours", "verdict"}, rows);
+
+  s << "\n## phi_c and Z0 against the relaxation protocol\n\n";
+  rows.clear();
+  for (const auto& p : protocol)
+    rows.push_back({fmt(p.mu), fmt(p.t_relax_min), std::to_string(p.samples),
+                    fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread)});
+  if (rows.empty()) {
+    s << "Not run in this preset (no S5.phic or trelax.phic group).\n";
+  } else {
+    s << table({"mu", "t_relax_min", "samples", "phi_c (mean ± spread)", "Z0 (mean ± spread)"}, rows);
+    s << "\n" << protocol_sentence(protocol) << "\n";
+  }
+
+  s << "\n## How these were computed\n\n";
+  for (const auto& c : claims) {
+    s << "- **" << c.quantity << "**: " << c.how << ".";
+    if (!c.keys.empty()) {
+      s << " Artifacts:";
+      for (const auto& k : c.keys) s << " `" << short_key(k) << "`";
+      s << ".";
+    }
+    s << "\n";
+  }
+  if (!protocol.empty()) {
+    s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by mu and "
+         "the relax.t_relax_min of their compress input; spread = sample standard deviation. "
+         "Artifacts:";
+    for (const auto& p : protocol)
+      for (const auto& k : p.keys) s << " `" << short_key(k) << "`";
+    s << ".\n";
+  }
+  return s.str();
+}
+
+}  // namespace fj::report

@@ -1,0 +1,210 @@
+// report: our numbers beside the paper's, one row per claim of SPEC §6 and per number the paper
+// quotes, each with a verdict (src/report/, docs/report.md). Reads a report manifest (written by
+// `plan`), verifies every input artifact, writes Markdown atomically and records a `rendered`
+// event so that `audit <report.md>` walks back to the inputs.
+//
+//   build/bin/report --manifest results/<preset>/manifests/report.txt --out results/<preset>/report.md
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "pipeline/FitInputs.h"
+#include "pipeline/Manifest.h"
+#include "pipeline/StageCli.h"
+#include "report/Claims.h"
+#include "report/Markdown.h"
+#include "store/AtomicFile.h"
+#include "store/FitResult.h"
+#include "store/StageRun.h"
+#include "store/Table.h"
+
+using namespace fj;
+
+namespace {
+
+// The stage a group holds, by the group's last name part ("fig1.shear" -> shear).
+std::string expected_stage(const std::string& group) {
+  const std::string kind = group.substr(group.rfind('.') + 1);
+  if (kind == "shear") return "shear";
+  if (kind == "phic") return "find_phic";
+  if (kind == "scaling") return "fit_scaling";
+  if (kind == "g0") return "fit_g0_dz";
+  return "";
+}
+
+const std::set<std::string> kKnownGroups = {"fig1.shear", "fig2.shear", "fig3.shear", "fig3.phic",
+                                            "fig4.scaling", "fig5.g0", "S1.shear", "S1.phic",
+                                            "S5.phic", "trelax.phic"};
+
+class Reader {
+ public:
+  explicit Reader(std::filesystem::path root) : root_(std::move(root)) {}
+
+  const store::Artifact& get(const std::string& key) {
+    auto it = cache_.find(key);
+    if (it == cache_.end()) it = cache_.emplace(key, pipeline::read_input(root_, key)).first;
+    return it->second;
+  }
+  // A parameter of an upstream artifact's provenance (YAML path a.b), NaN when absent.
+  double upstream_param(const std::string& key, const char* section, const char* name) {
+    const YAML::Node p = YAML::Load(get(key).provenance.parameters);
+    return p[section] && p[section][name] ? p[section][name].as<double>() : NAN;
+  }
+
+ private:
+  std::filesystem::path root_;
+  std::map<std::string, store::Artifact> cache_;
+};
+
+report::Shear shear_row(const store::Artifact& a, bool with_loop) {
+  const pipeline::ShearInput in = pipeline::shear_input(a);
+  report::Shear s{in.key, in.sample, in.mu, in.phi, in.gamma0, in.omega, in.g, in.g_loss, {}, {}};
+  if (with_loop) {
+    const store::Table loop = store::get_table(a.content, "observables/loop");
+    s.loop_strain = loop.column("strain");
+    s.loop_stress = loop.column("stress_change");
+  }
+  return s;
+}
+
+std::string date_range(std::set<std::string> dates) {
+  if (dates.empty()) return "unknown";
+  return *dates.begin() == *dates.rbegin() ? *dates.begin() : *dates.begin() + " to " + *dates.rbegin();
+}
+
+std::string joined(const std::set<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "unknown" : s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "report: the paper's claims (SPEC §6) and numbers beside ours, with verdicts (reproduced, "
+      "deviates, not resolved at this size; rules in docs/report.md). Reads a report manifest "
+      "(groups fig1.shear, fig2.shear, fig3.shear, fig3.phic, fig4.scaling, fig5.g0, S1.shear, "
+      "S5.phic, trelax.phic; params fig1.phi, fig3.mu, S1.mu, S1.gamma0), verifies every input "
+      "artifact, writes the Markdown to --out atomically and records a `rendered` event. Exit 0 "
+      "ok, 1 runtime failure, 2 bad manifest, missing artifact or a group holding the wrong stage.",
+      "report"};
+  std::string manifest_file, out;
+  std::string root = "results";
+  app.add_option("--manifest", manifest_file, "the report manifest (plan writes it)")->required();
+  app.add_option("--out", out, "the Markdown file to write")->required();
+  app.add_option("--root", root, "results folder holding the store and the event log")->capture_default_str();
+
+  return pipeline::stage_main(app, argc, argv, [&] {
+    pipeline::Manifest m;
+    try {
+      m = pipeline::Manifest::read(manifest_file);
+    } catch (const std::exception& e) {
+      throw pipeline::InputError(std::string("bad manifest: ") + e.what());
+    }
+    Reader reader(root);
+    report::ReportData d;
+    std::set<std::string> dates, commits, n_particles;
+    auto opt = [&](const std::string& name) -> std::optional<double> {
+      if (!m.has_param(name)) return std::nullopt;
+      return m.param(name);
+    };
+    d.fig1_phi = opt("fig1.phi");
+    d.fig3_mu = opt("fig3.mu");
+    d.s1_mu = opt("S1.mu");
+    d.s1_gamma0 = opt("S1.gamma0");
+
+    // Every input verified before anything is written: a bad input writes nothing.
+    for (const auto& in : m.inputs) {
+      const std::string want = expected_stage(in.group);
+      if (!want.empty() && in.stage != want)
+        throw pipeline::InputError("manifest " + manifest_file + ": group " + in.group + " holds " +
+                                   want + " artifacts, not " + in.stage + " (" + in.key + ")");
+      const store::Artifact& a = reader.get(in.key);
+      if (a.provenance.stage != in.stage)
+        throw pipeline::InputError("manifest " + manifest_file + ": " + in.key + " in group " + in.group +
+                                   " is a " + a.provenance.stage + " artifact, not " + in.stage);
+      if (!kKnownGroups.count(in.group))
+        std::cerr << "report: group " << in.group << " is not used by the report (verified only)\n";
+      dates.insert(a.provenance.end_time.substr(0, 10));
+      commits.insert(a.provenance.git_commit.substr(0, 12) + (a.provenance.git_dirty ? " (dirty)" : ""));
+
+      const std::string& g = in.group;
+      if (in.stage == "shear") {
+        report::Shear s = shear_row(a, g == "fig2.shear");
+        if (g == "fig1.shear") d.fig1.push_back(s);
+        else if (g == "fig2.shear") d.fig2.push_back(s);
+        else if (g == "fig3.shear") d.fig3.push_back(s);
+        else if (g == "S1.shear") d.s1.push_back(s);
+      } else if (in.stage == "find_phic") {
+        const pipeline::PhicInput p = pipeline::phic_input(a);
+        // t_relax_min is a compress parameter; N a generate parameter, one step further up.
+        const double t_relax = reader.upstream_param(p.sample, "relax", "t_relax_min");
+        const auto& compress = reader.get(p.sample);
+        if (!compress.provenance.input_keys.empty()) {
+          const double n = reader.upstream_param(compress.provenance.input_keys[0], "generate", "N");
+          if (std::isfinite(n)) n_particles.insert(report::fmt(n));
+        }
+        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax};
+        if (g == "fig3.phic") d.fig3_phic.push_back(row);
+        else if (g == "S1.phic") d.s1_phic.push_back(row);
+        else if (g == "S5.phic") d.s5.push_back(row);
+        else if (g == "trelax.phic") d.trelax.push_back(row);
+      } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
+        const store::FitResult f = store::get_fit(a.content, "fit/scaling");
+        const store::Table pts = store::get_table(a.content, "points");
+        report::Scaling s;
+        s.key = a.provenance.key;
+        s.b1 = f.at("b1").value, s.b1_error = f.at("b1").error;
+        s.b2 = f.at("b2").value, s.b2_error = f.at("b2").error;
+        s.a0 = f.at("A0").value, s.a0_error = f.at("A0").error;
+        s.c = f.at("c").value, s.c_error = f.at("c").error;
+        s.converged = f.at("converged").value == 1.0;
+        s.used = f.at("used").value;
+        s.points = f.at("points").value;
+        s.reduced_chi2 = f.at("reduced_chi2").value;
+        s.point_mu = pts.column("mu");
+        s.point_reason = pts.column("reason");
+        s.point_g_frictionless = pts.column("G_frictionless");
+        d.scaling = s;
+      } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
+        const store::Table t = store::get_table(a.content, "per_mu");
+        const store::FitResult line = store::get_fit(a.content, "fit/line");
+        report::G0Dz z;
+        z.key = a.provenance.key;
+        for (std::size_t k = 0; k < t.rows(); ++k)
+          z.per_mu.push_back({t.column("mu")[k], t.column("states")[k], t.column("samples")[k],
+                              t.column("phi_c")[k], t.column("Z0")[k], t.column("G0")[k],
+                              t.column("G0_error")[k], t.column("a")[k], t.column("a_error")[k],
+                              t.column("converged")[k] == 1.0, t.column("in_line")[k] == 1.0});
+        z.slope = line.at("slope").value;
+        z.slope_error = line.at("slope").error;
+        z.r_squared = line.at("r_squared").value;
+        z.r_squared_centered = line.at("r_squared_centered").value;
+        z.n = static_cast<std::size_t>(line.at("n").value);
+        d.g0 = z;
+      }
+    }
+    // Shears also name N: their compress input's generate input.
+    if (n_particles.empty())
+      for (const auto* v : {&d.fig1, &d.fig3, &d.s1, &d.fig2})
+        for (const auto& s : *v) {
+          const auto& compress = reader.get(s.sample);
+          if (compress.provenance.input_keys.empty()) continue;
+          const double n = reader.upstream_param(compress.provenance.input_keys[0], "generate", "N");
+          if (std::isfinite(n)) n_particles.insert(report::fmt(n));
+          break;
+        }
+
+    report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
+    const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d));
+    store::write_file_atomically(out, text);
+    store::record_rendered(root, out, m.all_keys());
+    std::cout << out << "\n";
+    return 0;
+  });
+}

@@ -1,0 +1,134 @@
+// The report stage end to end on real smoke artifacts, made by running the stages by hand:
+// generate -> compress (mu = 0, 0.01; and mu = 0.01 at another t_relax_min) -> find_phic ->
+// shears for Fig 1, 2, 3 -> fit_scaling; then a report manifest by hand, the report, its
+// `rendered` event and its audit; and a manifest with a missing key (exit 2, nothing written).
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "../stages/StageTestUtil.h"
+#include "pipeline/Manifest.h"
+#include "store/Artifact.h"
+#include "store/FitResult.h"
+#include "store/Table.h"
+
+namespace fj::stages::test {
+namespace {
+
+std::string key_of(const std::string& path) { return fs::path(path).stem().string(); }
+
+std::string text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
+  TempDir dir;
+  const fs::path root = dir.root();
+  const RunResult gen = stage(FJ_GENERATE_EXE, root, {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const RunResult c0 = stage(FJ_COMPRESS_EXE, root, {"--in", gen.path(), "--mu", "0"});
+  const RunResult c1 = stage(FJ_COMPRESS_EXE, root, {"--in", gen.path(), "--mu", "0.01"});
+  const RunResult c2 = stage(FJ_COMPRESS_EXE, root,
+                             {"--in", gen.path(), "--mu", "0.01", "--set", "relax.t_relax_min=10"});
+  ASSERT_EQ(c0.rc, 0) << c0.err;
+  ASSERT_EQ(c1.rc, 0) << c1.err;
+  ASSERT_EQ(c2.rc, 0) << c2.err;
+  const RunResult f1 = stage(FJ_FIND_PHIC_EXE, root, {"--in", c1.path()});
+  const RunResult f2 = stage(FJ_FIND_PHIC_EXE, root, {"--in", c2.path()});
+  ASSERT_EQ(f1.rc, 0) << f1.err;
+  ASSERT_EQ(f2.rc, 0) << f2.err;
+
+  pipeline::Manifest m;
+  m.product = "report";
+  m.preset = "smoke";
+  m.param("fig1.phi", 0.86);
+  m.param("fig3.mu", 0.01);
+  for (const auto* c : {&c0, &c1})
+    for (const char* g : {"1e-6", "1e-4"}) {
+      const RunResult s = stage(FJ_SHEAR_EXE, root, {"--in", c->path(), "--phi", "0.86", "--gamma0", g});
+      ASSERT_EQ(s.rc, 0) << s.err;
+      m.add("fig1.shear", "shear", key_of(s.path()));
+      if (std::string(g) == "1e-6") m.add("fig2.shear", "shear", key_of(s.path()));
+    }
+  const double phi_c =
+      store::get_fit(store::read_artifact(f1.path()).content, "fit/scalars").at("phi_c").value;
+  const auto grid = store::get_table(store::read_artifact(c1.path()).content, "states/index").column("phi");
+  std::vector<std::string> fit_in = {"--in"};
+  for (double dphi : {0.002, 0.004, 0.008, 0.016}) {
+    const auto it = std::find_if(grid.begin(), grid.end(), [&](double p) { return std::fabs(p - phi_c - dphi) < 1e-9; });
+    if (it == grid.end()) continue;
+    for (const char* g : {"1e-7", "2e-7", "5e-7", "1e-4"}) {
+      const RunResult s = stage(FJ_SHEAR_EXE, root, {"--in", c1.path(), "--phi", text(*it), "--gamma0", g});
+      ASSERT_EQ(s.rc, 0) << s.err;
+      m.add("fig3.shear", "shear", key_of(s.path()));
+      fit_in.push_back(s.path());
+    }
+  }
+  fit_in.insert(fit_in.end(), {"--phic", f1.path()});
+  const RunResult fs_run = stage(FJ_FIT_SCALING_EXE, root, fit_in);
+  ASSERT_EQ(fs_run.rc, 0) << fs_run.err;
+  m.add("fig3.phic", "find_phic", key_of(f1.path()));
+  m.add("fig4.scaling", "fit_scaling", key_of(fs_run.path()));
+  m.add("S5.phic", "find_phic", key_of(f1.path()));
+  m.add("trelax.phic", "find_phic", key_of(f2.path()));
+  const fs::path manifest = dir / "report.txt";
+  m.write_if_changed(manifest);
+
+  const fs::path out = root / "smoke" / "report.md";
+  const RunResult r = run(FJ_REPORT_EXE, {"--manifest", manifest.string(), "--out", out.string(),
+                                          "--root", root.string()}, dir.path());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out));
+  std::ifstream in(out);
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  for (const char* claim : {"| [1] ", "| [2] ", "| [3] ", "| [4] scaling exponent b1", "| [4] scaling exponent b2",
+                            "| [4] scaling exponent c", "| [4] scaling exponent A0", "| [5] ", "| [6] ", "| [7] ",
+                            "| [3,5] phi_c(mu = 0.01)", "preset: smoke", "N: 64", "t_relax_min"})
+    EXPECT_NE(md.find(claim), std::string::npos) << claim << "\n" << md;
+  EXPECT_NE(md.find("not run in this preset: no fig5.g0"), std::string::npos);
+  EXPECT_NE(md.find("not run in this preset: no S1.shear"), std::string::npos);
+  EXPECT_NE(md.find("`" + key_of(fs_run.path()).substr(0, 12) + "`"), std::string::npos);
+  // Both t_relax_min values (5 from the preset, 10 by --set) in the protocol table.
+  EXPECT_NE(md.find("| 0.01 | 5 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.01 | 10 | 1 |"), std::string::npos) << md;
+
+  bool rendered = false;
+  for (const auto& line : read_lines(root / "events.jsonl"))
+    if (line.find("\"rendered\"") != std::string::npos && line.find("report.md") != std::string::npos &&
+        line.find(key_of(fs_run.path())) != std::string::npos)
+      rendered = true;
+  EXPECT_TRUE(rendered);
+  const RunResult audit = run(FJ_AUDIT_EXE, {out.string(), "--root", root.string()}, dir.path());
+  EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
+
+  // A missing key: exit 2, nothing written.
+  pipeline::Manifest bad = m;
+  bad.add("fig1.shear", "shear", std::string(64, '0'));
+  bad.write_if_changed(dir / "bad.txt");
+  const fs::path bad_out = root / "smoke" / "bad.md";
+  const RunResult rb = run(FJ_REPORT_EXE, {"--manifest", (dir / "bad.txt").string(), "--out",
+                                           bad_out.string(), "--root", root.string()}, dir.path());
+  EXPECT_EQ(rb.rc, 2) << rb.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+  // A group holding the wrong stage: exit 2.
+  pipeline::Manifest wrong = m;
+  wrong.add("fig5.g0", "fit_scaling", key_of(fs_run.path()));
+  wrong.write_if_changed(dir / "wrong.txt");
+  const RunResult rw = run(FJ_REPORT_EXE, {"--manifest", (dir / "wrong.txt").string(), "--out",
+                                           bad_out.string(), "--root", root.string()}, dir.path());
+  EXPECT_EQ(rw.rc, 2) << rw.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+  // Not a manifest: exit 2.
+  { std::ofstream(dir / "junk.txt") << "hello\n"; }
+  const RunResult rj = run(FJ_REPORT_EXE, {"--manifest", (dir / "junk.txt").string(), "--out",
+                                           bad_out.string(), "--root", root.string()}, dir.path());
+  EXPECT_EQ(rj.rc, 2) << rj.err;
+  EXPECT_EQ(run(FJ_REPORT_EXE, {"--help"}, dir.path()).rc, 0);
+}
+
+}  // namespace
+}  // namespace fj::stages::test
