@@ -200,7 +200,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
     const std::string how = group + ": mean over " + std::to_string(fs.size()) +
                             " sample(s) of find_phic's phi_c and Z0 (rattlers removed); error = "
                             "standard error of the mean over samples";
-    const std::string n = " (" + std::to_string(fs.size()) + " samples)";
+    const std::string n = " (" + std::to_string(fs.size()) + (fs.size() == 1 ? " sample)" : " samples)");
     if (near(mu, 0.01)) {
       Verdict v = judge_value(mean(pc), se_pc, 0.84, kPhicReading);
       rows.push_back(row("[3,5] phi_c(" + mu_text(mu) + ")", "~0.84 (read as 0.84 ± 0.005)",
@@ -447,7 +447,13 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
       if (s.mu == 0.0) fl = &s;
       else if (!smallest || s.mu < smallest->mu) smallest = &s;
     }
-    if (!fl || !smallest) {
+    if (fl && smallest && smallest->mu > 1e-5 * (1 + 1e-9)) {
+      // The paper shows the two-branch loop at mu = 1e-6 (and the second plateau at 1e-5,
+      // 1e-4); a larger mu is not expected to slip at gamma0 = 1e-6.
+      rows.push_back(row(ql, "1 (and the first branch steeper), at mu <= 1e-5", "—",
+                         not_resolved("smallest fig2 mu = " + fmt(smallest->mu) + " > 1e-5"), howl,
+                         keys_of(d.fig2)));
+    } else if (!fl || !smallest) {
       rows.push_back(row(ql, "1 (and the first branch steeper)", "—",
                          not_resolved(!fl ? "no mu = 0 loop" : "no mu > 0 loop"), howl, keys_of(d.fig2)));
     } else {
@@ -523,7 +529,9 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   }
   const auto& [g_small, j_small] = *jump.begin();
   rows.push_back(row(qa + " = " + fmt(g_small), "discontinuous (a finite step)",
-                     "J = " + fmt(j_small), judge_bound(1.0 - j_small, 1.0 - kJumpFraction, "1 - J"),
+                     "J = " + fmt(j_small),
+                     j_small >= kJumpFraction ? reproduced("J >= " + fmt(kJumpFraction))
+                                              : deviates("J < " + fmt(kJumpFraction) + ": no step"),
                      how + "; rule: J >= 10% of G at the largest phi", keys));
   if (jump.size() < 2) {
     rows.push_back(row(qb, "J(largest gamma0) < J(smallest)", "—", not_resolved("one gamma0 only"), how, keys));
@@ -739,8 +747,10 @@ std::string protocol_sentence(const std::vector<ProtocolRow>& rows) {
   for (const auto& r : rows) by_mu[r.mu].push_back(&r);
   std::string worst_mu;
   double worst = -1.0, worst_z = 0.0, worst_sp = 0.0;
+  bool single = false;  // a group of one sample: no spread to compare with
   for (const auto& [mu, rs] : by_mu) {
     if (rs.size() < 2) continue;
+    for (const auto* r : rs) single = single || r->samples < 2;
     double lo = INFINITY, hi = -INFINITY, zlo = INFINITY, zhi = -INFINITY, sp = 0.0;
     for (const auto* r : rs) {
       lo = std::min(lo, r->phi_c);
@@ -757,6 +767,11 @@ std::string protocol_sentence(const std::vector<ProtocolRow>& rows) {
     }
   }
   if (worst < 0.0) return "No value of mu was run at more than one t_relax_min.";
+  if (single)
+    return "Across t_relax_min the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
+           ", with Z0 moving by " + fmt(worst_z) +
+           "), but some (mu, t_relax_min) have a single sample, so the sample spread is unknown "
+           "and the protocol dependence is not resolved at this size.";
   return "Across t_relax_min the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
          ", with Z0 moving by " + fmt(worst_z) + "), against a sample spread of up to " + fmt(worst_sp) +
          (worst > 2.0 * worst_sp ? ": the packings depend on the relaxation protocol."

@@ -120,6 +120,8 @@ TEST(Claims, Claim2SecondPlateauAndNarrowingLinearRange) {
 TEST(Claims, Claim2LoopSecondBranchHasTheFrictionlessSlope) {
   ReportData d;
   Shear fl = shear(0.0, 0.87, 1e-6, 1.0), fr = shear(1e-6, 0.87, 1e-6, 1.5);
+  Shear large_mu = fr;
+  large_mu.mu = 1e-2;
   for (int k = 0; k <= 100; ++k) {
     const double g = 2e-6 * k / 100.0;
     fl.loop_strain.push_back(g);
@@ -135,6 +137,9 @@ TEST(Claims, Claim2LoopSecondBranchHasTheFrictionlessSlope) {
   for (std::size_t k = 0; k < d.fig2[1].loop_stress.size(); ++k)
     d.fig2[1].loop_stress[k] = d.fig2[1].loop_strain[k];
   EXPECT_EQ(find(claim2_rows(d), "[2] Fig 2 loop").verdict.outcome, Outcome::kDeviates);
+  // Only mu = 1e-2 beside mu = 0: the paper shows no second branch there.
+  d.fig2 = {fl, large_mu};
+  EXPECT_EQ(find(claim2_rows(d), "[2] Fig 2 loop").verdict.outcome, Outcome::kNotResolved);
 }
 
 ReportData fig3_data(double jump_small) {
@@ -222,6 +227,8 @@ TEST(Claims, ProtocolTableGroupsByMuAndTRelax) {
   EXPECT_NEAR(rows[1].phi_c, 0.84, 1e-12);
   EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
   EXPECT_NE(protocol_sentence(protocol_rows(ReportData{})).find("not run"), std::string::npos);
+  d.trelax.pop_back();  // one sample at t_relax_min = 50: its spread is unknown
+  EXPECT_NE(protocol_sentence(protocol_rows(d)).find("not resolved"), std::string::npos);
 }
 
 TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "../stages/StageTestUtil.h"
@@ -85,6 +86,8 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   ASSERT_TRUE(fs::exists(out));
   std::ifstream in(out);
   const std::string md((std::istreambuf_iterator<char>(in)), {});
+  // To read the page a smoke run gives: FJ_KEEP_REPORT=<file>.
+  if (const char* keep = std::getenv("FJ_KEEP_REPORT")) std::ofstream(keep) << md;
   for (const char* claim : {"| [1] ", "| [2] ", "| [3] ", "| [4] scaling exponent b1", "| [4] scaling exponent b2",
                             "| [4] scaling exponent c", "| [4] scaling exponent A0", "| [5] ", "| [6] ", "| [7] ",
                             "| [3,5] phi_c(mu = 0.01)", "preset: smoke", "N: 64", "t_relax_min"})
