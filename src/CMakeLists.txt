@@ -9,6 +9,7 @@
 #   dag/          a preset as make rules: the plan, its cost, staleness, garbage collection
 #   pipeline/     what the stage executables share: options, inputs, exit codes
 #   figures/      data tables of a product from its manifest, and running gnuplot on them
+#   report/       the report's claim rules and its Markdown (docs/report.md)
 add_subdirectory(dem)
 add_subdirectory(protocol)
 add_subdirectory(store)
@@ -18,3 +19,4 @@ add_subdirectory(params)
 add_subdirectory(pipeline)
 add_subdirectory(dag)
 add_subdirectory(figures)
+add_subdirectory(report)

@@ -104,6 +104,16 @@ target_compile_definitions(figure_tests PRIVATE
   FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
   FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures"
   FJ_RENDER_EXE="$<TARGET_FILE:render>"
+# The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
+# smoke artifacts made by running the stages by hand.
+add_executable(report_tests
+  report/test_claims.cpp
+  report/test_markdown.cpp
+  report/test_report_stage.cpp
+)
+target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
   FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
   FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
   FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
@@ -116,3 +126,6 @@ add_dependencies(figure_tests render audit generate compress shear find_phic fit
 # which per-test discovery would repeat for each test.
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
+  FJ_REPORT_EXE="$<TARGET_FILE:report>")
+add_dependencies(report_tests audit generate compress shear find_phic fit_scaling report)
+gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
