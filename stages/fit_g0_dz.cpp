@@ -91,10 +91,11 @@ int main(int argc, char** argv) {
       counts += (counts.empty() ? "" : ", ") +
                 ("mu = " + fmt(mu) + ": " + std::to_string(g.sweeps.size()));
     }
-    if (fittable < 2)
+    // One mu gives its G0 and a; the line G0 = s (Z0 - 3) then stays NaN (stored, not fatal).
+    if (fittable < 1)
       throw pipeline::InputError(
-          "fit_g0_dz needs at least 2 values of mu > 0 with at least 4 states each that have a "
-          "G_lin and phi > phi_c; states per mu: " +
+          "fit_g0_dz needs a value of mu > 0 with at least 4 states that have a G_lin and "
+          "phi > phi_c; states per mu: " +
           counts);
 
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,

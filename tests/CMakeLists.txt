@@ -104,6 +104,19 @@ target_compile_definitions(figure_tests PRIVATE
   FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
   FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures"
   FJ_RENDER_EXE="$<TARGET_FILE:render>"
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
+  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
+  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
+  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
+  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
+  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
+add_dependencies(figure_tests render audit generate compress shear find_phic fit_scaling fit_g0_dz)
+# One ctest entry for the whole suite: the smoke artifacts are made once per process (~15 s),
+# which per-test discovery would repeat for each test.
+add_test(NAME figure_tests COMMAND figure_tests)
+set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
+
 # The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
 # smoke artifacts made by running the stages by hand.
 add_executable(report_tests
@@ -120,12 +133,6 @@ target_compile_definitions(report_tests PRIVATE
   FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
   FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
   FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
-  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
-add_dependencies(figure_tests render audit generate compress shear find_phic fit_scaling fit_g0_dz)
-# One ctest entry for the whole suite: the smoke artifacts are made once per process (~15 s),
-# which per-test discovery would repeat for each test.
-add_test(NAME figure_tests COMMAND figure_tests)
-set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
   FJ_REPORT_EXE="$<TARGET_FILE:report>")
 add_dependencies(report_tests audit generate compress shear find_phic fit_scaling report)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)

@@ -248,11 +248,21 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
     EXPECT_EQ(gl.column("used")[k], 1.0);
   }
 
-  // One mu only: bad input, exit 2.
+  // One mu only: its G0 fit, and no line (NaN, with a warning).
   const std::vector<std::string> one_mu(shears.end() - 15, shears.end());
-  const RunResult few = stage(FJ_FIT_G0_DZ_EXE, root, with_inputs({}, one_mu, phic));
+  const RunResult one = stage(FJ_FIT_G0_DZ_EXE, root, with_inputs({}, one_mu, phic));
+  ASSERT_EQ(one.rc, 0) << one.err;
+  const store::Artifact b = store::read_artifact(one.path());
+  EXPECT_EQ(store::get_table(b.content, "per_mu").rows(), 1u);
+  EXPECT_TRUE(std::isnan(store::get_fit(b.content, "fit/line").at("slope").value));
+  EXPECT_NE(one.err.find("needs 2: stored as NaN"), std::string::npos) << one.err;
+
+  // Too few states for any G0 fit: bad input, exit 2.
+  const std::vector<std::string> few_states(shears.end() - 3, shears.end());
+  const RunResult few = stage(FJ_FIT_G0_DZ_EXE, root, with_inputs({}, few_states, phic));
   EXPECT_EQ(few.rc, 2);
-  EXPECT_NE(few.err.find("at least 2 values of mu > 0"), std::string::npos) << few.err;
+  EXPECT_NE(few.err.find("needs a value of mu > 0 with at least 4 states"), std::string::npos)
+      << few.err;
 }
 
 }  // namespace
