@@ -74,6 +74,8 @@ class Auditor {
       const std::string type = e.value("type", "");
       if (type == "started") started_by_key_[e.value("key", "")] = line.number;
       if (type == "rendered") rendered_[e.value("figure", "")] = line.number;
+      if (type == "finished") last_finished_by_key_[e.value("key", "")] = line.number;
+      if (type == "collected") collected_[e.value("key", "")] = line.number;
     }
   }
 
@@ -94,7 +96,7 @@ class Auditor {
         if (open.erase(run) == 0)
           add(error("orphan_end", subject_line(line.number),
                     "a `" + type + "` event of run " + run + " that has no `started`"));
-      } else if (type != "rendered") {
+      } else if (type != "rendered" && type != "collected") {
         add(error("unknown_event", subject_line(line.number), "unknown event type '" + type + "'"));
       }
     }
@@ -104,8 +106,15 @@ class Auditor {
                                " (run " + run + ", pid " +
                                std::to_string(e.value("pid", std::int64_t{0})) + " on " +
                                e.value("host", "?") + ")";
+      const auto done = last_finished_by_key_.find(e.value("key", ""));
       if (e.value("host", "") == host_name() && pid_alive(e.value("pid", std::int64_t{0})))
         add(warning("running", subject_line(number), "started and still running: " + what));
+      else if (done != last_finished_by_key_.end() && done->second > number)
+        // A killed run that a later run of the same key completed (make figures, interrupted
+        // and rerun): history, not damage.
+        add(warning("interrupted_then_completed", subject_line(number),
+                    "interrupted, and completed by the run finished at line " +
+                        std::to_string(done->second) + ": " + what));
       else
         add(error("interrupted_run", subject_line(number),
                   "started but never finished or failed (an interrupted run): " + what));
@@ -375,8 +384,15 @@ class Auditor {
                                 std::to_string(number) + ")"));
     }
     for (const auto& k : e.value("input_keys", std::vector<std::string>{}))
-      if (!find_artifact(opt_.root, k))
-        out.push_back(error("input_missing", s, "its input " + k + " is missing"));
+      if (!find_artifact(opt_.root, k)) {
+        const auto c = collected_.find(k);
+        if (c != collected_.end())
+          out.push_back(warning("input_collected", s,
+                                "its input " + k + " was removed by gc (line " +
+                                    std::to_string(c->second) + "); re-render to rebuild it"));
+        else
+          out.push_back(error("input_missing", s, "its input " + k + " is missing"));
+      }
     return out;
   }
 
@@ -387,6 +403,8 @@ class Auditor {
   StoreIndex index_;
   std::map<std::string, std::size_t> started_by_key_;  // key -> line of its latest `started`
   std::map<std::string, std::size_t> rendered_;        // figure -> line of its latest `rendered`
+  std::map<std::string, std::size_t> last_finished_by_key_;  // key -> line of its latest `finished`
+  std::map<std::string, std::size_t> collected_;             // key -> line of its `collected`
   std::map<std::string, ArtifactCheck> artifacts_;
   std::map<std::string, std::string> exe_hashes_;
 };

@@ -18,6 +18,11 @@ StoreIndex StoreIndex::project(const std::vector<EventLog::Line>& lines) {
   for (const auto& line : lines) {
     if (!line.event) continue;
     const auto& e = *line.event;
+    // gc removed the artifact (dag/Collect.h): the log keeps its history, the index forgets it.
+    if (e.value("type", "") == "collected") {
+      index.entries_.erase(e.value("key", ""));
+      continue;
+    }
     if (e.value("type", "") != "finished") continue;
     IndexEntry& entry = index.entries_[e.value("key", "")];
     entry.key = e.value("key", "");
