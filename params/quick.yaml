@@ -1,5 +1,20 @@
-# quick: the default of `make figures`. Sizes are chosen with the figure DAG (issue 5); until
-# then this preset runs the same protocol as paper.yaml on a small system.
+# quick: the default of `make figures`. `make -j2 figures` from an empty results/ must finish in
+# 20 minutes on a 2-core machine and show SPEC §6 claims 1, 3, 5 and 6. The paper's protocol
+# (params/paper.yaml) on a smaller system, with these deviations and their reasons:
+#
+# - N = 500 (paper 4000): every stage is ~8x cheaper; phi_c shifts and the sample spread grows
+#   (finite size), which the report shows as the spread over the two samples.
+# - compress.delta_phi = 5e-4 (paper 1e-4): 260 relaxed steps from phi_I = 0.75 instead of 1300;
+#   the smallest phi - phi_c of Figs 5/S8 is therefore 5e-4 (paper 1e-4).
+# - relax.t_relax_min = 100 tau (the peer code's 1000 tau gave phi_c(mu = 1) = 0.8395; 50 tau a
+#   transient 0.814); the report compares it with 20 tau (report.t_relax_min).
+# - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (G independent of omega below 1e-2) is
+#   what makes this legitimate, and Figs S1/S2 check it on these very packings.
+# - find_phic.gamma0 = 1e-5 (paper 1e-7): at N = 500 the kinetic stress of an unjammed state at
+#   T ~ T_th gives |G| up to 2e-2 at gamma0 = 1e-7 (measured, seed 1: phi_c(mu = 1) came out as
+#   the noise-made 0.77), far above G_th; at 1e-5 the noise is ~5e-5 while a jammed state has
+#   G > 4e-2. Jammed states are not noisy: at phi = 0.87 G(1e-7) = G(1e-6) to 7 digits.
+# - Figure grids are thinned (fewer mu, gamma0 and phi values than the paper; see figures:).
 preset: quick
 model:
   tangential_rule: frozen
@@ -16,29 +31,31 @@ generate:
   seeds: [1, 2]
 compress:
   mu: [0.0, 1.0e-4, 1.0e-2, 0.1, 1.0]
-  delta_phi: 1.0e-3
+  delta_phi: 5.0e-4
   save_coarse: 0.01
-  save_fine: [0.82, 0.86]
+  save_fine: [0.80, 0.88]
   phi_max: 0.88
 shear:
-  omega: 1.0e-3
+  omega: 2.0e-3
   cycles: 2
   samples_per_cycle: 500
 find_phic:
-  gamma0: 1.0e-7
+  gamma0: 1.0e-5
   G_th: 1.0e-3
 fit:
   gamma0_min: 1.0e-7
   lin_points: 3
   plateau_rtol: 0.05
   max_frictionless_ratio: 0.9
-figures:                    # the paper's figures on the quick sizes (issue 5 tunes them)
+figures:
   fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 0.0], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 0.0]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4]}
-  fig4: {mu: [1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-5, 1.0e-3], dphi: [1.0e-3, 1.0e-2]}
-  fig5: {mu: [0.01, 0.1, 1.0]}
-  S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-3, 1.0e-2, 1.0e-1]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.82, 0.825, 0.83, 0.835, 0.84, 0.845, 0.85, 0.86, 0.87]}
+  fig4: {mu: [1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
+  fig5: {mu: [0.01, 0.1, 1.0], dphi: [5.0e-4, 1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2], gamma0: [1.0e-7, 2.0e-7, 5.0e-7]}
+  S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
   S3: {mu: 1.0e-4, phi: 0.87, gamma0: [1.0e-6, 1.0e-7], frictionless_gamma0: 1.0e-6}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-7}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.82, 0.83, 0.84, 0.85, 0.86, 0.87]}
   S8: {mu: [0.01, 0.1, 1.0]}
+report:
+  t_relax_min: [20.0]

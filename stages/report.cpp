@@ -119,6 +119,7 @@ int main(int argc, char** argv) {
     d.s1_gamma0 = opt("S1.gamma0");
 
     // Every input verified before anything is written: a bad input writes nothing.
+    std::set<std::string> unused_groups;
     for (const auto& in : m.inputs) {
       const std::string want = expected_stage(in.group);
       if (!want.empty() && in.stage != want)
@@ -128,8 +129,7 @@ int main(int argc, char** argv) {
       if (a.provenance.stage != in.stage)
         throw pipeline::InputError("manifest " + manifest_file + ": " + in.key + " in group " + in.group +
                                    " is a " + a.provenance.stage + " artifact, not " + in.stage);
-      if (!kKnownGroups.count(in.group))
-        std::cerr << "report: group " << in.group << " is not used by the report (verified only)\n";
+      if (!kKnownGroups.count(in.group)) unused_groups.insert(in.group);
       dates.insert(a.provenance.end_time.substr(0, 10));
       commits.insert(a.provenance.git_commit.substr(0, 12) + (a.provenance.git_dirty ? " (dirty)" : ""));
 
@@ -200,6 +200,8 @@ int main(int argc, char** argv) {
           break;
         }
 
+    if (!unused_groups.empty())
+      std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
     const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d));
     store::write_file_atomically(out, text);

@@ -17,10 +17,10 @@ namespace fj::dag {
 namespace {
 
 // Measured on this project's presets (README, "What a preset costs"): generate relaxes a random
-// placement at phi_I = 0.75 to T < 1e-8 in ~1-3e5 steps at N = 500; compress needs about
+// placement at phi_I = 0.75 to T < 1e-8 in ~1e6 steps at N = 500 (16 s); compress needs about
 // kCompressExtraSteps beyond t_relax_min per step near and above jamming.
-constexpr double kGenerateSteps = 3.0e5;
-constexpr double kCompressExtraSteps = 2.0e3;
+constexpr double kGenerateSteps = 1.0e6;
+constexpr double kCompressExtraSteps = 100.0;
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -46,7 +46,7 @@ double shear_steps(const params::Params& p) {
 double find_phic_steps(const params::Params& p) {
   const double grid =
       static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
-  return 2.0 * std::ceil(std::sqrt(grid)) * shear_steps(p);
+  return 1.5 * std::ceil(std::sqrt(grid)) * shear_steps(p);  // 8-17 trials measured at 171
 }
 
 std::vector<StageCost> cost_by_stage(const Plan& plan) {

@@ -8,7 +8,7 @@
 //   ~1e6 at N = 1000; measured here: see Cost.cpp).
 // - compress: every Delta phi step relaxes for t_relax_min and then until T < T_th; the second
 //   part is taken as kCompressExtraSteps per step.
-// - find_phic: a coarse-then-fine scan shears ~2 sqrt(grid size) states.
+// - find_phic: a coarse-then-fine scan shears ~1.5 sqrt(grid size) states.
 
 #include <string>
 #include <vector>

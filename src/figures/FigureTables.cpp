@@ -73,7 +73,7 @@ void add_loop_rows(DataTable& t, const store::Artifact& a, const ShearInput& s) 
 }
 
 std::string mu_title(double mu) {
-  return mu == 0.0 ? "mu = 0 (frictionless)" : "mu = " + legend_number(mu);
+  return mu == 0.0 ? "μ = 0 (frictionless)" : "μ = " + legend_number(mu);
 }
 
 // fig1: G vs gamma0 at one phi, a series per mu (descending, the frictionless last).
@@ -128,7 +128,7 @@ std::vector<DataTable> fig3(const FigureInputs& in) {
   std::vector<double> g0s;
   for (const auto& r : s) g0s.push_back(r.gamma0);
   for (double g0 : distinct(g0s, false)) {
-    t.add_series("gamma0 = " + legend_number(g0));
+    t.add_series("γ₀ = " + legend_number(g0));
     std::vector<ShearInput> rows;
     for (const auto& r : s)
       if (same(r.gamma0, g0)) rows.push_back(r);
@@ -222,7 +222,7 @@ std::vector<DataTable> s1_s2(const FigureInputs& in) {
   std::sort(levels.rbegin(), levels.rend());
   DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key"}, true);
   for (double level : levels) {
-    t.add_series("phi - phi_c = " + legend_number(level));
+    t.add_series("φ − φ_c = " + legend_number(level));
     std::vector<std::size_t> rows;
     for (std::size_t k = 0; k < s.size(); ++k)
       if (std::fabs(dphi_of[k] - level) < 1e-9) rows.push_back(k);
@@ -249,14 +249,14 @@ std::vector<DataTable> s3(const FigureInputs& in) {
     std::vector<double> g0s;
     for (const auto& r : s) g0s.push_back(r.gamma0);
     for (double g0 : distinct(g0s, true)) {
-      t.add_series(prefix + "gamma0 = " + legend_number(g0));
+      t.add_series(prefix + "γ₀ = " + legend_number(g0));
       for (std::size_t k = 0; k < s.size(); ++k)
         if (same(s[k].gamma0, g0)) add_loop_rows(t, *g[k], s[k]);
     }
     if (t.series().empty()) t.add_series(prefix + "none");
     return t;
   };
-  return {loops("loop", arts, ""), loops("frictionless", fl, "mu = 0, ")};
+  return {loops("loop", arts, ""), loops("frictionless", fl, "μ = 0, ")};
 }
 
 // S4: G vs phi of two (or more) samples, in order of first appearance, with each phi_c.
