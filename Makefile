@@ -29,25 +29,55 @@ FIGDIR        ?= figures/$(PRESET)
 LAUNCH        ?=
 STAGE_THREADS ?= 1
 DRY_RUN       ?=
-BIN           := $(BUILD_DIR)/bin
+NO_BUILD      ?=
+BIN           ?= $(BUILD_DIR)/bin
+
+# NO_BUILD=1: the DAG goals do not build first (the tests run make inside ctest, on a build that
+# is done and must not change under them). BUILD_DIR (and BIN) may be absolute:
+#   make -C <project> figures BUILD_DIR=<cmake binary dir> NO_BUILD=1 ...
+MAYBE_BUILD    = $(if $(NO_BUILD),:,$(MAKE) --no-print-directory quiet-build)
+
+# The values below reach shell commands and make rules, so the DAG goals refuse any that is not
+# plain ([A-Za-z0-9_./-]; a preset name without '/'), before anything expands them: a value such
+# as PRESET='x; rm -rf results' or '$$(shell ...)' is an error naming the variable, and nothing
+# runs. (plan checks the paths again and every value of the params file: dag.mk holds only plain
+# paths, keys and numbers.)
+fj_name_chars := a b c d e f g h i j k l m n o p q r s t u v w x y z \
+                 A B C D E F G H I J K L M N O P Q R S T U V W X Y Z 0 1 2 3 4 5 6 7 8 9 _ . -
+fj_strip = $(if $(2),$(call fj_strip,$(subst $(firstword $(2)),,$(1)),$(wordlist 2,$(words $(2)),$(2))),$(1))
+# The raw text of a variable the user set (never expanded), or the expansion of a default.
+fj_text = $(if $(filter file default,$(origin $(1))),$($(1)),$(value $(1)))
+fj_is_plain = $(and $(filter 1,$(words $(2))),$(if $(call fj_strip,$(2),$(1)),,yes))
+fj_require = $(if $(call fj_is_plain,$(2),$(call fj_text,$(1))),,$(error $(1)='$(call fj_text,$(1))' \
+  is refused: only [$(3)] may reach make rules and shell commands))
+DAG_GOALS := figures report audit first-stages
+PLAN_GOALS := $(DAG_GOALS) cost explain gc audit-all
+ifneq ($(filter $(PLAN_GOALS),$(MAKECMDGOALS)),)
+$(call fj_require,PRESET,$(fj_name_chars),A-Za-z0-9_.-)
+$(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
+endif
+
 DAG           := $(RESULTS)/$(PRESET)/dag.mk
 PLAN          := $(BIN)/plan --params $(PARAMS) --preset $(PRESET) --root $(RESULTS) --figures $(FIGDIR)
 
-.PHONY: all setup configure build quiet-build test bench figures report cost explain audit \
+.PHONY: all setup configure build quiet-build plan-ready test bench figures report cost explain audit \
         audit-all gc first-stages clean format FORCE
 
 all: build
 
 # The DAG goals read the rules plan writes; plan runs on every such make (it is cheap and
-# rewrites dag.mk and the manifests only when their text changes).
-DAG_GOALS := figures report cost explain audit gc first-stages
+# rewrites dag.mk and the manifests only when their text changes). cost, explain and gc ask plan
+# directly and write nothing: `make explain` still sees a manifest that a params change changed.
 ifneq ($(filter $(DAG_GOALS),$(MAKECMDGOALS)),)
 include $(DAG)
 endif
 
 $(DAG): FORCE
-	@$(MAKE) --no-print-directory quiet-build
+	@$(MAYBE_BUILD)
 	@$(PLAN) --write
+
+plan-ready:
+	@$(MAYBE_BUILD)
 
 setup:
 	@bash scripts/setup-debian.sh
@@ -77,10 +107,10 @@ figures: $(DAG_FIGURES) $(DAG_REPORT)
 report: $(DAG_REPORT)
 	@echo "$(DAG_REPORT)"
 
-cost:
+cost: plan-ready
 	@$(PLAN) --cost
 
-explain:
+explain: plan-ready
 	@$(PLAN) --explain
 
 audit:
@@ -92,8 +122,10 @@ audit:
 audit-all: build
 	$(BIN)/audit --all --root $(RESULTS)
 
-gc:
-	@$(PLAN) --gc $(if $(DRY_RUN),--dry-run) $(addprefix --keep-presets ,$(filter-out $(PARAMS),$(wildcard params/*.yaml)))
+# The plans of the other presets of params/ are kept; params/$(PRESET).yaml is not another
+# preset but this one, whose plan is PARAMS (a changed copy, say).
+gc: plan-ready
+	@$(PLAN) --gc $(if $(DRY_RUN),--dry-run) $(addprefix --keep-presets ,$(filter-out $(PARAMS) params/$(PRESET).yaml,$(wildcard params/*.yaml)))
 
 first-stages: $(filter $(RESULTS)/store/generate/%,$(DAG_ARTIFACTS))
 

@@ -18,7 +18,7 @@ generate:
   phi_I: 0.75
   seeds: [1, 2]
 compress:
-  mu: [0.0, 0.01]
+  mu: [0.0, 0.01, 2.0e-2]      # 2.0e-2: fig2's alone, so that tests/dag can change it
   delta_phi: 2.0e-3
   save_coarse: 0.02
   save_fine: [0.83, 0.86]
@@ -39,7 +39,7 @@ fit:
   max_frictionless_ratio: 0.9
 figures:                    # a token of each figure, for the DAG tests
   fig1: {phi: 0.86, mu: [1.0e-2, 0.0], gamma0: [1.0e-6, 1.0e-4]}
-  fig2: {phi: 0.86, gamma0: 1.0e-6, mu: [1.0e-2, 0.0]}
+  fig2: {phi: 0.86, gamma0: 1.0e-6, mu: [2.0e-2, 0.0]}
   fig3: {mu: 1.0e-2, gamma0: [1.0e-4], phi: [0.84, 0.85, 0.86]}
   fig4: {mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4], dphi: [2.0e-3, 4.0e-3]}
   fig5: {mu: [1.0e-2], dphi: [2.0e-3, 4.0e-3], gamma0: [1.0e-6, 1.0e-5, 1.0e-4]}

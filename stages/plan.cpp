@@ -4,7 +4,8 @@
 //              when its text changes, so make sees a change only where there is one);
 //   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed;
 //   --explain  says for each stale target why it is stale;
-//   --gc       removes store artifacts that no preset's plan references (--dry-run: lists them).
+//   --gc       removes store artifacts that no preset's plan references (--dry-run: lists them);
+//   --list     prints one line per job, in dependency order: `<stage> <key> <label>`.
 //
 //   build/bin/plan --params params/quick.yaml --write --cost
 
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
   dag::PlanPaths paths;
   std::string params, figures, scripts = "figures", root = "results";
   std::vector<std::string> sets, gc_presets;
-  bool write = false, cost = false, explain = false, gc = false, dry_run = false;
+  bool write = false, cost = false, explain = false, gc = false, dry_run = false, list = false;
   double throughput = 0.0;
   std::string preset;
   app.add_option("--params", params, "the preset's params file")->required();
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");
   app.add_option("--keep-presets", gc_presets, "with --gc: other params files whose plans are kept");
   app.add_flag("--dry-run", dry_run, "with --gc: list, remove nothing");
+  app.add_flag("--list", list, "print one line per job (inputs first): <stage> <key> <label>");
 
   return pipeline::stage_main(app, argc, argv, [&] {
     paths.params = params;
@@ -84,6 +86,9 @@ int main(int argc, char** argv) {
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
     }
+    if (list)
+      for (const dag::Job& j : plan.jobs)
+        std::printf("%s %s %s\n", j.stage.c_str(), j.key.c_str(), j.label.c_str());
     if (explain) std::fputs(dag::explain_text(plan).c_str(), stdout);
     if (gc) {
       std::set<std::string> keep;
@@ -98,8 +103,8 @@ int main(int argc, char** argv) {
       if (!dry_run) dag::collect(paths.root, garbage);
       std::fputs(dag::garbage_text(garbage, dry_run).c_str(), stdout);
     }
-    if (!write && !cost && !explain && !gc)
-      std::printf("%zu artifacts, %zu products (give --write, --cost, --explain or --gc)\n",
+    if (!write && !cost && !explain && !gc && !list)
+      std::printf("%zu artifacts, %zu products (give --write, --cost, --explain, --gc or --list)\n",
                   plan.jobs.size(), plan.products.size());
     return 0;
   });

@@ -136,3 +136,19 @@ target_compile_definitions(report_tests PRIVATE
   FJ_REPORT_EXE="$<TARGET_FILE:report>")
 add_dependencies(report_tests audit generate compress shear find_phic fit_scaling report)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
+
+# The DAG's promises, kept by make itself on the smoke preset (tests/dag): the suite runs
+# `make -C <project> ... BUILD_DIR=<this build> NO_BUILD=1` on temporary roots and shares one
+# uninterrupted `make figures` (~25 s), so it is one ctest entry.
+add_executable(dag_tests dag/test_make_dag.cpp)
+target_link_libraries(dag_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
+target_compile_definitions(dag_tests PRIVATE
+  FJ_PROJECT_DIR="${PROJECT_SOURCE_DIR}"
+  FJ_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+  FJ_PLAN_EXE="$<TARGET_FILE:plan>"
+  FJ_AUDIT_EXE="$<TARGET_FILE:audit>")
+add_dependencies(dag_tests plan render report audit generate compress shear find_phic fit_scaling
+                 fit_g0_dz convert)
+add_test(NAME dag_tests COMMAND dag_tests)
+set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)
