@@ -16,6 +16,10 @@
 #   make gc           remove artifacts no preset's plan references (make gc DRY_RUN=1: list)
 #   make first-stages the generate runs of the preset (PRESET=paper: what this machine can do)
 #
+# NO_BUILD=1 skips the build before a DAG goal; BUILD_DIR may be absolute (tests/dag runs
+# `make -C <project> ... BUILD_DIR=<cmake binary dir> NO_BUILD=1`). PRESET, PARAMS, RESULTS,
+# FIGDIR, BUILD_DIR, BIN and STAGE_THREADS must be plain ([A-Za-z0-9_./-]) for the DAG goals.
+#
 # Every stage command of the DAG goes through $(LAUNCH) (e.g. LAUNCH="srun -n1" on a cluster)
 # and runs with --threads $(STAGE_THREADS); `make -jN` runs N stages at once.
 

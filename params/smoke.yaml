@@ -18,7 +18,7 @@ generate:
   phi_I: 0.75
   seeds: [1, 2]
 compress:
-  mu: [0.0, 0.01, 2.0e-2]      # 2.0e-2: fig2's alone, so that tests/dag can change it
+  mu: [0.0, 0.01, 2.0e-2]  # the last is fig2's alone (tests/dag changes it)
   delta_phi: 2.0e-3
   save_coarse: 0.02
   save_fine: [0.83, 0.86]

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   CLI::App app{"plan: the make DAG of a preset. Computes every artifact key the figures and the "
                "report need and writes <root>/<preset>/dag.mk and the products' manifests "
                "(--write), prints the cost (--cost), why targets are stale (--explain), or "
-               "collects unreferenced artifacts (--gc).", "plan"};
+               "collects unreferenced artifacts (--gc), or lists the jobs: <stage> <key> <label> (--list).",
+               "plan"};
   dag::PlanPaths paths;
   std::string params, figures, scripts = "figures", root = "results";
   std::vector<std::string> sets, gc_presets;

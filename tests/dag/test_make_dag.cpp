@@ -286,7 +286,7 @@ std::map<std::string, std::vector<std::string>> explain_blocks(const std::string
 
 const std::set<std::string> kFig2AndReport = {"fig2", "report"};
 // fig2's mu, used nowhere else in params/smoke.yaml (compress.mu and figures.fig2.mu).
-const std::string kFig2Mu = "2.0e-2", kOtherMu = "3.0e-2";
+const std::string kFig2Mu = "2.0e-2", kOtherMu = "2.5e-2";
 
 class MakeDag : public ::testing::Test {
  protected:
@@ -399,10 +399,10 @@ TEST_F(MakeDag, ChangingOneMuRerunsOnlyWhatDependsOnIt) {
       for (const auto& x : blocks.at(j.label)) reasons += x + "\n";
       if (j.stage == "compress") {
         EXPECT_NE(reasons.find("not in the store"), std::string::npos) << reasons;
-        EXPECT_TRUE(std::regex_search(reasons, std::regex("compress\\.mu = 0\\.03 here, [0-9.e+-]+ there")))
+        EXPECT_TRUE(std::regex_search(reasons, std::regex("compress\\.mu = 2\\.5e-02 here, [0-9.e+-]+ there")))
             << reasons;
       } else {
-        EXPECT_NE(reasons.find("its input is stale: compress mu=0.03"), std::string::npos) << reasons;
+        EXPECT_NE(reasons.find("its input is stale: compress mu=0.025"), std::string::npos) << reasons;
       }
     }
     ASSERT_TRUE(blocks.count("fig2")) << c.out;

@@ -87,9 +87,12 @@ TEST(Crash, SigkillMidWriteLeavesNoFinalFileAndTheNextRunWritesCleanly) {
   const Artifact art = read_artifact(final_path);
   EXPECT_EQ(art.content.at("particles/all/position").shape, (std::vector<std::uint64_t>{n, 2}));
   EXPECT_FALSE(fs::exists(temporaries[0]));  // the dead writer's file was removed
-  // Only the first, killed run is still reported; the store itself is clean.
+  // Only the first, killed run is still reported, as history (a warning): the later run of the
+  // same key completed it. The store itself is clean.
   const auto after = test::audit_json(root.path(), "--all", &rc);
-  EXPECT_EQ(test::findings(after, "interrupted_run").size(), 1u);
+  EXPECT_EQ(rc, 0) << after.dump(2);
+  EXPECT_EQ(test::findings(after, "interrupted_run").size(), 0u);
+  EXPECT_EQ(test::findings(after, "interrupted_then_completed").size(), 1u) << after.dump(2);
   EXPECT_EQ(test::findings(after, "temporary_file").size(), 0u);
   EXPECT_EQ(test::findings(after, "artifact_unlogged").size(), 0u);
   EXPECT_EQ(test::findings(after, "artifact_modified").size(), 0u);
