@@ -77,11 +77,11 @@ include $(DAG)
 endif
 
 $(DAG): FORCE
-	@$(MAYBE_BUILD)
+	@+$(MAYBE_BUILD)
 	@$(PLAN) --write
 
 plan-ready:
-	@$(MAYBE_BUILD)
+	@+$(MAYBE_BUILD)
 
 setup:
 	@bash scripts/setup-debian.sh
