@@ -5,7 +5,9 @@
 # - N = 500 (paper 4000): every stage is ~8x cheaper; phi_c shifts and the sample spread grows
 #   (finite size), which the report shows as the spread over the two samples.
 # - compress.delta_phi = 5e-4 (paper 1e-4): 260 relaxed steps from phi_I = 0.75 instead of 1300;
-#   the smallest phi - phi_c of Figs 5/S8 is therefore 5e-4 (paper 1e-4).
+#   Figs 5/S8 use phi - phi_c from 1e-3 to 2e-2 (paper 1e-4 to 1e-2): at N = 500 the two
+#   samples' phi_c differ by ~2e-3, and below 1e-3 their G_lin differ by more than the trend
+#   in phi - phi_c (measured at mu = 0.01).
 # - relax.t_relax_min = 100 tau (the peer code's 1000 tau gave phi_c(mu = 1) = 0.8395; 50 tau a
 #   transient 0.814); the report compares it with 20 tau (report.t_relax_min).
 # - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (G independent of omega below 1e-2) is
@@ -30,7 +32,7 @@ generate:
   phi_I: 0.75
   seeds: [1, 2]
 compress:
-  mu: [0.0, 1.0e-4, 1.0e-2, 0.1, 1.0]
+  mu: [0.0, 1.0e-4, 1.0e-2, 0.03, 0.1, 0.3, 1.0]
   delta_phi: 5.0e-4
   save_coarse: 0.01
   save_fine: [0.80, 0.88]
@@ -52,7 +54,7 @@ figures:
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 0.0]}
   fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.82, 0.825, 0.83, 0.835, 0.84, 0.845, 0.85, 0.86, 0.87]}
   fig4: {mu: [1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
-  fig5: {mu: [0.01, 0.1, 1.0], dphi: [5.0e-4, 1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2], gamma0: [1.0e-7, 2.0e-7, 5.0e-7]}
+  fig5: {mu: [0.01, 0.03, 0.1, 0.3, 1.0], dphi: [1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2, 2.0e-2], gamma0: [1.0e-7, 2.0e-7, 5.0e-7]}
   S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
   S3: {mu: 1.0e-4, phi: 0.87, gamma0: [1.0e-6, 1.0e-7], frictionless_gamma0: 1.0e-6}
   S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.82, 0.83, 0.84, 0.85, 0.86, 0.87]}
