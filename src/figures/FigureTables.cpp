@@ -222,7 +222,7 @@ std::vector<DataTable> s1_s2(const FigureInputs& in) {
   std::sort(levels.rbegin(), levels.rend());
   DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key"}, true);
   for (double level : levels) {
-    t.add_series("φ − φ_c = " + legend_number(level));
+    t.add_series("φ − φc = " + legend_number(level));
     std::vector<std::size_t> rows;
     for (std::size_t k = 0; k < s.size(); ++k)
       if (std::fabs(dphi_of[k] - level) < 1e-9) rows.push_back(k);

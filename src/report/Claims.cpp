@@ -480,7 +480,7 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
 std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const std::string qa = "[3] jump of G at phi_c, smallest gamma0";
   const std::string qb = "[3] the jump shrinks at larger gamma0";
-  const std::string qc = "[3] G ~ (phi - phi_c) at the largest gamma0: exponent";
+  const std::string qc = "[3] exponent of G ~ (phi - phi_c) at the largest gamma0";
   const std::string how =
       "fig3.shear with fig3.phic (each sample's own phi_c, else the mean at its mu): jump J = "
       "(G(first phi >= phi_c) - G(last phi < phi_c, 0 if none)) / G(largest phi), mean over samples";

@@ -425,7 +425,7 @@ TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
   // S1's table: phi - phi_c from the sample's own phi_c, one series per offset.
   std::ifstream t(out_dir() / "data" / "S1" / "G.dat");
   std::string text((std::istreambuf_iterator<char>(t)), {});
-  EXPECT_NE(text.find("\"φ − φ_c = 4e-3\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"φ − φc = 4e-3\""), std::string::npos) << text;
 }
 
 }  // namespace
