@@ -78,6 +78,21 @@ target_compile_definitions(state_stage_tests PRIVATE
 add_dependencies(state_stage_tests generate compress shear convert)
 gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)
 
+# Suites that run the stage executables: each knows every executable's path (FJ_<NAME>_EXE),
+# the smoke params and the figure scripts, and depends on the executables being built.
+set(fj_stage_executables generate compress shear find_phic fit_scaling fit_g0_dz convert audit
+    plan render report)
+function(fj_uses_stages target)
+  set(defs FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+           FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
+  foreach(exe ${fj_stage_executables})
+    string(TOUPPER ${exe} name)
+    list(APPEND defs FJ_${name}_EXE="$<TARGET_FILE:${exe}>")
+  endforeach()
+  target_compile_definitions(${target} PRIVATE ${defs})
+  add_dependencies(${target} ${fj_stage_executables})
+endfunction()
+
 # The stages run by hand through their executables (smoke preset) and on synthetic artifacts.
 add_executable(stage_tests
   stages/test_find_phic_stage.cpp
@@ -85,35 +100,15 @@ add_executable(stage_tests
   stages/test_smoke_chain.cpp
 )
 target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
-target_compile_definitions(stage_tests PRIVATE
-  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
-  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
-  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
-  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
-  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
-  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
-  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
-  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
-add_dependencies(stage_tests audit generate compress shear find_phic fit_scaling fit_g0_dz)
+fj_uses_stages(stage_tests)
 gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
 
-# render on smoke artifacts made by the stages (tests/figures).
+# render on smoke artifacts made by the stages (tests/figures). One ctest entry for the whole
+# suite: the smoke artifacts are made once per process (~15 s), which per-test discovery would
+# repeat for each test.
 add_executable(figure_tests figures/test_render.cpp)
 target_link_libraries(figure_tests PRIVATE fj_figures GTest::gtest_main)
-target_compile_definitions(figure_tests PRIVATE
-  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
-  FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures"
-  FJ_RENDER_EXE="$<TARGET_FILE:render>"
-  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
-  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
-  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
-  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
-  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
-  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
-  FJ_FIT_G0_DZ_EXE="$<TARGET_FILE:fit_g0_dz>")
-add_dependencies(figure_tests render audit generate compress shear find_phic fit_scaling fit_g0_dz)
-# One ctest entry for the whole suite: the smoke artifacts are made once per process (~15 s),
-# which per-test discovery would repeat for each test.
+fj_uses_stages(figure_tests)
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
 
@@ -125,16 +120,7 @@ add_executable(report_tests
   report/test_report_stage.cpp
 )
 target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
-target_compile_definitions(report_tests PRIVATE
-  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
-  FJ_AUDIT_EXE="$<TARGET_FILE:audit>"
-  FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
-  FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
-  FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
-  FJ_FIND_PHIC_EXE="$<TARGET_FILE:find_phic>"
-  FJ_FIT_SCALING_EXE="$<TARGET_FILE:fit_scaling>"
-  FJ_REPORT_EXE="$<TARGET_FILE:report>")
-add_dependencies(report_tests audit generate compress shear find_phic fit_scaling report)
+fj_uses_stages(report_tests)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
 
 # The DAG's promises, kept by make itself on the smoke preset (tests/dag): the suite runs
@@ -144,11 +130,7 @@ add_executable(dag_tests dag/test_make_dag.cpp)
 target_link_libraries(dag_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(dag_tests PRIVATE
   FJ_PROJECT_DIR="${PROJECT_SOURCE_DIR}"
-  FJ_BUILD_DIR="${CMAKE_BINARY_DIR}"
-  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
-  FJ_PLAN_EXE="$<TARGET_FILE:plan>"
-  FJ_AUDIT_EXE="$<TARGET_FILE:audit>")
-add_dependencies(dag_tests plan render report audit generate compress shear find_phic fit_scaling
-                 fit_g0_dz convert)
+  FJ_BUILD_DIR="${CMAKE_BINARY_DIR}")
+fj_uses_stages(dag_tests)
 add_test(NAME dag_tests COMMAND dag_tests)
 set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "common/RunExecutable.h"
 #include "common/TempDir.h"
 #include "pipeline/Manifest.h"
 #include "store/Artifact.h"
@@ -30,33 +31,8 @@ namespace fs = std::filesystem;
 using fj::test_support::quote;
 using fj::test_support::TempDir;
 
-struct RunResult {
-  int rc = -1;
-  std::string out, err;
-  std::string path() const { return out.substr(0, out.find('\n')); }
-};
-
-RunResult run(const std::string& exe, const std::vector<std::string>& args, const fs::path& scratch) {
-  const fs::path err_file = scratch / "stderr.txt";
-  std::string cmd = quote(exe);
-  for (const auto& a : args) {
-    cmd += ' ';
-    cmd += quote(a);
-  }
-  cmd += " 2>";
-  cmd += quote(err_file.string());
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
+using fj::test_support::run;
+using fj::test_support::RunResult;
 
 std::string key_of(const std::string& artifact_path) { return fs::path(artifact_path).stem().string(); }
 

@@ -159,8 +159,8 @@ TEST(Claims, Claim3JumpAtPhicShrinksWithAmplitude) {
   const auto rows = claim3_rows(fig3_data(0.1));
   EXPECT_EQ(find(rows, "[3] jump of G").verdict.outcome, Outcome::kReproduced) << find(rows, "[3] jump").ours;
   EXPECT_EQ(find(rows, "[3] the jump shrinks").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[3] G ~ (phi - phi_c)").verdict.outcome, Outcome::kReproduced)
-      << find(rows, "[3] G ~").ours;
+  EXPECT_EQ(find(rows, "[3] exponent of G ~ (phi - phi_c)").verdict.outcome, Outcome::kReproduced)
+      << find(rows, "[3] exponent").ours;
   EXPECT_EQ(find(claim3_rows(fig3_data(0.0)), "[3] jump of G").verdict.outcome, Outcome::kDeviates);
   ReportData no_phic = fig3_data(0.1);
   no_phic.fig3_phic.clear();

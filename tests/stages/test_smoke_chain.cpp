@@ -84,8 +84,9 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   for (double v : per_mu.column("in_line")) in_line += v;
   const double slope = store::get_fit(g0.content, "fit/line").at("slope").value;
   EXPECT_EQ(std::isfinite(slope), in_line >= 2.0) << g0_run.err;
-  if (in_line < 2.0)
+  if (in_line < 2.0) {
     EXPECT_NE(g0_run.err.find("needs 2: stored as NaN"), std::string::npos) << g0_run.err;
+  }
 
   const RunResult audit = run(FJ_AUDIT_EXE, {"--all", "--root", root.string()}, dir.path());
   EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
