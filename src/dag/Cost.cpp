@@ -16,10 +16,10 @@ namespace fj::dag {
 
 namespace {
 
-// Measured on this project's presets (README, "What a preset costs"): generate relaxes a random
-// placement at phi_I = 0.75 to T < 1e-8 in ~1e6 steps at N = 500 (16 s); compress needs about
-// kCompressExtraSteps beyond t_relax_min per step near and above jamming.
-constexpr double kGenerateSteps = 1.0e6;
+// Measured on this project's presets: generate relaxes a random placement at phi_I = 0.75 to
+// T < 1e-8 in ~1e6 steps at N = 500 and ~3e6 at N = 4000 (so ~1e6 sqrt(N / 500)); compress
+// needs about kCompressExtraSteps beyond t_relax_min per step near and above jamming.
+constexpr double kGenerateSteps = 1.0e6;  // at N = 500
 constexpr double kCompressExtraSteps = 100.0;
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
@@ -30,7 +30,9 @@ double steps_per_shear(const params::Params& p, double cycles) {
 
 }  // namespace
 
-double generate_steps(const params::Params& p) { return n_disks(p) * kGenerateSteps; }
+double generate_steps(const params::Params& p) {
+  return n_disks(p) * kGenerateSteps * std::sqrt(n_disks(p) / 500.0);
+}
 
 double compress_steps(const params::Params& p) {
   const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
