@@ -27,16 +27,18 @@ inline double fp_work(std::uint64_t iterations, double seed) {
 
 // Work per second of `threads` pinned threads divided by that of one pinned thread.
 inline double parallel_ceiling(int threads, std::uint64_t iterations = 200000000 / 32) {
-  volatile double sink = 0.0;
+  volatile double sink = 0.0;  // keeps the work from being optimised away
   auto rate = [&](int k) {
+    double sum = 0.0;
     const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel num_threads(k)
     {
       dem::pin_this_thread(omp_get_thread_num());
       const double r = fp_work(iterations, 1.0 + omp_get_thread_num());
 #pragma omp atomic
-      sink += r;
+      sum += r;
     }
+    sink = sum;
     const auto t1 = std::chrono::steady_clock::now();
     return static_cast<double>(k) / std::chrono::duration<double>(t1 - t0).count();
   };

@@ -75,6 +75,21 @@ int main(int argc, char** argv) {
       }
       // Unchanged: left alone, so that make does not restart on a dag.mk it already read.
       if (old != rules) store::write_file_atomically(dag_file, rules);
+      // What this make is about to run, before it runs it.
+      std::size_t stale = 0;
+      double stale_steps = 0.0;
+      for (const auto& c : dag::cost_by_stage(plan)) {
+        stale += c.stale;
+        stale_steps += c.stale_particle_steps;
+      }
+      if (stale > 0) {
+        const params::Params p = params::Params::load(paths.params, paths.sets);
+        const double rate = dag::measure_throughput(static_cast<std::size_t>(p.integer("generate.N")));
+        std::fprintf(stderr,
+                     "[plan] %s: %zu stage run(s) to do, %.3g particle-steps, ~%.3g CPU hours at "
+                     "%.3g particle-steps/s (make cost: per stage)\n",
+                     plan.preset.c_str(), stale, stale_steps, stale_steps / rate / 3600.0, rate);
+      }
       std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
                    plan.preset.c_str(), plan.jobs.size(), plan.products.size(),
                    dag_file.string().c_str(), old != rules ? " written" : " unchanged", changed);

@@ -22,7 +22,12 @@ std::string Range::text() const {
     s << v;
     return s.str();
   };
-  return (lo_inclusive ? "[" : "(") + num(lo) + ", " + num(hi) + (hi_inclusive ? "]" : ")");
+  std::string t(lo_inclusive ? "[" : "(");  // appended piecewise: "x" + string trips GCC 12's
+  t += num(lo);                             // -Wrestrict false positive
+  t += ", ";
+  t += num(hi);
+  t += hi_inclusive ? "]" : ")";
+  return t;
 }
 
 Schema::Schema(std::vector<Rule> rules) : rules_(std::move(rules)) {
