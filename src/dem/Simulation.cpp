@@ -18,6 +18,7 @@ namespace {
 // Fixed reduction blocks: sums are taken block by block in order, so they do not depend on how
 // OpenMP shares the blocks among threads.
 constexpr std::size_t kParticleBlock = 64;
+constexpr std::size_t kPairBlock = 256;
 std::size_t blocks(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
 }  // namespace
 
@@ -91,7 +92,7 @@ void Simulation::resize_pair_buffers(bool measure) {
     for (auto* v : {&m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_, &m_delta_old_}) v->assign(m, 0.0);
     m_state_.assign(m, kApart);
   }
-  pair_sums_.resize(blocks(p_.size(), kParticleBlock));
+  pair_sums_.resize(blocks(m, kPairBlock));
 }
 
 void Simulation::set_time(double t) {
@@ -124,16 +125,11 @@ void Simulation::pair_loop(double strain_rate, double offset) {
                         m_dx_.data(),            m_dy_.data(),        m_xi_.data(),
                         m_vn_.data(),            m_vt_.data(),        m_delta_old_.data(),
                         m_state_.data()};
-  // A pair block is the pairs owned by one particle block (the list is sorted by owner), and
-  // both passes schedule the blocks alike: a thread's pairs are those of its own particles, whose
-  // force slots and positions stay in its core's cache.
-  const std::size_t n = p_.size();
-  const std::size_t nb = blocks(n, kParticleBlock);
-  const std::uint32_t* row_start = list_.row_start.data();
+  const std::size_t m = list_.pair_count();
+  const std::size_t nb = blocks(m, kPairBlock);
 #pragma omp for schedule(static)
   for (std::size_t b = 0; b < nb; ++b) {
-    const std::size_t begin = row_start[b * kParticleBlock];
-    const std::size_t end = row_start[std::min(n, (b + 1) * kParticleBlock)];
+    const std::size_t begin = b * kPairBlock, end = std::min(m, begin + kPairBlock);
     pair_forces<kCommit, kMeasure>(in, out, begin, end);
     if constexpr (kMeasure) pair_sums_[b] = reduce_pairs(begin, end);
   }
