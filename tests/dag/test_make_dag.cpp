@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/RunExecutable.h"
 #include "common/TempDir.h"
 #include "store/Artifact.h"
 
@@ -34,23 +35,9 @@ using fj::test_support::quote;
 using fj::test_support::TempDir;
 using nlohmann::json;
 
-struct Cmd {
-  int rc = -1;
-  std::string out;  // stdout and stderr
-};
+using Cmd = fj::test_support::RunResult;  // out: stdout and stderr
 
-Cmd shell(const std::string& command) {
-  Cmd r;
-  const std::string full = command + " 2>&1";
-  FILE* p = popen(full.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Cmd shell(const std::string& command) { return fj::test_support::run_shell(command + " 2>&1"); }
 
 std::string read_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
