@@ -75,14 +75,15 @@ int main(int argc, char** argv) {
       }
       // Unchanged: left alone, so that make does not restart on a dag.mk it already read.
       if (old != rules) store::write_file_atomically(dag_file, rules);
-      // What this make is about to run, before it runs it.
+      // What this make is about to run, before it runs it. A freshly written dag.mk makes make
+      // restart and run plan again, so it is said on the run that finds dag.mk unchanged: once.
       std::size_t stale = 0;
       double stale_steps = 0.0;
       for (const auto& c : dag::cost_by_stage(plan)) {
         stale += c.stale;
         stale_steps += c.stale_particle_steps;
       }
-      if (stale > 0) {
+      if (stale > 0 && old == rules) {
         const params::Params p = params::Params::load(paths.params, paths.sets);
         const double rate = dag::measure_throughput(static_cast<std::size_t>(p.integer("generate.N")));
         std::fprintf(stderr,

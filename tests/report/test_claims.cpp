@@ -13,6 +13,13 @@ namespace {
 
 std::string key(int k) { return std::string(63, 'a') + static_cast<char>('0' + k % 10); }
 
+// "s<k>", appended piecewise: "x" + string trips GCC 12's -Wrestrict false positive.
+std::string sample_name(int k) {
+  std::string t = "s";
+  t += std::to_string(k);
+  return t;
+}
+
 Shear shear(double mu, double phi, double gamma0, double g, const std::string& sample = "s1",
             double omega = 1e-4, double g_loss = 0.0) {
   static int n = 0;
@@ -182,7 +189,7 @@ TEST(Claims, Claim5TrendsOfG0Z0AndPhic) {
   d.g0 = g;
   for (double mu : mus)
     for (int s = 0; s < 2; ++s)
-      d.s5.push_back({key(s), "s" + std::to_string(s), mu, 0.842 - 0.004 * std::log10(mu / 0.01) + 0.0005 * s,
+      d.s5.push_back({key(s), sample_name(s), mu, 0.842 - 0.004 * std::log10(mu / 0.01) + 0.0005 * s,
                       3.8 - 0.1 * std::log10(mu / 0.01) + 0.01 * s, 1000});
   const auto rows = claim5_rows(d);
   EXPECT_EQ(find(rows, "[5] G0(mu) > 0").verdict.outcome, Outcome::kReproduced);
