@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 
+#include "analysis/Format.h"
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
 #include "pipeline/ShearSettings.h"
@@ -24,11 +25,7 @@ using namespace fj;
 
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using fj::analysis::fmt_g;
 
 double phase_code(analysis::ScanPhase phase) {
   switch (phase) {
@@ -96,7 +93,7 @@ int main(int argc, char** argv) {
             analysis::moduli_per_cycle(r.time, r.shear_stress, {gamma0, spec.omega, 0.0});
         g_loss[phi] = cycles.back().loss;
         std::fprintf(stderr, "[find_phic] mu = %s, shear %d: phi = %.5f, G = %.4e (G_th %.1e)\n",
-                     fmt(mu).c_str(), ++done, phi, cycles.back().storage, g_th);
+                     fmt_g(mu).c_str(), ++done, phi, cycles.back().storage, g_th);
         return cycles.back().storage;
       };
       const analysis::JammingPointResult jp =
@@ -104,10 +101,11 @@ int main(int argc, char** argv) {
       if (!jp.found) {
         const auto best = std::max_element(jp.trials.begin(), jp.trials.end(),
                                            [](const auto& a, const auto& b) { return a.g < b.g; });
-        throw std::runtime_error("no saved phi of " + in.file.string() + " jams (mu = " + fmt(mu) +
-                                 ", phi " + fmt(grid.front()) + ".." + fmt(grid.back()) +
-                                 "): the largest G found is " + fmt(best->g) + " at phi = " +
-                                 fmt(best->phi) + ", G_th = " + fmt(g_th) + "; " + jp.message);
+        throw std::runtime_error("no saved phi of " + in.file.string() +
+                                 " jams (mu = " + fmt_g(mu) + ", phi " + fmt_g(grid.front()) +
+                                 ".." + fmt_g(grid.back()) + "): the largest G found is " +
+                                 fmt_g(best->g) + " at phi = " + fmt_g(best->phi) +
+                                 ", G_th = " + fmt_g(g_th) + "; " + jp.message);
       }
       std::fprintf(stderr, "[find_phic] %s\n", jp.message.c_str());
 

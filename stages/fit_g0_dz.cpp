@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 
+#include "analysis/Format.h"
 #include "analysis/G0Fit.h"
 #include "analysis/LineThroughOrigin.h"
 #include "pipeline/FitInputs.h"
@@ -20,14 +21,10 @@ using namespace fj;
 
 namespace {
 
+using fj::analysis::fmt_g;
+
 constexpr double kZIsoFrictional = 3.0;  // SPEC §4; the line uses mu > 0 only
 constexpr std::size_t kMinPoints = 4;    // fit_g0: 3 parameters and dof >= 1
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 struct MuGroup {
   std::vector<std::size_t> sweeps;  // with G_lin and phi > phi_c
@@ -57,17 +54,15 @@ int main(int argc, char** argv) {
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
     const pipeline::RunKey key =
         pipeline::fit_g0_dz_key(p, inputs.shear_keys(), inputs.phic_keys());
-    analysis::LinearLimitOptions lin;
-    lin.gamma0_min = p.real("fit.gamma0_min");
-    lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
-    const std::vector<pipeline::Sweep> sweeps = pipeline::make_sweeps(inputs, lin);
+    const std::vector<pipeline::Sweep> sweeps =
+        pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
 
     std::map<double, MuGroup> groups;
     std::vector<double> used(sweeps.size(), 0.0);
     for (std::size_t w = 0; w < sweeps.size(); ++w) {
       const pipeline::Sweep& sw = sweeps[w];
       if (!sw.has_phi_c)
-        throw pipeline::InputError("no find_phic artifact with mu = " + fmt(sw.mu) +
+        throw pipeline::InputError("no find_phic artifact with mu = " + fmt_g(sw.mu) +
                                    " among --phic, needed by " +
                                    inputs.shears[sw.shears.front()].file.string());
       MuGroup& g = groups[sw.mu];
@@ -89,7 +84,7 @@ int main(int argc, char** argv) {
     for (const auto& [mu, g] : groups) {
       if (mu > 0.0 && g.sweeps.size() >= kMinPoints) ++fittable;
       counts += (counts.empty() ? "" : ", ") +
-                ("mu = " + fmt(mu) + ": " + std::to_string(g.sweeps.size()));
+                ("mu = " + fmt_g(mu) + ": " + std::to_string(g.sweeps.size()));
     }
     // One mu gives its G0 and a; the line G0 = s (Z0 - 3) then stays NaN (stored, not fatal).
     if (fittable < 1)
@@ -123,11 +118,11 @@ int main(int argc, char** argv) {
           std::fprintf(stderr,
                        "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
                        "a = %.4f +- %.4f%s\n",
-                       fmt(mu).c_str(), g.sweeps.size(), fit.g0, fit.g0_error, fit.amplitude,
+                       fmt_g(mu).c_str(), g.sweeps.size(), fit.g0, fit.g0_error, fit.amplitude,
                        fit.exponent, fit.exponent_error,
                        fit.converged ? "" : (" (NOT CONVERGED: " + fit.message + ")").c_str());
         } else {
-          std::fprintf(stderr, "[fit_g0_dz] mu = %s: only %zu states, no fit\n", fmt(mu).c_str(),
+          std::fprintf(stderr, "[fit_g0_dz] mu = %s: only %zu states, no fit\n", fmt_g(mu).c_str(),
                        g.sweeps.size());
         }
         const bool in_line = fitted && fit.converged && mu > 0.0;

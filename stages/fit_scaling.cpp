@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <set>
 
+#include "analysis/Format.h"
 #include "analysis/ScalingFit.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/StageCli.h"
@@ -20,17 +21,13 @@ using namespace fj;
 
 namespace {
 
+using fj::analysis::fmt_g;
+
 // Why a point is not in the fit (the `reason` column).
 enum Reason { kUsed = 0, kSecondPlateau = 1, kNoGLin = 2, kNotAbovePhiC = 3, kNonPositiveG = 4 };
 const std::vector<std::string> kReasonNames = {"0 used", "1 second plateau (G at the mu = 0 value)",
                                                "2 no G_lin (too few amplitudes >= fit.gamma0_min)",
                                                "3 phi <= phi_c", "4 G <= 0 or G_lin <= 0"};
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -57,10 +54,8 @@ int main(int argc, char** argv) {
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
     const pipeline::RunKey key =
         pipeline::fit_scaling_key(p, inputs.shear_keys(), inputs.phic_keys());
-    analysis::LinearLimitOptions lin;
-    lin.gamma0_min = p.real("fit.gamma0_min");
-    lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
-    const std::vector<pipeline::Sweep> sweeps = pipeline::make_sweeps(inputs, lin);
+    const std::vector<pipeline::Sweep> sweeps =
+        pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
 
     // The candidate points: every mu > 0 shear; its sweep gives phi_c and G_lin.
     struct Row {
@@ -76,7 +71,7 @@ int main(int argc, char** argv) {
       const pipeline::Sweep& sw = sweeps[w];
       if (sw.mu == 0.0) continue;
       if (!sw.has_phi_c)
-        throw pipeline::InputError("no find_phic artifact with mu = " + fmt(sw.mu) +
+        throw pipeline::InputError("no find_phic artifact with mu = " + fmt_g(sw.mu) +
                                    " among --phic, needed by " +
                                    inputs.shears[sw.shears.front()].file.string());
       if (!sw.phi_c_own) averaged_mu.insert(sw.mu);
@@ -100,7 +95,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "[fit_scaling] mu = %s: no find_phic of the shears' own compress "
                    "artifact; phi_c is the mean over the find_phic artifacts at this mu\n",
-                   fmt(mu).c_str());
+                   fmt_g(mu).c_str());
     if (points.size() < 5) {
       std::size_t counts[5] = {};
       for (const Row& r : rows) ++counts[r.reason];

@@ -13,4 +13,7 @@ inline std::string fmt(double v, int precision = 10) {
   return os.str();
 }
 
+// Six significant digits, as printf's %g: for labels and short messages.
+inline std::string fmt_g(double v) { return fmt(v, 6); }
+
 }  // namespace fj::analysis

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
+#include "analysis/Format.h"
 #include "dag/Cost.h"
 #include "pipeline/StageKeys.h"
 #include "store/CanonicalParams.h"
@@ -19,11 +19,7 @@ using params::real_text;
 
 namespace {
 
-std::string g(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+using fj::analysis::fmt_g;
 
 // Builds the jobs on demand, each key once, inputs before their users.
 class Builder {
@@ -74,7 +70,7 @@ class Builder {
   void require_mu(double mu, const std::string& key) {
     const auto& mus = p_.reals("compress.mu");
     if (std::none_of(mus.begin(), mus.end(), [&](double m) { return m == mu; }))
-      throw ParamError(where(key) + ": mu = " + g(mu) +
+      throw ParamError(where(key) + ": mu = " + fmt_g(mu) +
                        " is not compressed; add it to compress.mu (" + p_.origin("compress.mu") +
                        ")");
   }
@@ -82,7 +78,7 @@ class Builder {
   void require_saved_phi(double phi, const std::string& key) {
     const auto grid = pipeline::save_grid(p_.real("generate.phi_I"), p_);
     if (std::none_of(grid.begin(), grid.end(), [&](double s) { return std::fabs(s - phi) <= 1e-9; }))
-      throw ParamError(where(key) + ": phi = " + g(phi) +
+      throw ParamError(where(key) + ": phi = " + fmt_g(phi) +
                        " is not a saved state of the compression (the save grid: every "
                        "compress.save_coarse from generate.phi_I, every compress.delta_phi in "
                        "compress.save_fine, and compress.phi_max)");
@@ -111,8 +107,8 @@ class Builder {
     const auto sets = relax_sets(t_relax);
     const Params& q = with(sets);
     Job j{"compress", "", {"--in", gen, "--mu", real_text(mu)}, sets, {gen},
-          "compress mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              (t_relax ? " t_relax_min=" + g(*t_relax) : ""),
+          "compress mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
           compress_steps(q), ""};
     return add(j, pipeline::compress_key(q, mu, gen));
   }
@@ -122,8 +118,8 @@ class Builder {
     const auto sets = relax_sets(t_relax);
     const Params& q = with(sets);
     Job j{"find_phic", "", {"--in", c}, sets, {c},
-          "find_phic mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              (t_relax ? " t_relax_min=" + g(*t_relax) : ""),
+          "find_phic mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
           find_phic_steps(q), ""};
     return add(j, pipeline::find_phic_key(q, c));
   }
@@ -131,8 +127,8 @@ class Builder {
   std::string shear_at_phi(double mu, std::size_t sample, double phi, double gamma0) {
     const std::string c = compress(mu, sample);
     Job j{"shear", "", {"--in", c, "--phi", real_text(phi), "--gamma0", real_text(gamma0)}, {}, {c},
-          "shear mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) + " phi=" + g(phi) +
-              " gamma0=" + g(gamma0),
+          "shear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              " phi=" + fmt_g(phi) + " gamma0=" + fmt_g(gamma0),
           shear_steps(p_), ""};
     return add(j, pipeline::shear_key_at_phi(p_, c, phi, gamma0));
   }
@@ -147,8 +143,9 @@ class Builder {
     Job j{"shear", "",
           {"--in", c, "--phic", f, "--dphi", real_text(dphi), "--gamma0", real_text(gamma0)}, sets,
           {c, f},
-          "shear mu=" + g(mu) + " seed=" + std::to_string(seeds_[sample]) + " phi_c+" + g(dphi) +
-              " gamma0=" + g(gamma0) + (omega ? " omega=" + g(*omega) : ""),
+          "shear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              " phi_c+" + fmt_g(dphi) + " gamma0=" + fmt_g(gamma0) +
+              (omega ? " omega=" + fmt_g(*omega) : ""),
           shear_steps(q), ""};
     return add(j, pipeline::shear_key_at_dphi(q, c, f, dphi, gamma0));
   }

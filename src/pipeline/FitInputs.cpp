@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
 #include <tuple>
 
+#include "analysis/Format.h"
 #include "pipeline/StageCli.h"
 #include "store/CanonicalParams.h"
 #include "store/FitResult.h"
@@ -18,11 +18,7 @@ namespace fj::pipeline {
 
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+using fj::analysis::fmt_g;
 
 bool close(double a, double b) {
   return std::fabs(a - b) <= 1e-9 * std::max(std::fabs(a), std::fabs(b));
@@ -164,8 +160,8 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
     });
     for (std::size_t k = 1; k < w.shears.size(); ++k)
       if (close(inputs.shears[w.shears[k]].gamma0, inputs.shears[w.shears[k - 1]].gamma0))
-        throw InputError("two shear artifacts of one state (mu = " + fmt(w.mu) +
-                         ", phi = " + fmt(w.phi) +
+        throw InputError("two shear artifacts of one state (mu = " + fmt_g(w.mu) +
+                         ", phi = " + fmt_g(w.phi) +
                          ") at one gamma0: " + inputs.shears[w.shears[k - 1]].file.string() +
                          " and " + inputs.shears[w.shears[k]].file.string());
     // phi_c: the sample's own, else the mean over the samples of this mu.
@@ -236,6 +232,13 @@ void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
                            std::vector<std::string>& phic) {
   app.add_option("--in", shears, "shear artifacts: files or keys")->required();
   app.add_option("--phic", phic, "find_phic artifacts: files or keys")->required();
+}
+
+analysis::LinearLimitOptions linear_limit_options(const params::Params& p) {
+  analysis::LinearLimitOptions lin;
+  lin.gamma0_min = p.real("fit.gamma0_min");
+  lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
+  return lin;
 }
 
 }  // namespace fj::pipeline

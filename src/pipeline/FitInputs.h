@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/LinearExtrapolation.h"
+#include "params/Params.h"
 #include "store/Artifact.h"
 #include "store/Table.h"
 
@@ -74,6 +75,9 @@ struct Sweep {
   std::string g_lin_problem;  // why there is no G_lin
   double dphi() const { return phi - phi_c; }
 };
+
+// G_lin's extrapolation settings from fit.gamma0_min and fit.lin_points.
+analysis::LinearLimitOptions linear_limit_options(const params::Params& p);
 
 // The sweeps, sorted by (mu, sample, phi), with phi_c where a find_phic of that mu is given and
 // G_lin where the amplitudes allow (extrapolate_to_zero_amplitude with `options`).
