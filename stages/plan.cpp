@@ -66,15 +66,9 @@ int main(int argc, char** argv) {
     if (write) {
       std::size_t changed = 0;
       for (const dag::Product& p : plan.products) changed += p.manifest.write_if_changed(plan.manifest_file(p));
-      const std::string rules = dag::make_rules(plan);
       const fs::path dag_file = plan.dag_file();
-      std::string old;
-      try {
-        old = store::read_file(dag_file);
-      } catch (const std::exception&) {
-      }
       // Unchanged: left alone, so that make does not restart on a dag.mk it already read.
-      if (old != rules) store::write_file_atomically(dag_file, rules);
+      const bool written = store::write_file_if_changed(dag_file, dag::make_rules(plan));
       // What this make is about to run, before it runs it. A freshly written dag.mk makes make
       // restart and run plan again, so it is said on the run that finds dag.mk unchanged: once.
       std::size_t stale = 0;
@@ -83,9 +77,8 @@ int main(int argc, char** argv) {
         stale += c.stale;
         stale_steps += c.stale_particle_steps;
       }
-      if (stale > 0 && old == rules) {
-        const params::Params p = params::Params::load(paths.params, paths.sets);
-        const double rate = dag::measure_throughput(static_cast<std::size_t>(p.integer("generate.N")));
+      if (stale > 0 && !written) {
+        const double rate = dag::measure_throughput(plan.disks);
         std::fprintf(stderr,
                      "[plan] %s: %zu stage run(s) to do, %.3g particle-steps, ~%.3g CPU hours at "
                      "%.3g particle-steps/s (make cost: per stage)\n",
@@ -93,13 +86,12 @@ int main(int argc, char** argv) {
       }
       std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
                    plan.preset.c_str(), plan.jobs.size(), plan.products.size(),
-                   dag_file.string().c_str(), old != rules ? " written" : " unchanged", changed);
+                   dag_file.string().c_str(), written ? " written" : " unchanged", changed);
     }
     if (cost) {
       const bool measure = throughput <= 0.0;
       if (measure) {
-        const params::Params p = params::Params::load(paths.params, paths.sets);
-        throughput = dag::measure_throughput(static_cast<std::size_t>(p.integer("generate.N")));
+        throughput = dag::measure_throughput(plan.disks);
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
     }

@@ -28,6 +28,7 @@ class Builder {
       : paths_(paths), p_(Params::load(paths.params, paths.sets)) {
     plan_.paths = paths;
     plan_.preset = p_.text("preset");
+    plan_.disks = static_cast<std::size_t>(p_.integer("generate.N"));
     if (plan_.paths.figures.empty()) plan_.paths.figures = fs::path("figures") / plan_.preset;
     require_plain_path(plan_.paths.params, "the params file");
     require_plain_path(plan_.paths.root, "the results folder");

@@ -43,6 +43,7 @@ struct Product {
 
 struct Plan {
   std::string preset;
+  std::size_t disks = 0;            // generate.N
   PlanPaths paths;
   std::vector<Job> jobs;            // in dependency order (inputs first), each key once
   std::vector<Product> products;

@@ -134,16 +134,7 @@ Manifest Manifest::read(const std::filesystem::path& file) {
 }
 
 bool Manifest::write_if_changed(const std::filesystem::path& file) const {
-  const std::string t = text();
-  std::error_code ec;
-  if (std::filesystem::exists(file, ec)) {
-    try {
-      if (store::read_file(file) == t) return false;
-    } catch (const std::exception&) {
-    }
-  }
-  store::write_file_atomically(file, t);
-  return true;
+  return store::write_file_if_changed(file, text());
 }
 
 }  // namespace fj::pipeline

@@ -26,6 +26,19 @@ void write_file_atomically(const fs::path& file, const std::string& bytes) {
   fsync_path(dir);
 }
 
+bool write_file_if_changed(const fs::path& file, const std::string& bytes) {
+  std::error_code ec;
+  if (fs::exists(file, ec)) {
+    try {
+      if (read_file(file) == bytes) return false;
+    } catch (const std::exception&) {
+      // unreadable: rewrite it
+    }
+  }
+  write_file_atomically(file, bytes);
+  return true;
+}
+
 std::string read_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + file.string());
