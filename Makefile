@@ -103,7 +103,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BUILD_DIR)/bin/bench_engine --threads 2 --scaling --repeat 5
+	$(BIN)/bench_engine --threads 2 --scaling --repeat 5
 
 figures: $(DAG_FIGURES) $(DAG_REPORT)
 	@echo "figures of preset $(PRESET) in $(FIGDIR)/, report in $(DAG_REPORT)"
