@@ -2,6 +2,7 @@
 // Shared helpers of the stage tests: a temporary results folder, running a stage executable
 // (found through the build paths the test target defines), reading the event log.
 
+#include "common/Files.h"
 #include "common/RunExecutable.h"
 #include "common/TempDir.h"
 #include <gtest/gtest.h>
@@ -31,12 +32,6 @@ inline RunResult stage(const std::string& exe, const fs::path& root,
   return run(exe, args, root.parent_path());
 }
 
-inline std::vector<std::string> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
+using fj::test_support::read_lines;
 
 }  // namespace fj::stages::test

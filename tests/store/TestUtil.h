@@ -2,6 +2,7 @@
 // Shared helpers of the store tests: a temporary folder, running the audit and the helper
 // writer, a random state, flipping a byte inside a dataset.
 
+#include "common/Files.h"
 #include "common/TempDir.h"
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -129,13 +130,7 @@ inline void flip_byte(const fs::path& file, std::uint64_t offset) {
   if (!io) throw std::runtime_error("flip_byte failed on " + file.string());
 }
 
-inline std::vector<std::string> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
+using fj::test_support::read_lines;
 
 inline void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
   std::ofstream out(file, std::ios::trunc | std::ios::binary);
