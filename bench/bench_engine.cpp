@@ -4,11 +4,12 @@
 //
 //   build/bin/bench_engine --threads 1             particle-steps/s of one thread
 //   build/bin/bench_engine --threads 2 --scaling   1 and 2 threads in one run, the speed-up, and
-//                                                  the ceiling the machine allows (ParallelCeiling.h)
+//                                                  the ceiling the machine allows (see below)
 //
 // Compare with ../shared/bench/lammps/particle_steps_per_s.sh 4000 on the same machine.
 
 #include <CLI/CLI.hpp>
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -17,8 +18,8 @@
 #include "dem/Observables.h"
 #include "dem/Protocols.h"
 #include "dem/Simulation.h"
+#include "dem/SpatialOrder.h"
 #include "dem/ThreadPinning.h"
-#include "ParallelCeiling.h"
 
 int main(int argc, char** argv) {
   using namespace fj::dem;
@@ -54,7 +55,9 @@ int main(int argc, char** argv) {
 
   ContactLaw law;
   law.mu = mu;
-  SystemState packed = prep.state();
+  // Renumbered in spatial order after the relaxation, as the generate stage saves its states
+  // (protocol/Generate.cpp): the threads' shares of the box then have the shortest borders.
+  SystemState packed = sorted_by_cells(prep.state());
   packed.time_origin = 0.0;
   packed.step = 0;
 
@@ -86,6 +89,36 @@ int main(int argc, char** argv) {
     return rate;
   };
 
+  // The ceiling of the speed-up on this machine: the same engine on independent data, `k`
+  // one-thread Simulations of n/k disks at once, one per pinned thread. No shared data and no
+  // barriers, and the same cache footprint per thread as the k-thread run of n disks: what a
+  // perfect parallelisation could get. (Plain arithmetic is no bound here: it scales by 2.0 even
+  // when the engine's memory traffic does not.)
+  SystemState part_state;
+  auto independent = [&](int k) {
+    const std::size_t part = n / static_cast<std::size_t>(k) / 2 * 2;  // placement needs it even
+    if (part_state.particles.size() != part) {  // prepared once, as `packed` is
+      Simulation prep_part(random_placement(part, phi, seed), ContactLaw{}, ShearProtocol{},
+                           {dt, skin, 1});
+      prep_part.run(prep_steps);
+      part_state = sorted_by_cells(prep_part.state());
+      part_state.time_origin = 0.0;
+      part_state.step = 0;
+    }
+    double slowest = 0.0;
+#pragma omp parallel num_threads(k) reduction(max : slowest)
+    {
+      fj::dem::pin_this_thread(omp_get_thread_num());
+      Simulation sim(part_state, law, ShearProtocol{gamma0, omega}, {dt, skin, 1});
+      sim.run(100, 1);
+#pragma omp barrier
+      const auto t0 = std::chrono::steady_clock::now();
+      sim.run(steps, measure_every);
+      slowest = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    return static_cast<double>(part) * k * static_cast<double>(steps) / slowest;
+  };
+
   auto median = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -94,19 +127,23 @@ int main(int argc, char** argv) {
   // ThreadPinning.h; the one-thread runs are pinned here too), so that the speed-up compares
   // like with like. Without --scaling a single thread runs as the scheduler places it.
   if (scaling) fj::dem::pin_this_thread(0);
-  std::vector<double> one, many, ceiling;
-  for (int r = 0; r < repeat; ++r) {  // interleaved, so all see the same machine load
+  // Interleaved, so that the runs of one round see the same machine load; the speed-up is the
+  // median over rounds of each round's own ratio.
+  std::vector<double> one, many, ratio, ceiling;
+  for (int r = 0; r < repeat; ++r) {
     if (scaling) one.push_back(timed(1, false));
     many.push_back(timed(threads, r == 0));
-    if (scaling) ceiling.push_back(fj::bench::parallel_ceiling(threads));
+    if (!scaling) continue;
+    ratio.push_back(many.back() / one.back());
+    ceiling.push_back(independent(threads) / one.back());
   }
   std::printf("runs: %d (median reported)\n", repeat);
   if (scaling) {
     std::printf("particle-steps/s (1 thread): %.4e\n", median(one));
     std::printf("particle-steps/s (%d threads): %.4e\n", threads, median(many));
-    std::printf("speed-up: %.2f\n", median(many) / median(one));
-    // What independent FP work gets from the same threads (ParallelCeiling.h): the bound.
-    std::printf("ceiling (independent FP work, %d threads): %.2f\n", threads, median(ceiling));
+    std::printf("speed-up: %.2f\n", median(ratio));
+    std::printf("ceiling (%d independent systems of N/%d, one per thread): %.2f\n", threads,
+                threads, median(ceiling));
     return 0;
   }
   std::printf("particle-steps/s: %.4e\n", median(many));

@@ -20,6 +20,21 @@ namespace {
 constexpr std::size_t kParticleBlock = 64;
 constexpr std::size_t kPairBlock = 256;
 std::size_t blocks(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
+
+// The blocks [first, last) of the calling thread: whole blocks, split where the *items* split
+// evenly. (OpenMP's static schedule splits the blocks evenly, which gives the first thread the
+// whole extra block: 2048 of 4000 particles, and the other thread waits 5% of every pass.)
+struct BlockRange {
+  std::size_t first, last;
+};
+BlockRange blocks_of_this_thread(std::size_t items, std::size_t block) {
+  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+  const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
+  auto start = [&](std::size_t k) {
+    return std::min(blocks(items, block), (k * items / team + block / 2) / block);
+  };
+  return {start(t), t + 1 == team ? blocks(items, block) : start(t + 1)};
+}
 }  // namespace
 
 Simulation::Simulation(SystemState state, ContactLaw law, ShearProtocol shear,
@@ -126,13 +141,13 @@ void Simulation::pair_loop(double strain_rate, double offset) {
                         m_vn_.data(),            m_vt_.data(),        m_delta_old_.data(),
                         m_state_.data()};
   const std::size_t m = list_.pair_count();
-  const std::size_t nb = blocks(m, kPairBlock);
-#pragma omp for schedule(static)
-  for (std::size_t b = 0; b < nb; ++b) {
+  const BlockRange mine = blocks_of_this_thread(m, kPairBlock);
+  for (std::size_t b = mine.first; b < mine.last; ++b) {
     const std::size_t begin = b * kPairBlock, end = std::min(m, begin + kPairBlock);
     pair_forces<kCommit, kMeasure>(in, out, begin, end);
     if constexpr (kMeasure) pair_sums_[b] = reduce_pairs(begin, end);
   }
+#pragma omp barrier
 }
 
 // The contact observables of pairs [begin, end), from the pair loop's measurement scratch.
@@ -179,7 +194,7 @@ std::uint64_t Simulation::run_until(std::uint64_t max_steps, std::uint64_t measu
 // force slots, kick and drift, and the block sums of the kinetic observables and displacements.
 void Simulation::particle_pass(const LeapfrogStep& lf) {
   const std::size_t n = p_.size();
-  const std::size_t nb = blocks(n, kParticleBlock);
+  const BlockRange mine = blocks_of_this_thread(n, kParticleBlock);
   const std::size_t width = list_.slot_width;
   const double* sfx = slot_fx_.data();
   const double* sfy = slot_fy_.data();
@@ -189,8 +204,7 @@ void Simulation::particle_pass(const LeapfrogStep& lf) {
   const ParticleView view{p_.x.data(),    p_.y.data(),      p_.px.data(),  p_.py.data(),
                           p_.spin.data(), vx_.data(),       vy_.data(),    radius_spin_.data(),
                           radius_.data(), inv_mass_.data(), inv_inertia_.data()};
-#pragma omp for schedule(static)
-  for (std::size_t b = 0; b < nb; ++b) {
+  for (std::size_t b = mine.first; b < mine.last; ++b) {
     ParticleSums s;
     const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
     // Sum each particle's force slots in slot order (vectorised across particles).
@@ -220,6 +234,7 @@ void Simulation::particle_pass(const LeapfrogStep& lf) {
     }
     particle_sums_[b] = s;
   }
+#pragma omp barrier
 }
 
 // The sample of the step just done, from the block sums, in block order.

@@ -53,5 +53,10 @@ TEST(Determinism, OneAndTwoThreadsAreBitwiseEqual) {
   expect_identical(sheared_run(1), sheared_run(2));
 }
 
+TEST(Determinism, ThreeThreadsAreBitwiseEqualToOne) {
+  // Three shares of the blocks instead of two (on two CPUs, so threads also get descheduled).
+  expect_identical(sheared_run(1), sheared_run(3));
+}
+
 }  // namespace
 }  // namespace fj::dem
