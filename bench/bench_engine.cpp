@@ -48,18 +48,22 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "placement seed");
   CLI11_PARSE(app, argc, argv);
 
-  // Preparation: random placement at phi, frictionless damped relaxation (not timed).
-  SystemState start = random_placement(n, phi, seed);
-  Simulation prep(start, ContactLaw{}, ShearProtocol{}, {dt, skin, threads});
-  prep.run(prep_steps);
+  // Preparation of `count` disks (not timed): random placement at phi, frictionless damped
+  // relaxation, then renumbered in spatial order, as the generate stage saves its states
+  // (protocol/Generate.cpp): the threads' shares of the box then have the shortest borders.
+  auto prepared = [&](std::size_t count, int k) {
+    Simulation prep(random_placement(count, phi, seed), ContactLaw{}, ShearProtocol{},
+                    {dt, skin, k});
+    prep.run(prep_steps);
+    SystemState s = sorted_by_cells(prep.state());
+    s.time_origin = 0.0;
+    s.step = 0;
+    return s;
+  };
+  const SystemState packed = prepared(n, threads);
 
   ContactLaw law;
   law.mu = mu;
-  // Renumbered in spatial order after the relaxation, as the generate stage saves its states
-  // (protocol/Generate.cpp): the threads' shares of the box then have the shortest borders.
-  SystemState packed = sorted_by_cells(prep.state());
-  packed.time_origin = 0.0;
-  packed.step = 0;
 
   // Times `steps` steps of the shear with `k` threads; returns particle-steps per second.
   auto timed = [&](int k, bool report) {
@@ -97,14 +101,7 @@ int main(int argc, char** argv) {
   SystemState part_state;
   auto independent = [&](int k) {
     const std::size_t part = n / static_cast<std::size_t>(k) / 2 * 2;  // placement needs it even
-    if (part_state.particles.size() != part) {  // prepared once, as `packed` is
-      Simulation prep_part(random_placement(part, phi, seed), ContactLaw{}, ShearProtocol{},
-                           {dt, skin, 1});
-      prep_part.run(prep_steps);
-      part_state = sorted_by_cells(prep_part.state());
-      part_state.time_origin = 0.0;
-      part_state.step = 0;
-    }
+    if (part_state.particles.size() != part) part_state = prepared(part, 1);  // once, as `packed`
     double slowest = 0.0;
 #pragma omp parallel num_threads(k) reduction(max : slowest)
     {
