@@ -56,6 +56,18 @@ std::vector<double> distinct(std::vector<double> v, bool descending) {
   return out;
 }
 
+// The shears for which `keep` holds, ordered by the member `by` (ties keep the input order).
+template <class Keep>
+std::vector<ShearInput> rows_where(const std::vector<ShearInput>& s, Keep keep,
+                                   double ShearInput::*by) {
+  std::vector<ShearInput> rows;
+  for (const auto& r : s)
+    if (keep(r)) rows.push_back(r);
+  std::stable_sort(rows.begin(), rows.end(),
+                   [by](const auto& a, const auto& b) { return a.*by < b.*by; });
+  return rows;
+}
+
 // The phi_c of a shear's own sample; InputError naming the shear when that find_phic is absent.
 double own_phi_c(const FigureInputs& in, const std::vector<PhicInput>& phic, const ShearInput& s) {
   for (const auto& p : phic)
@@ -85,11 +97,8 @@ std::vector<DataTable> fig1(const FigureInputs& in) {
   for (const auto& r : s) mus.push_back(r.mu);
   for (double mu : distinct(mus, true)) {
     t.add_series(mu_title(mu));
-    std::vector<ShearInput> rows;
-    for (const auto& r : s)
-      if (same(r.mu, mu)) rows.push_back(r);
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const auto& a, const auto& b) { return a.gamma0 < b.gamma0; });
+    const auto rows = rows_where(s, [&](const auto& r) { return same(r.mu, mu); },
+                                 &ShearInput::gamma0);
     for (const auto& r : rows) t.add_row({r.gamma0, r.g, r.g_loss, r.mu, r.phi, r.key});
   }
   return {t};
@@ -129,11 +138,8 @@ std::vector<DataTable> fig3(const FigureInputs& in) {
   for (const auto& r : s) g0s.push_back(r.gamma0);
   for (double g0 : distinct(g0s, false)) {
     t.add_series("γ₀ = " + legend_number(g0));
-    std::vector<ShearInput> rows;
-    for (const auto& r : s)
-      if (same(r.gamma0, g0)) rows.push_back(r);
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const auto& a, const auto& b) { return a.phi < b.phi; });
+    const auto rows = rows_where(s, [&](const auto& r) { return same(r.gamma0, g0); },
+                                 &ShearInput::phi);
     for (const auto& r : rows) t.add_row({r.phi, r.g, r.g_loss, r.gamma0, r.mu, r.key});
   }
   return {t, phic_rows(phic)};
@@ -273,11 +279,8 @@ std::vector<DataTable> s4(const FigureInputs& in) {
   DataTable pc("phic", {"sample", "phi_c", "Z0", "key"}, false);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     t.add_series("sample " + std::to_string(i + 1));
-    std::vector<ShearInput> rows;
-    for (const auto& r : s)
-      if (r.sample == samples[i]) rows.push_back(r);
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const auto& a, const auto& b) { return a.phi < b.phi; });
+    const auto rows = rows_where(s, [&](const auto& r) { return r.sample == samples[i]; },
+                                 &ShearInput::phi);
     for (const auto& r : rows)
       t.add_row({r.phi, r.g, r.g_loss, static_cast<double>(i + 1), r.mu, r.gamma0, r.key});
     const auto it = std::find_if(phic.begin(), phic.end(),
