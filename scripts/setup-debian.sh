@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake git pkg-config
-  libeigen3-dev libhdf5-dev hdf5-tools libgsl-dev libyaml-cpp-dev libssl-dev
+  libeigen3-dev libsuitesparse-dev libhdf5-dev hdf5-tools libgsl-dev libyaml-cpp-dev libssl-dev
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox

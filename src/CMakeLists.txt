@@ -1,5 +1,6 @@
 # The library: one folder per concept.
 #   dem/          the discrete-element engine (SPEC §1-§4)
+#   linear/       the static linear response of a saved state: stiffness matrix, G (SPEC §7)
 #   protocol/     the protocols of SPEC §4 built from the engine: generate, compress, shear
 #   store/        content-hashed artifacts, the event log and the audit (docs/store.md)
 #   analysis/     moduli from sigma(t), G_lin, the scaling and G0 fits, phi_c scan (SPEC §4)
@@ -7,10 +8,10 @@
 #   params/       strict params files: the schema of every key, loading, --set overrides
 #   pipeline/     what the stage executables share: options, inputs, keys, manifests, exit codes
 #   dag/          a preset as make rules: the plan, its cost, staleness, garbage collection
-#   pipeline/     what the stage executables share: options, inputs, exit codes
 #   figures/      data tables of a product from its manifest, and running gnuplot on them
 #   report/       the report's claim rules and its Markdown (docs/report.md)
 add_subdirectory(dem)
+add_subdirectory(linear)
 add_subdirectory(protocol)
 add_subdirectory(store)
 add_subdirectory(analysis)

@@ -134,3 +134,12 @@ target_compile_definitions(dag_tests PRIVATE
 fj_uses_stages(dag_tests)
 add_test(NAME dag_tests COMMAND dag_tests)
 set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)
+
+# The linear response (SPEC §7): against the engine, the energy, crystals by hand.
+add_executable(linear_tests
+  linear/test_stiffness_vs_engine.cpp
+  linear/test_affine_modulus.cpp
+  linear/test_crystals.cpp
+)
+target_link_libraries(linear_tests PRIVATE fj_linear GTest::gtest_main)
+gtest_discover_tests(linear_tests DISCOVERY_TIMEOUT 60)

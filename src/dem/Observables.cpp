@@ -10,7 +10,15 @@ StressTensor stress(const StepSample& s, double L) {
   return {a * (s.wxx + s.kxx), a * (s.wxy + s.kxy), a * (s.wyx + s.kxy), a * (s.wyy + s.kyy)};
 }
 
-Coordination coordination(std::size_t n, const std::vector<Contact>& contacts, bool frictional) {
+namespace {
+
+struct RattlerRemoval {
+  std::vector<bool> removed;  // per disk
+  std::size_t live_contacts;  // contacts between two kept disks
+};
+
+RattlerRemoval remove_rattlers(std::size_t n, const std::vector<Contact>& contacts,
+                               bool frictional) {
   const std::size_t min_contacts = frictional ? 2 : 3;
   std::vector<std::size_t> degree(n, 0);
   std::vector<std::vector<std::size_t>> incident(n);
@@ -42,13 +50,25 @@ Coordination coordination(std::size_t n, const std::vector<Contact>& contacts, b
       }
     }
   }
-  const auto rattlers = static_cast<std::size_t>(std::count(removed.begin(), removed.end(), true));
+  return {std::move(removed), live};
+}
+
+}  // namespace
+
+Coordination coordination(std::size_t n, const std::vector<Contact>& contacts, bool frictional) {
+  const RattlerRemoval r = remove_rattlers(n, contacts, frictional);
+  const auto rattlers = static_cast<std::size_t>(std::count(r.removed.begin(), r.removed.end(), true));
   const std::size_t kept = n - rattlers;
   Coordination z;
   z.raw = n ? 2.0 * static_cast<double>(contacts.size()) / static_cast<double>(n) : 0.0;
-  z.without_rattlers = kept ? 2.0 * static_cast<double>(live) / static_cast<double>(kept) : 0.0;
+  z.without_rattlers =
+      kept ? 2.0 * static_cast<double>(r.live_contacts) / static_cast<double>(kept) : 0.0;
   z.rattlers = rattlers;
   return z;
+}
+
+std::vector<bool> rattlers(std::size_t n, const std::vector<Contact>& contacts, bool frictional) {
+  return remove_rattlers(n, contacts, frictional).removed;
 }
 
 double max_overlap(const SystemState& s) {

@@ -41,6 +41,8 @@ struct Coordination {
 // Rattlers are removed iteratively: a disk with fewer than 3 contacts (mu = 0) or fewer than 2
 // (mu > 0) is removed with its contacts, until none is left. Z = 0 when nothing remains.
 Coordination coordination(std::size_t n, const std::vector<Contact>& contacts, bool frictional);
+// The same removal, as a mask: true for every rattler (the linear response drops them too).
+std::vector<bool> rattlers(std::size_t n, const std::vector<Contact>& contacts, bool frictional);
 inline Coordination coordination(const SystemState& s, bool frictional) {
   return coordination(s.particles.size(), s.contacts, frictional);
 }

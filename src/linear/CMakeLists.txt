@@ -1,0 +1,22 @@
+# The linear response of a saved state (SPEC §7, docs/linear.md): the frictional stiffness
+# matrix, its floppy modes and the static shear modulus. Reads the engine's state and contact
+# law; the engine knows nothing of it, and it knows no files.
+#
+# Eigen's SparseLU solves K q = b (pure Eigen: the same bits whatever BLAS the machine has);
+# SuiteSparseQR (Debian's libsuitesparse-dev, through Eigen's SPQRSupport) gives the ranks of the
+# compatibility matrix, 40x faster than Eigen's SparseQR at N = 500 (docs/linear.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SPQR_LIBRARY spqr REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(fj_linear
+  ContactNetwork.cpp
+  StiffnessMatrix.cpp
+  FloppyModes.cpp
+  StaticResponse.cpp
+)
+target_include_directories(fj_linear PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(fj_linear SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(fj_linear PUBLIC fj_dem Eigen3::Eigen
+  PRIVATE ${SPQR_LIBRARY} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
