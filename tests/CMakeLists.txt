@@ -140,6 +140,7 @@ add_executable(linear_tests
   linear/test_stiffness_vs_engine.cpp
   linear/test_affine_modulus.cpp
   linear/test_crystals.cpp
+  linear/test_floppy_modes.cpp
 )
 target_link_libraries(linear_tests PRIVATE fj_linear GTest::gtest_main)
 gtest_discover_tests(linear_tests DISCOVERY_TIMEOUT 60)

@@ -14,6 +14,7 @@ add_library(fj_linear
   ContactNetwork.cpp
   StiffnessMatrix.cpp
   FloppyModes.cpp
+  LinearSolve.cpp
   StaticResponse.cpp
 )
 target_include_directories(fj_linear PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,9 +1,5 @@
 #include "linear/StaticResponse.h"
 
-#include <Eigen/OrderingMethods>
-#include <Eigen/SPQRSupport>
-#include <Eigen/SparseLU>
-
 #include <cmath>
 #include <limits>
 
@@ -26,9 +22,9 @@ std::string to_string(ResponseStatus status) {
 }
 
 ShearResponse shear_response(const ContactNetwork& net, const dem::ContactLaw& law,
-                             const StaticOptions& options) {
+                             const StaticOptions& options, const FloppyCount* known) {
   ShearResponse out;
-  out.floppy = floppy_modes(net);
+  out.floppy = known ? *known : floppy_modes(net);
   const StiffnessSystem sys = stiffness_system(net, law);
   out.g_affine = sys.affine_modulus;
   if (net.kept.size() < 2 || out.floppy.shear_floppy) {
@@ -37,49 +33,27 @@ ShearResponse shear_response(const ContactNetwork& net, const dem::ContactLaw& l
     out.g = 0.0;
     return out;
   }
-  const double norm_b = sys.b.norm();
-  const auto residual_of = [&](const Eigen::VectorXd& q) {
-    return norm_b > 0.0 ? (sys.K * q - sys.b).norm() / norm_b : (sys.K * q).norm();
-  };
-  const auto accept = [&](const Eigen::VectorXd& q, Solver solver) {
-    out.solver = solver;
-    out.residual = residual_of(q);
-    out.g_nonaffine = sys.stress.dot(q);
-    out.g = out.g_affine + out.g_nonaffine;
-    return out.residual <= options.max_residual && std::isfinite(out.g);
-  };
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-  lu.compute(sys.K);
-  if (lu.info() == Eigen::Success && accept(lu.solve(sys.b), Solver::kLU)) {
-    out.status = ResponseStatus::kRigid;
-    return out;
-  }
-  out.message = lu.info() == Eigen::Success
-                    ? "sparse LU: relative residual " + std::to_string(out.residual)
-                    : "sparse LU failed: " + lu.lastErrorMessage();
   // Floppy modes make K singular. Those the strain does not drive (gears that counter-rotate)
-  // leave b in the range of K, and the least-squares solution of a rank-revealing QR is exact.
-  // Those it drives have no static answer: under the frozen-slip rule the sliding contacts of a
-  // few disks slip on as the strain grows, and only the least-squares part of the response is
-  // stored elastically (kFlowing, with its residual).
-  if (out.floppy.floppy_modes > 0) {
-    Eigen::SPQR<Eigen::SparseMatrix<double>> qr;
-    qr.compute(sys.K);
-    if (qr.info() == Eigen::Success) {
-      const bool exact = accept(qr.solve(sys.b), Solver::kQR);
-      if (std::isfinite(out.g)) {
-        out.status = exact ? ResponseStatus::kRigid : ResponseStatus::kFlowing;
-        out.message = exact ? "" : "the strain drives " + std::to_string(out.floppy.floppy_modes) +
-                                       " floppy mode(s): least-squares residual " +
-                                       std::to_string(out.residual);
-        return out;
-      }
-    }
-    out.message += "; least-squares QR failed";
+  // leave b in the range of K, and least squares is exact. Those it drives have no static answer:
+  // under the frozen-slip rule the sliding contacts of a few disks slip on as the strain grows,
+  // and only the least-squares part of the response is stored elastically (kFlowing).
+  const bool floppy = out.floppy.floppy_modes > 0;
+  const Solution s = solve_stiffness(sys.K, sys.b, floppy, options.max_residual);
+  out.solver = s.solver;
+  out.residual = s.residual;
+  out.g_nonaffine = sys.stress.dot(s.q);
+  out.g = out.g_affine + out.g_nonaffine;
+  if (s.exact) {
+    out.status = ResponseStatus::kRigid;
+  } else if (floppy && s.solver == Solver::kQR && std::isfinite(out.g)) {
+    out.status = ResponseStatus::kFlowing;
+    out.message = "the strain drives floppy modes (" + std::to_string(out.floppy.floppy_modes) +
+                  "): least-squares residual " + std::to_string(s.residual);
+  } else {
+    out.status = ResponseStatus::kFailed;
+    out.message = s.message + " (tolerance " + std::to_string(options.max_residual) + ")";
+    out.g = out.g_nonaffine = std::numeric_limits<double>::quiet_NaN();
   }
-  out.status = ResponseStatus::kFailed;
-  out.message += " (tolerance " + std::to_string(options.max_residual) + ")";
-  out.g = out.g_nonaffine = std::numeric_limits<double>::quiet_NaN();
   return out;
 }
 
@@ -92,11 +66,24 @@ StaticResult static_response(const dem::SystemState& state, const dem::ContactLa
   r.contacts = net.contacts.size();
   r.sliding = net.sliding;
   r.stuck = r.contacts - r.sliding;
+  r.restuck = net.restuck;
   r.response = shear_response(net, law, options);
-  r.all_stuck = net.sliding == 0
-                    ? r.response
-                    : shear_response(contact_network(state, law, SlidingContacts::kAllStuck), law,
-                                     options);
+  if (net.sliding == net.restuck) {  // every contact responds as stuck already
+    r.all_stuck = r.response;
+    return r;
+  }
+  // Sticking the sliding contacts adds one constraint each. When the sliding network is rigid
+  // (no floppy mode, shear not floppy), so is the stuck one, with that many more self-stresses.
+  const ContactNetwork stuck = contact_network(state, law, SlidingContacts::kAllStuck);
+  const FloppyCount& f = r.response.floppy;
+  if (f.floppy_modes == 0 && !f.shear_floppy) {
+    FloppyCount more = f;
+    more.constraints += net.sliding - net.restuck;
+    more.self_stresses += net.sliding - net.restuck;
+    r.all_stuck = shear_response(stuck, law, options, &more);
+  } else {
+    r.all_stuck = shear_response(stuck, law, options);
+  }
   return r;
 }
 

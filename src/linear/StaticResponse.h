@@ -5,12 +5,12 @@
 //   1. the contact network: rattlers removed, static forces, sliding contacts (ContactNetwork.h);
 //   2. floppy modes: if the affine strain is a floppy motion, the state carries no shear stress,
 //      G = 0 (unjammed: an answer, not an error) (FloppyModes.h);
-//   3. otherwise K q = b by sparse LU (Eigen's SparseLU, COLAMD), G = affine + stress . q
-//      (StiffnessMatrix.h), with the relative residual |K q - b| / |b| of the solve. Floppy
-//      modes that the strain does not drive can make K singular (gears that counter-rotate):
-//      then the least-squares solution of SuiteSparseQR, whose residual says whether it is one.
-// A solve that fails, or whose residual exceeds `max_residual`, in a state whose shear is not
-// floppy is a failure (status kFailed, G = NaN), which the stage reports loudly.
+//   3. otherwise K q = b (LinearSolve.h), G = affine + stress . q (StiffnessMatrix.h), with the
+//      relative residual |K q - b| / |b|. Floppy modes that the strain does not drive make K
+//      singular (gears that counter-rotate) and are solved exactly by least squares; floppy
+//      modes that it drives have no static answer (kFlowing: G is the least-squares part).
+// A solve that fails, or whose residual exceeds `max_residual`, in a state without floppy modes
+// is a failure (status kFailed, G = NaN), which the stage reports loudly.
 //
 // Both treatments of sliding contacts are computed: as sliding (the paper's rule, the main
 // result) and all stuck (SPEC §7: what contacts at the limit do under one sign of strain).
@@ -22,6 +22,7 @@
 #include "dem/SystemState.h"
 #include "linear/ContactNetwork.h"
 #include "linear/FloppyModes.h"
+#include "linear/LinearSolve.h"
 
 namespace fj::linear {
 
@@ -34,12 +35,6 @@ enum class ResponseStatus {
 };
 
 std::string to_string(ResponseStatus status);
-
-enum class Solver {
-  kNone = 0,  // nothing solved (unjammed)
-  kLU = 1,    // sparse LU of K
-  kQR = 2,    // least squares by rank-revealing QR: K singular through floppy modes
-};
 
 struct ShearResponse {
   ResponseStatus status = ResponseStatus::kUnjammed;
@@ -56,6 +51,7 @@ struct StaticResult {
   std::size_t disks = 0, rattlers = 0;
   std::size_t contacts = 0;  // between kept disks
   std::size_t stuck = 0, sliding = 0;  // of those: the paper's rule |k_t delta| >= mu k_n xi
+  std::size_t restuck = 0;   // sliding contacts of disks with no stuck one: respond as stuck
   ShearResponse response;    // sliding contacts as sliding
   ShearResponse all_stuck;   // every contact stuck (equal to `response` when none slides)
 };
@@ -64,8 +60,10 @@ struct StaticOptions {
   double max_residual = 1e-8;
 };
 
+// `known`: the network's floppy modes when the caller knows them (skips the count).
 ShearResponse shear_response(const ContactNetwork& net, const dem::ContactLaw& law,
-                             const StaticOptions& options = {});
+                             const StaticOptions& options = {},
+                             const FloppyCount* known = nullptr);
 
 StaticResult static_response(const dem::SystemState& state, const dem::ContactLaw& law,
                              const StaticOptions& options = {});
