@@ -3,6 +3,8 @@
 # Data: datadir/G.dat, one block per sample in the manifest's order (first line the title),
 #   columns: phi G G_loss sample mu gamma0 key
 # datadir/phic.dat, one row per sample: sample phi_c Z0 key (NaN when not given)
+# datadir/static.dat, one block per sample: phi G_static G_stuck status sample key, every saved
+#   state in the range of the shears (solid: G_static, the limit gamma0, omega -> 0; SPEC §7)
 load scriptdir.'/style.gp'
 @logy
 F = datadir.'/G.dat'
@@ -29,5 +31,7 @@ do for [k = 1:B_blocks] {
 set xlabel "packing fraction φ"
 set ylabel "storage modulus G / k_n"
 set key bottom right
-plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with linespoints lt i+1 title columnheader(1), \
+S = datadir.'/static.dat'
+plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with points lt i+1 title columnheader(1), \
+     for [i=0:B_blocks-1] S index i using 1:(pos($2)) with lines lw 1.5 lt i+1 title columnheader(1), \
      NaN with lines dt 2 lw 1.5 lc rgb 'black' title "phi_c of each sample"

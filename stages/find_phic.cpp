@@ -1,18 +1,25 @@
 // find_phic: the jamming point of one (mu, sample) (SPEC §4): the smallest saved phi of a compress
-// artifact whose G at gamma0 = find_phic.gamma0 exceeds find_phic.G_th, by a coarse-then-fine
-// scan of the saved states (analysis/JammingPoint.h), each G from a shear run in process (the
-// same run as the shear stage, pipeline/ShearSettings.h). Stores phi_c, Z0 and every phi tried.
+// artifact whose G exceeds find_phic.G_th. With find_phic.method = dynamic (the paper's), G at
+// gamma0 = find_phic.gamma0 by a coarse-then-fine scan of the saved states
+// (analysis/JammingPoint.h), each G from a shear run in process (the same run as the shear stage,
+// pipeline/ShearSettings.h); with static, G_static of every state from the compression's linear
+// artifact (SPEC §7: the limit gamma0, omega -> 0, free of kinetic noise). Stores phi_c, Z0 and
+// every phi tried.
 //
 //   build/bin/find_phic --params params/smoke.yaml --in <compress key or file>
+//   build/bin/find_phic --params params/smoke.yaml --set find_phic.method=static \
+//       --in <compress> --linear <linear artifact of that compress artifact>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "analysis/Format.h"
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
+#include "pipeline/LinearArtifact.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
@@ -39,6 +46,8 @@ double phase_code(analysis::ScanPhase phase) {
   return NAN;
 }
 
+constexpr double kStaticPhase = 3.0;  // every saved state, G from the linear artifact
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,8 +63,11 @@ int main(int argc, char** argv) {
       "find_phic"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input;
+  std::string input, linear_input;
   app.add_option("--in", input, "a compress artifact: file or key")->required();
+  app.add_option("--linear", linear_input,
+                 "with find_phic.method = static: the linear artifact of the --in compress "
+                 "artifact (file or key)");
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
@@ -66,10 +78,22 @@ int main(int argc, char** argv) {
     const store::Table index = store::get_table(in.content, "states/index");
     const std::vector<double>& grid = index.column("phi");
     const double mu = YAML::Load(in.provenance.parameters)["compress"]["mu"].as<double>();
-    const double gamma0 = p.real("find_phic.gamma0");
+    const bool by_static = pipeline::static_phi_c(p);
+    const double gamma0 = by_static ? 0.0 : p.real("find_phic.gamma0");
     const double g_th = p.real("find_phic.G_th");
+    std::optional<pipeline::LinearInput> statics;
+    if (by_static != !linear_input.empty())
+      throw pipeline::InputError(by_static ? "find_phic.method = static needs --linear"
+                                           : "--linear is read only with find_phic.method = static");
+    if (by_static) {
+      statics = pipeline::linear_input(pipeline::read_input(options.root, linear_input));
+      if (statics->sample != in.provenance.key || statics->states.size() != grid.size())
+        throw pipeline::InputError("--linear must be the linear artifact of the --in compress "
+                                   "artifact " + in.file.string());
+    }
 
-    const pipeline::RunKey key = pipeline::find_phic_key(p, in.provenance.key);
+    const pipeline::RunKey key =
+        pipeline::find_phic_key(p, in.provenance.key, statics ? statics->key : "");
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
@@ -77,7 +101,8 @@ int main(int argc, char** argv) {
     return pipeline::finish_stage(run, options, [&] {
       std::map<double, double> g_loss;  // by phi, for the trials table
       int done = 0;
-      const auto g_of_phi = [&](double phi) {
+      const auto g_static = [&](double phi) { return statics->at(phi)->g; };
+      const auto g_dynamic = [&](double phi) {
         const auto it = std::lower_bound(grid.begin(), grid.end(), phi);
         const std::size_t k = static_cast<std::size_t>(it - grid.begin());
         const dem::SystemState state =
@@ -96,8 +121,11 @@ int main(int argc, char** argv) {
                      fmt_g(mu).c_str(), ++done, phi, cycles.back().storage, g_th);
         return cycles.back().storage;
       };
+      // Static: every state is known, so the scan is every state in order (stride 1).
       const analysis::JammingPointResult jp =
-          analysis::find_jamming_point(grid, g_of_phi, {.g_threshold = g_th});
+          by_static ? analysis::find_jamming_point(grid, g_static,
+                                                   {.g_threshold = g_th, .coarse_stride = 1})
+                    : analysis::find_jamming_point(grid, g_dynamic, {.g_threshold = g_th});
       if (!jp.found) {
         const auto best = std::max_element(jp.trials.begin(), jp.trials.end(),
                                            [](const auto& a, const auto& b) { return a.g < b.g; });
@@ -123,19 +151,27 @@ int main(int argc, char** argv) {
       scalars.add("at_grid_start", jp.at_grid_start ? 1.0 : 0.0, NAN);
       scalars.add("step_confirmed", jp.step_confirmed ? 1.0 : 0.0, NAN);
       scalars.add("grid_size", static_cast<double>(grid.size()), NAN);
-      scalars.add("shears", static_cast<double>(jp.trials.size()), NAN);
+      scalars.add("shears", by_static ? 0.0 : static_cast<double>(jp.trials.size()), NAN);
+      if (by_static) scalars.add("static", 1.0, NAN);
       store::put_fit(out, "fit/scalars", scalars);
       out.set_attribute("fit/scalars", "message", jp.message);
 
-      // In the order tried; phase 0 coarse, 1 fine, 2 confirm.
+      // In the order tried; phase 0 coarse, 1 fine, 2 confirm; static: every state, phase 3.
       store::Table trials({"index", "phi", "G", "G_loss", "phase", "z", "z_raw"});
-      for (const auto& t : jp.trials)
-        trials.add_row({static_cast<double>(t.index), t.phi, t.g, g_loss.at(t.phi),
-                        phase_code(t.phase), index.column("z")[t.index],
-                        index.column("z_raw")[t.index]});
+      if (by_static) {
+        for (std::size_t k = 0; k < grid.size(); ++k)
+          trials.add_row({static_cast<double>(k), grid[k], statics->states[k].g, NAN,
+                          kStaticPhase, index.column("z")[k], index.column("z_raw")[k]});
+      } else {
+        for (const auto& t : jp.trials)
+          trials.add_row({static_cast<double>(t.index), t.phi, t.g, g_loss.at(t.phi),
+                          phase_code(t.phase), index.column("z")[t.index],
+                          index.column("z_raw")[t.index]});
+      }
       store::put_table(out, "trials", trials);
       out.set_attribute("trials", "phase_codes",
-                        std::vector<std::string>{"0 coarse", "1 fine", "2 confirm"});
+                        by_static ? std::vector<std::string>{"3 static: every saved state"}
+                                  : std::vector<std::string>{"0 coarse", "1 fine", "2 confirm"});
       return out;
     });
   });

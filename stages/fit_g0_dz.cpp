@@ -3,6 +3,8 @@
 // frictional disks (docs/fit-stages.md).
 //
 //   build/bin/fit_g0_dz --params params/smoke.yaml --in <shear>... --phic <find_phic>...
+//   build/bin/fit_g0_dz --params params/smoke.yaml --set fit.g_lin_method=static \
+//       --phic <find_phic>... --linear <linear>...
 
 #include <cmath>
 #include <cstdio>
@@ -37,25 +39,31 @@ struct MuGroup {
 int main(int argc, char** argv) {
   CLI::App app{
       "fit_g0_dz: per mu, G_lin of each state (G extrapolated to gamma0 -> 0 from its "
-      "fit.lin_points smallest amplitudes >= fit.gamma0_min) against phi - phi_c (phi_c of the "
-      "state's own find_phic, else the mean at that mu), fitted as G_lin = G0 + A (phi - "
+      "fit.lin_points smallest amplitudes >= fit.gamma0_min; with fit.g_lin_method = static "
+      "G_static from the --linear artifacts, at phi_c + figures.fig5.dphi of every sample, and "
+      "no shears needed) against phi - phi_c (phi_c of the state's own find_phic, else the mean "
+      "at that mu), fitted as G_lin = G0 + A (phi - "
       "phi_c)^a (at least 4 states per mu); then G0 = s (Z0 - Z_iso) through the origin over "
       "the mu > 0 (Z_iso = 3, Z0 the mean over the find_phic artifacts of that mu). Stores the "
       "tables per_mu and g_lin and fit/line (slope, R^2); prints the artifact path.",
       "fit_g0_dz"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::vector<std::string> shear_inputs, phic_inputs;
-  pipeline::add_fit_input_options(app, shear_inputs, phic_inputs);
+  std::vector<std::string> shear_inputs, phic_inputs, linear_inputs;
+  pipeline::add_fit_input_options(app, shear_inputs, phic_inputs, linear_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    const pipeline::FitInputs inputs =
-        pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
-    const pipeline::RunKey key =
-        pipeline::fit_g0_dz_key(p, inputs.shear_keys(), inputs.phic_keys());
+    const bool by_static = pipeline::static_g_lin(p);
+    const pipeline::FitInputs inputs = pipeline::read_fit_inputs(
+        options.root, shear_inputs, phic_inputs, linear_inputs, !by_static);
+    const pipeline::RunKey key = pipeline::fit_g0_dz_key(p, inputs.shear_keys(),
+                                                         inputs.phic_keys(), inputs.linear_keys());
+    // Static: the states at phi_c + figures.fig5.dphi of every sample, no shears needed.
     const std::vector<pipeline::Sweep> sweeps =
-        pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
+        by_static && inputs.shears.empty()
+            ? pipeline::static_sweeps(inputs, p.reals("figures.fig5.dphi"))
+            : pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
 
     std::map<double, MuGroup> groups;
     std::vector<double> used(sweeps.size(), 0.0);

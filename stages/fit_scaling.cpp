@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "fit_scaling: the scaling fit of SPEC §4. Groups the shear artifacts by state (compress "
       "artifact and phi); G_lin of each state is G extrapolated to gamma0 -> 0 from its "
-      "fit.lin_points smallest amplitudes >= fit.gamma0_min; phi_c from the find_phic artifact "
+      "fit.lin_points smallest amplitudes >= fit.gamma0_min, or with fit.g_lin_method = static "
+      "G_static of the state from the --linear artifact of its compression; phi_c from the find_phic artifact "
       "of the same compress artifact, else the mean phi_c of the find_phic artifacts at that mu. "
       "Fits G/G_lin = 1/(1 + exp(A0 + A1 ln x)), x = gamma0/(mu^b1 (phi - phi_c)^b2), over the "
       "mu > 0 shears; mu = 0 shears at the same phi and gamma0 serve as the frictionless "
@@ -45,15 +46,15 @@ int main(int argc, char** argv) {
       "fit_scaling"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::vector<std::string> shear_inputs, phic_inputs;
-  pipeline::add_fit_input_options(app, shear_inputs, phic_inputs);
+  std::vector<std::string> shear_inputs, phic_inputs, linear_inputs;
+  pipeline::add_fit_input_options(app, shear_inputs, phic_inputs, linear_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const pipeline::FitInputs inputs =
-        pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs);
-    const pipeline::RunKey key =
-        pipeline::fit_scaling_key(p, inputs.shear_keys(), inputs.phic_keys());
+        pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs, linear_inputs);
+    const pipeline::RunKey key = pipeline::fit_scaling_key(p, inputs.shear_keys(),
+                                                           inputs.phic_keys(), inputs.linear_keys());
     const std::vector<pipeline::Sweep> sweeps =
         pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
 

@@ -72,17 +72,19 @@ int main(int argc, char** argv) {
       // What this make is about to run, before it runs it. A freshly written dag.mk makes make
       // restart and run plan again, so it is said on the run that finds dag.mk unchanged: once.
       std::size_t stale = 0;
-      double stale_steps = 0.0;
+      double stale_steps = 0.0, stale_solves = 0.0;
       for (const auto& c : dag::cost_by_stage(plan)) {
         stale += c.stale;
         stale_steps += c.stale_particle_steps;
+        stale_solves += c.stale_solve_seconds;
       }
       if (stale > 0 && !written) {
         const double rate = dag::measure_throughput(plan.disks);
         std::fprintf(stderr,
                      "[plan] %s: %zu stage run(s) to do, %.3g particle-steps, ~%.3g CPU hours at "
                      "%.3g particle-steps/s (make cost: per stage)\n",
-                     plan.preset.c_str(), stale, stale_steps, stale_steps / rate / 3600.0, rate);
+                     plan.preset.c_str(), stale, stale_steps,
+                     (stale_steps / rate + stale_solves) / 3600.0, rate);
       }
       std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
                    plan.preset.c_str(), plan.jobs.size(), plan.products.size(),

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "pipeline/FitInputs.h"
+#include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/StageCli.h"
 #include "report/Claims.h"
@@ -33,12 +34,13 @@ std::string expected_stage(const std::string& group) {
   if (kind == "phic") return "find_phic";
   if (kind == "scaling") return "fit_scaling";
   if (kind == "g0") return "fit_g0_dz";
+  if (kind == "linear") return "linear";
   return "";
 }
 
 const std::set<std::string> kKnownGroups = {"fig1.shear", "fig2.shear", "fig3.shear", "fig3.phic",
                                             "fig4.scaling", "fig5.g0", "S1.shear", "S1.phic",
-                                            "S5.phic", "trelax.phic"};
+                                            "S5.phic", "trelax.phic", "static.linear"};
 
 class Reader {
  public:
@@ -62,7 +64,8 @@ class Reader {
 
 report::Shear shear_row(const store::Artifact& a, bool with_loop) {
   const pipeline::ShearInput in = pipeline::shear_input(a);
-  report::Shear s{in.key, in.sample, in.mu, in.phi, in.gamma0, in.omega, in.g, in.g_loss, {}, {}};
+  report::Shear s{in.key, in.sample, in.mu, in.phi, in.gamma0, in.omega, in.g, in.g_loss, {}, {},
+                  store::get_table(a.content, "observables/cycles").column("G")};
   if (with_loop) {
     const store::Table loop = store::get_table(a.content, "observables/loop");
     s.loop_strain = loop.column("strain");
@@ -108,7 +111,7 @@ int main(int argc, char** argv) {
     }
     Reader reader(root);
     report::ReportData d;
-    std::set<std::string> dates, commits, n_particles;
+    std::set<std::string> dates, commits, n_particles, shear_keys;
     auto opt = [&](const std::string& name) -> std::optional<double> {
       if (!m.has_param(name)) return std::nullopt;
       return m.param(name);
@@ -136,6 +139,7 @@ int main(int argc, char** argv) {
       const std::string& g = in.group;
       if (in.stage == "shear") {
         report::Shear s = shear_row(a, g == "fig2.shear");
+        if (shear_keys.insert(in.key).second) d.shears.push_back(s);
         if (g == "fig1.shear") d.fig1.push_back(s);
         else if (g == "fig2.shear") d.fig2.push_back(s);
         else if (g == "fig3.shear") d.fig3.push_back(s);
@@ -154,6 +158,11 @@ int main(int argc, char** argv) {
         else if (g == "S1.phic") d.s1_phic.push_back(row);
         else if (g == "S5.phic") d.s5.push_back(row);
         else if (g == "trelax.phic") d.trelax.push_back(row);
+      } else if (in.stage == "linear" && g == "static.linear") {
+        const pipeline::LinearInput l = pipeline::linear_input(a);
+        for (const auto& st : l.states)
+          d.statics.push_back({l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
+                               static_cast<int>(st.status)});
       } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
         const store::FitResult f = store::get_fit(a.content, "fit/scaling");
         const store::Table pts = store::get_table(a.content, "points");
@@ -203,7 +212,8 @@ int main(int argc, char** argv) {
     if (!unused_groups.empty())
       std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
-    const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d));
+    const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d),
+                                            report::static_comparison(d.shears, d.statics));
     store::write_file_atomically(out, text);
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

@@ -23,7 +23,8 @@ struct LinearLimitOptions {
   double significance = 2.0;  // slope significant when |s| > significance * SE(s)
 };
 
-enum class LinearLimitMethod { kLinearFit, kPlateauMean };
+// kStatic: not extrapolated; G_static of the stiffness matrix (SPEC §7), exact (uncertainty 0).
+enum class LinearLimitMethod { kLinearFit, kPlateauMean, kStatic };
 
 struct LinearLimit {
   double g_lin = 0.0;

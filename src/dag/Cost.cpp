@@ -21,6 +21,9 @@ namespace {
 // needs about kCompressExtraSteps beyond t_relax_min per step near and above jamming.
 constexpr double kGenerateSteps = 1.0e6;  // at N = 500
 constexpr double kCompressExtraSteps = 100.0;
+// The static solves of one state (bench_linear, one thread): ~0.3 s at N = 4000, growing as
+// N^1.5 (the sparse factorisations of a 2D contact network).
+constexpr double kLinearSecondsAt4000 = 0.3;
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -51,18 +54,27 @@ double find_phic_steps(const params::Params& p) {
   return 1.5 * std::ceil(std::sqrt(grid)) * shear_steps(p);  // 8-17 trials measured at 171
 }
 
+double linear_seconds(const params::Params& p) {
+  const double states =
+      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
+  return states * kLinearSecondsAt4000 * std::pow(n_disks(p) / 4000.0, 1.5);
+}
+
 std::vector<StageCost> cost_by_stage(const Plan& plan) {
   std::vector<StageCost> out;
-  for (const char* stage : {"generate", "compress", "find_phic", "shear", "fit_scaling", "fit_g0_dz"})
+  for (const char* stage :
+       {"generate", "compress", "linear", "find_phic", "shear", "fit_scaling", "fit_g0_dz"})
     out.push_back({stage});
   for (const Job& j : plan.jobs)
     for (StageCost& c : out)
       if (c.stage == j.stage) {
         ++c.runs;
         c.particle_steps += j.particle_steps;
+        c.solve_seconds += j.solve_seconds;
         if (!std::filesystem::exists(plan.artifact(j))) {
           ++c.stale;
           c.stale_particle_steps += j.particle_steps;
+          c.stale_solve_seconds += j.solve_seconds;
         }
       }
   return out;
@@ -86,24 +98,28 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   std::ostringstream o;
   char line[200];
   o << "cost of preset " << plan.preset << " (" << plan.paths.params.string() << "):\n";
-  std::snprintf(line, sizeof line, "  %-12s %6s %6s %14s %14s\n", "stage", "runs", "stale",
-                "particle-steps", "stale p-steps");
+  std::snprintf(line, sizeof line, "  %-12s %6s %6s %14s %14s %10s\n", "stage", "runs", "stale",
+                "particle-steps", "stale p-steps", "CPU hours");
   o << line;
-  double total = 0.0, stale = 0.0;
+  double total = 0.0, stale = 0.0, solves = 0.0, stale_solves = 0.0;
   for (const StageCost& c : cost_by_stage(plan)) {
-    std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e\n", c.stage.c_str(), c.runs,
-                  c.stale, c.particle_steps, c.stale_particle_steps);
+    const double hours = (c.particle_steps / throughput + c.solve_seconds) / 3600.0;
+    std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e %10.3g\n", c.stage.c_str(),
+                  c.runs, c.stale, c.particle_steps, c.stale_particle_steps, hours);
     o << line;
     total += c.particle_steps;
     stale += c.stale_particle_steps;
+    solves += c.solve_seconds;
+    stale_solves += c.stale_solve_seconds;
   }
   std::snprintf(line, sizeof line,
-                "  total %.3e particle-steps = %.3g CPU hours (%.3g still to run) at %.3g "
-                "particle-steps/s per process (%s)\n",
-                total, total / throughput / 3600.0, stale / throughput / 3600.0, throughput,
+                "  total %.3e particle-steps and %.3g s of static solves = %.3g CPU hours (%.3g "
+                "still to run) at %.3g particle-steps/s per process (%s)\n",
+                total, solves, (total / throughput + solves) / 3600.0,
+                (stale / throughput + stale_solves) / 3600.0, throughput,
                 measured ? "measured now, one thread of this build" : "given");
   o << line;
-  o << "  (shears exact; generate, compress and find_phic estimated: src/dag/Cost.h)\n";
+  o << "  (shears exact; generate, compress, find_phic and linear estimated: src/dag/Cost.h)\n";
   return o.str();
 }
 

@@ -23,11 +23,14 @@ double generate_steps(const params::Params& p);
 double compress_steps(const params::Params& p);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
+// CPU seconds of the static solves of one compression's saved states (bench_linear).
+double linear_seconds(const params::Params& p);
 
 struct StageCost {
   std::string stage;
   std::size_t runs = 0, stale = 0;
   double particle_steps = 0.0, stale_particle_steps = 0.0;
+  double solve_seconds = 0.0, stale_solve_seconds = 0.0;  // not engine steps (linear)
 };
 
 // Per stage, in pipeline order; `stale` counts jobs whose artifact is not in the store.

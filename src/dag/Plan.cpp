@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
 
 #include "analysis/Format.h"
 #include "dag/Cost.h"
@@ -104,6 +105,7 @@ class Builder {
   }
 
   std::string compress(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
+    if (!t_relax) compressed_.insert({mu, sample});
     const std::string gen = generate(sample);
     const auto sets = relax_sets(t_relax);
     const Params& q = with(sets);
@@ -114,14 +116,32 @@ class Builder {
     return add(j, pipeline::compress_key(q, mu, gen));
   }
 
+  // The static response of every saved state of a compression (SPEC §7).
+  std::string linear(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
+    const std::string c = compress(mu, sample, t_relax);
+    const auto sets = relax_sets(t_relax);
+    const Params& q = with(sets);
+    Job j{"linear", "", {"--in", c}, sets, {c},
+          "linear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
+              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
+          0.0, ""};
+    j.solve_seconds = linear_seconds(q);
+    return add(j, pipeline::linear_key(q, c));
+  }
+
   std::string find_phic(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
     const std::string c = compress(mu, sample, t_relax);
     const auto sets = relax_sets(t_relax);
     const Params& q = with(sets);
-    Job j{"find_phic", "", {"--in", c}, sets, {c},
-          "find_phic mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
-          find_phic_steps(q), ""};
+    const std::string label = "find_phic mu=" + fmt_g(mu) + " seed=" +
+                              std::to_string(seeds_[sample]) +
+                              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : "");
+    if (pipeline::static_phi_c(q)) {  // from the linear artifact: no shear to run
+      const std::string l = linear(mu, sample, t_relax);
+      Job j{"find_phic", "", {"--in", c, "--linear", l}, sets, {c, l}, label, 0.0, ""};
+      return add(j, pipeline::find_phic_key(q, c, l));
+    }
+    Job j{"find_phic", "", {"--in", c}, sets, {c}, label, find_phic_steps(q), ""};
     return add(j, pipeline::find_phic_key(q, c));
   }
 
@@ -171,6 +191,7 @@ class Builder {
   Plan plan_;
   std::map<std::string, Params> variants_;
   std::vector<std::int64_t> seeds_;
+  std::set<std::pair<double, std::size_t>> compressed_;  // (mu, sample) of the preset's protocol
 };
 
 Plan Builder::build() {
@@ -213,11 +234,13 @@ Plan Builder::build() {
         f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
     f.manifest.add("phic", "find_phic", find_phic(mu, 0));
   }
-  // Fig 4: the scaling fit over every sample.
-  std::vector<std::string> scaling_shears, scaling_phic;
+  // Fig 4: the scaling fit over every sample (G_lin static: the samples' linear artifacts too).
+  const bool static_g_lin = pipeline::static_g_lin(p_);
+  std::vector<std::string> scaling_shears, scaling_phic, scaling_linear;
   for (double mu : mus("figures.fig4.mu"))
     for (std::size_t s = 0; s < all; ++s) {
       scaling_phic.push_back(find_phic(mu, s));
+      if (static_g_lin) scaling_linear.push_back(linear(mu, s));
       for (double dphi : p_.reals("figures.fig4.dphi"))
         for (double g0 : p_.reals("figures.fig4.gamma0"))
           scaling_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
@@ -226,7 +249,8 @@ Plan Builder::build() {
     Job j{"fit_scaling", "", {}, {}, {}, "fit_scaling", 0.0, ""};
     for (const auto& k : scaling_shears) j.args.insert(j.args.end(), {"--in", k});
     for (const auto& k : scaling_phic) j.args.insert(j.args.end(), {"--phic", k});
-    const auto key = pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic);
+    for (const auto& k : scaling_linear) j.args.insert(j.args.end(), {"--linear", k});
+    const auto key = pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic, scaling_linear);
     j.inputs = key.inputs;
     const std::string fit = add(j, key);
     product("fig4").manifest.add("scaling", "fit_scaling", fit);
@@ -235,10 +259,15 @@ Plan Builder::build() {
   std::vector<double> g0_mus = mus("figures.fig5.mu");
   for (double mu : mus("figures.S8.mu"))
     if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end()) g0_mus.push_back(mu);
-  std::vector<std::string> g0_shears, g0_phic;
+  // With the static G_lin the states at phi_c + dphi need no shear at all.
+  std::vector<std::string> g0_shears, g0_phic, g0_linear;
   for (double mu : g0_mus)
     for (std::size_t s = 0; s < all; ++s) {
       g0_phic.push_back(find_phic(mu, s));
+      if (static_g_lin) {
+        g0_linear.push_back(linear(mu, s));
+        continue;
+      }
       for (double dphi : p_.reals("figures.fig5.dphi"))
         for (double g0 : p_.reals("figures.fig5.gamma0"))
           g0_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
@@ -248,7 +277,8 @@ Plan Builder::build() {
     Job j{"fit_g0_dz", "", {}, {}, {}, "fit_g0_dz", 0.0, ""};
     for (const auto& k : g0_shears) j.args.insert(j.args.end(), {"--in", k});
     for (const auto& k : g0_phic) j.args.insert(j.args.end(), {"--phic", k});
-    const auto key = pipeline::fit_g0_dz_key(p_, g0_shears, g0_phic);
+    for (const auto& k : g0_linear) j.args.insert(j.args.end(), {"--linear", k});
+    const auto key = pipeline::fit_g0_dz_key(p_, g0_shears, g0_phic, g0_linear);
     j.inputs = key.inputs;
     g0_fit = add(j, key);
   }
@@ -263,6 +293,7 @@ Plan Builder::build() {
       for (double omega : p_.reals("figures.S1.omega"))
         f.manifest.add("shear", "shear", shear_at_dphi(mu, 0, dphi, g0, omega));
     f.manifest.add("phic", "find_phic", find_phic(mu, 0));
+    f.manifest.add("linear", "linear", linear(mu, 0));  // G_static: the omega -> 0 line
   }
   {  // S3: loops at small mu, and one frictionless loop.
     const double mu = p_.real("figures.S3.mu"), phi = p_.real("figures.S3.phi");
@@ -285,6 +316,7 @@ Plan Builder::build() {
     for (std::size_t s = 0; s < require_samples(2, "figures.S4"); ++s) {
       for (double phi : phis("figures.S4.phi")) f.manifest.add("shear", "shear", shear_at_phi(mu, s, phi, g0));
       f.manifest.add("phic", "find_phic", find_phic(mu, s));
+      f.manifest.add("linear", "linear", linear(mu, s));  // G_static of every saved state
     }
   }
   for (const char* name : {"S5", "S7"}) {  // phi_c and Z0 vs mu
@@ -307,6 +339,10 @@ Plan Builder::build() {
   for (double t : p_.reals("report.t_relax_min"))
     for (double mu : mus("figures.fig5.mu"))
       for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, t));
+  // The static response of every compression the figures use: the report sets G_static beside
+  // the dynamic G of each sheared state (SPEC §7).
+  const auto compressions = compressed_;
+  for (const auto& [mu, s] : compressions) report.add("static.linear", "linear", linear(mu, s));
   Product& r = product("report", false);
   report.product = r.manifest.product;
   report.preset = r.manifest.preset;

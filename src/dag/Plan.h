@@ -32,6 +32,7 @@ struct Job {
   std::string label;                // for people: "shear mu=0.01 seed=1 phi=0.87 gamma0=1e-06"
   double particle_steps = 0.0;      // estimated work (Cost.h)
   std::string params_yaml;          // the params in its key, for explanations
+  double solve_seconds = 0.0;       // estimated work that is not engine steps: static solves
 };
 
 struct Product {

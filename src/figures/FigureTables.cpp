@@ -8,6 +8,7 @@
 #include <map>
 
 #include "pipeline/FitInputs.h"
+#include "pipeline/LinearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
@@ -32,6 +33,20 @@ std::vector<PhicInput> phics(const FigureInputs& in, const std::string& group, b
   for (const store::Artifact* a : in.group(group, "find_phic", required))
     out.push_back(pipeline::phic_input(*a));
   return out;
+}
+
+std::vector<pipeline::LinearInput> linears(const FigureInputs& in, const std::string& group) {
+  std::vector<pipeline::LinearInput> out;
+  for (const store::Artifact* a : in.group(group, "linear", false))
+    out.push_back(pipeline::linear_input(*a));
+  return out;
+}
+
+const pipeline::LinearInput* linear_of(const std::vector<pipeline::LinearInput>& l,
+                                       const std::string& sample) {
+  for (const auto& x : l)
+    if (x.sample == sample) return &x;
+  return nullptr;
 }
 
 // The one artifact of a group (fits: fig4, fig5, S6, S8).
@@ -211,12 +226,15 @@ std::vector<DataTable> fig5(const FigureInputs& in) {
   return {per_mu_rows("G0", a, {"mu", "G0", "G0_error", "converged", "states"})};
 }
 
-// S1, S2: G and G'' vs omega at one (mu, gamma0), a series per phi - phi_c (descending).
+// S1, S2: G and G'' vs omega at one (mu, gamma0), a series per phi - phi_c (descending); and
+// G_static of each series' state (the omega -> 0 limit) at the ends of its omega range.
 std::vector<DataTable> s1_s2(const FigureInputs& in) {
   in.param("mu");
   in.param("gamma0");
   const auto s = shears(in, "shear");
   const auto phic = phics(in, "phic", true);
+  const auto statics = linears(in, "linear");
+  DataTable st("static", {"omega", "G_static", "G_stuck", "dphi", "phi", "key"}, true);
   std::vector<double> dphi_of;
   for (const auto& r : s) dphi_of.push_back(r.phi - own_phi_c(in, phic, r));
   // phi - phi_c carries the rounding of both; offsets that differ by < 1e-9 are one series.
@@ -237,8 +255,14 @@ std::vector<DataTable> s1_s2(const FigureInputs& in) {
     for (std::size_t k : rows)
       t.add_row({s[k].omega, s[k].g, s[k].g_loss, dphi_of[k], s[k].phi, s[k].phi - dphi_of[k],
                  s[k].mu, s[k].gamma0, s[k].key});
+    st.add_series("G_static, φ − φc = " + legend_number(level));
+    const pipeline::LinearInput* l = rows.empty() ? nullptr : linear_of(statics, s[rows[0]].sample);
+    const pipeline::LinearState* state = l ? l->at(s[rows[0]].phi) : nullptr;
+    if (state)
+      for (std::size_t k : {rows.front(), rows.back()})
+        st.add_row({s[k].omega, state->g, state->g_stuck, level, s[k].phi, l->key});
   }
-  return {t};
+  return {t, st};
 }
 
 // S3: loops at one (mu, phi), a series per gamma0 (descending), and the frictionless loop(s).
@@ -265,12 +289,15 @@ std::vector<DataTable> s3(const FigureInputs& in) {
   return {loops("loop", arts, ""), loops("frictionless", fl, "μ = 0, ")};
 }
 
-// S4: G vs phi of two (or more) samples, in order of first appearance, with each phi_c.
+// S4: G vs phi of two (or more) samples, in order of first appearance, with each phi_c; and
+// G_static of every saved state of each sample over the phi range of its shears.
 std::vector<DataTable> s4(const FigureInputs& in) {
   in.param("mu");
   in.param("gamma0");
   const auto s = shears(in, "shear");
   const auto phic = phics(in, "phic", true);
+  const auto statics = linears(in, "linear");
+  DataTable st("static", {"phi", "G_static", "G_stuck", "status", "sample", "key"}, true);
   std::vector<std::string> samples;
   for (const auto& r : s)
     if (std::find(samples.begin(), samples.end(), r.sample) == samples.end())
@@ -283,6 +310,13 @@ std::vector<DataTable> s4(const FigureInputs& in) {
                                  &ShearInput::phi);
     for (const auto& r : rows)
       t.add_row({r.phi, r.g, r.g_loss, static_cast<double>(i + 1), r.mu, r.gamma0, r.key});
+    st.add_series("sample " + std::to_string(i + 1) + ", static");
+    if (const pipeline::LinearInput* l = linear_of(statics, samples[i]); l && !rows.empty())
+      for (const auto& state : l->states)
+        if (state.phi >= rows.front().phi - 1e-9 && state.phi <= rows.back().phi + 1e-9)
+          st.add_row({state.phi, state.g, state.g_stuck,
+                      static_cast<double>(static_cast<int>(state.status)),
+                      static_cast<double>(i + 1), l->key});
     const auto it = std::find_if(phic.begin(), phic.end(),
                                  [&](const auto& p) { return p.sample == samples[i]; });
     if (it == phic.end())
@@ -290,7 +324,7 @@ std::vector<DataTable> s4(const FigureInputs& in) {
     else
       pc.add_row({static_cast<double>(i + 1), it->phi_c, it->z0, it->key});
   }
-  return {t, pc};
+  return {t, pc, st};
 }
 
 // S5, S7: a find_phic scalar per mu: mean over the samples, min, max, standard error; and

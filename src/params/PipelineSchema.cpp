@@ -66,11 +66,20 @@ const Schema& pipeline_schema() {
       // find_phic (SPEC §4).
       {"find_phic.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "strain amplitude of the G test"},
       {"find_phic.G_th", Kind::kReal, above(0), {}, "1.0e-3", "jammed when G > G_th (k_n)"},
+      {"find_phic.method", Kind::kChoice, {}, {"dynamic", "static"}, "dynamic",
+       "G of the jamming test: dynamic (a shear at find_phic.gamma0, the paper's) or static "
+       "(the stiffness matrix of every saved state, the limit gamma0, omega -> 0: SPEC §7)"},
+      // linear (SPEC §7, docs/linear.md).
+      {"linear.max_residual", Kind::kReal, left_open(0, 1e-2), {}, "1.0e-8",
+       "largest relative residual |K q - b| / |b| of an exact static solve"},
       // fit_scaling, fit_g0_dz (SPEC §4, docs/fit-stages.md).
       {"fit.gamma0_min", Kind::kReal, above(0), {}, "1.0e-7",
        "G_lin = G extrapolated to gamma0 -> 0 from the amplitudes >= this"},
       {"fit.lin_points", Kind::kInteger, closed(3, 100), {}, "3",
        "G_lin from this many smallest amplitudes >= fit.gamma0_min (a line in gamma0)"},
+      {"fit.g_lin_method", Kind::kChoice, {}, {"extrapolated", "static"}, "extrapolated",
+       "G_lin: extrapolated from the shears to gamma0 -> 0 (the paper's), or static (the "
+       "stiffness matrix of the state: SPEC §7)"},
       {"fit.plateau_rtol", Kind::kReal, open(0, 1), {}, "0.05",
        "second plateau: G within this relative distance of G(mu = 0) at the same phi, gamma0"},
       {"fit.max_frictionless_ratio", Kind::kReal, left_open(0, 1), {}, "0.9",

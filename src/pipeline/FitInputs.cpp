@@ -47,6 +47,23 @@ const std::string& sample_of(const store::Artifact& a) {
   return a.provenance.input_keys[0];
 }
 
+// G_lin = G_static of the sweep's state in its sample's linear artifact; `g_smallest` is G at the
+// smallest amplitude (NaN without shears), for relative_drop.
+void set_static_g_lin(const FitInputs& inputs, Sweep& w, double g_smallest) {
+  const LinearInput* linear = inputs.linear_of(w.sample);
+  const LinearState* state = linear ? linear->at(w.phi) : nullptr;
+  if (!state) {
+    w.g_lin_problem = linear ? "the linear artifact has no state at phi = " + fmt_g(w.phi)
+                             : "no linear artifact of this compression among --linear";
+    return;
+  }
+  w.g_lin = {};
+  w.g_lin.g_lin = state->g;
+  w.g_lin.method = analysis::LinearLimitMethod::kStatic;
+  w.g_lin.relative_drop = state->g != 0.0 ? (state->g - g_smallest) / state->g : NAN;
+  w.has_g_lin = true;
+}
+
 }  // namespace
 
 ShearInput shear_input(const store::Artifact& a) {
@@ -84,6 +101,18 @@ std::vector<std::string> FitInputs::phic_keys() const {
   return k;
 }
 
+std::vector<std::string> FitInputs::linear_keys() const {
+  std::vector<std::string> k;
+  for (const auto& l : linear) k.push_back(l.key);
+  return k;
+}
+
+const LinearInput* FitInputs::linear_of(const std::string& compress_key) const {
+  for (const auto& l : linear)
+    if (l.sample == compress_key) return &l;
+  return nullptr;
+}
+
 std::size_t FitInputs::sample_index(const std::string& compress_key) const {
   const auto it = std::lower_bound(samples.begin(), samples.end(), compress_key);
   if (it == samples.end() || *it != compress_key)
@@ -92,8 +121,9 @@ std::size_t FitInputs::sample_index(const std::string& compress_key) const {
 }
 
 FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
-                          const std::vector<std::string>& phic) {
-  if (shears.empty()) throw InputError("no shear artifacts given (--in)");
+                          const std::vector<std::string>& phic,
+                          const std::vector<std::string>& linear, bool shears_required) {
+  if (shears.empty() && shears_required) throw InputError("no shear artifacts given (--in)");
   FitInputs inputs;
   std::set<std::string> seen;
   std::string reference_params, reference_file;
@@ -123,6 +153,19 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
     if (!seen.insert(a.provenance.key).second) continue;
     inputs.phic.push_back(phic_input(a));
   }
+  for (const auto& name : linear) {
+    const store::Artifact a = read_input(root, name);
+    if (a.provenance.stage != "linear")
+      throw InputError("--linear takes linear artifacts; " + a.file.string() + " is a " +
+                       a.provenance.stage + " artifact");
+    if (!seen.insert(a.provenance.key).second) continue;
+    inputs.linear.push_back(linear_input(a));
+  }
+  std::sort(inputs.linear.begin(), inputs.linear.end(),
+            [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (std::size_t k = 1; k < inputs.linear.size(); ++k)
+    if (inputs.linear[k].sample == inputs.linear[k - 1].sample)
+      throw InputError("two linear artifacts of one compress artifact " + inputs.linear[k].sample);
   std::sort(inputs.shears.begin(), inputs.shears.end(),
             [](const auto& a, const auto& b) { return a.key < b.key; });
   std::sort(inputs.phic.begin(), inputs.phic.end(),
@@ -130,6 +173,7 @@ FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<s
   std::set<std::string> samples;
   for (const auto& s : inputs.shears) samples.insert(s.sample);
   for (const auto& f : inputs.phic) samples.insert(f.sample);
+  for (const auto& l : inputs.linear) samples.insert(l.sample);
   inputs.samples.assign(samples.begin(), samples.end());
   // Two find_phic of one sample (other params) would make phi_c ambiguous.
   std::map<std::string, const PhicInput*> by_sample;
@@ -184,6 +228,11 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
       w.phi_c_samples = n;
     }
     w.has_phi_c = w.phi_c_samples > 0;
+    if (!inputs.linear.empty()) {
+      set_static_g_lin(inputs, w, inputs.shears[w.shears.front()].g);
+      sweeps.push_back(std::move(w));
+      continue;
+    }
     std::vector<double> gamma0, g;
     for (std::size_t k : w.shears) {
       gamma0.push_back(inputs.shears[k].gamma0);
@@ -200,10 +249,38 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
   return sweeps;
 }
 
+std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<double>& dphi) {
+  std::vector<Sweep> sweeps;
+  for (const PhicInput& f : inputs.phic) {
+    const LinearInput* linear = inputs.linear_of(f.sample);
+    if (!linear) continue;
+    for (double d : dphi) {
+      Sweep w;
+      w.sample = f.sample;
+      w.mu = f.mu;
+      w.phi = f.phi_c + d;
+      w.has_phi_c = w.phi_c_own = true;
+      w.phi_c = f.phi_c;
+      w.phi_c_samples = 1;
+      if (!linear->at(w.phi))
+        throw InputError("phi_c + " + fmt_g(d) + " = " + fmt_g(w.phi) + " (phi_c of " +
+                         f.file.string() + ") is not a saved state of the compression " +
+                         f.sample + ": choose figures.fig5.dphi on compress.delta_phi steps "
+                         "within compress.save_fine");
+      set_static_g_lin(inputs, w, NAN);
+      sweeps.push_back(std::move(w));
+    }
+  }
+  std::sort(sweeps.begin(), sweeps.end(), [](const Sweep& a, const Sweep& b) {
+    return std::tie(a.mu, a.sample, a.phi) < std::tie(b.mu, b.sample, b.phi);
+  });
+  return sweeps;
+}
+
 store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& sweeps) {
   store::Table t({"sample", "mu", "phi", "phi_c", "phi_c_own", "phi_c_samples", "dphi",
                   "amplitudes", "G_lin", "G_lin_error", "slope", "plateau", "n_used",
-                  "relative_drop"});
+                  "relative_drop", "static"});
   for (const Sweep& w : sweeps) {
     const bool g = w.has_g_lin;
     t.add_row(
@@ -212,7 +289,8 @@ store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& swee
          w.has_phi_c ? w.dphi() : NAN, static_cast<double>(w.shears.size()),
          g ? w.g_lin.g_lin : NAN, g ? w.g_lin.uncertainty : NAN, g ? w.g_lin.slope : NAN,
          g ? (w.g_lin.method == analysis::LinearLimitMethod::kPlateauMean ? 1.0 : 0.0) : NAN,
-         g ? static_cast<double>(w.g_lin.used.size()) : 0.0, g ? w.g_lin.relative_drop : NAN});
+         g ? static_cast<double>(w.g_lin.used.size()) : 0.0, g ? w.g_lin.relative_drop : NAN,
+         g && w.g_lin.method == analysis::LinearLimitMethod::kStatic ? 1.0 : 0.0});
   }
   return t;
 }
@@ -229,9 +307,12 @@ double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {
 }
 
 void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
-                           std::vector<std::string>& phic) {
-  app.add_option("--in", shears, "shear artifacts: files or keys")->required();
+                           std::vector<std::string>& phic, std::vector<std::string>& linear) {
+  app.add_option("--in", shears, "shear artifacts: files or keys");
   app.add_option("--phic", phic, "find_phic artifacts: files or keys")->required();
+  app.add_option("--linear", linear,
+                 "linear artifacts (files or keys), with fit.g_lin_method = static: G_lin is "
+                 "then G_static of the state");
 }
 
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p) {

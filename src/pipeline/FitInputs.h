@@ -18,6 +18,7 @@
 
 #include "analysis/LinearExtrapolation.h"
 #include "params/Params.h"
+#include "pipeline/LinearArtifact.h"
 #include "store/Artifact.h"
 #include "store/Table.h"
 
@@ -41,10 +42,13 @@ struct PhicInput {
 struct FitInputs {
   std::vector<ShearInput> shears;         // sorted by key
   std::vector<PhicInput> phic;            // sorted by key
+  std::vector<LinearInput> linear;        // sorted by key; G_lin from these when given
   std::vector<std::string> samples;       // sorted compress keys of all inputs: the `sample` column
   std::vector<std::string> keys() const;  // shear keys, then find_phic keys
   std::vector<std::string> shear_keys() const;
   std::vector<std::string> phic_keys() const;
+  std::vector<std::string> linear_keys() const;
+  const LinearInput* linear_of(const std::string& compress_key) const;
   std::size_t sample_index(const std::string& compress_key) const;
 };
 
@@ -54,13 +58,16 @@ ShearInput shear_input(const store::Artifact& shear);
 PhicInput phic_input(const store::Artifact& find_phic);
 
 // Reads every artifact (file or key); InputError (exit 2) for a missing artifact, a wrong
-// stage, shear artifacts whose shear params (other than phi and gamma0) differ, or no inputs.
+// stage, shear artifacts whose shear params (other than phi and gamma0) differ, two linear
+// artifacts of one compression, or no shears when `shears_required`.
 FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
-                          const std::vector<std::string>& phic);
+                          const std::vector<std::string>& phic,
+                          const std::vector<std::string>& linear = {}, bool shears_required = true);
 
-// The fit stages' input options: --in (shear artifacts) and --phic (find_phic artifacts).
+// The fit stages' input options: --in (shear artifacts), --phic (find_phic artifacts) and
+// --linear (linear artifacts, with fit.g_lin_method = static).
 void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
-                           std::vector<std::string>& phic);
+                           std::vector<std::string>& phic, std::vector<std::string>& linear);
 
 struct Sweep {
   std::string sample;
@@ -80,9 +87,15 @@ struct Sweep {
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p);
 
 // The sweeps, sorted by (mu, sample, phi), with phi_c where a find_phic of that mu is given and
-// G_lin where the amplitudes allow (extrapolate_to_zero_amplitude with `options`).
+// G_lin where the amplitudes allow (extrapolate_to_zero_amplitude with `options`), or, when
+// linear artifacts are given, G_static of the sample's linear artifact at that phi.
 std::vector<Sweep> make_sweeps(const FitInputs& inputs,
                                const analysis::LinearLimitOptions& options);
+
+// With no shears (fit_g0_dz with the static G_lin): one sweep per sample that has its own
+// find_phic and a linear artifact, at each phi_c + dphi, G_lin = G_static there. InputError when
+// a phi_c + dphi is not a saved state of the compression.
+std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<double>& dphi);
 
 // One row per sweep: sample, mu, phi, phi_c, phi_c_own, phi_c_samples, dphi, amplitudes, G_lin,
 // G_lin_error, slope, plateau (1 when the mean of a plateau), n_used, relative_drop.

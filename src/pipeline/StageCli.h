@@ -44,6 +44,9 @@ store::ExecutionSettings execution(const StageOptions& options);
 
 // The contact law of the model.* keys with friction mu, and the integrator settings.
 dem::ContactLaw contact_law(const params::Params& p, double mu);
+// The contact law a compress artifact was made with: its recorded model.* keys and
+// compress.mu (all in its key). InputError when they are missing.
+dem::ContactLaw contact_law_of(const store::Artifact& compress);
 dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& options);
 
 // Parses the command line and runs `body`; maps exceptions to exit codes with a message on

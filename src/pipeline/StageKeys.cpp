@@ -41,7 +41,21 @@ RunKey compress_key(const params::Params& p, double mu, const std::string& gener
   return {"compress", 1, key, {generate}};
 }
 
-RunKey find_phic_key(const params::Params& p, const std::string& compress) {
+bool static_phi_c(const params::Params& p) { return p.text("find_phic.method") == "static"; }
+bool static_g_lin(const params::Params& p) { return p.text("fit.g_lin_method") == "static"; }
+
+RunKey linear_key(const params::Params& p, const std::string& compress) {
+  return {"linear", 1, p.resolved({"linear.max_residual"}), {compress}};
+}
+
+RunKey find_phic_key(const params::Params& p, const std::string& compress,
+                     const std::string& linear) {
+  if (static_phi_c(p)) {
+    if (linear.empty())
+      throw params::ParamError("find_phic.method = static needs the linear artifact of the "
+                               "compression");
+    return {"find_phic", 1, p.resolved({"find_phic.method", "find_phic.G_th"}), {compress, linear}};
+  }
   std::vector<std::string> keys = shear_param_keys();
   keys.insert(keys.end(), {"find_phic.gamma0", "find_phic.G_th"});
   return {"find_phic", 1, p.resolved(keys), {compress}};
@@ -63,18 +77,41 @@ RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
   return {"shear", 1, key, {compress, find_phic}};
 }
 
+namespace {
+
+// A fit's key: `keys`, then fit.gamma0_min and fit.lin_points for the extrapolated G_lin, or
+// fit.g_lin_method and `static_keys` for the static one, whose linear artifacts join the inputs.
+RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<std::string> keys,
+               const std::vector<std::string>& static_keys, std::vector<std::string> shears,
+               std::vector<std::string> find_phic, std::vector<std::string> linear) {
+  const bool by_static = static_g_lin(p);
+  if (by_static != !linear.empty())
+    throw params::ParamError(by_static ? "fit.g_lin_method = static needs linear artifacts"
+                                       : "linear artifacts are only read with "
+                                         "fit.g_lin_method = static");
+  std::vector<std::string> method = {"fit.gamma0_min", "fit.lin_points"};
+  if (by_static) {
+    method = {"fit.g_lin_method"};
+    method.insert(method.end(), static_keys.begin(), static_keys.end());
+  }
+  keys.insert(keys.begin(), method.begin(), method.end());
+  return {stage, 1, p.resolved(keys),
+          concat(concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic))),
+                 sorted_unique(std::move(linear)))};
+}
+
+}  // namespace
+
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
-                       std::vector<std::string> find_phic) {
-  return {"fit_scaling", 1,
-          p.resolved({"fit.gamma0_min", "fit.lin_points", "fit.plateau_rtol",
-                      "fit.max_frictionless_ratio"}),
-          concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic)))};
+                       std::vector<std::string> find_phic, std::vector<std::string> linear) {
+  return fit_key(p, "fit_scaling", {"fit.plateau_rtol", "fit.max_frictionless_ratio"}, {},
+                 std::move(shears), std::move(find_phic), std::move(linear));
 }
 
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
-                     std::vector<std::string> find_phic) {
-  return {"fit_g0_dz", 1, p.resolved({"fit.gamma0_min", "fit.lin_points"}),
-          concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic)))};
+                     std::vector<std::string> find_phic, std::vector<std::string> linear) {
+  return fit_key(p, "fit_g0_dz", {}, {"figures.fig5.dphi"}, std::move(shears),
+                 std::move(find_phic), std::move(linear));
 }
 
 std::vector<double> save_grid(double phi_i, const params::Params& p) {

@@ -25,18 +25,29 @@ struct RunKey {
 
 RunKey generate_key(const params::Params& p, std::int64_t seed);
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate);
-RunKey find_phic_key(const params::Params& p, const std::string& compress);
+// The static linear response of every saved state of a compress artifact (SPEC §7).
+RunKey linear_key(const params::Params& p, const std::string& compress);
+// find_phic.method = dynamic: from shears at find_phic.gamma0 (the shear params in the key);
+// static: from the linear artifact of the same compression (`linear`, required then).
+RunKey find_phic_key(const params::Params& p, const std::string& compress,
+                     const std::string& linear = {});
 // A shear at a saved phi, or at phi_c + dphi of a find_phic artifact of the same compression.
 RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,
                         double gamma0);
 RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
                          const std::string& find_phic, double dphi, double gamma0);
-// The fits take shear keys and find_phic keys; each list is deduplicated and sorted (the order of
-// the command line must not change the key).
+// The fits take shear keys, find_phic keys and, with fit.g_lin_method = static, the linear keys
+// whose G_static is G_lin (fit_g0_dz then needs no shears: its states are phi_c +
+// figures.fig5.dphi). Each list is deduplicated and sorted (the order of the command line must
+// not change the key). With the extrapolated G_lin the keys are those of algorithm version 1.
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
-                       std::vector<std::string> find_phic);
+                       std::vector<std::string> find_phic, std::vector<std::string> linear = {});
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
-                     std::vector<std::string> find_phic);
+                     std::vector<std::string> find_phic, std::vector<std::string> linear = {});
+
+// The preset's choices of method (SPEC §7): phi_c and G_lin from the stiffness matrix.
+bool static_phi_c(const params::Params& p);
+bool static_g_lin(const params::Params& p);
 
 // The compress stage's save grid: every compress.save_coarse in phi from phi_I, every step in
 // compress.save_fine = [lo, hi], and phi_max. ParamError when the keys are inconsistent.

@@ -1,5 +1,6 @@
 #include "report/Markdown.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace fj::report {
@@ -36,8 +37,51 @@ std::string table(const std::vector<std::string>& header,
 
 std::string short_key(const std::string& key) { return key.substr(0, 12); }
 
+namespace {
+
+std::string cycles_text(const std::vector<double>& g) {
+  std::string s;
+  for (double v : g) s += (s.empty() ? "" : ", ") + fmt(v);
+  return s;
+}
+
+const char* status_name(int status) {
+  switch (status) {
+    case 0: return "rigid";
+    case 1: return "unjammed";
+    case 3: return "flowing";
+  }
+  return "?";
+}
+
+void static_section(std::ostringstream& s, const std::vector<StaticComparison>& rows) {
+  s << "\n## The static limit beside the dynamic G (SPEC §7)\n\n";
+  if (rows.empty()) {
+    s << "No sheared state with a linear artifact in this report's manifest.\n";
+    return;
+  }
+  s << "G_static is the stiffness-matrix modulus of the saved state (gamma0, omega -> 0; sliding "
+       "contacts as sliding, in brackets all stuck). The dynamic G is that of the shear at the "
+       "state's smallest gamma0, per cycle; the last cycle is the shear's G. Where they differ, "
+       "the per-cycle values show whether the dynamic G is still converging; omega not small "
+       "against the state's slowest relaxation (near phi_c) and gamma0 outside the linear range "
+       "are the other two causes (docs/linear.md).\n\n";
+  std::vector<std::vector<std::string>> t;
+  for (const auto& r : rows)
+    t.push_back({fmt(r.mu), short_key(r.sample), fmt(r.phi), fmt(r.gamma0), fmt(r.omega),
+                 cycles_text(r.cycle_g), fmt(r.g_static) + " (" + fmt(r.g_stuck) + ")",
+                 std::isfinite(r.relative) ? fmt(r.relative) : "-", status_name(r.status),
+                 fmt(r.sliding)});
+  s << table({"mu", "sample", "phi", "gamma0", "omega", "G dynamic, per cycle",
+              "G_static (all stuck)", "G/G_static - 1", "static state", "sliding contacts"},
+             t);
+}
+
+}  // namespace
+
 std::string render(const Header& h, const std::vector<ClaimRow>& claims,
-                   const std::vector<ProtocolRow>& protocol) {
+                   const std::vector<ProtocolRow>& protocol,
+                   const std::vector<StaticComparison>& statics) {
   std::ostringstream s;
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
@@ -60,6 +104,8 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
     s << "\n" << protocol_sentence(protocol) << "\n";
   }
 
+  static_section(s, statics);
+
   s << "\n## How these were computed\n\n";
   for (const auto& c : claims) {
     s << "- **" << c.quantity << "**: " << c.how << ".";
@@ -78,6 +124,10 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
       for (const auto& k : p.keys) s << " `" << short_key(k) << "`";
     s << ".\n";
   }
+  if (!statics.empty())
+    s << "- **static limit table**: every shear of the manifest at its state's smallest gamma0 "
+         "(per omega), beside the row of the same saved state in the linear artifact of its "
+         "compression (group static.linear).\n";
   return s.str();
 }
 

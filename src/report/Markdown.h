@@ -1,11 +1,13 @@
 #pragma once
 // The report as Markdown: a table writer (cells escaped, so a '|' in a value cannot break a row)
-// and the whole page: header, the claims table, the protocol table, and how each row was made.
+// and the whole page: header, the claims table, the protocol table, the static limit beside the
+// dynamic G, and how each row was made.
 
 #include <string>
 #include <vector>
 
 #include "report/Claims.h"
+#include "report/StaticComparison.h"
 
 namespace fj::report {
 
@@ -21,6 +23,7 @@ struct Header {
 std::string short_key(const std::string& key);
 
 std::string render(const Header& header, const std::vector<ClaimRow>& claims,
-                   const std::vector<ProtocolRow>& protocol);
+                   const std::vector<ProtocolRow>& protocol,
+                   const std::vector<StaticComparison>& statics = {});
 
 }  // namespace fj::report

@@ -15,6 +15,14 @@ struct Shear {
   std::string key, sample;
   double mu = 0.0, phi = 0.0, gamma0 = 0.0, omega = 0.0, g = 0.0, g_loss = 0.0;
   std::vector<double> loop_strain, loop_stress;
+  std::vector<double> cycle_g;  // G of every cycle (observables/cycles), the last is g
+};
+
+// One saved state's static response (a row of a linear artifact, SPEC §7).
+struct StaticState {
+  std::string key, sample;  // the linear artifact, its compress artifact
+  double mu = 0.0, phi = 0.0, g = 0.0, g_stuck = 0.0, sliding = 0.0;
+  int status = 0;  // linear::ResponseStatus: 0 rigid, 1 unjammed, 3 flowing
 };
 
 // One find_phic artifact, with the t_relax_min of the compression it scanned.
@@ -48,6 +56,8 @@ struct G0Dz {
 // Everything the report reads, by figure group; an absent group is empty (or nullopt).
 struct ReportData {
   std::vector<Shear> fig1, fig2, fig3, s1;
+  std::vector<Shear> shears;          // every shear of the manifest, once
+  std::vector<StaticState> statics;   // every state of the static.linear group
   std::vector<Phic> fig3_phic, s1_phic, s5, trelax;
   std::optional<Scaling> scaling;
   std::optional<G0Dz> g0;

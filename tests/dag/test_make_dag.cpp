@@ -362,12 +362,13 @@ TEST_F(MakeDag, ChangingOneMuRerunsOnlyWhatDependsOnIt) {
   const auto jobs_after = plan_list(r);
   const std::set<std::string> new_keys = keys_not_in(jobs_after, jobs_before);
   const std::set<std::string> old_keys = keys_not_in(jobs_before, jobs_after);
-  // fig2 alone uses the mu: its compress (sample 0) and its one shear.
-  ASSERT_EQ(new_keys.size(), 2u);
-  EXPECT_EQ(old_keys.size(), 2u);
+  // fig2 alone uses the mu: its compress (sample 0), its one shear, and the compression's linear
+  // artifact (the report sets G_static beside each sheared state).
+  ASSERT_EQ(new_keys.size(), 3u);
+  EXPECT_EQ(old_keys.size(), 3u);
   std::multiset<std::string> new_stages;
   for (const auto& k : new_keys) new_stages.insert(jobs_after.at(k).stage);
-  EXPECT_EQ(new_stages, (std::multiset<std::string>{"compress", "shear"}));
+  EXPECT_EQ(new_stages, (std::multiset<std::string>{"compress", "linear", "shear"}));
 
   {  // Promise 6, second half: explain names the new artifacts and why, and writes nothing.
     SCOPED_TRACE("make explain after the change");
@@ -641,10 +642,13 @@ TEST_F(MakeDag, PresetNameThatIsShellIsRefused) {
 TEST_F(MakeDag, CostHasALinePerStageAndATotal) {
   const Cmd c = make(*base_, "cost");
   ASSERT_EQ(c.rc, 0) << c.out;
-  for (const char* stage : {"generate", "compress", "shear", "find_phic", "fit_scaling", "fit_g0_dz"})
+  for (const char* stage :
+       {"generate", "compress", "linear", "shear", "find_phic", "fit_scaling", "fit_g0_dz"})
     EXPECT_TRUE(std::regex_search(c.out, std::regex(std::string("\\n  ") + stage + " +[0-9]+ +0 ")))
         << stage << " (nothing stale after the run):\n" << c.out;
-  EXPECT_TRUE(std::regex_search(c.out, std::regex("total [0-9.e+]+ particle-steps = [0-9.e+-]+ CPU hours")))
+  EXPECT_TRUE(std::regex_search(
+      c.out, std::regex("total [0-9.e+]+ particle-steps and [0-9.e+-]+ s of static solves = "
+                        "[0-9.e+-]+ CPU hours")))
       << c.out;
 }
 

@@ -23,7 +23,7 @@ std::string sample_name(int k) {
 Shear shear(double mu, double phi, double gamma0, double g, const std::string& sample = "s1",
             double omega = 1e-4, double g_loss = 0.0) {
   static int n = 0;
-  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}};
+  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}, {g}};
 }
 
 const ClaimRow& find(const std::vector<ClaimRow>& rows, const std::string& start) {
