@@ -18,6 +18,7 @@
 #include "dag/Plan.h"
 #include "dag/Staleness.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "store/AtomicFile.h"
 
 using namespace fj;
@@ -96,6 +97,16 @@ int main(int argc, char** argv) {
         throughput = dag::measure_throughput(plan.disks);
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
+      // What the static method (SPEC §7) would save this preset.
+      const params::Params q = params::Params::load(paths.params, paths.sets);
+      if (!pipeline::static_phi_c(q) || !pipeline::static_g_lin(q)) {
+        dag::PlanPaths alt = paths;
+        alt.sets.insert(alt.sets.end(), {"find_phic.method=static", "fit.g_lin_method=static"});
+        const dag::Plan with_static = dag::make_plan(alt);
+        std::printf("with the static method (--set find_phic.method=static --set "
+                    "fit.g_lin_method=static):\n%s",
+                    dag::cost_report(with_static, throughput, measure).c_str());
+      }
     }
     if (list)
       for (const dag::Job& j : plan.jobs)

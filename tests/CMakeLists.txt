@@ -80,10 +80,11 @@ gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)
 
 # Suites that run the stage executables: each knows every executable's path (FJ_<NAME>_EXE),
 # the smoke params and the figure scripts, and depends on the executables being built.
-set(fj_stage_executables generate compress shear find_phic fit_scaling fit_g0_dz convert audit
+set(fj_stage_executables generate compress linear shear find_phic fit_scaling fit_g0_dz convert audit
     plan render report)
 function(fj_uses_stages target)
   set(defs FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+           FJ_QUICK_PARAMS="${PROJECT_SOURCE_DIR}/params/quick.yaml"
            FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
   foreach(exe ${fj_stage_executables})
     string(TOUPPER ${exe} name)
@@ -98,6 +99,8 @@ add_executable(stage_tests
   stages/test_find_phic_stage.cpp
   stages/test_fit_stages.cpp
   stages/test_smoke_chain.cpp
+  stages/test_linear_stage.cpp
+  stages/test_static_vs_dynamic.cpp
 )
 target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 fj_uses_stages(stage_tests)

@@ -37,9 +37,10 @@ std::string shared_shear_params(const store::Artifact& a) {
          store::canonical_params(params);
 }
 
-// The compress artifact: the first input (a shear at phi_c + dphi also has its find_phic).
+// The compress artifact: the first input (a shear at phi_c + dphi also has its find_phic, a
+// static find_phic its linear artifact).
 const std::string& sample_of(const store::Artifact& a) {
-  const std::size_t allowed = a.provenance.stage == "shear" ? 2 : 1;
+  const std::size_t allowed = a.provenance.stage == "shear" || a.provenance.stage == "find_phic" ? 2 : 1;
   if (a.provenance.input_keys.empty() || a.provenance.input_keys.size() > allowed)
     throw InputError(a.file.string() + ": a " + a.provenance.stage +
                      " artifact should have its compress artifact as first input; it has " +

@@ -600,6 +600,41 @@ TEST_F(MakeDag, AuditOfEveryProductPasses) {
   EXPECT_EQ(all.rc, 0) << all.out;
 }
 
+// The static method (issue 10) chosen by the preset: find_phic reads each compression's linear
+// artifact instead of running shears, fit_g0_dz takes no shear at all, every product is made,
+// the audit passes, and a second make runs nothing.
+TEST_F(MakeDag, StaticMethodsRunTheWholeDagFromTheLinearArtifacts) {
+  TempDir tmp;
+  const Root r = copy_root(*base_, tmp);
+  ASSERT_EQ(replace_in_file(r.params(), "\nfind_phic:\n", "\nfind_phic:\n  method: static\n"), 1u);
+  ASSERT_EQ(replace_in_file(r.params(), "\nfit:\n", "\nfit:\n  g_lin_method: static\n"), 1u);
+  const Cmd c = make(r, "figures");
+  ASSERT_EQ(c.rc, 0) << c.out;
+  std::size_t find_phic = 0, fits = 0;
+  for (const auto& [key, job] : plan_list(r)) {
+    if (job.stage != "find_phic" && job.stage != "fit_g0_dz") continue;
+    const auto a = fj::store::read_artifact(r.results() / "store" / job.stage / (key + ".h5"));
+    std::set<std::string> stages;
+    for (const auto& in : a.provenance.input_keys)
+      for (const char* stage : {"compress", "linear", "shear", "find_phic"})
+        if (fs::exists(r.results() / "store" / stage / (in + ".h5"))) stages.insert(stage);
+    if (job.stage == "find_phic") {
+      ++find_phic;
+      EXPECT_EQ(stages, (std::set<std::string>{"compress", "linear"})) << job.label;
+    } else {
+      ++fits;
+      EXPECT_EQ(stages, (std::set<std::string>{"find_phic", "linear"})) << "no shear: " << job.label;
+    }
+  }
+  EXPECT_GT(find_phic, 0u);
+  EXPECT_EQ(fits, 1u);
+  const Cmd audit = make(r, "audit");
+  EXPECT_EQ(audit.rc, 0) << audit.out;
+  const std::size_t n = events(r).size();
+  ASSERT_EQ(make(r, "figures").rc, 0);
+  EXPECT_EQ(events(r).size(), n) << "a second make ran something";
+}
+
 // Promise 8: values that would become make or shell syntax are refused before anything runs.
 void expect_nothing_ran(const Root& r) {
   EXPECT_FALSE(fs::exists(r.log()));
