@@ -6,6 +6,8 @@
 //   build/bin/bench_linear                  N = 500, 4000, 16000; median of --repeat solves
 //   build/bin/bench_linear --n 4000 --mu 1
 //
+// stdout: one line per N; stderr: what was solved and the dynamic point's seconds.
+//
 // Each state is prepared untimed: random placement at phi, frictionless damped relaxation, then
 // damped dynamics with friction mu through a quarter cycle of shear (tangential springs, some
 // at the Coulomb limit) and relaxation again. One timed solve is the whole of
@@ -84,7 +86,8 @@ int main(int argc, char** argv) {
     const double dynamic_seconds = dynamic_steps * static_cast<double>(n) / throughput;
     std::printf("N = %-6zu seconds/state: %.3g  speed-up vs dynamic point: %.0f\n", n, per_state,
                 dynamic_seconds / per_state);
-    std::printf("           (%s, G = %.4g, %zu contacts, %zu sliding, %zu rattlers, %zu floppy "
+    std::fprintf(stderr,
+                "           (%s, G = %.4g, %zu contacts, %zu sliding, %zu rattlers, %zu floppy "
                 "modes, residual %.1e; dynamic point %.3g s at %.3g particle-steps/s)\n",
                 linear::to_string(r.response.status).c_str(), r.response.g, r.contacts, r.sliding,
                 r.rattlers, r.response.floppy.floppy_modes, r.response.residual, dynamic_seconds,
