@@ -154,6 +154,17 @@ TEST_F(LinearStage, RefusesWhatItCannotUse) {
       stage(FJ_LINEAR_EXE, root(), {"--in", compress_[0], "--set", "linear.max_residual=0"});
   EXPECT_EQ(bad_residual.rc, 2);
   EXPECT_EQ(read_lines(log).size(), events) << "refusals log nothing";
+
+  // A solve that misses linear.max_residual with no floppy mode to explain it is loud: exit 1,
+  // the state named, a `failed` event, no artifact.
+  const RunResult strict =
+      stage(FJ_LINEAR_EXE, root(), {"--in", compress_[0], "--set", "linear.max_residual=1e-30"});
+  EXPECT_EQ(strict.rc, 1);
+  EXPECT_NE(strict.err.find("the static solve of state"), std::string::npos) << strict.err;
+  const auto lines = read_lines(log);
+  ASSERT_EQ(lines.size(), events + 2);
+  EXPECT_NE(lines.back().find("\"type\":\"failed\""), std::string::npos) << lines.back();
+  EXPECT_EQ(strict.out, "");
 }
 
 }  // namespace
