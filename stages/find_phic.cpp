@@ -7,7 +7,7 @@
 // every phi tried.
 //
 //   build/bin/find_phic --params params/smoke.yaml --in <compress key or file>
-//   build/bin/find_phic --params params/smoke.yaml --set find_phic.method=static \
+//   build/bin/find_phic --params params/smoke.yaml --set find_phic.method=static
 //       --in <compress> --linear <linear artifact of that compress artifact>
 
 #include <algorithm>

@@ -3,16 +3,17 @@
 // frictional disks (docs/fit-stages.md).
 //
 //   build/bin/fit_g0_dz --params params/smoke.yaml --in <shear>... --phic <find_phic>...
-//   build/bin/fit_g0_dz --params params/smoke.yaml --set fit.g_lin_method=static \
+//   build/bin/fit_g0_dz --params params/smoke.yaml --set fit.g_lin_method=static
 //       --phic <find_phic>... --linear <linear>...
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
 #include "analysis/Format.h"
 #include "analysis/G0Fit.h"
-#include "analysis/LineThroughOrigin.h"
+#include "analysis/LineFit.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
       store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ", "G0",
                            "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof", "converged",
                            "in_line"});
-      std::vector<double> dz, g0;
+      std::vector<double> dz, g0, g0_error;
       for (const auto& [mu, g] : groups) {
         const double n = static_cast<double>(g.samples);
         const double z0 = g.z0_sum / n;
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
         if (in_line) {
           dz.push_back(z0 - z_iso);
           g0.push_back(fit.g0);
+          g0_error.push_back(fit.g0_error);
         }
         per_mu.add_row({mu, static_cast<double>(g.sweeps.size()), n, g.phi_c_sum / n, z0,
                         g.z0_raw_sum / n, z_iso, z0 - z_iso, fitted ? fit.g0 : NAN,
@@ -148,11 +150,15 @@ int main(int argc, char** argv) {
       }
       // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so
       // that figures and the report can say "not resolved" (the per_mu table says why).
-      analysis::OriginLineFit line;
-      line.slope = line.slope_error = line.r_squared = line.r_squared_centered = line.rss = NAN;
+      analysis::LineFit line;
+      line.slope = line.slope_error = line.r_squared = line.r_squared_centered = line.chi2 = NAN;
       line.n = dz.size();
       if (dz.size() >= 2) {
-        line = analysis::fit_line_through_origin(dz, g0);
+        // Weighted by G0's errors when every one is known.
+        const bool weighted = std::all_of(g0_error.begin(), g0_error.end(),
+                                          [](double e) { return std::isfinite(e) && e > 0.0; });
+        line = weighted ? analysis::fit_line_through_origin(dz, g0, g0_error)
+                        : analysis::fit_line_through_origin(dz, g0);
         std::fprintf(stderr,
                      "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
                      "%.4f (centred %.4f)\n",
@@ -170,7 +176,7 @@ int main(int argc, char** argv) {
       r.add("slope", line.slope, line.slope_error);
       r.add("r_squared", line.r_squared, NAN);
       r.add("r_squared_centered", line.r_squared_centered, NAN);
-      r.add("rss", line.rss, NAN);
+      r.add("rss", line.chi2, NAN);
       r.add("n", static_cast<double>(line.n), NAN);
       store::put_fit(out, "fit/line", r);
       out.set_attribute("fit/line", "model", std::string("G0 = slope (Z0 - Z_iso), mu > 0"));

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
       const std::string& g = in.group;
       if (in.stage == "shear") {
         report::Shear s = shear_row(a, g == "fig2.shear");
+        if (g == "fig1.shear") d.methods.omega = s.omega;
         if (shear_keys.insert(in.key).second) d.shears.push_back(s);
         if (g == "fig1.shear") d.fig1.push_back(s);
         else if (g == "fig2.shear") d.fig2.push_back(s);
@@ -153,7 +155,16 @@ int main(int argc, char** argv) {
           const double n = reader.upstream_param(compress.provenance.input_keys[0], "generate", "N");
           if (std::isfinite(n)) n_particles.insert(report::fmt(n));
         }
-        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax};
+        const double phi_c_error = store::get_fit(a.content, "fit/scalars").at("phi_c").error;
+        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, phi_c_error};
+        // How phi_c was found (the figures' own compressions, not the t_relax variants).
+        if (g != "trelax.phic") {
+          const YAML::Node fp = YAML::Load(a.provenance.parameters)["find_phic"];
+          d.methods.phi_c = fp && fp["method"] ? fp["method"].as<std::string>() : "dynamic";
+          if (fp && fp["gamma0"]) d.methods.phi_c_gamma0 = fp["gamma0"].as<double>();
+          d.methods.t_relax_min = t_relax;
+          d.methods.delta_phi = reader.upstream_param(p.sample, "compress", "delta_phi");
+        }
         if (g == "fig3.phic") d.fig3_phic.push_back(row);
         else if (g == "S1.phic") d.s1_phic.push_back(row);
         else if (g == "S5.phic") d.s5.push_back(row);
@@ -182,19 +193,21 @@ int main(int argc, char** argv) {
         d.scaling = s;
       } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
         const store::Table t = store::get_table(a.content, "per_mu");
-        const store::FitResult line = store::get_fit(a.content, "fit/line");
         report::G0Dz z;
         z.key = a.provenance.key;
+        const auto column = [&](const std::string& name, std::size_t k) {
+          const auto& names = t.names();
+          return std::find(names.begin(), names.end(), name) != names.end() ? t.column(name)[k] : NAN;
+        };
         for (std::size_t k = 0; k < t.rows(); ++k)
           z.per_mu.push_back({t.column("mu")[k], t.column("states")[k], t.column("samples")[k],
-                              t.column("phi_c")[k], t.column("Z0")[k], t.column("G0")[k],
-                              t.column("G0_error")[k], t.column("a")[k], t.column("a_error")[k],
-                              t.column("converged")[k] == 1.0, t.column("in_line")[k] == 1.0});
-        z.slope = line.at("slope").value;
-        z.slope_error = line.at("slope").error;
-        z.r_squared = line.at("r_squared").value;
-        z.r_squared_centered = line.at("r_squared_centered").value;
-        z.n = static_cast<std::size_t>(line.at("n").value);
+                              t.column("phi_c")[k], t.column("Z0")[k], column("Z0_error", k),
+                              t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
+                              t.column("a_error")[k], t.column("dof")[k],
+                              t.column("converged")[k] == 1.0});
+        const YAML::Node fit = YAML::Load(a.provenance.parameters)["fit"];
+        d.methods.g_lin = fit && fit["g_lin_method"] ? fit["g_lin_method"].as<std::string>()
+                                                      : "extrapolated";
         d.g0 = z;
       }
     }
@@ -211,6 +224,7 @@ int main(int argc, char** argv) {
 
     if (!unused_groups.empty())
       std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
+    if (!n_particles.empty()) d.methods.n = std::stod(*n_particles.begin());
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
     const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d),
                                             report::static_comparison(d.shears, d.statics));

@@ -55,7 +55,7 @@ add_executable(analysis_tests
   analysis/test_nonlinear_least_squares.cpp
   analysis/test_scaling_fit.cpp
   analysis/test_g0_fit.cpp
-  analysis/test_line_through_origin.cpp
+  analysis/test_line_fit.cpp
   analysis/test_jamming_point.cpp
 )
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
@@ -123,6 +123,7 @@ add_executable(report_tests
   report/test_report_stage.cpp
 )
 target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fj_uses_stages(report_tests)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
 

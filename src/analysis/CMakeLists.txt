@@ -5,7 +5,8 @@ add_library(fj_analysis
   NonlinearLeastSquares.cpp
   ScalingFit.cpp
   G0Fit.cpp
-  LineThroughOrigin.cpp
+  LineFit.cpp
+  JumpTest.cpp
   JammingPoint.cpp
 )
 target_include_directories(fj_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,4 +1,5 @@
 #include "analysis/LinearExtrapolation.h"
+#include "analysis/LineFit.h"
 #include "analysis/Format.h"
 
 #include <algorithm>
@@ -46,45 +47,38 @@ LinearLimit extrapolate_to_zero_amplitude(std::span<const double> gamma0, std::s
 
   LinearLimit out;
   out.used = candidates;
+  std::vector<double> x, y;
+  for (std::size_t i : candidates) {
+    x.push_back(gamma0[i]);
+    y.push_back(g[i]);
+  }
   const double n = static_cast<double>(candidates.size());
   double mx = 0.0, my = 0.0;
-  for (std::size_t i : candidates) {
-    mx += gamma0[i];
-    my += g[i];
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    mx += x[k];
+    my += y[k];
   }
   mx /= n;
   my /= n;
-  double sxx = 0.0, sxy = 0.0;
-  for (std::size_t i : candidates) {
-    sxx += (gamma0[i] - mx) * (gamma0[i] - mx);
-    sxy += (gamma0[i] - mx) * (g[i] - my);
-  }
-  if (!(sxx > 0.0)) {
+  if (std::all_of(x.begin(), x.end(), [&](double v) { return v == x.front(); })) {
     throw std::invalid_argument(what + "the " + std::to_string(candidates.size()) +
                                 " smallest amplitudes are all gamma0 = " + fmt(mx) +
                                 "; need at least two distinct values");
   }
-  const double slope = sxy / sxx;
-  const double intercept = my - slope * mx;
-  double rss = 0.0, ss_mean = 0.0;
-  for (std::size_t i : candidates) {
-    const double e = g[i] - (intercept + slope * gamma0[i]);
-    rss += e * e;
-    ss_mean += (g[i] - my) * (g[i] - my);
-  }
-  const double s2 = rss / (n - 2.0);  // residual variance of the line
-  const double slope_error = std::sqrt(s2 / sxx);
+  const LineFit line = fit_line(x, y);
 
-  if (std::abs(slope) <= options.significance * slope_error) {
+  if (std::abs(line.slope) <= options.significance * line.slope_error) {
+    double ss_mean = 0.0;
+    for (double v : y) ss_mean += (v - my) * (v - my);
     out.method = LinearLimitMethod::kPlateauMean;
     out.g_lin = my;
     out.uncertainty = std::sqrt(ss_mean / (n - 1.0) / n);
   } else {
     out.method = LinearLimitMethod::kLinearFit;
-    out.g_lin = intercept;
-    out.slope = slope;
-    out.slope_error = slope_error;
-    out.uncertainty = std::sqrt(s2 * (1.0 / n + mx * mx / sxx));
+    out.g_lin = line.intercept;
+    out.slope = line.slope;
+    out.slope_error = line.slope_error;
+    out.uncertainty = line.intercept_error;
   }
   out.relative_drop = (out.g_lin - g[candidates.front()]) / out.g_lin;
   return out;

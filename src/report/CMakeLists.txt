@@ -1,3 +1,22 @@
 # The report's judgement: claim rows and verdicts from plain rows, and the Markdown (no HDF5).
-add_library(fj_report Stats.cpp Verdict.cpp Claims.cpp Markdown.cpp StaticComparison.cpp)
+# One file per claim rule (Claims.h lists them); every threshold in Thresholds.h.
+add_library(fj_report
+  Stats.cpp
+  Verdict.cpp
+  Thresholds.cpp
+  ClaimSupport.cpp
+  ClaimLinearRegime.cpp
+  ClaimSecondPlateau.cpp
+  ClaimJump.cpp
+  ClaimScaling.cpp
+  ClaimG0.cpp
+  ClaimJammingPoint.cpp
+  ClaimFrequency.cpp
+  ClaimExponent.cpp
+  Claims.cpp
+  ProtocolTable.cpp
+  Markdown.cpp
+  StaticComparison.cpp
+)
 target_include_directories(fj_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fj_report PUBLIC fj_analysis)

@@ -1,7 +1,9 @@
 #pragma once
 // The report's rows: pure functions from the rows read off the artifacts (Rows.h) to claim rows
-// with a verdict (Verdict.h). One function per claim of SPEC §6 or number of the paper; each says
-// in `how` which rule made the number and lists the artifacts it used.
+// with a verdict (Verdict.h). Each claim is a small rule, in a file of its own: select the data,
+// reduce them to a statistic with its error, judge it against the paper's band; every number
+// the rules use is in Thresholds.h. Each row says in `how` which rule made the number, in
+// `method` where our protocol differs from the paper's, and lists the artifacts it used.
 
 #include <string>
 #include <vector>
@@ -16,36 +18,30 @@ struct ClaimRow {
   Verdict verdict;
   std::string how;                // which artifacts, which rule
   std::vector<std::string> keys;  // full keys of the artifacts used
+  std::string method;             // where our protocol differs from the paper's (empty: same)
 };
 
-// Tolerances of the approximate statements ("~", "almost", "nearly"), docs/report.md.
-inline constexpr double kRelativeTolerance = 0.10;  // ratios ~ 1, spreads "independent"
-inline constexpr double kPlateauTolerance = 0.05;   // G within 5% of G(mu = 0): fit.plateau_rtol
-inline constexpr double kPhicReading = 0.005;       // "phi_c ~ 0.84": half the last digit
-inline constexpr double kZ0Reading = 0.2;           // "Z0 from ~4"
-inline constexpr double kExponentReading = 0.1;     // "G'' ~ omega", "G ~ dphi", "a ~ 1/2"
-inline constexpr double kJumpFraction = 0.10;       // a jump is >= 10% of G at the top phi
-
-// Claim 4 and the paper's numbers b1, b2, c, A0 (fig4.scaling).
-std::vector<ClaimRow> scaling_rows(const ReportData& d);
-// a (paper 0.52 +- 0.01) and claim 7 (a ~ 1/2), from fig5.g0.
-std::vector<ClaimRow> exponent_rows(const ReportData& d);
-// phi_c(mu), Z0(mu) per mu (S5.phic; fig3.phic when S5 is absent).
-std::vector<ClaimRow> phic_rows(const ReportData& d);
-// Claim 1 (fig1.shear).
+// Claim 1 (fig1.shear): ClaimLinearRegime.cpp.
 std::vector<ClaimRow> claim1_rows(const ReportData& d);
-// Claim 2 (fig1.shear, fig2.shear loops, fig4.scaling exclusions).
+// Claim 2 (fig1.shear, fig2.shear loops, fig4.scaling exclusions): ClaimSecondPlateau.cpp.
 std::vector<ClaimRow> claim2_rows(const ReportData& d);
-// Claim 3 (fig3.shear, fig3.phic).
+// Claim 3 (fig3.shear, fig3.phic): ClaimJump.cpp.
 std::vector<ClaimRow> claim3_rows(const ReportData& d);
-// Claim 5 (fig5.g0, S5.phic).
-std::vector<ClaimRow> claim5_rows(const ReportData& d);
-// Claim 6 (S1.shear): G'' ~ omega, G independent of omega below 1e-2.
+// Claim 4 and the paper's b1, b2, c, A0 (fig4.scaling): ClaimScaling.cpp.
+std::vector<ClaimRow> scaling_rows(const ReportData& d);
+// Claim 5, G0 (fig5.g0): ClaimG0.cpp.
+std::vector<ClaimRow> claim5_g0_rows(const ReportData& d);
+// Claim 5, phi_c(mu) and Z0(mu) (S5.phic; fig3.phic when S5 is absent): ClaimJammingPoint.cpp.
+std::vector<ClaimRow> phic_rows(const ReportData& d);
+// Claim 6 (S1.shear): ClaimFrequency.cpp.
 std::vector<ClaimRow> claim6_rows(const ReportData& d);
+// Claim 7, a (fig5.g0), both of the paper's readings in one row: ClaimExponent.cpp.
+std::vector<ClaimRow> exponent_rows(const ReportData& d);
 // Every row, in the order of SPEC §6.
 std::vector<ClaimRow> all_claims(const ReportData& d);
 
-// The protocol table: phi_c and Z0 per (mu, t_relax_min), mean and spread over samples.
+// The protocol table (ProtocolTable.cpp): phi_c and Z0 per (mu, t_relax_min), mean and spread
+// over samples, and one sentence on how much they move with t_relax_min.
 struct ProtocolRow {
   double mu = 0, t_relax_min = 0;
   std::size_t samples = 0;
@@ -53,7 +49,6 @@ struct ProtocolRow {
   std::vector<std::string> keys;
 };
 std::vector<ProtocolRow> protocol_rows(const ReportData& d);
-// One sentence on how much phi_c and Z0 move with t_relax_min.
 std::string protocol_sentence(const std::vector<ProtocolRow>& rows);
 
 }  // namespace fj::report

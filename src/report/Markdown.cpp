@@ -1,5 +1,7 @@
 #include "report/Markdown.h"
 
+#include "report/Thresholds.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -86,11 +88,16 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
     << "\n- code commit(s): " << h.commits << "\n- input artifacts: " << h.artifacts << "\n\n";
-  s << "Verdict rules: docs/report.md. Claim numbers in brackets are those of SPEC §6.\n\n";
+  s << "Verdict rule (docs/report.md): **reproduced** when our 2σ interval (Student-t at the "
+       "statistic's degrees of freedom) lies inside the paper's band, **deviates** when it lies "
+       "wholly outside, **not resolved** otherwise (with the σ that would decide). Claim numbers "
+       "in brackets are those of SPEC §6; the last column says where our protocol differs from "
+       "the paper's.\n\n";
   s << "## Our numbers beside the paper's\n\n";
   std::vector<std::vector<std::string>> rows;
-  for (const auto& c : claims) rows.push_back({c.quantity, c.paper, c.ours, c.verdict.text()});
-  s << table({"quantity", "paper", "ours", "verdict"}, rows);
+  for (const auto& c : claims)
+    rows.push_back({c.quantity, c.paper, c.ours, c.verdict.text(), c.method.empty() ? "as the paper" : c.method});
+  s << table({"quantity", "paper", "ours", "verdict", "our protocol, where it differs"}, rows);
 
   s << "\n## phi_c and Z0 against the relaxation protocol\n\n";
   rows.clear();
@@ -105,6 +112,8 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   }
 
   static_section(s, statics);
+
+  s << "\n## The thresholds of the rules (src/report/Thresholds.h)\n\n" << thresholds_markdown();
 
   s << "\n## How these were computed\n\n";
   for (const auto& c : claims) {

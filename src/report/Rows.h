@@ -2,6 +2,7 @@
 // What the report reads from the artifacts, as plain rows (no HDF5 here), so that the claim
 // rules can be tested on synthetic data. stages/report.cpp fills them from verified artifacts.
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -9,13 +10,19 @@
 
 namespace fj::report {
 
-// One shear artifact: results/moduli, its sample (compress key), omega, and the last cycle's
-// stress-strain loop (observables/loop) for Fig 2.
+// One shear artifact: results/moduli, its sample (compress key), omega, G per cycle, and the
+// last cycle's stress-strain loop (observables/loop) for Fig 2.
 struct Shear {
   std::string key, sample;
   double mu = 0.0, phi = 0.0, gamma0 = 0.0, omega = 0.0, g = 0.0, g_loss = 0.0;
   std::vector<double> loop_strain, loop_stress;
   std::vector<double> cycle_g;  // G of every cycle (observables/cycles), the last is g
+
+  // The error of G: how much it still moved over the last cycle, |G_n - G_n-1| (NaN with one
+  // cycle). A bound on the convergence of the dynamic G, taken as its standard error.
+  double g_error() const {
+    return cycle_g.size() >= 2 ? std::fabs(cycle_g.back() - cycle_g[cycle_g.size() - 2]) : NAN;
+  }
 };
 
 // One saved state's static response (a row of a linear artifact, SPEC §7).
@@ -29,9 +36,11 @@ struct StaticState {
 struct Phic {
   std::string key, sample;
   double mu = 0.0, phi_c = 0.0, z0 = 0.0, t_relax_min = 0.0;
+  double phi_c_error = 0.0;  // the grid step at phi_c / sqrt(12): phi_c is known to a step
 };
 
-// One fit_scaling artifact: fit/scaling and the points table's mu and reason columns.
+// One fit_scaling artifact: fit/scaling (errors include phi_c's) and the points table's mu and
+// reason columns.
 struct Scaling {
   std::string key;
   double b1 = 0, b1_error = 0, b2 = 0, b2_error = 0, a0 = 0, a0_error = 0, c = 0, c_error = 0;
@@ -40,17 +49,27 @@ struct Scaling {
   std::vector<double> point_mu, point_reason, point_g_frictionless;  // reason 1: second plateau
 };
 
-// One fit_g0_dz artifact: the per_mu table and fit/line.
+// One row of a fit_g0_dz artifact's per_mu table (errors include phi_c's).
 struct G0Row {
-  double mu = 0, states = 0, samples = 0, phi_c = 0, z0 = 0, g0 = 0, g0_error = 0, a = 0,
-         a_error = 0;
-  bool converged = false, in_line = false;
+  double mu = 0, states = 0, samples = 0, phi_c = 0, z0 = 0, z0_error = 0, g0 = 0, g0_error = 0,
+         a = 0, a_error = 0, dof = 0;
+  bool converged = false;
 };
 struct G0Dz {
   std::string key;
   std::vector<G0Row> per_mu;
-  double slope = 0, slope_error = 0, r_squared = 0, r_squared_centered = 0;
-  std::size_t n = 0;
+};
+
+// How our data were made, where the paper's protocol could differ (each row says which of
+// these its number depends on).
+struct Methods {
+  double n = NAN;                  // generate.N
+  double omega = NAN;              // shear.omega of the shears
+  std::string phi_c;               // "static" or "dynamic"
+  double phi_c_gamma0 = NAN;       // find_phic.gamma0 (dynamic)
+  std::string g_lin;               // "static" or "extrapolated"
+  double delta_phi = NAN;          // compress.delta_phi
+  double t_relax_min = NAN;        // relax.t_relax_min of the figures' compressions
 };
 
 // Everything the report reads, by figure group; an absent group is empty (or nullopt).
@@ -62,7 +81,7 @@ struct ReportData {
   std::optional<Scaling> scaling;
   std::optional<G0Dz> g0;
   std::optional<double> fig1_phi, fig3_mu, s1_mu, s1_gamma0;
-  double preset_t_relax_min = 0.0;  // of the S5 group (NaN when absent)
+  Methods methods;
 };
 
 }  // namespace fj::report

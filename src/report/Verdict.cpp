@@ -1,7 +1,9 @@
 #include "report/Verdict.h"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
+
+#include "analysis/LineFit.h"
 
 namespace fj::report {
 
@@ -10,7 +12,7 @@ std::string Verdict::text() const {
   switch (outcome) {
     case Outcome::kReproduced: head = "reproduced"; break;
     case Outcome::kDeviates: head = "deviates"; break;
-    case Outcome::kNotResolved: head = "not resolved at this size"; break;
+    case Outcome::kNotResolved: head = "not resolved"; break;
     case Outcome::kNoPaperValue: head = "no paper value"; break;
   }
   return detail.empty() ? head : head + " (" + detail + ")";
@@ -23,6 +25,7 @@ Verdict no_paper_value(const std::string& d) { return {Outcome::kNoPaperValue, d
 
 std::string fmt(double v) {
   if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
@@ -42,50 +45,52 @@ std::string fmt_pm(double value, double error) {
   return buf;
 }
 
-Verdict judge_value(double ours, double ours_error, double paper, double paper_error) {
-  if (!std::isfinite(ours)) return not_resolved("no finite value");
-  const double oe = std::isfinite(ours_error) ? ours_error : 0.0;
-  if (!std::isfinite(ours_error) && !(paper_error > 0.0))
-    return not_resolved("no error bar on either side");
-  const double sigma = std::sqrt(oe * oe + paper_error * paper_error);
-  const double diff = std::fabs(ours - paper);
-  const double pct = paper != 0.0 ? 100.0 * diff / std::fabs(paper) : NAN;
-  char buf[96];
-  if (sigma > 0.0) {
-    const double k = diff / sigma;
-    if (k <= 2.0) {
-      std::snprintf(buf, sizeof buf, "%.1f sigma", k);
-      return reproduced(buf);
-    }
-    std::snprintf(buf, sizeof buf, "by %.1f sigma, %.0f%%", k, pct);
-    return deviates(buf);
+std::string fmt_pm(const Estimate& e) { return fmt_pm(e.value, e.error); }
+
+Band band_pm(double centre, double half_width) {
+  return {centre - half_width, centre + half_width, fmt(centre) + " ± " + fmt(half_width)};
+}
+Band band_above(double lo) { return {lo, INFINITY, "> " + fmt(lo)}; }
+Band band_below(double hi) { return {-INFINITY, hi, "< " + fmt(hi)}; }
+
+namespace {
+
+std::string interval_text(double lo, double hi) { return "[" + fmt(lo) + ", " + fmt(hi) + "]"; }
+
+}  // namespace
+
+Verdict judge(const Estimate& ours, const Band& paper) {
+  if (!std::isfinite(ours.value)) return not_resolved("no finite value");
+  if (!std::isfinite(ours.error) || ours.error < 0.0) return not_resolved("no finite error");
+  const double k = analysis::coverage_factor(ours.dof);
+  if (!std::isfinite(k))
+    return not_resolved("no degree of freedom for the error (dof = " + fmt(ours.dof) + ")");
+  const double lo = ours.value - k * ours.error, hi = ours.value + k * ours.error;
+  const std::string what = "2σ interval " + interval_text(lo, hi) +
+                           (std::isinf(ours.dof) ? "" : " (t, dof " + fmt(ours.dof) + ")");
+  const std::string band = interval_text(paper.lo, paper.hi);
+  if (lo >= paper.lo && hi <= paper.hi) return reproduced(what + " inside " + band);
+  if (hi < paper.lo || lo > paper.hi) return deviates(what + " outside " + band);
+  // The sigma that would decide: inside the band, small enough to fit; outside, small enough
+  // to leave it.
+  const bool inside = ours.value >= paper.lo && ours.value <= paper.hi;
+  const double distance = inside ? std::min(ours.value - paper.lo, paper.hi - ours.value)
+                                 : std::max(paper.lo - ours.value, ours.value - paper.hi);
+  return not_resolved(what + " overlaps " + band + "; σ <= " + fmt(distance / k) +
+                      " would decide (σ = " + fmt(ours.error) + ")");
+}
+
+Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>& names) {
+  if (parts.empty()) return not_resolved("nothing to judge");
+  std::string deviating, open;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const std::string name = k < names.size() ? names[k] : std::to_string(k);
+    if (parts[k].outcome == Outcome::kDeviates) deviating += (deviating.empty() ? "" : ", ") + name;
+    if (parts[k].outcome == Outcome::kNotResolved) open += (open.empty() ? "" : ", ") + name;
   }
-  if (diff == 0.0) return reproduced("exact");
-  std::snprintf(buf, sizeof buf, "by %.0f%%", pct);
-  return deviates(buf);
-}
-
-Verdict judge_trend(double slope, double slope_error, std::size_t points, int sign,
-                    std::size_t min_points) {
-  if (points < min_points)
-    return not_resolved("too few points: " + std::to_string(points) + " < " +
-                        std::to_string(min_points));
-  if (!std::isfinite(slope) || !std::isfinite(slope_error))
-    return not_resolved("slope or its error not finite");
-  const double k = slope_error > 0.0 ? std::fabs(slope) / slope_error : INFINITY;
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "slope %s at %.1f sigma", fmt_pm(slope, slope_error).c_str(), k);
-  const bool right = (slope > 0.0) == (sign > 0) && slope != 0.0;
-  if (k < 2.0) return not_resolved(std::string(buf) + ", below 2 sigma");
-  return right ? reproduced(buf) : deviates(std::string(buf) + ", wrong sign");
-}
-
-Verdict judge_bound(double relative, double tolerance, const std::string& what) {
-  if (!std::isfinite(relative)) return not_resolved(what + " not finite");
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%s %.1f%% %s %.0f%%", what.c_str(), 100.0 * relative,
-                relative <= tolerance ? "<=" : ">", 100.0 * tolerance);
-  return relative <= tolerance ? reproduced(buf) : deviates(buf);
+  if (!deviating.empty()) return deviates("at " + deviating);
+  if (!open.empty()) return not_resolved("at " + open);
+  return reproduced("every part: " + std::to_string(parts.size()));
 }
 
 }  // namespace fj::report

@@ -1,16 +1,20 @@
 #pragma once
-// The verdict rules of the report (docs/report.md), as pure functions:
+// The one value rule of the report (docs/report.md), and the verdicts it gives.
 //
-// - value:  reproduced when |ours - paper| <= 2 sigma, sigma = sqrt(ours_err^2 + paper_err^2);
-//           otherwise "deviates by k sigma (p%)". A paper statement without an error bar
-//           ("phi_c ~ 0.84") is given an explicit reading error by the caller.
-// - trend:  reproduced when the fitted slope has the claimed sign at >= 2 sigma; deviates when
-//           it has the wrong sign at >= 2 sigma; otherwise not resolved.
-// - bound:  reproduced when a relative difference or spread is <= a stated tolerance.
-// - not resolved whenever the inputs cannot decide: group not run, too few points, a fit that
-//           did not converge, an error that is not finite.
+// Every claim is reduced to a statistic with a standard error and its degrees of freedom
+// (`Estimate`), and the paper's statement to a band of values (`Band`: "0.52 ± 0.01" is
+// [0.51, 0.53], "> 1" is (1, inf), "~1" is 1 ± kThresholds ratio_band). With k the Student-t
+// factor of a 2 sigma (95.45%) interval at that many degrees of freedom (Gaussian: k = 2):
+//
+//   reproduced    [value - k sigma, value + k sigma] lies inside the band;
+//   deviates      it lies wholly outside the band;
+//   not resolved  otherwise, saying the sigma that would decide (inside, or outside).
+//
+// A non-finite value or error is not resolved; so is a claim whose data were not run.
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace fj::report {
 
@@ -18,7 +22,7 @@ enum class Outcome { kReproduced, kDeviates, kNotResolved, kNoPaperValue };
 
 struct Verdict {
   Outcome outcome = Outcome::kNotResolved;
-  std::string detail;  // e.g. "0.8 sigma", "by 3.1 sigma (12%)", "too few points (2 < 3)"
+  std::string detail;  // e.g. "2σ interval [0.49, 0.55] inside [0.42, 0.62]"
   std::string text() const;
 };
 
@@ -27,15 +31,34 @@ Verdict deviates(const std::string& detail);
 Verdict not_resolved(const std::string& why);
 Verdict no_paper_value(const std::string& detail = "");
 
-// The rules above. `sign` is +1 or -1; `min_points` the fewest points a trend may rest on.
-Verdict judge_value(double ours, double ours_error, double paper, double paper_error);
-Verdict judge_trend(double slope, double slope_error, std::size_t points, int sign,
-                    std::size_t min_points = 3);
-Verdict judge_bound(double relative, double tolerance, const std::string& what);
+// A statistic: its value, its standard error, and the degrees of freedom of that error
+// (infinite: known or Gaussian).
+struct Estimate {
+  double value = NAN;
+  double error = NAN;
+  double dof = INFINITY;
+};
+
+// The values the paper's statement allows, [lo, hi] (lo = -inf or hi = +inf for a one-sided
+// statement), and how the statement was read ("0.52 ± 0.01", "> 1").
+struct Band {
+  double lo = -INFINITY, hi = INFINITY;
+  std::string text;
+};
+Band band_pm(double centre, double half_width);  // [c - h, c + h], "c ± h"
+Band band_above(double lo);                      // (lo, inf), "> lo"
+Band band_below(double hi);                      // (-inf, hi), "< hi"
+
+// The value rule.
+Verdict judge(const Estimate& ours, const Band& paper);
+// Several parts of one quantity (one per mu, say): deviates when any part deviates, reproduced
+// when every part is reproduced, otherwise not resolved; the details of the deciding parts.
+Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>& names);
 
 // "1.02 ± 0.03" with two significant digits of the error; "1.02" when the error is not finite
 // or zero. fmt(v) is %.4g.
 std::string fmt(double v);
 std::string fmt_pm(double value, double error);
+std::string fmt_pm(const Estimate& e);
 
 }  // namespace fj::report

@@ -1,11 +1,16 @@
-// The claim rules on synthetic rows whose verdict is known: reproduced, deviates, not resolved.
+// Every verdict rule of the report on synthetic rows with known answers: one case that must read
+// reproduced, one deviates, one not resolved (issue 11); and the thresholds table that
+// docs/report.md must print.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <random>
 
 #include "report/Claims.h"
-#include "report/Stats.h"
+#include "report/Thresholds.h"
 #include "report/Verdict.h"
 
 namespace fj::report {
@@ -13,17 +18,17 @@ namespace {
 
 std::string key(int k) { return std::string(63, 'a') + static_cast<char>('0' + k % 10); }
 
-// "s<k>", appended piecewise: "x" + string trips GCC 12's -Wrestrict false positive.
 std::string sample_name(int k) {
-  std::string t = "s";
+  std::string t = "s";  // appended piecewise: "x" + string trips GCC 12's -Wrestrict
   t += std::to_string(k);
   return t;
 }
 
-Shear shear(double mu, double phi, double gamma0, double g, const std::string& sample = "s1",
-            double omega = 1e-4, double g_loss = 0.0) {
+// A shear whose two cycles differ by `error` (its convergence error).
+Shear shear(double mu, double phi, double gamma0, double g, double error,
+            const std::string& sample = "s1", double omega = 1e-4, double g_loss = 0.0) {
   static int n = 0;
-  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}, {g}};
+  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}, {g + error, g}};
 }
 
 const ClaimRow& find(const std::vector<ClaimRow>& rows, const std::string& start) {
@@ -32,218 +37,361 @@ const ClaimRow& find(const std::vector<ClaimRow>& rows, const std::string& start
   throw std::runtime_error("no row " + start);
 }
 
-TEST(Verdict, ValueWithinTwoSigmaIsReproducedBeyondDeviates) {
-  EXPECT_EQ(judge_value(1.03, 0.01, 1.00, 0.02).outcome, Outcome::kReproduced);  // 1.3 sigma
-  const Verdict v = judge_value(1.10, 0.01, 1.00, 0.02);                        // 4.5 sigma
-  EXPECT_EQ(v.outcome, Outcome::kDeviates);
-  EXPECT_NE(v.text().find("4.5 sigma"), std::string::npos) << v.text();
-  EXPECT_NE(v.text().find("10%"), std::string::npos) << v.text();
-  EXPECT_EQ(judge_value(NAN, 0.01, 1.0, 0.02).outcome, Outcome::kNotResolved);
+Outcome outcome(const std::vector<ClaimRow>& rows, const std::string& start) {
+  return find(rows, start).verdict.outcome;
 }
 
-TEST(Verdict, TrendNeedsTheRightSignAtTwoSigmaAndEnoughPoints) {
-  EXPECT_EQ(judge_trend(-1.0, 0.2, 5, -1).outcome, Outcome::kReproduced);
-  EXPECT_EQ(judge_trend(1.0, 0.2, 5, -1).outcome, Outcome::kDeviates);
-  EXPECT_EQ(judge_trend(-1.0, 0.8, 5, -1).outcome, Outcome::kNotResolved);
-  EXPECT_EQ(judge_trend(-1.0, 0.1, 2, -1).outcome, Outcome::kNotResolved);
+constexpr Outcome R = Outcome::kReproduced, D = Outcome::kDeviates, N = Outcome::kNotResolved;
+
+// ---- the value rule --------------------------------------------------------------------------
+
+TEST(ValueRule, InsideOutsideOrOverlappingTheBand) {
+  const Band band = band_pm(1.0, 0.1);  // [0.9, 1.1]
+  EXPECT_EQ(judge({1.02, 0.02}, band).outcome, R);  // [0.98, 1.06]
+  EXPECT_EQ(judge({1.30, 0.05}, band).outcome, D);  // [1.2, 1.4]
+  const Verdict open = judge({1.08, 0.02}, band);   // [1.04, 1.12]
+  EXPECT_EQ(open.outcome, N);
+  EXPECT_NE(open.detail.find("σ <= 0.01 would decide"), std::string::npos) << open.detail;
+  EXPECT_EQ(judge({NAN, 0.1}, band).outcome, N);
+  EXPECT_EQ(judge({1.0, NAN}, band).outcome, N);
 }
 
-TEST(Verdict, FormatsValueAndErrorToTheErrorsDigits) {
+TEST(ValueRule, FewDegreesOfFreedomWidenTheInterval) {
+  const Band band = band_pm(1.0, 0.1);
+  EXPECT_EQ(judge({1.02, 0.03, INFINITY}, band).outcome, R);  // [0.96, 1.08]
+  EXPECT_EQ(judge({1.02, 0.03, 2}, band).outcome, N);         // t = 4.53: [0.88, 1.16]
+  EXPECT_EQ(judge({1.02, 0.03, 1}, band).outcome, N);
+}
+
+TEST(ValueRule, OneSidedBands) {
+  EXPECT_EQ(judge({0.3, 0.1}, band_above(0.0)).outcome, R);
+  EXPECT_EQ(judge({-0.3, 0.1}, band_above(0.0)).outcome, D);
+  EXPECT_EQ(judge({0.04, 0.11}, band_above(0.0)).outcome, N);  // the quick report's G0(0.3)
+  EXPECT_EQ(judge({-0.1, 0.02}, band_below(0.0)).outcome, R);
+}
+
+TEST(ValueRule, AllOfItsParts) {
+  EXPECT_EQ(all_of({reproduced(), reproduced()}, {"a", "b"}).outcome, R);
+  EXPECT_EQ(all_of({reproduced(), deviates("x"), not_resolved("y")}, {"a", "b", "c"}).outcome, D);
+  const Verdict v = all_of({reproduced(), not_resolved("y")}, {"a", "b"});
+  EXPECT_EQ(v.outcome, N);
+  EXPECT_NE(v.detail.find("b"), std::string::npos);
+}
+
+TEST(ValueRule, FormatsValueAndErrorToTheErrorsDigits) {
   EXPECT_EQ(fmt_pm(1.0012, 0.021), "1.001 ± 0.021");
   EXPECT_EQ(fmt_pm(0.52, NAN), "0.52");
 }
 
-TEST(Stats, LineRecoversSlopeWithAnError) {
-  const Line l = fit_line({0, 1, 2, 3}, {1, 3.1, 4.9, 7.0});
-  EXPECT_NEAR(l.slope, 1.98, 1e-9);
-  EXPECT_GT(l.slope_error, 0.0);
-  EXPECT_TRUE(std::isnan(fit_line({0, 1}, {0, 1}).slope_error));
+// ---- claim 1 -----------------------------------------------------------------------------------
+
+// fig1 at phi = 0.87: mu = 0 and two mu > 0, at gamma0 = 1e-7 and 1e-2.
+ReportData claim1(double ratio_small, double error_small, double spread, double ratio_large,
+                  double error_large) {
+  ReportData d;
+  d.fig1_phi = 0.87;
+  d.fig1 = {shear(0.0, 0.87, 1e-7, 0.1, 1e-5), shear(0.0, 0.87, 1e-2, 0.05, 1e-5),
+            shear(1e-4, 0.87, 1e-7, 0.1 * ratio_small, 0.1 * error_small),
+            shear(1e-2, 0.87, 1e-7, 0.1 * ratio_small * (1 + spread), 0.1 * error_small),
+            shear(1e-4, 0.87, 1e-2, 0.05 * ratio_large, 0.05 * error_large),
+            shear(1e-2, 0.87, 1e-2, 0.05 * ratio_large, 0.05 * error_large)};
+  return d;
 }
 
-ReportData scaling_data(double b1, bool converged) {
+TEST(Claim1, RatioInTheLinearRegimeAboveOne) {
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.0, 0.001)), "[1] G(mu>0)/G(mu=0), linear"), R);
+  EXPECT_EQ(outcome(claim1_rows(claim1(0.5, 0.001, 0.0, 1.0, 0.001)), "[1] G(mu>0)/G(mu=0), linear"), D);
+  EXPECT_EQ(outcome(claim1_rows(claim1(1.05, 0.1, 0.0, 1.0, 0.001)), "[1] G(mu>0)/G(mu=0), linear"), N);
+}
+
+TEST(Claim1, SpreadOverMuBelowTenPercent) {
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.02, 1.0, 0.001)), "[1] spread"), R);
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.5, 1.0, 0.001)), "[1] spread"), D);
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.1, 0.09, 1.0, 0.001)), "[1] spread"), N);
+}
+
+TEST(Claim1, RatioAtLargeAmplitudeNearOne) {
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.0, 0.01)), "[1] G(mu>0)/G(mu=0) at the largest"), R);
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.5, 0.01)), "[1] G(mu>0)/G(mu=0) at the largest"), D);
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.1, 0.05)), "[1] G(mu>0)/G(mu=0) at the largest"), N);
+}
+
+// ---- claim 2 -----------------------------------------------------------------------------------
+
+// fig1: mu = 0 linear (G = 0.1) over six gamma0; mu = 1e-4 starts 7x above and drops to
+// `plateau` times G(mu = 0) from the third gamma0 on.
+ReportData claim2(double plateau, double error) {
+  ReportData d;
+  d.fig1_phi = 0.87;
+  int k = 0;
+  for (double g0 : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
+    d.fig1.push_back(shear(0.0, 0.87, g0, 0.1, 1e-6));
+    const double ratio = k < 2 ? 7.0 : plateau;
+    d.fig1.push_back(shear(1e-4, 0.87, g0, 0.1 * ratio, 0.1 * error));
+    ++k;
+  }
+  return d;
+}
+
+TEST(Claim2, SecondPlateauAtTheFrictionlessValue) {
+  EXPECT_EQ(outcome(claim2_rows(claim2(1.0, 0.001)), "[2] second plateau"), R);
+  EXPECT_EQ(outcome(claim2_rows(claim2(2.0, 0.001)), "[2] second plateau"), D);
+  EXPECT_EQ(outcome(claim2_rows(claim2(1.04, 0.02)), "[2] second plateau"), N);
+}
+
+// gamma_c per mu from the amplitude where G falls below 90% of its linear value.
+ReportData gamma_c(double c_small, double c_large) {
+  ReportData d;
+  for (double mu : {1e-4, 1e-2}) {
+    const double c = mu < 1e-3 ? c_small : c_large;
+    for (double g0 : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3})
+      d.fig1.push_back(shear(mu, 0.87, g0, g0 < c ? 0.5 : 0.2, 1e-6));
+  }
+  return d;
+}
+
+TEST(Claim2, LinearRangeNarrowsAsMuFalls) {
+  EXPECT_EQ(outcome(claim2_rows(gamma_c(1e-6, 1e-4)), "[2] linear range"), R);
+  EXPECT_EQ(outcome(claim2_rows(gamma_c(1e-4, 1e-6)), "[2] linear range"), D);
+  EXPECT_EQ(outcome(claim2_rows(gamma_c(1e-5, 1e-5)), "[2] linear range"), N)
+      << "equal gamma_c on a coarse grid cannot tell";
+}
+
+// Loops sigma(gamma) = k gamma for mu = 0, and for mu = 1e-6 a first branch k1 gamma up to
+// 0.3 gamma_max and then slope k2.
+Shear loop_shear(double mu, double k1, double k2) {
+  Shear s = shear(mu, 0.87, 1e-6, 0.0, 0.0);
+  for (int i = 0; i <= 40; ++i) {
+    const double g = 1e-6 * i / 40.0;
+    s.loop_strain.push_back(g);
+    s.loop_stress.push_back(g <= 0.3e-6 ? k1 * g : k1 * 0.3e-6 + k2 * (g - 0.3e-6));
+  }
+  return s;
+}
+
+TEST(Claim2, LoopSecondBranchHasTheFrictionlessSlope) {
+  auto verdict = [](double k1, double k2, double mu) {
+    ReportData d;
+    d.fig2 = {loop_shear(0.0, 0.07, 0.07), loop_shear(mu, k1, k2)};
+    return outcome(claim2_rows(d), "[2] Fig 2 loop");
+  };
+  EXPECT_EQ(verdict(0.5, 0.07, 1e-6), R);
+  EXPECT_EQ(verdict(0.5, 0.3, 1e-6), D);
+  EXPECT_EQ(verdict(0.5, 0.07, 1e-4), N) << "mu above the paper's two-branch loop";
+}
+
+// ---- claim 3 -----------------------------------------------------------------------------------
+
+// fig3: one sample, phi_c = 0.84 (grid step `step`), states from 0.835 to 0.87; G above phi_c
+// from `model`; noise of relative size `noise`.
+ReportData claim3(const std::function<double(double)>& model, double noise, double step = 1e-3) {
+  ReportData d;
+  d.fig3_mu = 0.01;
+  d.fig3_phic = {{key(7), "s1", 0.01, 0.84, 3.8, 100, step / std::sqrt(12.0)}};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> z;
+  for (double phi : {0.835, 0.838, 0.84, 0.841, 0.843, 0.846, 0.85, 0.855, 0.86, 0.87}) {
+    const double g = phi < 0.84 - 1e-9 ? 0.0 : model(phi - 0.84);
+    d.fig3.push_back(shear(0.01, phi, 1e-6, g * (1.0 + noise * z(rng)), g * noise + 1e-12));
+  }
+  return d;
+}
+
+TEST(Claim3, JumpAgainstTheContinuousAlternative) {
+  const auto step = [](double x) { return 0.2 + 2.0 * std::sqrt(x); };
+  const auto convex = [](double x) { return 400.0 * (x + 5e-4) * (x + 5e-4); };
+  EXPECT_EQ(outcome(claim3_rows(claim3(step, 1e-3)), "[3] jump"), R);
+  EXPECT_EQ(outcome(claim3_rows(claim3(convex, 1e-3)), "[3] jump"), D)
+      << find(claim3_rows(claim3(convex, 1e-3)), "[3] jump").verdict.text();
+  EXPECT_EQ(outcome(claim3_rows(claim3(step, 0.3)), "[3] jump"), N)
+      << find(claim3_rows(claim3(step, 0.3)), "[3] jump").verdict.text();
+}
+
+// phi_c's error enters every phi - phi_c: with a fine grid (1e-5) the exponent is resolved, with
+// the coarse one (1e-3, against a nearest dphi of 1e-3) it is not.
+TEST(Claim3, ExponentAtTheLargestAmplitude) {
+  const auto linear = [](double x) { return 10.0 * x; };
+  const auto square = [](double x) { return 100.0 * x * x; };
+  const auto rowed = [](const ReportData& d) { return outcome(claim3_rows(d), "[3] exponent"); };
+  EXPECT_EQ(rowed(claim3(linear, 1e-3, 1e-5)), R);
+  EXPECT_EQ(rowed(claim3(square, 1e-3, 1e-5)), D);
+  EXPECT_EQ(rowed(claim3(linear, 1e-3, 1e-3)), N) << "phi_c's grid error";
+  EXPECT_EQ(rowed(claim3(linear, 0.2, 1e-5)), N) << "noise";
+}
+
+// ---- claim 4 -----------------------------------------------------------------------------------
+
+ReportData scaling_data(double b1, double b1_error, bool converged, double used = 50) {
   ReportData d;
   Scaling s;
   s.key = key(1);
-  s.b1 = b1, s.b1_error = 0.01, s.b2 = 0.9, s.b2_error = 0.01, s.a0 = -1.13, s.a0_error = 0.1;
-  s.c = 1.13, s.c_error = 0.01, s.converged = converged, s.used = 50, s.points = 60;
+  s.b1 = b1, s.b1_error = b1_error, s.b2 = 0.9, s.b2_error = 0.01, s.a0 = -1.13, s.a0_error = 0.1;
+  s.c = 1.13, s.c_error = 0.01, s.converged = converged, s.used = used, s.points = 60;
   d.scaling = s;
   return d;
 }
 
-TEST(Claims, ScalingExponentsAgainstThePaper) {
-  EXPECT_EQ(find(scaling_rows(scaling_data(1.01, true)), "[4] scaling exponent b1").verdict.outcome,
-            Outcome::kReproduced);
-  EXPECT_EQ(find(scaling_rows(scaling_data(1.20, true)), "[4] scaling exponent b1").verdict.outcome,
-            Outcome::kDeviates);
-  EXPECT_EQ(find(scaling_rows(scaling_data(1.00, false)), "[4] scaling exponent b1").verdict.outcome,
-            Outcome::kNotResolved);
-  const auto absent = scaling_rows(ReportData{});
-  ASSERT_EQ(absent.size(), 4u);
-  for (const auto& r : absent) EXPECT_NE(r.verdict.text().find("not run in this preset"), std::string::npos);
+TEST(Claim4, ScalingExponentsAgainstThePaper) {
+  EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, true)), "[4] scaling exponent b1"), R);
+  EXPECT_EQ(outcome(scaling_rows(scaling_data(1.20, 0.01, true)), "[4] scaling exponent b1"), D);
+  EXPECT_EQ(outcome(scaling_rows(scaling_data(1.01, 0.05, true)), "[4] scaling exponent b1"), N);
+  EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, false)), "[4] scaling exponent b1"), N);
+  EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, true, 9)), "[4] scaling exponent b1"), N);
 }
 
-// Fig 1 at phi = 0.87: mu > 0 at 2.0 in the linear regime, mu = 0 at 1.0, all meeting at large
-// gamma0; the small mu drops onto the frictionless plateau.
-ReportData fig1_data(double g_small_mu) {
+// ---- claim 5 -----------------------------------------------------------------------------------
+
+// per_mu rows G0 = g0(mu) +- error, Z0 = z0(mu).
+ReportData g0_data(const std::function<double(double)>& g0, double error,
+                   const std::function<double(double)>& z0) {
   ReportData d;
-  d.fig1_phi = 0.87;
-  const double gammas[] = {1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3};
-  const double g_fl[] = {1.0, 1.0, 1.0, 1.0, 0.8, 0.3};
-  for (int k = 0; k < 6; ++k) {
-    d.fig1.push_back(shear(0.0, 0.87, gammas[k], g_fl[k], "s0"));
-    // mu = 1e-2: linear until 1e-5, then down onto the common branch.
-    const double g2[] = {2.0, 2.0, 2.0, 1.9, 1.2, 0.31};
-    d.fig1.push_back(shear(1e-2, 0.87, gammas[k], g2[k], "s2"));
-    // mu = 1e-5: leaves early, sits on G(mu = 0) (the second plateau).
-    const double g5[] = {g_small_mu, 1.0, 1.0, 1.0, 0.8, 0.3};
-    d.fig1.push_back(shear(1e-5, 0.87, gammas[k], g5[k], "s5"));
-  }
-  d.fig1.push_back(shear(1e-2, 0.80, 1e-8, 9.0, "s2"));  // another phi: ignored
+  G0Dz z;
+  z.key = key(3);
+  for (double mu : {0.01, 0.03, 0.1, 0.3, 1.0})
+    z.per_mu.push_back({mu, 10, 2, 0.84, z0(mu), 0.02, g0(mu), error, 0.5, 0.05, 7, true});
+  d.g0 = z;
   return d;
 }
 
-TEST(Claims, Claim1LinearRegimeAboveFrictionlessAndEqualAtLargeAmplitude) {
-  const auto rows = claim1_rows(fig1_data(2.05));
-  EXPECT_EQ(find(rows, "[1] G(mu>0)/G(mu=0), linear").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[1] spread of G").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[1] G(mu>0)/G(mu=0) at the largest").verdict.outcome, Outcome::kReproduced);
-  // mu = 1e-5 at the frictionless value even at the smallest gamma0: claim 1 fails.
-  const auto bad = claim1_rows(fig1_data(1.0));
-  EXPECT_EQ(find(bad, "[1] G(mu>0)/G(mu=0), linear").verdict.outcome, Outcome::kDeviates);
-  EXPECT_EQ(find(bad, "[1] spread of G").verdict.outcome, Outcome::kDeviates);
-  EXPECT_EQ(find(claim1_rows(ReportData{}), "[1] spread").verdict.outcome, Outcome::kNotResolved);
+TEST(Claim5, G0AboveZero) {
+  const auto z = [](double mu) { return 3.9 - 0.2 * std::log10(mu); };
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data([](double) { return 0.3; }, 0.02, z)), "[5] G0(mu) > 0"), R);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data([](double mu) { return mu > 0.5 ? -0.3 : 0.3; }, 0.02, z)),
+                    "[5] G0(mu) > 0"), D);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data([](double) { return 0.04; }, 0.11, z)), "[5] G0(mu) > 0"), N);
 }
 
-TEST(Claims, Claim2SecondPlateauAndNarrowingLinearRange) {
-  const auto rows = claim2_rows(fig1_data(2.05));
-  const ClaimRow& p = find(rows, "[2] second plateau");
-  EXPECT_EQ(p.verdict.outcome, Outcome::kReproduced) << p.verdict.text() << " " << p.ours;
-  EXPECT_EQ(p.ours, "at mu = 1e-05");
-  EXPECT_EQ(find(rows, "[2] linear range narrows").verdict.outcome, Outcome::kReproduced);
-  // No first plateau above mu = 0 at 1e-5: no second plateau either.
-  EXPECT_EQ(find(claim2_rows(fig1_data(1.0)), "[2] second plateau").verdict.outcome, Outcome::kDeviates);
+TEST(Claim5, G0FallsWithMu) {
+  const auto z = [](double) { return 3.5; };
+  const auto falling = [](double mu) { return 0.3 - 0.05 * std::log(mu); };
+  const auto rising = [](double mu) { return 0.3 + 0.05 * std::log(mu) + 0.5; };
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(falling, 0.01, z)), "[5] G0 falls"), R);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(rising, 0.01, z)), "[5] G0 falls"), D);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(falling, 0.5, z)), "[5] G0 falls"), N);
 }
 
-TEST(Claims, Claim2LoopSecondBranchHasTheFrictionlessSlope) {
+TEST(Claim5, G0ProportionalToZ0MinusThree) {
+  const auto z = [](double mu) { return 3.0 + 0.9 / (1.0 + 3.0 * mu); };
+  const auto proportional = [&](double mu) { return 0.4 * (z(mu) - 3.0); };
+  const auto offset = [&](double mu) { return 0.3 + 0.4 * (z(mu) - 3.0); };
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(proportional, 0.002, z)), "[5] G0 ∝ Z0 - 3"), R);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(offset, 0.002, z)), "[5] G0 ∝ Z0 - 3"), D);
+  EXPECT_EQ(outcome(claim5_g0_rows(g0_data(proportional, 0.3, z)), "[5] G0 ∝ Z0 - 3"), N);
+}
+
+// S5: two samples per mu, phi_c(mu) and Z0(mu), grid step 5e-4.
+ReportData phic_data(const std::function<double(double)>& phi_c, double spread,
+                     const std::function<double(double)>& z0) {
   ReportData d;
-  Shear fl = shear(0.0, 0.87, 1e-6, 1.0), fr = shear(1e-6, 0.87, 1e-6, 1.5);
-  Shear large_mu = fr;
-  large_mu.mu = 1e-2;
-  for (int k = 0; k <= 100; ++k) {
-    const double g = 2e-6 * k / 100.0;
-    fl.loop_strain.push_back(g);
-    fl.loop_stress.push_back(1.0 * g);
-    fr.loop_strain.push_back(g);
-    // slope 2 up to 0.5 gamma_max, then the frictionless slope 1
-    fr.loop_stress.push_back(g < 1e-6 ? 2.0 * g : 2e-6 + (g - 1e-6));
-  }
-  d.fig2 = {fl, fr};
-  const ClaimRow& r = find(claim2_rows(d), "[2] Fig 2 loop");
-  EXPECT_EQ(r.verdict.outcome, Outcome::kReproduced) << r.verdict.text() << " " << r.ours;
-  // Frictional loop with one slope throughout: the first branch is not steeper.
-  for (std::size_t k = 0; k < d.fig2[1].loop_stress.size(); ++k)
-    d.fig2[1].loop_stress[k] = d.fig2[1].loop_strain[k];
-  EXPECT_EQ(find(claim2_rows(d), "[2] Fig 2 loop").verdict.outcome, Outcome::kDeviates);
-  // Only mu = 1e-2 beside mu = 0: the paper shows no second branch there.
-  d.fig2 = {fl, large_mu};
-  EXPECT_EQ(find(claim2_rows(d), "[2] Fig 2 loop").verdict.outcome, Outcome::kNotResolved);
-}
-
-ReportData fig3_data(double jump_small) {
-  ReportData d;
-  d.fig3_mu = 0.01;
-  d.fig3_phic.push_back({key(7), "s1", 0.01, 0.84, 3.9, 1000});
-  for (double phi : {0.83, 0.835, 0.84, 0.85, 0.86, 0.88}) {
-    const double dphi = phi - 0.84;
-    // gamma0 = 1e-6: a step of jump_small then linear; 1e-3: G ~ dphi, no step.
-    d.fig3.push_back(shear(0.01, phi, 1e-6, dphi < -1e-9 ? 0.0 : jump_small + 5.0 * dphi));
-    d.fig3.push_back(shear(0.01, phi, 1e-3, dphi <= 1e-9 ? 0.0 : 5.0 * dphi));
-  }
-  return d;
-}
-
-TEST(Claims, Claim3JumpAtPhicShrinksWithAmplitude) {
-  const auto rows = claim3_rows(fig3_data(0.1));
-  EXPECT_EQ(find(rows, "[3] jump of G").verdict.outcome, Outcome::kReproduced) << find(rows, "[3] jump").ours;
-  EXPECT_EQ(find(rows, "[3] the jump shrinks").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[3] exponent of G ~ (phi - phi_c)").verdict.outcome, Outcome::kReproduced)
-      << find(rows, "[3] exponent").ours;
-  EXPECT_EQ(find(claim3_rows(fig3_data(0.0)), "[3] jump of G").verdict.outcome, Outcome::kDeviates);
-  ReportData no_phic = fig3_data(0.1);
-  no_phic.fig3_phic.clear();
-  EXPECT_EQ(find(claim3_rows(no_phic), "[3] jump of G").verdict.outcome, Outcome::kNotResolved);
-}
-
-TEST(Claims, Claim5TrendsOfG0Z0AndPhic) {
-  ReportData d;
-  G0Dz g;
-  g.key = key(3);
-  const double mus[] = {0.01, 0.1, 0.5, 1.0};
-  for (double mu : mus) {
-    G0Row r;
-    r.mu = mu, r.z0 = 3.8 - 0.1 * std::log10(mu / 0.01), r.g0 = 0.1 * (r.z0 - 3.0), r.g0_error = 0.002;
-    r.a = 0.5, r.a_error = 0.02, r.converged = r.in_line = true;
-    g.per_mu.push_back(r);
-  }
-  g.slope = 0.1, g.slope_error = 0.001, g.r_squared = 0.999, g.r_squared_centered = 0.99, g.n = 4;
-  d.g0 = g;
-  for (double mu : mus)
+  int k = 0;
+  for (double mu : {0.01, 0.03, 0.1, 0.3, 1.0})
     for (int s = 0; s < 2; ++s)
-      d.s5.push_back({key(s), sample_name(s), mu, 0.842 - 0.004 * std::log10(mu / 0.01) + 0.0005 * s,
-                      3.8 - 0.1 * std::log10(mu / 0.01) + 0.01 * s, 1000});
-  const auto rows = claim5_rows(d);
-  EXPECT_EQ(find(rows, "[5] G0(mu) > 0").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[5] G0 falls").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[5] G0 ∝").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[5] Z0 falls").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(rows, "[5] phi_c falls").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(phic_rows(d), "[3,5] phi_c(mu = 0.01)").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(exponent_rows(d), "[7] a ~ 1/2").verdict.outcome, Outcome::kReproduced);
-  EXPECT_EQ(find(exponent_rows(d), "[7] exponent a").verdict.outcome, Outcome::kReproduced);
-  // phi_c rising with mu deviates; the line over two mu is not resolved.
-  for (auto& f : d.s5) f.phi_c = 0.84 + 0.01 * f.mu;
-  d.g0->n = 2;
-  const auto bad = claim5_rows(d);
-  EXPECT_EQ(find(bad, "[5] phi_c falls").verdict.outcome, Outcome::kDeviates);
-  EXPECT_EQ(find(bad, "[5] G0 ∝").verdict.outcome, Outcome::kNotResolved);
+      d.s5.push_back({key(k++), sample_name(k), mu, phi_c(mu) + (s ? spread : -spread),
+                      z0(mu) + (s ? spread : -spread), 100, 5e-4 / std::sqrt(12.0)});
+  return d;
 }
 
-TEST(Claims, Claim6LossModulusProportionalToOmegaAndGFlat) {
+TEST(Claim5, PhiCAtMu001AndItsGridError) {
+  const auto z = [](double) { return 3.5; };
+  EXPECT_EQ(outcome(phic_rows(phic_data([](double) { return 0.8395; }, 0.0, z)), "[3,5] phi_c"), R)
+      << "equal samples: the error is the grid's, not 0";
+  EXPECT_EQ(outcome(phic_rows(phic_data([](double) { return 0.80; }, 0.0, z)), "[3,5] phi_c"), D);
+  EXPECT_EQ(outcome(phic_rows(phic_data([](double) { return 0.836; }, 0.002, z)), "[3,5] phi_c"), N);
+  const auto rows = phic_rows(phic_data([](double) { return 0.8395; }, 0.0, z));
+  const ClaimRow& r = find(rows, "[3,5] phi_c");
+  EXPECT_NE(r.ours.find("±"), std::string::npos) << r.ours << ": phi_c is never exact";
+}
+
+TEST(Claim5, PhiCAndZ0FallWithMu) {
+  const auto falling = [](double mu) { return 0.82 - 0.005 * std::log(mu); };
+  const auto rising = [](double mu) { return 0.82 + 0.005 * std::log(mu); };
+  const auto flat = [](double) { return 0.83; };
+  const auto z = [](double) { return 3.5; };
+  EXPECT_EQ(outcome(phic_rows(phic_data(falling, 1e-4, z)), "[5] phi_c falls"), R);
+  EXPECT_EQ(outcome(phic_rows(phic_data(rising, 1e-4, z)), "[5] phi_c falls"), D);
+  EXPECT_EQ(outcome(phic_rows(phic_data(flat, 0.003, z)), "[5] phi_c falls"), N);
+  const auto z_falling = [](double mu) { return 3.5 - 0.2 * std::log(mu); };
+  EXPECT_EQ(outcome(phic_rows(phic_data(flat, 0.001, z_falling)), "[5] Z0 falls"), R);
+}
+
+// ---- claim 6 -----------------------------------------------------------------------------------
+
+// S1: one state, omega = 1e-4 .. 1e-1; G'' = A omega^slope, G = 0.3 (1 + tilt log10 omega).
+ReportData claim6(double slope, double noise, double tilt) {
   ReportData d;
-  for (double omega : {1e-4, 1e-3, 3e-3, 1e-2, 1e-1}) {
-    d.s1.push_back(shear(1.0, 0.87, 1e-7, omega < 1e-2 ? 1.0 + 0.01 * std::log10(omega) : 1.5, "s",
-                         omega, 2.0 * omega * (1.0 + 0.01 * std::sin(omega * 1e3))));
+  d.s1_mu = 1.0;
+  d.s1_gamma0 = 1e-7;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> z;
+  for (double w : {1e-4, 1e-3, 1e-2, 1e-1}) {
+    const double g = 0.3 * (1.0 + tilt * (4.0 + std::log10(w)));
+    d.s1.push_back(shear(1.0, 0.85, 1e-7, g, 1e-4, "s1", w,
+                         2.0 * std::pow(w, slope) * std::exp(noise * z(rng))));
   }
-  const auto rows = claim6_rows(d);
-  EXPECT_EQ(find(rows, "[6] slope").verdict.outcome, Outcome::kReproduced) << find(rows, "[6] slope").ours;
-  EXPECT_EQ(find(rows, "[6] spread").verdict.outcome, Outcome::kReproduced);
-  for (auto& s : d.s1) s.g_loss = std::pow(s.omega, 0.5);
-  d.s1[0].g = 3.0;
-  const auto bad = claim6_rows(d);
-  EXPECT_EQ(find(bad, "[6] slope").verdict.outcome, Outcome::kDeviates);
-  EXPECT_EQ(find(bad, "[6] spread").verdict.outcome, Outcome::kDeviates);
+  return d;
+}
+
+TEST(Claim6, LossModulusProportionalToOmega) {
+  EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.0)), "[6] slope"), R);
+  EXPECT_EQ(outcome(claim6_rows(claim6(2.0, 0.001, 0.0)), "[6] slope"), D);
+  EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 1.0, 0.0)), "[6] slope"), N);
+}
+
+TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
+  EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.001)), "[6] spread"), R);
+  EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.3)), "[6] spread"), D);
+  ReportData d = claim6(1.0, 0.001, 0.09);  // spread 0.09 with errors 0.02: undecided
+  for (auto& s : d.s1) s.cycle_g = {s.g + 0.004, s.g};
+  EXPECT_EQ(outcome(claim6_rows(d), "[6] spread"), N);
+}
+
+// ---- claim 7 -----------------------------------------------------------------------------------
+
+ReportData exponent_data(double a, double error) {
+  ReportData d = g0_data([](double) { return 0.3; }, 0.01, [](double) { return 3.5; });
+  for (auto& r : d.g0->per_mu) {
+    r.a = a;
+    r.a_error = error * std::sqrt(5.0);  // five mu: the mean's error is `error`
+  }
+  return d;
+}
+
+TEST(Claim7, ExponentAgainstBothReadingsInOneRow) {
+  const auto rows = [](double a, double e) { return exponent_rows(exponent_data(a, e)); };
+  EXPECT_EQ(rows(0.52, 0.002).size(), 1u);
+  EXPECT_EQ(outcome(rows(0.52, 0.002), "[7]"), R);
+  EXPECT_EQ(outcome(rows(0.28, 0.01), "[7]"), D);
+  const Verdict v = find(rows(0.55, 0.02), "[7]").verdict;  // [0.51, 0.59]
+  EXPECT_EQ(v.outcome, N) << v.text();
+  EXPECT_NE(v.detail.find("supplement ± 0.1: reproduced"), std::string::npos) << v.detail;
+}
+
+// ---- the rest ----------------------------------------------------------------------------------
+
+TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {
+  const auto rows = all_claims(ReportData{});
+  EXPECT_GE(rows.size(), 14u);
+  for (const auto& r : rows) EXPECT_EQ(r.verdict.outcome, N) << r.quantity;
 }
 
 TEST(Claims, ProtocolTableGroupsByMuAndTRelax) {
   ReportData d;
-  d.s5 = {{key(1), "a", 1.0, 0.8395, 3.2, 1000}, {key(2), "b", 1.0, 0.8405, 3.3, 1000}};
-  d.trelax = {{key(3), "c", 1.0, 0.814, 3.0, 50}, {key(4), "d", 1.0, 0.815, 3.1, 50}};
+  d.s5 = {{key(1), "a", 0.01, 0.840, 3.8, 100}, {key(2), "b", 0.01, 0.842, 3.9, 100}};
+  d.trelax = {{key(3), "c", 0.01, 0.830, 3.6, 20}, {key(4), "d", 0.01, 0.831, 3.7, 20}};
   const auto rows = protocol_rows(d);
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].t_relax_min, 50.0);
-  EXPECT_NEAR(rows[1].phi_c, 0.84, 1e-12);
+  EXPECT_NEAR(rows[1].phi_c, 0.841, 1e-12);
   EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
-  EXPECT_NE(protocol_sentence(protocol_rows(ReportData{})).find("not run"), std::string::npos);
-  d.trelax.pop_back();  // one sample at t_relax_min = 50: its spread is unknown
-  EXPECT_NE(protocol_sentence(protocol_rows(d)).find("not resolved"), std::string::npos);
 }
 
-TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {
-  const auto rows = all_claims(ReportData{});
-  for (const char* q : {"[1]", "[2]", "[3]", "[4]", "[5]", "[6]", "[7]"})
-    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.quantity.rfind(q, 0) == 0; }))
-        << q;
-  for (const auto& r : rows) EXPECT_EQ(r.verdict.outcome, Outcome::kNotResolved) << r.quantity;
+// docs/report.md prints every threshold, by name and value.
+TEST(Thresholds, DocsReportPrintsEveryOne) {
+  std::ifstream in(std::string(FJ_SOURCE_DIR) + "/docs/report.md");
+  const std::string doc{std::istreambuf_iterator<char>(in), {}};
+  ASSERT_FALSE(doc.empty());
+  for (const Threshold& t : kThresholds)
+    EXPECT_NE(doc.find("| `" + std::string(t.name) + "` | " + fmt(t.value) + " |"), std::string::npos)
+        << t.name << " = " << fmt(t.value) << " is not in docs/report.md's table";
 }
 
 }  // namespace

@@ -1,0 +1,91 @@
+// Claim 6 (SPEC §6): G independent of omega for omega tau < 1e-2; G'' proportional to omega.
+// Data: S1.shear at S1.mu and S1.gamma0, grouped by state (sample, phi).
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "analysis/LineFit.h"
+#include "report/ClaimSupport.h"
+#include "report/Thresholds.h"
+
+namespace fj::report {
+
+std::vector<ClaimRow> claim6_rows(const ReportData& d) {
+  const std::string q1 = "[6] slope of ln G'' vs ln omega";
+  const std::string q2 = "[6] spread of G over omega < 1e-2";
+  const std::string how = "S1.shear (mu = " + (d.s1_mu ? fmt(*d.s1_mu) : std::string("?")) +
+                          ", gamma0 = " + (d.s1_gamma0 ? fmt(*d.s1_gamma0) : std::string("?")) +
+                          "), grouped by state (sample, phi)";
+  const std::string method = differs(d.methods, kSize | kPhiCMethod | kCompression);
+  if (d.s1.empty())
+    return {absent_row(q1, "1 (G'' ∝ omega)", "S1.shear", how),
+            absent_row(q2, "G independent of omega", "S1.shear", how)};
+  std::map<std::pair<std::string, double>, std::vector<const Shear*>> states;
+  for (const auto& s : d.s1) states[{s.sample, std::round(s.phi * 1e9) / 1e9}].push_back(&s);
+  const double omega_linear = threshold("omega_linear"), band = threshold("ratio_band");
+  // G'': a least-squares slope per state with >= 3 omegas, combined by inverse variance; the
+  // spread of G over omega < omega_linear per state, judged below ratio_band.
+  double sw = 0.0, sws = 0.0, dof = 0.0;
+  std::string list, spreads;
+  std::vector<Verdict> spread_parts;
+  std::vector<std::string> spread_names;
+  for (const auto& [state, ss] : states) {
+    std::vector<double> x, y;
+    std::vector<const Shear*> low;
+    for (const Shear* s : ss) {
+      if (s->omega > 0.0 && s->g_loss > 0.0) {
+        x.push_back(std::log(s->omega));
+        y.push_back(std::log(s->g_loss));
+      }
+      if (s->omega < omega_linear) low.push_back(s);
+    }
+    if (x.size() >= 3) {
+      const analysis::LineFit l = analysis::fit_line(x, y);
+      // An exact power law has a zero error: floor it so that its weight stays finite.
+      const double e = std::max(l.slope_error, 1e-12);
+      sw += 1.0 / (e * e);
+      sws += l.slope / (e * e);
+      dof += static_cast<double>(l.dof);
+      list += (list.empty() ? "" : ", ") + std::string("phi = ") + fmt(state.second) + ": " +
+              fmt_pm(l.slope, l.slope_error);
+    }
+    if (low.size() >= 2) {
+      const auto [lo, hi] = std::minmax_element(low.begin(), low.end(),
+                                                [](auto* a, auto* b) { return a->g < b->g; });
+      double sum = 0.0;
+      for (const Shear* s : low) sum += s->g;
+      const double m = sum / static_cast<double>(low.size());
+      const Estimate spread{((*hi)->g - (*lo)->g) / std::fabs(m),
+                            std::hypot((*hi)->g_error(), (*lo)->g_error()) / std::fabs(m)};
+      spread_parts.push_back(judge(spread, {0.0, band, "[0, " + fmt(band) + "]"}));
+      spread_names.push_back("phi = " + fmt(state.second));
+      spreads += (spreads.empty() ? "" : ", ") + spread_names.back() + ": " + fmt_pm(spread);
+    }
+  }
+  std::vector<ClaimRow> rows;
+  const auto keys = keys_of(d.s1);
+  const double reading = threshold("exponent_reading");
+  if (sw == 0.0) {
+    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ")", "—",
+                            not_resolved("no state with >= 3 omegas"), how, keys, method));
+  } else {
+    const Estimate slope{sws / sw, 1.0 / std::sqrt(sw), dof};
+    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ")",
+                            fmt_pm(slope) + " (" + list + ")", judge(slope, band_pm(1.0, reading)),
+                            how + "; least squares of ln G'' on ln omega per state, inverse-variance "
+                                  "mean; rule: value",
+                            keys, method));
+  }
+  rows.push_back(make_row(q2, "independent of omega (spread < " + fmt(band) + ")",
+                          spreads.empty() ? "—" : "(max - min)/mean: " + spreads,
+                          spread_parts.empty() ? not_resolved("no state with >= 2 omegas below " +
+                                                              fmt(omega_linear))
+                                               : all_of(spread_parts, spread_names),
+                          how + "; error from each G's change over its last cycle; rule: every "
+                                "state's spread 2σ interval below ratio_band",
+                          keys, method));
+  return rows;
+}
+
+}  // namespace fj::report

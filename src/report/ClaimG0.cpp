@@ -1,0 +1,104 @@
+// Claim 5, G0 (SPEC §6): G0(mu) > 0, largest as mu -> 0 and falling with mu, and G0
+// proportional to Z0 - 3. Data: fig5.g0's per_mu table: G0 of each converged fit
+// G_lin = G0 + A dphi^a (errors include phi_c's), and Z0 with its error over samples.
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/LineFit.h"
+#include "report/ClaimSupport.h"
+#include "report/Thresholds.h"
+
+namespace fj::report {
+
+std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
+  const std::string howg = "fit_g0_dz per_mu: G0 of each converged fit G_lin = G0 + A dphi^a";
+  const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kGLinMethod | kCompression);
+  const std::string q1 = "[5] G0(mu) > 0", q2 = "[5] G0 falls with mu", q3 = "[5] G0 ∝ Z0 - 3";
+  if (!d.g0)
+    return {absent_row(q1, "> 0 for every mu", "fig5.g0", howg),
+            absent_row(q2, "falls, largest as mu -> 0", "fig5.g0", howg),
+            absent_row(q3, "proportional (Fig S6)", "fig5.g0", howg)};
+  const std::vector<std::string> k = {d.g0->key};
+  std::vector<ClaimRow> rows;
+  std::vector<const G0Row*> fitted;
+  for (const auto& r : d.g0->per_mu)
+    if (r.mu > 0.0 && r.converged && std::isfinite(r.g0)) fitted.push_back(&r);
+
+  // (1) every G0 above 0.
+  std::vector<Verdict> parts;
+  std::vector<std::string> names;
+  std::string list;
+  for (const G0Row* r : fitted) {
+    parts.push_back(judge({r->g0, r->g0_error, r->dof > 0 ? r->dof : NAN}, band_above(0.0)));
+    names.push_back(mu_text(r->mu));
+    list += (list.empty() ? "" : ", ") + mu_text(r->mu) + ": " + fmt_pm(r->g0, r->g0_error);
+  }
+  rows.push_back(make_row(q1, "> 0 for every mu", list.empty() ? "—" : list,
+                          fitted.empty() ? not_resolved("no converged G0 fit") : all_of(parts, names),
+                          howg + "; rule: every G0's 2σ interval (t, the fit's dof) above 0", k,
+                          method));
+
+  // (2) the weighted trend of G0 against ln mu.
+  std::vector<double> mu, g0, err;
+  for (const G0Row* r : fitted) {
+    mu.push_back(r->mu);
+    g0.push_back(r->g0);
+    err.push_back(r->g0_error);
+  }
+  const auto min_mu = static_cast<std::size_t>(threshold("min_trend_mu"));
+  const Estimate slope = trend_in_ln_mu(mu, g0, err);
+  rows.push_back(make_row(q2, "falls, largest as mu -> 0",
+                          mu.size() < min_mu ? "—"
+                                             : "d G0 / d ln mu = " + fmt_pm(slope) + " over " +
+                                                   std::to_string(mu.size()) + " mu",
+                          mu.size() < min_mu ? not_resolved(std::to_string(mu.size()) +
+                                                            " converged mu (< " +
+                                                            std::to_string(min_mu) + ")")
+                                             : judge(slope, band_below(0.0)),
+                          howg + "; weighted least squares of G0 on ln mu; rule: the slope's 2σ "
+                                 "interval below 0",
+                          k, method));
+
+  // (3) G0 = c + s (Z0 - 3): s above 0, and c within proportionality_resolution of the largest
+  // G0 of 0 (a line through the origin).
+  if (fitted.size() < min_mu) {
+    rows.push_back(make_row(q3, "proportional (Fig S6)", "—",
+                            not_resolved(std::to_string(fitted.size()) + " converged mu (< " +
+                                         std::to_string(min_mu) + ")"),
+                            howg, k, method));
+    return rows;
+  }
+  std::vector<double> dz;
+  double top = 0.0;
+  bool weights = true;
+  for (const G0Row* r : fitted) {
+    dz.push_back(r->z0 - 3.0);
+    top = std::max(top, r->g0);
+    weights = weights && std::isfinite(r->g0_error) && r->g0_error > 0.0;
+  }
+  if (std::all_of(dz.begin(), dz.end(), [&](double v) { return v == dz.front(); })) {
+    rows.push_back(make_row(q3, "proportional (Fig S6)", "—",
+                            not_resolved("Z0 - 3 is the same at every mu"), howg, k, method));
+    return rows;
+  }
+  const analysis::LineFit line = weights ? analysis::fit_line(dz, g0, err) : analysis::fit_line(dz, g0);
+  const double dof = static_cast<double>(line.dof);
+  const double resolution = threshold("proportionality_resolution") * top;
+  const Verdict v = all_of({judge({line.slope, line.slope_error, dof}, band_above(0.0)),
+                            judge({line.intercept, line.intercept_error, dof},
+                                  band_pm(0.0, resolution))},
+                           {"slope", "intercept"});
+  rows.push_back(make_row(q3, "proportional (Fig S6; no slope quoted)",
+                          "G0 = (" + fmt_pm(line.intercept, line.intercept_error) + ") + (" +
+                              fmt_pm(line.slope, line.slope_error) + ") (Z0 - 3) over " +
+                              std::to_string(fitted.size()) + " mu",
+                          v,
+                          howg + " and their Z0 (mean over samples); weighted least squares "
+                                 "(G0's errors); rule: slope's 2σ interval above 0 and the "
+                                 "intercept's within 0 ± proportionality_resolution x max G0",
+                          k, method));
+  return rows;
+}
+
+}  // namespace fj::report

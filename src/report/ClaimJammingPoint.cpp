@@ -1,0 +1,122 @@
+// Claim 5, the jamming point (SPEC §6): phi_c(mu) falls with mu, phi_c ~ 0.84 at mu = 0.01, Z0
+// falls from ~4 with mu. Data: S5.phic (fig3.phic when S5 is absent): per mu the mean over
+// samples; phi_c's error is the larger of the standard error over samples and its grid step /
+// sqrt 12 (it is only known to the compression's step); Z0's the standard error over samples.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "report/ClaimSupport.h"
+#include "report/Stats.h"
+#include "report/Thresholds.h"
+
+namespace fj::report {
+
+namespace {
+
+struct MuMeans {
+  double mu = 0;
+  Estimate phi_c, z0;
+  std::size_t samples = 0;
+  std::vector<std::string> keys;
+};
+
+std::vector<MuMeans> means_by_mu(const std::vector<Phic>& src) {
+  std::map<double, std::vector<const Phic*>> by_mu;
+  for (const auto& f : src) by_mu[f.mu].push_back(&f);
+  std::vector<MuMeans> out;
+  for (const auto& [mu, fs] : by_mu) {
+    MuMeans m;
+    m.mu = mu;
+    std::vector<double> pc, z;
+    double grid = 0.0;
+    for (const Phic* f : fs) {
+      pc.push_back(f->phi_c);
+      z.push_back(f->z0);
+      grid = std::max(grid, f->phi_c_error);
+      m.keys.push_back(f->key);
+    }
+    m.samples = fs.size();
+    const double se_pc = fs.size() > 1 ? standard_error(pc) : 0.0;
+    // The grid error, when it dominates, is a uniform distribution's: Gaussian enough.
+    m.phi_c = {mean(pc), std::max(se_pc, grid),
+               se_pc > grid ? static_cast<double>(fs.size() - 1) : INFINITY};
+    m.z0 = {mean(z), fs.size() > 1 ? standard_error(z) : NAN,
+            fs.size() > 1 ? static_cast<double>(fs.size() - 1) : NAN};
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ClaimRow> phic_rows(const ReportData& d) {
+  const std::vector<Phic>& src = d.s5.empty() ? d.fig3_phic : d.s5;
+  const std::string group = d.s5.empty() ? "fig3.phic" : "S5.phic";
+  const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kCompression);
+  std::vector<ClaimRow> rows;
+  if (src.empty()) {
+    rows.push_back(absent_row("[5] phi_c(mu)", "~0.84 at mu = 0.01; falls with mu (Fig S5)",
+                              "S5.phic", "find_phic"));
+    rows.push_back(absent_row("[5] Z0(mu)", "falls from ~4 with mu (Fig S7)", "S5.phic", "find_phic"));
+    return rows;
+  }
+  const std::vector<MuMeans> means = means_by_mu(src);
+  const std::string how = group + ": per mu the mean over samples of find_phic's phi_c and Z0 "
+                                  "(rattlers removed); phi_c's error the larger of the standard "
+                                  "error and the grid step / sqrt 12, Z0's the standard error";
+  const double phi_reading = threshold("phi_c_reading"), z_reading = threshold("z0_reading");
+  for (const MuMeans& m : means) {
+    const std::string n =
+        " (" + std::to_string(m.samples) + (m.samples == 1 ? " sample)" : " samples)");
+    if (same_value(m.mu, 0.01)) {
+      const Band b = band_pm(0.84, phi_reading);
+      rows.push_back(make_row("[3,5] phi_c(" + mu_text(m.mu) + ")", "~0.84 (read as " + b.text + ")",
+                              fmt_pm(m.phi_c) + n, judge(m.phi_c, b), how + "; rule: value",
+                              m.keys, method));
+    } else {
+      rows.push_back(make_row("[5] phi_c(" + mu_text(m.mu) + ")", "not quoted (Fig S5 only)",
+                              fmt_pm(m.phi_c) + n, no_paper_value("trend: see claim 5"), how,
+                              m.keys, method));
+    }
+    const bool frictionless = m.mu == 0.0;
+    const Band zb = band_pm(4.0, z_reading);
+    rows.push_back(make_row("[5] Z0(" + mu_text(m.mu) + ")",
+                            frictionless ? "4 (isostatic, frictionless; read as " + zb.text + ")"
+                                         : "not quoted (Fig S7 only)",
+                            fmt_pm(m.z0) + n,
+                            frictionless ? judge(m.z0, zb) : no_paper_value("trend: see claim 5"),
+                            how + (frictionless ? "; rule: value" : ""), m.keys, method));
+  }
+  // Trends in ln mu of the per-mu means, weighted by their errors.
+  const auto min_mu = static_cast<std::size_t>(threshold("min_trend_mu"));
+  for (int which = 0; which < 2; ++which) {
+    const std::string q = which == 0 ? "[5] Z0 falls with mu" : "[5] phi_c falls with mu";
+    std::vector<double> mu, y, e;
+    std::vector<std::string> keys;
+    for (const MuMeans& m : means)
+      if (m.mu > 0.0) {
+        const Estimate& v = which == 0 ? m.z0 : m.phi_c;
+        mu.push_back(m.mu);
+        y.push_back(v.value);
+        e.push_back(v.error);
+        keys.insert(keys.end(), m.keys.begin(), m.keys.end());
+      }
+    const Estimate slope = trend_in_ln_mu(mu, y, e);
+    rows.push_back(make_row(
+        q, which == 0 ? "falls from ~4 (Fig S7)" : "falls (Fig S5)",
+        mu.size() < min_mu ? "—"
+                           : "d/d ln mu = " + fmt_pm(slope) + " over " + std::to_string(mu.size()) + " mu",
+        mu.size() < min_mu ? not_resolved(std::to_string(mu.size()) + " values of mu (< " +
+                                          std::to_string(min_mu) + ")")
+                           : judge(slope, band_below(0.0)),
+        group + ": weighted least squares of the per-mu means on ln mu over mu > 0; rule: the "
+                "slope's 2σ interval below 0",
+        keys, method));
+  }
+  return rows;
+}
+
+}  // namespace fj::report

@@ -1,0 +1,47 @@
+// Claim 4 (SPEC §6): the scaling collapse G / G_lin = F(gamma0 / (mu^b1 (phi - phi_c)^b2)) with
+// b1 ~ 1, b2 ~ 0.9, c ~ 1.13, and A0. Data: fig4.scaling (errors include phi_c's, propagated by
+// fit_scaling). The paper's values with their errors are the bands.
+
+#include "report/ClaimSupport.h"
+#include "report/Thresholds.h"
+
+namespace fj::report {
+
+std::vector<ClaimRow> scaling_rows(const ReportData& d) {
+  struct Par {
+    const char* name;
+    double paper, paper_error;
+  };
+  const Par pars[] = {{"b1", 1.00, 0.02}, {"b2", 0.90, 0.02}, {"c = A1", 1.13, 0.02},
+                      {"A0", -1.13, 0.22}};
+  const std::string how =
+      "fit_scaling (Levenberg-Marquardt of G/G_lin = 1/(1 + exp(A0 + A1 ln x)), second plateau "
+      "excluded; errors: the fit's, with phi_c's error propagated); rule: value";
+  const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kGLinMethod | kCompression);
+  const double min_points = threshold("min_scaling_points");
+  std::vector<ClaimRow> rows;
+  for (const Par& p : pars) {
+    const std::string q = std::string("[4] scaling exponent ") + p.name;
+    const Band band = band_pm(p.paper, p.paper_error);
+    if (!d.scaling) {
+      rows.push_back(absent_row(q, band.text, "fig4.scaling", how));
+      continue;
+    }
+    const Scaling& s = *d.scaling;
+    const std::string n = p.name;
+    const double v = n == "b1" ? s.b1 : n == "b2" ? s.b2 : n == "A0" ? s.a0 : s.c;
+    const double e = n == "b1" ? s.b1_error : n == "b2" ? s.b2_error : n == "A0" ? s.a0_error : s.c_error;
+    const Estimate est{v, e, s.points > 0 ? s.used - 4.0 : NAN};
+    Verdict verdict = !s.converged        ? not_resolved("fit not converged")
+                      : s.used < min_points ? not_resolved("only " + fmt(s.used) + " points (< " +
+                                                           fmt(min_points) + ")")
+                                            : judge(est, band);
+    rows.push_back(make_row(q, band.text, fmt_pm(v, e), verdict,
+                            how + "; " + fmt(s.used) + " of " + fmt(s.points) +
+                                " points used, reduced chi2 " + fmt(s.reduced_chi2),
+                            {s.key}, method));
+  }
+  return rows;
+}
+
+}  // namespace fj::report
