@@ -41,6 +41,7 @@ add_executable(store_tests
   store/test_event_log.cpp
   store/test_crash.cpp
   store/test_audit.cpp
+  store/test_placement.cpp
 )
 target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(store_tests PRIVATE

@@ -239,6 +239,12 @@ void write_provenance(hid_t root, const Provenance& p) {
   write_attribute(root, "threads", p.threads);
   write_attribute(root, "execution", p.execution);
   write_attribute(root, "host", p.host);
+  if (p.placement.under_slurm()) {
+    write_attribute(root, "slurm_cluster", p.placement.cluster);
+    write_attribute(root, "slurm_job_id", p.placement.job_id);
+    write_attribute(root, "slurm_step_id", p.placement.step_id);
+    write_attribute(root, "slurm_node", p.placement.node);
+  }
   write_attribute(root, "start_time", p.start_time);
   write_attribute(root, "end_time", p.end_time);
   write_attribute(root, "wall_seconds", p.wall_seconds);
@@ -277,6 +283,12 @@ Provenance parse_provenance(const std::map<std::string, AttributeValue>& a) {
   p.threads = attr_as<std::int64_t>(a, "threads");
   p.execution = attr_as<std::string>(a, "execution");
   p.host = attr_as<std::string>(a, "host");
+  // Absent outside Slurm (and in artifacts written before placements were recorded).
+  auto optional_text = [&](const std::string& name) {
+    return a.count(name) ? attr_as<std::string>(a, name) : std::string();
+  };
+  p.placement = {optional_text("slurm_cluster"), optional_text("slurm_job_id"),
+                 optional_text("slurm_step_id"), optional_text("slurm_node")};
   p.start_time = attr_as<std::string>(a, "start_time");
   p.end_time = attr_as<std::string>(a, "end_time");
   p.wall_seconds = attr_as<double>(a, "wall_seconds");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "store/Content.h"
+#include "store/Placement.h"
 
 namespace fj::store {
 
@@ -34,6 +35,7 @@ struct Provenance {
   std::int64_t threads = 1;
   std::string execution;  // execution settings as YAML text (never in the key)
   std::string host;
+  Placement placement;     // Slurm's job, step and node; attributes slurm_* only under Slurm
   std::string start_time;  // ISO 8601 UTC
   std::string end_time;
   double wall_seconds = 0.0;

@@ -12,6 +12,7 @@
 #include "store/BuildInfo.h"
 #include "store/CanonicalParams.h"
 #include "store/EventLog.h"
+#include "store/Placement.h"
 #include "store/Sha256.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"
@@ -102,10 +103,11 @@ class Auditor {
     }
     for (const auto& [run, number] : open) {
       const auto& e = *lines_[number - 1].event;
-      const std::string what = "stage " + e.value("stage", "?") + " key " + e.value("key", "?") +
-                               " (run " + run + ", pid " +
-                               std::to_string(e.value("pid", std::int64_t{0})) + " on " +
-                               e.value("host", "?") + ")";
+      const Placement placement = Placement::from_json(e.value("slurm", json::object()));
+      const std::string what =
+          "stage " + e.value("stage", "?") + " key " + e.value("key", "?") + " (run " + run +
+          ", pid " + std::to_string(e.value("pid", std::int64_t{0})) + " on " +
+          e.value("host", "?") + (placement.under_slurm() ? ", " + placement.text() : "") + ")";
       const auto done = last_finished_by_key_.find(e.value("key", ""));
       if (e.value("host", "") == host_name() && pid_alive(e.value("pid", std::int64_t{0})))
         add(warning("running", subject_line(number), "started and still running: " + what));
@@ -238,6 +240,7 @@ class Auditor {
                     short_hash(p.executable_sha256);
         node.made = p.start_time + " .. " + p.end_time + " (" + std::to_string(p.wall_seconds) +
                     " s) on " + p.host + ", " + std::to_string(p.threads) + " thread(s)";
+        if (p.placement.under_slurm()) node.made += ", " + p.placement.text();
         if (const auto* entry = index_.find(key))
           node.made += ", finished at line " + std::to_string(entry->line);
         inputs = p.input_keys;

@@ -38,6 +38,7 @@ add_library(fj_store
   StageRun.cpp
   Audit.cpp
   BuildInfo.cpp
+  Placement.cpp
   ${fj_git_info}
 )
 add_dependencies(fj_store fj_git_info)

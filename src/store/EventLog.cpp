@@ -13,6 +13,7 @@
 
 #include "store/Artifact.h"
 #include "store/BuildInfo.h"
+#include "store/Placement.h"
 #include "store/Sha256.h"
 
 namespace fj::store {
@@ -163,24 +164,36 @@ std::optional<ChainBreak> check_chain(const std::vector<EventLog::Line>& lines, 
 
 namespace events {
 
+namespace {
+
+// Adds "slurm" (job, step, node) when the process runs under Slurm; outside it the event is as
+// it always was.
+nlohmann::json with_placement(nlohmann::json event) {
+  const Placement p = current_placement();
+  if (p.under_slurm()) event["slurm"] = p.to_json();
+  return event;
+}
+
+}  // namespace
+
 nlohmann::json started(const std::string& run, const std::string& stage, const std::string& key,
                        std::int64_t algorithm_version, const std::vector<std::string>& input_keys,
                        const std::string& parameters_yaml, const std::string& execution_yaml) {
   const auto& b = build_info();
-  return {{"type", "started"},
-          {"run", run},
-          {"stage", stage},
-          {"key", key},
-          {"algorithm_version", algorithm_version},
-          {"input_keys", input_keys},
-          {"parameters", parameters_yaml},
-          {"execution", execution_yaml},
-          {"git_commit", b.git_commit},
-          {"git_dirty", b.git_dirty},
-          {"executable", executable_path().string()},
-          {"executable_sha256", executable_sha256()},
-          {"host", host_name()},
-          {"pid", static_cast<std::int64_t>(getpid())}};
+  return with_placement({{"type", "started"},
+                         {"run", run},
+                         {"stage", stage},
+                         {"key", key},
+                         {"algorithm_version", algorithm_version},
+                         {"input_keys", input_keys},
+                         {"parameters", parameters_yaml},
+                         {"execution", execution_yaml},
+                         {"git_commit", b.git_commit},
+                         {"git_dirty", b.git_dirty},
+                         {"executable", executable_path().string()},
+                         {"executable_sha256", executable_sha256()},
+                         {"host", host_name()},
+                         {"pid", static_cast<std::int64_t>(getpid())}});
 }
 
 nlohmann::json finished(const std::string& run, const std::string& stage, const std::string& key,
@@ -203,9 +216,12 @@ nlohmann::json failed(const std::string& run, const std::string& stage, const st
 nlohmann::json rendered(const std::string& figure, const std::string& figure_sha256,
                         const std::vector<std::string>& input_keys) {
   const auto& b = build_info();
-  return {
-      {"type", "rendered"},       {"figure", figure},           {"figure_sha256", figure_sha256},
-      {"input_keys", input_keys}, {"git_commit", b.git_commit}, {"host", host_name()}};
+  return with_placement({{"type", "rendered"},
+                         {"figure", figure},
+                         {"figure_sha256", figure_sha256},
+                         {"input_keys", input_keys},
+                         {"git_commit", b.git_commit},
+                         {"host", host_name()}});
 }
 
 }  // namespace events

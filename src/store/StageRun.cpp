@@ -91,6 +91,7 @@ std::string StageRun::finish(const Content& content, const WriteOptions& options
   p.threads = execution_.threads;
   p.execution = execution_.yaml();
   p.host = host_name();
+  p.placement = current_placement();
   p.start_time = start_time_;
   p.end_time = utc_now_iso8601();
   p.wall_seconds = now_seconds() - start_seconds_;
