@@ -9,7 +9,8 @@
 # The figure DAG of a preset (docs/dag.md); PRESET=quick by default, smoke and paper alike:
 #   make -j2 figures  every figure of the paper and the report, running only what is stale
 #   make report       results/<preset>/report.md: our numbers beside the paper's
-#   make cost         runs per stage, particle-steps, CPU hours at this build's speed
+#   make cost         runs per stage, particle-steps, CPU hours at this build's speed, and the
+#                     wall clock on CORES cores (CORES=64: the longest chain, the work per core)
 #   make explain      why each stale target is stale
 #   make audit        audit every figure and the report of the preset back to params and code
 #   make audit-all    audit the whole store and event log
@@ -18,7 +19,8 @@
 #
 # NO_BUILD=1 skips the build before a DAG goal; BUILD_DIR may be absolute (tests/dag runs
 # `make -C <project> ... BUILD_DIR=<cmake binary dir> NO_BUILD=1`). PRESET, PARAMS, RESULTS,
-# FIGDIR, BUILD_DIR, BIN and STAGE_THREADS must be plain ([A-Za-z0-9_./-]) for the DAG goals.
+# FIGDIR, BUILD_DIR, BIN, STAGE_THREADS, CORES and THROUGHPUT must be plain ([A-Za-z0-9_./-]) for
+# the DAG goals.
 #
 # Every stage command of the DAG goes through $(LAUNCH) (e.g. LAUNCH="srun -n1" on a cluster)
 # and runs with --threads $(STAGE_THREADS); `make -jN` runs N stages at once.
@@ -32,6 +34,8 @@ RESULTS       ?= results
 FIGDIR        ?= figures/$(PRESET)
 LAUNCH        ?=
 STAGE_THREADS ?= 1
+CORES         ?= $(JOBS)
+THROUGHPUT    ?=
 DRY_RUN       ?=
 NO_BUILD      ?=
 BIN           ?= $(BUILD_DIR)/bin
@@ -58,7 +62,8 @@ DAG_GOALS := figures report audit first-stages
 PLAN_GOALS := $(DAG_GOALS) cost explain gc audit-all
 ifneq ($(filter $(PLAN_GOALS),$(MAKECMDGOALS)),)
 $(call fj_require,PRESET,$(fj_name_chars),A-Za-z0-9_.-)
-$(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
+$(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS CORES,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
+$(if $(call fj_text,THROUGHPUT),$(call fj_require,THROUGHPUT,$(fj_name_chars) +,A-Za-z0-9_.+-))
 endif
 
 DAG           := $(RESULTS)/$(PRESET)/dag.mk
@@ -112,7 +117,7 @@ report: $(DAG_REPORT)
 	@echo "$(DAG_REPORT)"
 
 cost: plan-ready
-	@$(PLAN) --cost
+	@$(PLAN) --cost --cores $(CORES) $(if $(THROUGHPUT),--throughput $(THROUGHPUT))
 
 explain: plan-ready
 	@$(PLAN) --explain

@@ -2,7 +2,8 @@
 // figures and report need (without running anything), and
 //   --write    writes <root>/<preset>/dag.mk and one manifest per product (each rewritten only
 //              when its text changes, so make sees a change only where there is one);
-//   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed;
+//   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed, and
+//              the wall clock on --cores cores (the longest chain of jobs and the work per core);
 //   --explain  says for each stale target why it is stale;
 //   --gc       removes store artifacts that no preset's plan references (--dry-run: lists them);
 //   --list     prints one line per job, in dependency order: `<stage> <key> <label>`.
@@ -14,6 +15,7 @@
 
 #include "dag/Collect.h"
 #include "dag/Cost.h"
+#include "dag/CriticalPath.h"
 #include "dag/MakeRules.h"
 #include "dag/Plan.h"
 #include "dag/Staleness.h"
@@ -26,14 +28,16 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   CLI::App app{"plan: the make DAG of a preset. Computes every artifact key the figures and the "
                "report need and writes <root>/<preset>/dag.mk and the products' manifests "
-               "(--write), prints the cost (--cost), why targets are stale (--explain), or "
-               "collects unreferenced artifacts (--gc), or lists the jobs: <stage> <key> <label> (--list).",
+               "(--write), prints the cost and the wall clock on --cores cores (--cost), why "
+               "targets are stale (--explain), or collects unreferenced artifacts (--gc), or lists "
+               "the jobs: <stage> <key> <label> (--list).",
                "plan"};
   dag::PlanPaths paths;
   std::string params, figures, scripts = "figures", root = "results";
   std::vector<std::string> sets, gc_presets;
   bool write = false, cost = false, explain = false, gc = false, dry_run = false, list = false;
   double throughput = 0.0;
+  std::size_t cores = 1;
   std::string preset;
   app.add_option("--params", params, "the preset's params file")->required();
   app.add_option("--preset", preset, "the preset name the params file must declare (make's PRESET)");
@@ -46,6 +50,10 @@ int main(int argc, char** argv) {
   app.add_option("--throughput", throughput,
                  "particle-steps/s per process for --cost (default: measured now)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--cores", cores,
+                 "for --cost: the cores the wall clock is bounded on, one job per core")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--explain", explain, "say why each stale target is stale");
   app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");
   app.add_option("--keep-presets", gc_presets, "with --gc: other params files whose plans are kept");
@@ -94,6 +102,7 @@ int main(int argc, char** argv) {
         throughput = dag::measure_throughput(plan.disks);
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
+      std::fputs(dag::wall_clock_report(plan, throughput, cores).c_str(), stdout);
     }
     if (list)
       for (const dag::Job& j : plan.jobs)

@@ -136,6 +136,11 @@ fj_uses_stages(dag_tests)
 add_test(NAME dag_tests COMMAND dag_tests)
 set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)
 
+# The wall-clock bounds of `make cost CORES=n` on plans made by hand.
+add_executable(critical_path_tests dag/test_critical_path.cpp)
+target_link_libraries(critical_path_tests PRIVATE fj_dag GTest::gtest_main)
+gtest_discover_tests(critical_path_tests DISCOVERY_TIMEOUT 60)
+
 # The linear response (SPEC §7): against the engine, the energy, crystals by hand.
 add_executable(linear_tests
   linear/test_stiffness_vs_engine.cpp

@@ -68,6 +68,10 @@ std::vector<StageCost> cost_by_stage(const Plan& plan) {
   return out;
 }
 
+double job_seconds(const Job& job, double particle_steps_per_second) {
+  return job.particle_steps / particle_steps_per_second;
+}
+
 double measure_throughput(std::size_t n) {
   using namespace dem;
   n = std::max<std::size_t>(64, std::min<std::size_t>(n, 4000)) & ~std::size_t{1};
@@ -89,18 +93,21 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   std::snprintf(line, sizeof line, "  %-12s %6s %6s %14s %14s\n", "stage", "runs", "stale",
                 "particle-steps", "stale p-steps");
   o << line;
-  double total = 0.0, stale = 0.0;
+  double total = 0.0, seconds = 0.0, stale_seconds = 0.0;
+  for (const Job& j : plan.jobs) {
+    seconds += job_seconds(j, throughput);
+    if (!std::filesystem::exists(plan.artifact(j))) stale_seconds += job_seconds(j, throughput);
+  }
   for (const StageCost& c : cost_by_stage(plan)) {
     std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e\n", c.stage.c_str(), c.runs,
                   c.stale, c.particle_steps, c.stale_particle_steps);
     o << line;
     total += c.particle_steps;
-    stale += c.stale_particle_steps;
   }
   std::snprintf(line, sizeof line,
                 "  total %.3e particle-steps = %.3g CPU hours (%.3g still to run) at %.3g "
                 "particle-steps/s per process (%s)\n",
-                total, total / throughput / 3600.0, stale / throughput / 3600.0, throughput,
+                total, seconds / 3600.0, stale_seconds / 3600.0, throughput,
                 measured ? "measured now, one thread of this build" : "given");
   o << line;
   o << "  (shears exact; generate, compress and find_phic estimated: src/dag/Cost.h)\n";

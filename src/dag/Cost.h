@@ -18,6 +18,7 @@
 namespace fj::dag {
 
 struct Plan;
+struct Job;
 
 double generate_steps(const params::Params& p);
 double compress_steps(const params::Params& p);
@@ -32,6 +33,10 @@ struct StageCost {
 
 // Per stage, in pipeline order; `stale` counts jobs whose artifact is not in the store.
 std::vector<StageCost> cost_by_stage(const Plan& plan);
+
+// The estimated seconds one job takes on one process running `particle_steps_per_second`: the
+// one place a job's duration is computed (CPU hours here, the critical path in CriticalPath.h).
+double job_seconds(const Job& job, double particle_steps_per_second);
 
 // Particle-steps per second of one thread of this build on `n` disks near jamming (~0.2 s).
 double measure_throughput(std::size_t n);

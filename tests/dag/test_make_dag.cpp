@@ -500,4 +500,42 @@ TEST_F(MakeDag, CostHasALinePerStageAndATotal) {
       << c.out;
 }
 
+// make cost CORES=n: the wall clock on n cores lies between max(longest chain, work / n) and
+// Graham's bound for make -jn, all from the same job durations: on one core both bounds are the
+// CPU hours; on very many the lower bound is the longest chain.
+TEST_F(MakeDag, CostBoundsTheWallClockAtACoreCount) {
+  const std::regex cpu("= ([0-9.e+-]+) CPU hours"),
+      wall("wall clock on ([0-9]+) core\\(s\\), one job per core: at least ([0-9.e+-]+) h "
+           "\\(longest chain ([0-9.e+-]+) h, work / cores ([0-9.e+-]+) h\\), at most "
+           "([0-9.e+-]+) h with make -j([0-9]+)"),
+      chain("longest chain \\(([0-9]+) jobs\\): generate seed=[0-9]+ \\([0-9.e+-]+ h\\) -> ");
+  for (const std::string cores : {"1", "2", "100000"}) {
+    SCOPED_TRACE("CORES=" + cores);
+    TempDir tmp;
+    const Root r = fresh_root(tmp);  // nothing done: no "still to run" line
+    const Cmd c = make(r, "cost", "CORES=" + cores + " THROUGHPUT=1e6");
+    ASSERT_EQ(c.rc, 0) << c.out;
+    std::smatch m, w;
+    ASSERT_TRUE(std::regex_search(c.out, m, cpu)) << c.out;
+    ASSERT_TRUE(std::regex_search(c.out, w, wall)) << c.out;
+    EXPECT_TRUE(std::regex_search(c.out, chain)) << c.out;
+    EXPECT_EQ(c.out.find("still to run on"), std::string::npos) << c.out;
+    EXPECT_EQ(w[1], cores);
+    EXPECT_EQ(w[6], cores);
+    const double hours = std::stod(m[1]), lower = std::stod(w[2]), path = std::stod(w[3]),
+                 per_core = std::stod(w[4]), upper = std::stod(w[5]);
+    EXPECT_GT(path, 0.0);
+    EXPECT_EQ(lower, std::max(path, per_core));
+    EXPECT_LE(lower, upper);
+    if (cores == "1") {
+      EXPECT_EQ(lower, hours);
+      EXPECT_EQ(upper, hours);
+      EXPECT_GT(hours, path);  // smoke has work beside its longest chain
+    }
+    if (cores == "100000") {
+      EXPECT_EQ(lower, path);
+    }
+  }
+}
+
 }  // namespace
