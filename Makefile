@@ -16,14 +16,18 @@
 #   make audit-all    audit the whole store and event log
 #   make gc           remove artifacts no preset's plan references (make gc DRY_RUN=1: list)
 #   make first-stages the generate runs of the preset (PRESET=paper: what this machine can do)
+#   make submit       the figures as one Slurm batch job of CORES tasks
+#                     (scripts/slurm/figures.sbatch; SBATCH_ARGS="--time=..."; README, "On a cluster")
 #
 # NO_BUILD=1 skips the build before a DAG goal; BUILD_DIR may be absolute (tests/dag runs
 # `make -C <project> ... BUILD_DIR=<cmake binary dir> NO_BUILD=1`). PRESET, PARAMS, RESULTS,
 # FIGDIR, BUILD_DIR, BIN, STAGE_THREADS, CORES and THROUGHPUT must be plain ([A-Za-z0-9_./-]) for
 # the DAG goals.
 #
-# Every stage command of the DAG goes through $(LAUNCH) (e.g. LAUNCH="srun -n1" on a cluster)
-# and runs with --threads $(STAGE_THREADS); `make -jN` runs N stages at once.
+# Every stage command of the DAG goes through $(LAUNCH) and runs with --threads $(STAGE_THREADS);
+# `make -jN` runs N stages at once. Inside a Slurm allocation (salloc, sbatch):
+#   make -j64 figures PRESET=paper LAUNCH="srun --exclusive -n1 -c1"
+# runs each stage as a job step on a CPU of the allocation (README, "On a cluster").
 
 BUILD_DIR     ?= build
 BUILD_TYPE    ?= Release
@@ -36,6 +40,7 @@ LAUNCH        ?=
 STAGE_THREADS ?= 1
 CORES         ?= $(JOBS)
 THROUGHPUT    ?=
+SBATCH_ARGS   ?=
 DRY_RUN       ?=
 NO_BUILD      ?=
 BIN           ?= $(BUILD_DIR)/bin
@@ -59,7 +64,7 @@ fj_is_plain = $(and $(filter 1,$(words $(2))),$(if $(call fj_strip,$(2),$(1)),,y
 fj_require = $(if $(call fj_is_plain,$(2),$(call fj_text,$(1))),,$(error $(1)='$(call fj_text,$(1))' \
   is refused: only [$(3)] may reach make rules and shell commands))
 DAG_GOALS := figures report audit first-stages
-PLAN_GOALS := $(DAG_GOALS) cost explain gc audit-all
+PLAN_GOALS := $(DAG_GOALS) cost explain gc audit-all submit
 ifneq ($(filter $(PLAN_GOALS),$(MAKECMDGOALS)),)
 $(call fj_require,PRESET,$(fj_name_chars),A-Za-z0-9_.-)
 $(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS CORES,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
@@ -70,7 +75,7 @@ DAG           := $(RESULTS)/$(PRESET)/dag.mk
 PLAN          := $(BIN)/plan --params $(PARAMS) --preset $(PRESET) --root $(RESULTS) --figures $(FIGDIR)
 
 .PHONY: all setup configure build quiet-build plan-ready test bench figures report cost explain audit \
-        audit-all gc first-stages clean format FORCE
+        audit-all gc first-stages submit clean format FORCE
 
 all: build
 
@@ -137,6 +142,13 @@ gc: plan-ready
 	@$(PLAN) --gc $(if $(DRY_RUN),--dry-run) $(addprefix --keep-presets ,$(filter-out $(PARAMS) params/$(PRESET).yaml,$(wildcard params/*.yaml)))
 
 first-stages: $(filter $(RESULTS)/store/generate/%,$(DAG_ARTIFACTS))
+
+# One batch job of CORES tasks that runs `make figures` inside its allocation, each stage a job
+# step (scripts/slurm/figures.sbatch). SBATCH_ARGS are the site's own: --time, --account, ...
+submit:
+	sbatch --ntasks=$(CORES) --cpus-per-task=$(STAGE_THREADS) $(SBATCH_ARGS) \
+	  scripts/slurm/figures.sbatch $(PRESET) PARAMS=$(PARAMS) RESULTS=$(RESULTS) FIGDIR=$(FIGDIR) \
+	  BUILD_DIR=$(BUILD_DIR) $(if $(NO_BUILD),NO_BUILD=1)
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  slurm-wlm munge    # the cluster suite (tests/slurm) runs a one-node Slurm; clusters run srun
 )
 
 missing=()

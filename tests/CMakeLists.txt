@@ -141,6 +141,18 @@ add_executable(critical_path_tests dag/test_critical_path.cpp)
 target_link_libraries(critical_path_tests PRIVATE fj_dag GTest::gtest_main)
 gtest_discover_tests(critical_path_tests DISCOVERY_TIMEOUT 60)
 
+# The figure DAG on a real one-node Slurm (issue 13, tests/slurm): the suite starts munged,
+# slurmctld and slurmd itself (as root, from a temporary folder) and stops them by PID; one ctest
+# entry, because the cluster and the two make runs it compares are shared (~2 min).
+add_executable(slurm_tests slurm/test_slurm_dag.cpp slurm/OneNodeSlurm.cpp)
+target_link_libraries(slurm_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
+target_compile_definitions(slurm_tests PRIVATE
+  FJ_PROJECT_DIR="${PROJECT_SOURCE_DIR}"
+  FJ_BUILD_DIR="${CMAKE_BINARY_DIR}")
+fj_uses_stages(slurm_tests)
+add_test(NAME slurm_tests COMMAND slurm_tests)
+set_tests_properties(slurm_tests PROPERTIES TIMEOUT 600)
+
 # The linear response (SPEC §7): against the engine, the energy, crystals by hand.
 add_executable(linear_tests
   linear/test_stiffness_vs_engine.cpp
