@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr,
                      "[plan] %s: %zu stage run(s) to do, %.3g particle-steps, ~%.3g CPU hours at "
                      "%.3g particle-steps/s (make cost: per stage)\n",
-                     plan.preset.c_str(), stale, stale_steps, stale_steps / rate / 3600.0, rate);
+                     plan.preset.c_str(), stale, stale_steps,
+                     dag::critical_path(plan, rate, true).work_seconds / 3600.0, rate);
       }
       std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
                    plan.preset.c_str(), plan.jobs.size(), plan.products.size(),

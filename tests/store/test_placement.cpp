@@ -55,7 +55,7 @@ const std::map<std::string, std::string> kStep = {{"SLURM_CLUSTER_NAME", "c1"},
                                                   {"SLURM_STEP_ID", "3"},
                                                   {"SLURMD_NODENAME", "n017"}};
 
-TEST(Placement, IsReadFromTheEnvironmentOfAJobStep) {
+TEST(SlurmPlacement, IsReadFromTheEnvironmentOfAJobStep) {
   {
     SlurmVariables step(kStep);
     const Placement p = current_placement();
@@ -74,7 +74,7 @@ TEST(Placement, IsReadFromTheEnvironmentOfAJobStep) {
 
 // One stage run in a job step and the same run outside Slurm: the same key and content hash;
 // the placement in the first artifact, its `started` event and its audit lineage only.
-TEST(Placement, IsRecordedInTheArtifactAndItsEventButNotInTheKey) {
+TEST(SlurmPlacement, IsRecordedInTheArtifactAndItsEventButNotInTheKey) {
   TempDir slurm_root, plain_root;
   auto run_in = [](const fs::path& root) {
     StageRun run(root, "compress", 1, YAML::Load("{mu: 0.01, phi: 0.84}"), {});
@@ -118,7 +118,7 @@ TEST(Placement, IsRecordedInTheArtifactAndItsEventButNotInTheKey) {
 
 // A run killed in a job step is reported with the step it ran in, so that the audit of a
 // cancelled job says which step it was.
-TEST(Placement, AnInterruptedRunIsReportedWithItsStep) {
+TEST(SlurmPlacement, AnInterruptedRunIsReportedWithItsStep) {
   TempDir root;
   {
     SlurmVariables step(kStep);
@@ -132,7 +132,7 @@ TEST(Placement, AnInterruptedRunIsReportedWithItsStep) {
   EXPECT_NE(r.out.find("slurm job 77 step 3 on node n017"), std::string::npos) << r.out;
 }
 
-TEST(Placement, IsRecordedInRenderedEvents) {
+TEST(SlurmPlacement, IsRecordedInRenderedEvents) {
   TempDir root;
   const fs::path figure = root / "fig.png";
   std::ofstream(figure) << "png";
