@@ -24,18 +24,23 @@ double generate_steps(const params::Params& p);
 double compress_steps(const params::Params& p);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
+// CPU seconds of the static solves of one compression's saved states (bench_linear).
+double linear_seconds(const params::Params& p);
 
 struct StageCost {
   std::string stage;
   std::size_t runs = 0, stale = 0;
   double particle_steps = 0.0, stale_particle_steps = 0.0;
+  double solve_seconds = 0.0, stale_solve_seconds = 0.0;  // not engine steps (linear)
 };
 
 // Per stage, in pipeline order; `stale` counts jobs whose artifact is not in the store.
 std::vector<StageCost> cost_by_stage(const Plan& plan);
 
-// The estimated seconds one job takes on one process running `particle_steps_per_second`: the
-// one place a job's duration is computed (CPU hours here, the critical path in CriticalPath.h).
+// The estimated seconds one job takes on one process running `particle_steps_per_second`: its
+// particle-steps at that rate plus its other work (the static solves of a linear job). The one
+// place a job's duration is computed (the total CPU hours here, the critical path in
+// CriticalPath.h, plan's "still to run").
 double job_seconds(const Job& job, double particle_steps_per_second);
 
 // Particle-steps per second of one thread of this build on `n` disks near jamming (~0.2 s).
