@@ -2,7 +2,8 @@
 // figures and report need (without running anything), and
 //   --write    writes <root>/<preset>/dag.mk and one manifest per product (each rewritten only
 //              when its text changes, so make sees a change only where there is one);
-//   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed;
+//   --cost     prints the runs per stage, particle-steps and CPU hours at this build's speed, and
+//              the wall clock on --cores cores (the longest chain of jobs and the work per core);
 //   --explain  says for each stale target why it is stale;
 //   --gc       removes store artifacts that no preset's plan references (--dry-run: lists them);
 //   --list     prints one line per job, in dependency order: `<stage> <key> <label>`.
@@ -14,6 +15,7 @@
 
 #include "dag/Collect.h"
 #include "dag/Cost.h"
+#include "dag/CriticalPath.h"
 #include "dag/MakeRules.h"
 #include "dag/Plan.h"
 #include "dag/Staleness.h"
@@ -27,14 +29,16 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   CLI::App app{"plan: the make DAG of a preset. Computes every artifact key the figures and the "
                "report need and writes <root>/<preset>/dag.mk and the products' manifests "
-               "(--write), prints the cost (--cost), why targets are stale (--explain), or "
-               "collects unreferenced artifacts (--gc), or lists the jobs: <stage> <key> <label> (--list).",
+               "(--write), prints the cost and the wall clock on --cores cores (--cost), why "
+               "targets are stale (--explain), or collects unreferenced artifacts (--gc), or lists "
+               "the jobs: <stage> <key> <label> (--list).",
                "plan"};
   dag::PlanPaths paths;
   std::string params, figures, scripts = "figures", root = "results";
   std::vector<std::string> sets, gc_presets;
   bool write = false, cost = false, explain = false, gc = false, dry_run = false, list = false;
   double throughput = 0.0;
+  std::size_t cores = 1;
   std::string preset;
   app.add_option("--params", params, "the preset's params file")->required();
   app.add_option("--preset", preset, "the preset name the params file must declare (make's PRESET)");
@@ -47,6 +51,10 @@ int main(int argc, char** argv) {
   app.add_option("--throughput", throughput,
                  "particle-steps/s per process for --cost (default: measured now)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--cores", cores,
+                 "for --cost: the cores the wall clock is bounded on, one job per core")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--explain", explain, "say why each stale target is stale");
   app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");
   app.add_option("--keep-presets", gc_presets, "with --gc: other params files whose plans are kept");
@@ -73,11 +81,10 @@ int main(int argc, char** argv) {
       // What this make is about to run, before it runs it. A freshly written dag.mk makes make
       // restart and run plan again, so it is said on the run that finds dag.mk unchanged: once.
       std::size_t stale = 0;
-      double stale_steps = 0.0, stale_solves = 0.0;
+      double stale_steps = 0.0;
       for (const auto& c : dag::cost_by_stage(plan)) {
         stale += c.stale;
         stale_steps += c.stale_particle_steps;
-        stale_solves += c.stale_solve_seconds;
       }
       if (stale > 0 && !written) {
         const double rate = dag::measure_throughput(plan.disks);
@@ -85,7 +92,7 @@ int main(int argc, char** argv) {
                      "[plan] %s: %zu stage run(s) to do, %.3g particle-steps, ~%.3g CPU hours at "
                      "%.3g particle-steps/s (make cost: per stage)\n",
                      plan.preset.c_str(), stale, stale_steps,
-                     (stale_steps / rate + stale_solves) / 3600.0, rate);
+                     dag::critical_path(plan, rate, true).work_seconds / 3600.0, rate);
       }
       std::fprintf(stderr, "[plan] %s: %zu artifacts, %zu products; %s%s, %zu manifest(s) rewritten\n",
                    plan.preset.c_str(), plan.jobs.size(), plan.products.size(),
@@ -97,6 +104,7 @@ int main(int argc, char** argv) {
         throughput = dag::measure_throughput(plan.disks);
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
+      std::fputs(dag::wall_clock_report(plan, throughput, cores).c_str(), stdout);
       // What the static method (SPEC §7) would save this preset.
       const params::Params q = params::Params::load(paths.params, paths.sets);
       if (!pipeline::static_phi_c(q) || !pipeline::static_g_lin(q)) {

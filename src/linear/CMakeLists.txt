@@ -19,5 +19,8 @@ add_library(fj_linear
 )
 target_include_directories(fj_linear PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(fj_linear SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+# GCC 12 warns of uninitialised AVX-512 registers inside Eigen's vectorised kernels (a known
+# false positive with -march=native); the rest of the project keeps the warning.
+target_compile_options(fj_linear PRIVATE -Wno-maybe-uninitialized)
 target_link_libraries(fj_linear PUBLIC fj_dem Eigen3::Eigen
   PRIVATE ${SPQR_LIBRARY} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})

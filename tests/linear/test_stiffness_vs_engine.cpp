@@ -24,13 +24,18 @@ struct Forces {
   std::vector<double> fx, fy, torque;
 };
 
+// A displacement and rotation per disk.
+struct Motion {
+  explicit Motion(std::size_t n) : ux(n, 0.0), uy(n, 0.0), theta(n, 0.0) {}
+  std::vector<double> ux, uy, theta;
+};
+
 constexpr double kHeavy = 1e20;  // mass and inertia factor: the kick moves a disk by ~1e-25
 
 // The engine's forces and torques after one step that moves disk i by eps (ux_i, uy_i) and turns
 // it by eps theta_i.
-Forces engine_forces_after(const dem::SystemState& s, dem::ContactLaw law,
-                           const std::vector<double>& ux, const std::vector<double>& uy,
-                           const std::vector<double>& theta, double eps) {
+Forces engine_forces_after(const dem::SystemState& s, dem::ContactLaw law, const Motion& q,
+                           double eps) {
   law.eta_n = law.eta_t = 0.0;
   dem::SystemState m = s;
   dem::Particles& p = m.particles;
@@ -38,9 +43,9 @@ Forces engine_forces_after(const dem::SystemState& s, dem::ContactLaw law,
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.mass[i] *= kHeavy;
     p.inertia[i] *= kHeavy;
-    p.px[i] = p.mass[i] * eps * ux[i] / dt;
-    p.py[i] = p.mass[i] * eps * uy[i] / dt;
-    p.spin[i] = eps * theta[i] / dt;
+    p.px[i] = p.mass[i] * eps * q.ux[i] / dt;
+    p.py[i] = p.mass[i] * eps * q.uy[i] / dt;
+    p.spin[i] = eps * q.theta[i] / dt;
   }
   dem::Simulation sim(m, law, {}, {dt, 0.3, 1});
   sim.step();
@@ -66,12 +71,11 @@ Comparison compare(const dem::SystemState& s, const dem::ContactLaw& law, double
   // A random q on the kept disks; the pinned translation and the rattlers stay.
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-  std::vector<double> ux(n, 0.0), uy(n, 0.0), theta(n, 0.0);
+  Motion motion(n);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sys.K.cols());
   for (std::size_t a = 0; a < net.kept.size(); ++a) {
     const std::uint32_t i = net.kept[a];
-    std::vector<double*> dof = {&ux[i], &uy[i]};
-    if (net.frictional) dof.push_back(&theta[i]);
+    double* const dof[3] = {&motion.ux[i], &motion.uy[i], &motion.theta[i]};
     for (std::size_t d = 0; d < per; ++d) {
       const std::ptrdiff_t k = unknown_of(net, a, d);
       if (k < 0) continue;
@@ -79,8 +83,8 @@ Comparison compare(const dem::SystemState& s, const dem::ContactLaw& law, double
       q[k] = *dof[d];
     }
   }
-  const Forces base = engine_forces_after(s, law, ux, uy, theta, 0.0);
-  const Forces moved = engine_forces_after(s, law, ux, uy, theta, eps);
+  const Forces base = engine_forces_after(s, law, motion, 0.0);
+  const Forces moved = engine_forces_after(s, law, motion, eps);
   const Eigen::VectorXd predicted = -(sys.K * q) * eps;
 
   // Disks touching a rattler feel its contact, which K leaves out: not compared.
