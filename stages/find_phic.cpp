@@ -138,8 +138,13 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "[find_phic] %s\n", jp.message.c_str());
 
       store::Content out;
-      store::FitResult scalars;  // exact values: their error is 0 (flags and counts: NaN)
-      scalars.add("phi_c", jp.phi_c, 0.0);
+      // phi_c is known only to the save grid's step there: its error is step / sqrt 12 (a
+      // uniform distribution over the step below it). The other values are exact (error 0;
+      // flags and counts: NaN).
+      const std::size_t k = jp.index;
+      const double step = k > 0 ? grid[k] - grid[k - 1] : (grid.size() > 1 ? grid[1] - grid[0] : NAN);
+      store::FitResult scalars;
+      scalars.add("phi_c", jp.phi_c, step / std::sqrt(12.0));
       scalars.add("Z0", index.column("z")[jp.index], 0.0);
       scalars.add("Z0_raw", index.column("z_raw")[jp.index], 0.0);
       scalars.add("pressure", index.column("pressure")[jp.index], 0.0);

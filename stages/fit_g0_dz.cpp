@@ -31,9 +31,60 @@ constexpr std::size_t kMinPoints = 4;    // fit_g0: 3 parameters and dof >= 1
 
 struct MuGroup {
   std::vector<std::size_t> sweeps;  // with G_lin and phi > phi_c
-  double phi_c_sum = 0.0, z0_sum = 0.0, z0_raw_sum = 0.0;
+  double phi_c_sum = 0.0, z0_raw_sum = 0.0;
+  std::vector<double> z0;   // one per find_phic artifact at this mu
   std::size_t samples = 0;  // find_phic artifacts at this mu
 };
+
+// G_lin = G0 + A dphi^a, weighted by the G_lin errors when every one is known (the static G_lin
+// has none: unweighted, errors from the residuals), with phi_c's error propagated: the fit again
+// with every phi - phi_c moved by -/+ its sweep's phi_c error, half the change of each parameter
+// added in quadrature (the whole change when only one side stays above phi_c).
+struct G0FitWithPhiC {
+  analysis::G0FitResult fit;
+  double g0_phi_c = 0.0, a_phi_c = 0.0, amplitude_phi_c = 0.0;  // the phi_c parts of the errors
+  bool weighted = false;
+};
+
+G0FitWithPhiC fit_with_phi_c(const std::vector<pipeline::Sweep>& sweeps,
+                             const std::vector<std::size_t>& used) {
+  std::vector<double> dphi, g_lin, errors, shift;
+  bool weighted = true;
+  for (std::size_t w : used) {
+    dphi.push_back(sweeps[w].dphi());
+    g_lin.push_back(sweeps[w].g_lin.g_lin);
+    errors.push_back(sweeps[w].g_lin.uncertainty);
+    shift.push_back(sweeps[w].phi_c_error);
+    weighted = weighted && std::isfinite(errors.back()) && errors.back() > 0.0;
+  }
+  if (!weighted) errors.clear();
+  G0FitWithPhiC out;
+  out.weighted = weighted;
+  out.fit = analysis::fit_g0(dphi, g_lin, errors);
+  if (!out.fit.converged) return out;
+  std::vector<analysis::G0FitResult> moved;
+  for (double sign : {-1.0, 1.0}) {
+    std::vector<double> d = dphi;
+    bool positive = true;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      d[k] += sign * shift[k];
+      positive = positive && d[k] > 0.0;
+    }
+    if (!positive) continue;
+    const analysis::G0FitResult f = analysis::fit_g0(d, g_lin, errors);
+    if (f.converged) moved.push_back(f);
+  }
+  const double share = moved.size() == 2 ? 0.5 : 1.0;
+  auto part = [&](double analysis::G0FitResult::*member) {
+    if (moved.empty()) return 0.0;
+    const double lo = moved.front().*member, hi = moved.back().*member;
+    return moved.size() == 2 ? share * std::fabs(hi - lo) : std::fabs(lo - out.fit.*member);
+  };
+  out.g0_phi_c = part(&analysis::G0FitResult::g0);
+  out.a_phi_c = part(&analysis::G0FitResult::exponent);
+  out.amplitude_phi_c = part(&analysis::G0FitResult::amplitude);
+  return out;
+}
 
 }  // namespace
 
@@ -84,7 +135,7 @@ int main(int argc, char** argv) {
       const auto it = groups.find(f.mu);
       if (it == groups.end()) continue;  // a find_phic without shears: not needed
       it->second.phi_c_sum += f.phi_c;
-      it->second.z0_sum += f.z0;
+      it->second.z0.push_back(f.z0);
       it->second.z0_raw_sum += f.z0_raw;
       ++it->second.samples;
     }
@@ -105,24 +156,28 @@ int main(int argc, char** argv) {
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
+      // Errors of G0, A, a include phi_c's (its part also alone, *_phi_c); Z0_error is the
+      // standard error over samples.
       store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ", "G0",
                            "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof", "converged",
-                           "in_line"});
+                           "in_line", "Z0_error", "G0_error_phi_c", "a_error_phi_c", "weighted"});
       std::vector<double> dz, g0, g0_error;
       for (const auto& [mu, g] : groups) {
         const double n = static_cast<double>(g.samples);
-        const double z0 = g.z0_sum / n;
+        double z0 = 0.0, ss = 0.0;
+        for (double v : g.z0) z0 += v / n;
+        for (double v : g.z0) ss += (v - z0) * (v - z0);
+        const double z0_error = g.samples > 1 ? std::sqrt(ss / (n - 1.0) / n) : NAN;
         // The frictionless Z_iso = 4 is recorded, but the line is over mu > 0 (SPEC §4).
         const double z_iso = mu > 0.0 ? kZIsoFrictional : 4.0;
-        analysis::G0FitResult fit;
+        G0FitWithPhiC with;
+        analysis::G0FitResult& fit = with.fit;
         bool fitted = false;
         if (g.sweeps.size() >= kMinPoints) {
-          std::vector<double> dphi, g_lin;
-          for (std::size_t w : g.sweeps) {
-            dphi.push_back(sweeps[w].dphi());
-            g_lin.push_back(sweeps[w].g_lin.g_lin);
-          }
-          fit = analysis::fit_g0(dphi, g_lin);
+          with = fit_with_phi_c(sweeps, g.sweeps);
+          fit.g0_error = std::hypot(fit.g0_error, with.g0_phi_c);
+          fit.exponent_error = std::hypot(fit.exponent_error, with.a_phi_c);
+          fit.amplitude_error = std::hypot(fit.amplitude_error, with.amplitude_phi_c);
           fitted = true;
           std::fprintf(stderr,
                        "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
@@ -146,7 +201,9 @@ int main(int argc, char** argv) {
                         fitted ? fit.amplitude_error : NAN, fitted ? fit.exponent : NAN,
                         fitted ? fit.exponent_error : NAN, fitted ? fit.chi2 : NAN,
                         fitted ? static_cast<double>(fit.dof) : NAN,
-                        fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0});
+                        fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0, z0_error,
+                        fitted ? with.g0_phi_c : NAN, fitted ? with.a_phi_c : NAN,
+                        fitted ? (with.weighted ? 1.0 : 0.0) : NAN});
       }
       // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so
       // that figures and the report can say "not resolved" (the per_mu table says why).

@@ -116,8 +116,36 @@ int main(int argc, char** argv) {
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
-      const analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
+      analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
       for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = kSecondPlateau;
+      // phi_c's error: the fit again with every phi - phi_c moved by -/+ its state's phi_c error;
+      // half the change of each parameter (all of it when one side leaves phi > phi_c) joins its
+      // error in quadrature.
+      std::vector<analysis::ScalingFitResult> moved;
+      for (double sign : {-1.0, 1.0}) {
+        std::vector<analysis::ScalingPoint> shifted = points;
+        bool positive = true;
+        for (std::size_t k = 0; k < shifted.size(); ++k) {
+          shifted[k].dphi += sign * sweeps[rows[point_row[k]].sweep].phi_c_error;
+          positive = positive && shifted[k].dphi > 0.0;
+        }
+        if (!positive) continue;
+        const analysis::ScalingFitResult f = analysis::fit_scaling(shifted, fit_options);
+        if (f.converged) moved.push_back(f);
+      }
+      auto phi_c_part = [&](double analysis::ScalingParams::*member) {
+        if (!fit.converged || moved.empty()) return 0.0;
+        const double lo = moved.front().params.*member, hi = moved.back().params.*member;
+        return moved.size() == 2 ? 0.5 * std::fabs(hi - lo) : std::fabs(lo - fit.params.*member);
+      };
+      const analysis::ScalingParams phi_c_errors{phi_c_part(&analysis::ScalingParams::b1),
+                                                 phi_c_part(&analysis::ScalingParams::b2),
+                                                 phi_c_part(&analysis::ScalingParams::a0),
+                                                 phi_c_part(&analysis::ScalingParams::a1)};
+      fit.std_errors.b1 = std::hypot(fit.std_errors.b1, phi_c_errors.b1);
+      fit.std_errors.b2 = std::hypot(fit.std_errors.b2, phi_c_errors.b2);
+      fit.std_errors.a0 = std::hypot(fit.std_errors.a0, phi_c_errors.a0);
+      fit.std_errors.a1 = std::hypot(fit.std_errors.a1, phi_c_errors.a1);
       std::fprintf(stderr,
                    "[fit_scaling] %zu points, %zu used: b1 = %.4f +- %.4f, b2 = %.4f +- "
                    "%.4f, A0 = %.4f +- %.4f, c = A1 = %.4f +- %.4f%s\n",
@@ -133,6 +161,11 @@ int main(int argc, char** argv) {
       r.add("A0", fit.params.a0, fit.std_errors.a0);
       r.add("A1", fit.params.a1, fit.std_errors.a1);
       r.add("c", fit.params.a1, fit.std_errors.a1);
+      // The phi_c parts of the errors above, alone.
+      r.add("b1_phi_c", phi_c_errors.b1, NAN);
+      r.add("b2_phi_c", phi_c_errors.b2, NAN);
+      r.add("A0_phi_c", phi_c_errors.a0, NAN);
+      r.add("A1_phi_c", phi_c_errors.a1, NAN);
       r.add("chi2", fit.chi2, NAN);
       r.add("dof", static_cast<double>(fit.dof), NAN);
       r.add("reduced_chi2", fit.reduced_chi2, NAN);

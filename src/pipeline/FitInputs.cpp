@@ -80,7 +80,7 @@ ShearInput shear_input(const store::Artifact& a) {
 PhicInput phic_input(const store::Artifact& a) {
   const store::FitResult s = store::get_fit(a.content, "fit/scalars");
   return {a.provenance.key, sample_of(a), a.file, s.at("mu").value,
-          s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value};
+          s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value, s.at("phi_c").error};
 }
 
 std::vector<std::string> FitInputs::keys() const {
@@ -210,23 +210,31 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
                          ") at one gamma0: " + inputs.shears[w.shears[k - 1]].file.string() +
                          " and " + inputs.shears[w.shears[k]].file.string());
     // phi_c: the sample's own, else the mean over the samples of this mu.
-    double sum = 0.0;
-    std::size_t n = 0;
+    std::vector<double> same_mu;
+    double grid = 0.0;
     for (const auto& f : inputs.phic) {
       if (f.sample == w.sample) {
         w.phi_c = f.phi_c;
+        w.phi_c_error = f.phi_c_error;
         w.phi_c_own = true;
         w.phi_c_samples = 1;
         break;
       }
       if (f.mu == w.mu) {
-        sum += f.phi_c;
-        ++n;
+        same_mu.push_back(f.phi_c);
+        grid = std::max(grid, f.phi_c_error);
       }
     }
-    if (!w.phi_c_own && n > 0) {
-      w.phi_c = sum / static_cast<double>(n);
-      w.phi_c_samples = n;
+    if (!w.phi_c_own && !same_mu.empty()) {
+      double sum = 0.0;
+      for (double v : same_mu) sum += v;
+      const double n = static_cast<double>(same_mu.size());
+      w.phi_c = sum / n;
+      double ss = 0.0;
+      for (double v : same_mu) ss += (v - w.phi_c) * (v - w.phi_c);
+      const double se = same_mu.size() > 1 ? std::sqrt(ss / (n - 1.0) / n) : 0.0;
+      w.phi_c_error = std::max(se, grid);
+      w.phi_c_samples = same_mu.size();
     }
     w.has_phi_c = w.phi_c_samples > 0;
     if (!inputs.linear.empty()) {
@@ -262,6 +270,7 @@ std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<doub
       w.phi = f.phi_c + d;
       w.has_phi_c = w.phi_c_own = true;
       w.phi_c = f.phi_c;
+      w.phi_c_error = f.phi_c_error;
       w.phi_c_samples = 1;
       if (!linear->at(w.phi))
         throw InputError("phi_c + " + fmt_g(d) + " = " + fmt_g(w.phi) + " (phi_c of " +

@@ -37,6 +37,7 @@ struct PhicInput {
   std::string sample;
   std::filesystem::path file;
   double mu = 0.0, phi_c = 0.0, z0 = 0.0, z0_raw = 0.0;
+  double phi_c_error = 0.0;  // the save grid's step at phi_c / sqrt 12
 };
 
 struct FitInputs {
@@ -75,6 +76,7 @@ struct Sweep {
   std::vector<std::size_t> shears;  // indices into FitInputs::shears, ascending gamma0
   bool has_phi_c = false;
   double phi_c = 0.0;
+  double phi_c_error = 0.0;       // the own sample's; of a mean, the larger of SE and the grid's
   bool phi_c_own = false;         // the sample's own find_phic
   std::size_t phi_c_samples = 0;  // find_phic artifacts averaged
   bool has_g_lin = false;

@@ -215,3 +215,28 @@ TEST(ScalingFit, RejectsBadPointsNamingThem) {
 
 }  // namespace
 }  // namespace fj::analysis
+
+namespace fj::analysis {
+namespace {
+
+// F(x) = 1 / (1 + exp(A0 + A1 ln x)) = 1 / (1 + e^A0 x^A1) (SPEC §4), written out by hand; and
+// x = gamma0 / (mu^b1 dphi^b2).
+TEST(ScalingFunction, IsTheHandWrittenFormula) {
+  for (double a0 : {-1.13, 0.0, 0.7})
+    for (double a1 : {0.75, 1.13, 2.0})
+      for (double x : {1e-3, 0.1, 1.0, 7.5, 300.0}) {
+        const double by_hand = 1.0 / (1.0 + std::exp(a0) * std::pow(x, a1));
+        EXPECT_NEAR(scaling_function(x, a0, a1), by_hand, 1e-14 * by_hand)
+            << "x = " << x << ", A0 = " << a0 << ", A1 = " << a1;
+      }
+  EXPECT_NEAR(scaling_function(1.0, 0.0, 1.13), 0.5, 1e-15) << "F(1) = 1/2 at A0 = 0";
+  ScalingPoint p;
+  p.mu = 0.01;
+  p.dphi = 2e-3;
+  p.gamma0 = 1e-5;
+  const ScalingParams q{1.0, 0.9, 0.0, 1.0};
+  EXPECT_NEAR(scaling_variable(p, q), 1e-5 / (std::pow(0.01, 1.0) * std::pow(2e-3, 0.9)), 1e-12);
+}
+
+}  // namespace
+}  // namespace fj::analysis
