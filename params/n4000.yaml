@@ -1,5 +1,22 @@
-# n4000: the paper's system size, N = 4000, on a 2-core machine (issue 14). DRAFT: the compress
-# protocol below is fixed (its artifacts are being made); the figure grids follow.
+# n4000: the paper's system size, N = 4000, within ~3 CPU hours on a 2-core machine (issue 14).
+# `make -j2 figures PRESET=n4000`; gallery in figures/gallery-n4000/. The paper's protocol
+# (params/paper.yaml) with these deviations, each with the measurement that allows it (the
+# numbers are quoted from this preset's own report, figures/gallery-n4000/report.md):
+#
+# - find_phic.method = static, fit.g_lin_method = static: phi_c (smallest saved phi with
+#   G_static > G_th) and G_lin from the stiffness matrix (SPEC §7, docs/linear.md), the paper's
+#   gamma0 -> 0, omega -> 0 limits without the ~1e10 particle-steps per point. The report's
+#   static-vs-dynamic table compares G_static with the shears' G state by state.
+# - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (Fig S1 on these packings, omega from
+#   1e-3 to 1e-1 against the static omega -> 0 line) and the static-vs-dynamic table.
+# - compress.delta_phi = 1e-4 as in the paper; save_fine [0.80, 0.86] covers phi_c(mu) to
+#   phi_c + 0.02 for every mu (phi_c from 0.80 to 0.84 at N = 4000).
+# - relax.t_relax_min = 20 tau per step (SPEC §4's until T < T_th alone is ~5x dearer near
+#   jamming); at 5 tau phi_c moved by less than the sample spread (measured by hand on these
+#   seeds, README "N = 4000").
+# - Figure grids thinned to what the claims need (Fig 1's mu = 1e-5 and 1e-4 for the second
+#   plateau, Fig 4's three mu and five gamma0 at two samples, Fig 5 / S5-S8's eight mu);
+#   Fig S1 without omega = 1e-4, 1e-5 (0.4 and 4 CPU h a point here).
 preset: n4000
 model:
   kn: 1.0
@@ -19,7 +36,7 @@ generate:
   phi_I: 0.75
   seeds: [1, 2]
 compress:
-  mu: [0.0, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
+  mu: [0.0, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
   delta_phi: 1.0e-4
   save_coarse: 0.01
   save_fine: [0.80, 0.86]
@@ -33,7 +50,17 @@ find_phic:
   G_th: 1.0e-3
 fit:
   g_lin_method: static
-figures:
+figures:                    # the paper's grids (SPEC §5), thinned where the claims allow
+  fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 1.0e-5, 0.0],
+         gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2]}
+  fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 1.0e-5, 0.0]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.845, 0.85, 0.87]}
+  fig4: {mu: [1.0e-3, 1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3],
+         dphi: [2.0e-4, 2.0e-3, 2.0e-2]}
   fig5: {mu: [0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]}
+  S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-3, 1.0e-2, 1.0e-1]}
+  S3: {mu: 1.0e-4, phi: 0.87, gamma0: [1.0e-6, 1.0e-7], frictionless_gamma0: 1.0e-6}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.85, 0.87]}
+  S8: {mu: [0.01, 0.1, 1.0]}
 report:
-  t_relax_min: [5.0]
+  t_relax_min: []

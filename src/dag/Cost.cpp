@@ -17,13 +17,14 @@ namespace fj::dag {
 namespace {
 
 // Measured on this project's presets: generate relaxes a random placement at phi_I = 0.75 to
-// T < 1e-8 in ~1e6 steps at N = 500 and ~3e6 at N = 4000 (so ~1e6 sqrt(N / 500)); compress
+// T < 1e-8 in ~1e6 steps at N = 500 and ~5.3e6 at N = 4000 (so ~1e6 (N / 500)^0.8); compress
 // needs about kCompressExtraSteps beyond t_relax_min per step near and above jamming.
 constexpr double kGenerateSteps = 1.0e6;  // at N = 500
 constexpr double kCompressExtraSteps = 100.0;
-// The static solves of one state (bench_linear, one thread): ~0.3 s at N = 4000, growing as
-// N^1.5 (the sparse factorisations of a 2D contact network).
-constexpr double kLinearSecondsAt4000 = 0.3;
+// The static solves of one state, one thread: 0.18 s at N = 4000 on average over a compress
+// artifact's 608 states (mu = 0.01: 0.02 s unjammed, 0.24 s rigid, 1.4 s flowing near phi_c),
+// growing as N^1.5 (the sparse factorisations of a 2D contact network).
+constexpr double kLinearSecondsAt4000 = 0.18;
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -34,7 +35,7 @@ double steps_per_shear(const params::Params& p, double cycles) {
 }  // namespace
 
 double generate_steps(const params::Params& p) {
-  return n_disks(p) * kGenerateSteps * std::sqrt(n_disks(p) / 500.0);
+  return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, 0.8);
 }
 
 double compress_steps(const params::Params& p) {

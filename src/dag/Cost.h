@@ -4,7 +4,7 @@
 // engine at the preset's N) or given.
 //
 // Exact for shears (cycles x 2 pi / (omega dt) steps). Estimates elsewhere, stated as such:
-// - generate: relaxing a random placement is a cooling gas; ~1e6 sqrt(N / 500) steps (measured
+// - generate: relaxing a random placement is a cooling gas; ~1e6 (N / 500)^0.8 steps (measured
 //   at N = 500 and 4000; SPEC §4 says ~1e6 at N = 1000).
 // - compress: every Delta phi step relaxes for t_relax_min and then until T < T_th; the second
 //   part is taken as kCompressExtraSteps per step.

@@ -138,7 +138,7 @@ Params Params::parse(const std::string& text, const std::string& source,
           for (const auto& item : node) items.push_back(item);
         else
           items.push_back(node);  // a single value is a list of one
-        if (items.empty()) return bad("is an empty list"), false;
+        if (items.empty() && !rule.may_be_empty) return bad("is an empty list"), false;
         for (const auto& item : items) {
           double r;
           std::int64_t i;

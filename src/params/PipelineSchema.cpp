@@ -125,7 +125,8 @@ const Schema& pipeline_schema() {
       // The report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
       {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
        "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
-       "each, and the report sets their phi_c(mu) and Z0(mu) beside the preset's"},
+       "each, and the report sets their phi_c(mu) and Z0(mu) beside the preset's ([]: none)",
+       false, true},
   });
   return schema;
 }

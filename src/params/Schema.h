@@ -27,6 +27,7 @@ struct Rule {
   std::optional<std::string> fallback;  // the default, as YAML text; none: required
   std::string help;
   bool even = false;  // integers that must be even (N)
+  bool may_be_empty = false;  // lists: [] is a value (an optional comparison left out)
 };
 
 class Schema {

@@ -65,6 +65,13 @@ TEST(Params, OutOfRangeValuesNameTheAllowedRange) {
             std::string::npos);
 }
 
+TEST(Params, AnEmptyListIsAValueOnlyWhereTheSchemaSaysSo) {
+  EXPECT_NE(error_of(kBase, {"compress.mu=[]"}).find("compress.mu = [] is an empty list"),
+            std::string::npos);
+  const Params p = Params::parse(kBase, "test.yaml", {"report.t_relax_min=[]"});
+  EXPECT_TRUE(p.reals("report.t_relax_min").empty());
+}
+
 TEST(Params, EveryProblemIsReportedAtOnce) {
   const std::string e = error_of("preset: t\n", {"integrator.dt=-1"});
   EXPECT_NE(e.find("missing required key 'generate.N'"), std::string::npos) << e;
