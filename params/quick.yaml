@@ -12,10 +12,12 @@
 #   transient 0.814); the report compares it with 20 tau (report.t_relax_min).
 # - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (G independent of omega below 1e-2) is
 #   what makes this legitimate, and Figs S1/S2 check it on these very packings.
-# - find_phic.gamma0 = 1e-5 (paper 1e-7): at N = 500 the kinetic stress of an unjammed state at
-#   T ~ T_th gives |G| up to 2e-2 at gamma0 = 1e-7 (measured, seed 1: phi_c(mu = 1) came out as
-#   the noise-made 0.77), far above G_th; at 1e-5 the noise is ~5e-5 while a jammed state has
-#   G > 4e-2. Jammed states are not noisy: at phi = 0.87 G(1e-7) = G(1e-6) to 7 digits.
+# - find_phic.method = static (paper: shears at gamma0 = 1e-7): phi_c is the smallest saved phi
+#   with G_static > G_th (SPEC §7), the paper's criterion at gamma0 -> 0. At N = 500 the shears
+#   cannot do it at the paper's gamma0: the kinetic stress of an unjammed state at T ~ T_th gives
+#   |G| up to 2e-2 at gamma0 = 1e-7 (measured, seed 1: phi_c(mu = 1) came out as the noise-made
+#   0.77), far above G_th. G_lin stays the paper's gamma0 -> 0 extrapolation of the shears; the
+#   report's static-vs-dynamic table compares the two methods state by state.
 # - Figure grids are thinned (fewer mu, gamma0 and phi values than the paper; see figures:).
 preset: quick
 model:
@@ -42,7 +44,7 @@ shear:
   cycles: 2
   samples_per_cycle: 500
 find_phic:
-  gamma0: 1.0e-5
+  method: static
   G_th: 1.0e-3
 fit:
   gamma0_min: 1.0e-7
