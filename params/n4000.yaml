@@ -52,15 +52,18 @@ fit:
   g_lin_method: static
 figures:                    # the paper's grids (SPEC §5), thinned where the claims allow
   fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 1.0e-5, 0.0],
-         gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2]}
+         gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 1.0e-5, 0.0]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.845, 0.85, 0.87]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.845, 0.87]}
   fig4: {mu: [1.0e-3, 1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3],
          dphi: [2.0e-4, 2.0e-3, 2.0e-2]}
   fig5: {mu: [0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-3, 1.0e-2, 1.0e-1]}
   S3: {mu: 1.0e-4, phi: 0.87, gamma0: [1.0e-6, 1.0e-7], frictionless_gamma0: 1.0e-6}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.85, 0.87]}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.87]}
   S8: {mu: [0.01, 0.1, 1.0]}
+finite_size:                # the report's finite-size table (issue 14): static phi_c, G_lin
+  N: [500, 1000, 2000]
+  mu: [0.01, 1.0]
 report:
   t_relax_min: []

@@ -93,51 +93,65 @@ class Builder {
     return n;
   }
 
-  std::string generate(std::size_t sample) {
-    Job j{"generate", "", {"--seed", std::to_string(seeds_[sample])}, {}, {},
-          "generate seed=" + std::to_string(seeds_[sample]), generate_steps(p_), ""};
-    return add(j, pipeline::generate_key(p_, seeds_[sample]));
+  // A chain's protocol beside the preset's own: another relaxation time (the report's protocol
+  // table) or another N (the finite-size table). Its overrides go into every key of the chain.
+  struct Variant {
+    std::optional<double> t_relax;
+    std::optional<std::int64_t> disks;
+    std::vector<std::string> sets() const {
+      std::vector<std::string> out;
+      if (disks) out.push_back("generate.N=" + std::to_string(*disks));
+      if (t_relax) out.push_back("relax.t_relax_min=" + real_text(*t_relax));
+      return out;
+    }
+    std::string label() const {
+      return (disks ? " N=" + std::to_string(*disks) : std::string()) +
+             (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : std::string());
+    }
+    bool preset() const { return !t_relax && !disks; }
+  };
+
+  std::string generate(std::size_t sample, const Variant& v = {}) {
+    std::vector<std::string> gen_sets;  // the preset's relaxation, another N if the chain's
+    if (v.disks) gen_sets.push_back("generate.N=" + std::to_string(*v.disks));
+    const Params& g = with(gen_sets);
+    Job j{"generate", "", {"--seed", std::to_string(seeds_[sample])}, gen_sets, {},
+          "generate seed=" + std::to_string(seeds_[sample]) + Variant{{}, v.disks}.label(),
+          generate_steps(g), ""};
+    return add(j, pipeline::generate_key(g, seeds_[sample]));
   }
 
-  std::vector<std::string> relax_sets(std::optional<double> t_relax) {
-    if (!t_relax) return {};
-    return {"relax.t_relax_min=" + real_text(*t_relax)};
-  }
-
-  std::string compress(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
-    if (!t_relax) compressed_.insert({mu, sample});
-    const std::string gen = generate(sample);
-    const auto sets = relax_sets(t_relax);
+  std::string compress(double mu, std::size_t sample, const Variant& v = {}) {
+    if (v.preset()) compressed_.insert({mu, sample});
+    const std::string gen = generate(sample, v);
+    const auto sets = v.sets();
     const Params& q = with(sets);
     Job j{"compress", "", {"--in", gen, "--mu", real_text(mu)}, sets, {gen},
-          "compress mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
+          "compress mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label(),
           compress_steps(q), ""};
     return add(j, pipeline::compress_key(q, mu, gen));
   }
 
   // The static response of every saved state of a compression (SPEC §7).
-  std::string linear(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
-    const std::string c = compress(mu, sample, t_relax);
-    const auto sets = relax_sets(t_relax);
+  std::string linear(double mu, std::size_t sample, const Variant& v = {}) {
+    const std::string c = compress(mu, sample, v);
+    const auto sets = v.sets();
     const Params& q = with(sets);
     Job j{"linear", "", {"--in", c}, sets, {c},
-          "linear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : ""),
-          0.0, ""};
+          "linear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label(), 0.0,
+          ""};
     j.solve_seconds = linear_seconds(q);
     return add(j, pipeline::linear_key(q, c));
   }
 
-  std::string find_phic(double mu, std::size_t sample, std::optional<double> t_relax = {}) {
-    const std::string c = compress(mu, sample, t_relax);
-    const auto sets = relax_sets(t_relax);
+  std::string find_phic(double mu, std::size_t sample, const Variant& v = {}) {
+    const std::string c = compress(mu, sample, v);
+    const auto sets = v.sets();
     const Params& q = with(sets);
-    const std::string label = "find_phic mu=" + fmt_g(mu) + " seed=" +
-                              std::to_string(seeds_[sample]) +
-                              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : "");
+    const std::string label =
+        "find_phic mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label();
     if (pipeline::static_phi_c(q)) {  // from the linear artifact: no shear to run
-      const std::string l = linear(mu, sample, t_relax);
+      const std::string l = linear(mu, sample, v);
       Job j{"find_phic", "", {"--in", c, "--linear", l}, sets, {c, l}, label, 0.0, ""};
       return add(j, pipeline::find_phic_key(q, c, l));
     }
@@ -338,7 +352,40 @@ Plan Builder::build() {
   }
   for (double t : p_.reals("report.t_relax_min"))
     for (double mu : mus("figures.fig5.mu"))
-      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, t));
+      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, Variant{t, {}}));
+  // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
+  // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.
+  if (!p_.integers("finite_size.N").empty()) {
+    if (!pipeline::static_phi_c(p_) || !static_g_lin)
+      throw ParamError(where("finite_size.N") +
+                       ": the finite-size chains use the static method; set find_phic.method "
+                       "and fit.g_lin_method to static");
+    Product& f = product("finite_size");
+    f.manifest.add("g0.N" + std::to_string(plan_.disks), "fit_g0_dz", g0_fit);
+    for (std::int64_t n : p_.integers("finite_size.N")) {
+      if (n % 2 != 0 || n == static_cast<std::int64_t>(plan_.disks))
+        throw ParamError(where("finite_size.N") + ": N = " + std::to_string(n) +
+                         " must be even and not the preset's generate.N");
+      const Variant v{{}, n};
+      std::vector<std::string> phic, lin;
+      for (double mu : mus("finite_size.mu")) {
+        if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end())
+          throw ParamError(where("finite_size.mu") + ": mu = " + fmt_g(mu) +
+                           " is not in figures.fig5.mu, so the preset's own N has no G0 there");
+        for (std::size_t s = 0; s < all; ++s) {
+          phic.push_back(find_phic(mu, s, v));
+          lin.push_back(linear(mu, s, v));
+        }
+      }
+      const auto sets = v.sets();
+      Job j{"fit_g0_dz", "", {}, sets, {}, "fit_g0_dz" + v.label(), 0.0, ""};
+      for (const auto& k : phic) j.args.insert(j.args.end(), {"--phic", k});
+      for (const auto& k : lin) j.args.insert(j.args.end(), {"--linear", k});
+      const auto key = pipeline::fit_g0_dz_key(with(sets), {}, phic, lin);
+      j.inputs = key.inputs;
+      f.manifest.add("g0.N" + std::to_string(n), "fit_g0_dz", add(j, key));
+    }
+  }
   // The static response of every compression the figures use: the report sets G_static beside
   // the dynamic G of each sheared state (SPEC §7).
   const auto compressions = compressed_;

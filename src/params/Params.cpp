@@ -144,6 +144,7 @@ Params Params::parse(const std::string& text, const std::string& source,
           std::int64_t i;
           if (!number(item, integral, r, i)) return bad("is not " + std::string(kind_name(rule.kind))), false;
           if (!rule.range.contains(r)) return bad("has " + shown(item) + " out of range: allowed " + range), false;
+          if (integral && rule.even && i % 2 != 0) return bad("has " + shown(item) + ", which is not even"), false;
           v.reals.push_back(r);
           if (integral) v.integers.push_back(i);
         }

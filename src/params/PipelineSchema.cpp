@@ -122,6 +122,13 @@ const Schema& pipeline_schema() {
       {"figures.S4.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
        "Fig S4: packing fractions"},
       {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
+      // The finite-size table of the report (issue 14): the same protocol at other N.
+      {"finite_size.N", Kind::kIntegerList, closed(4, 1e7), {}, "[]",
+       "other numbers of disks (even) whose phi_c, Z0, G0 and a the report sets beside the "
+       "preset's, by the static method ([]: none)",
+       true, true},
+      {"finite_size.mu", Kind::kRealList, above(0), {}, "[0.01, 0.1, 1.0]",
+       "friction values of the finite-size chains (each in compress.mu and figures.fig5.mu)"},
       // The report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
       {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
        "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
