@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "pipeline/FitInputs.h"
@@ -75,6 +76,33 @@ report::Shear shear_row(const store::Artifact& a, bool with_loop) {
   return s;
 }
 
+// The per_mu table of a fit_g0_dz artifact.
+std::vector<report::G0Row> g0_rows(const store::Artifact& a) {
+  const store::Table t = store::get_table(a.content, "per_mu");
+  const auto column = [&](const std::string& name, std::size_t k) {
+    const auto& names = t.names();
+    return std::find(names.begin(), names.end(), name) != names.end() ? t.column(name)[k] : NAN;
+  };
+  std::vector<report::G0Row> rows;
+  for (std::size_t k = 0; k < t.rows(); ++k)
+    rows.push_back({t.column("mu")[k], t.column("states")[k], t.column("samples")[k],
+                    t.column("phi_c")[k], t.column("Z0")[k], column("Z0_error", k),
+                    t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
+                    t.column("a_error")[k], t.column("dof")[k], t.column("converged")[k] == 1.0});
+  return rows;
+}
+
+// The N of a finite-size group, finite_size.N<n>.phic or finite_size.N<n>.g0; none otherwise.
+std::optional<std::int64_t> finite_size_n(const std::string& group) {
+  const std::string prefix = "finite_size.N";
+  if (group.rfind(prefix, 0) != 0) return std::nullopt;
+  const auto dot = group.find('.', prefix.size());
+  const std::string n = group.substr(prefix.size(), dot - prefix.size());
+  if (dot == std::string::npos || n.empty() || n.find_first_not_of("0123456789") != std::string::npos)
+    throw pipeline::InputError("group " + group + " is not finite_size.N<number>.phic or .g0");
+  return std::stoll(n);
+}
+
 std::string date_range(std::set<std::string> dates) {
   if (dates.empty()) return "unknown";
   return *dates.begin() == *dates.rbegin() ? *dates.begin() : *dates.begin() + " to " + *dates.rbegin();
@@ -93,7 +121,7 @@ int main(int argc, char** argv) {
       "report: the paper's claims (SPEC §6) and numbers beside ours, with verdicts (reproduced, "
       "deviates, not resolved at this size; rules in docs/report.md). Reads a report manifest "
       "(groups fig1.shear, fig2.shear, fig3.shear, fig3.phic, fig4.scaling, fig5.g0, S1.shear, "
-      "S5.phic, trelax.phic; params fig1.phi, fig3.mu, S1.mu, S1.gamma0), verifies every input "
+      "S5.phic, trelax.phic, finite_size.N<n>.phic and .g0; params fig1.phi, fig3.mu, S1.mu, S1.gamma0), verifies every input "
       "artifact, writes the Markdown to --out atomically and records a `rendered` event. Exit 0 "
       "ok, 1 runtime failure, 2 bad manifest, missing artifact or a group holding the wrong stage.",
       "report"};
@@ -133,11 +161,22 @@ int main(int argc, char** argv) {
       if (a.provenance.stage != in.stage)
         throw pipeline::InputError("manifest " + manifest_file + ": " + in.key + " in group " + in.group +
                                    " is a " + a.provenance.stage + " artifact, not " + in.stage);
-      if (!kKnownGroups.count(in.group)) unused_groups.insert(in.group);
+      if (!kKnownGroups.count(in.group) && !finite_size_n(in.group)) unused_groups.insert(in.group);
       dates.insert(a.provenance.end_time.substr(0, 10));
       commits.insert(a.provenance.git_commit.substr(0, 12) + (a.provenance.git_dirty ? " (dirty)" : ""));
 
       const std::string& g = in.group;
+      if (const auto n = finite_size_n(g)) {  // another N: only the finite-size table reads it
+        if (in.stage == "find_phic") {
+          const pipeline::PhicInput p = pipeline::phic_input(a);
+          d.finite_size.samples.push_back({*n, p.mu, p.phi_c});
+        } else if (in.stage == "fit_g0_dz") {
+          for (const report::G0Row& r : g0_rows(a))
+            d.finite_size.fits.push_back({*n, r.mu, r.z0, r.z0_error, r.g0, r.g0_error, r.a,
+                                          r.a_error, r.converged});
+        }
+        continue;
+      }
       if (in.stage == "shear") {
         report::Shear s = shear_row(a, g == "fig2.shear");
         if (g == "fig1.shear") d.methods.omega = s.omega;
@@ -192,19 +231,9 @@ int main(int argc, char** argv) {
         s.point_g_frictionless = pts.column("G_frictionless");
         d.scaling = s;
       } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
-        const store::Table t = store::get_table(a.content, "per_mu");
         report::G0Dz z;
         z.key = a.provenance.key;
-        const auto column = [&](const std::string& name, std::size_t k) {
-          const auto& names = t.names();
-          return std::find(names.begin(), names.end(), name) != names.end() ? t.column(name)[k] : NAN;
-        };
-        for (std::size_t k = 0; k < t.rows(); ++k)
-          z.per_mu.push_back({t.column("mu")[k], t.column("states")[k], t.column("samples")[k],
-                              t.column("phi_c")[k], t.column("Z0")[k], column("Z0_error", k),
-                              t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
-                              t.column("a_error")[k], t.column("dof")[k],
-                              t.column("converged")[k] == 1.0});
+        z.per_mu = g0_rows(a);
         const YAML::Node fit = YAML::Load(a.provenance.parameters)["fit"];
         d.methods.g_lin = fit && fit["g_lin_method"] ? fit["g_lin_method"].as<std::string>()
                                                       : "extrapolated";
@@ -227,7 +256,9 @@ int main(int argc, char** argv) {
     if (!n_particles.empty()) d.methods.n = std::stod(*n_particles.begin());
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
     const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d),
-                                            report::static_comparison(d.shears, d.statics));
+                                            report::static_comparison(d.shears, d.statics),
+                                            analysis::finite_size_points(d.finite_size.samples,
+                                                                         d.finite_size.fits));
     store::write_file_atomically(out, text);
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

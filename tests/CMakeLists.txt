@@ -58,6 +58,7 @@ add_executable(analysis_tests
   analysis/test_g0_fit.cpp
   analysis/test_line_fit.cpp
   analysis/test_jamming_point.cpp
+  analysis/test_finite_size.cpp
 )
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
@@ -140,9 +141,10 @@ fj_uses_stages(dag_tests)
 add_test(NAME dag_tests COMMAND dag_tests)
 set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)
 
-# The wall-clock bounds of `make cost CORES=n` on plans made by hand.
-add_executable(critical_path_tests dag/test_critical_path.cpp)
+# The wall-clock bounds of `make cost CORES=n` on plans made by hand, and the finite-size chains.
+add_executable(critical_path_tests dag/test_critical_path.cpp dag/test_plan_finite_size.cpp)
 target_link_libraries(critical_path_tests PRIVATE fj_dag GTest::gtest_main)
+target_compile_definitions(critical_path_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(critical_path_tests DISCOVERY_TIMEOUT 60)
 
 # The figure DAG on a real one-node Slurm (issue 13, tests/slurm): the suite starts munged,

@@ -8,6 +8,7 @@ add_library(fj_analysis
   LineFit.cpp
   JumpTest.cpp
   JammingPoint.cpp
+  FiniteSize.cpp
 )
 target_include_directories(fj_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_analysis PUBLIC GSL::gsl)

@@ -360,12 +360,16 @@ Plan Builder::build() {
       throw ParamError(where("finite_size.N") +
                        ": the finite-size chains use the static method; set find_phic.method "
                        "and fit.g_lin_method to static");
-    Product& f = product("finite_size");
-    f.manifest.add("g0.N" + std::to_string(plan_.disks), "fit_g0_dz", g0_fit);
-    for (std::int64_t n : p_.integers("finite_size.N")) {
-      if (n % 2 != 0 || n == static_cast<std::int64_t>(plan_.disks))
+    for (std::int64_t n : p_.integers("finite_size.N"))
+      if (n == static_cast<std::int64_t>(plan_.disks))
         throw ParamError(where("finite_size.N") + ": N = " + std::to_string(n) +
-                         " must be even and not the preset's generate.N");
+                         " is the preset's generate.N, whose chains the figures have already");
+    Product& f = product("finite_size");
+    const std::string own = "N" + std::to_string(plan_.disks);
+    f.manifest.add(own + ".g0", "fit_g0_dz", g0_fit);
+    for (double mu : mus("finite_size.mu"))
+      for (std::size_t s = 0; s < all; ++s) f.manifest.add(own + ".phic", "find_phic", find_phic(mu, s));
+    for (std::int64_t n : p_.integers("finite_size.N")) {
       const Variant v{{}, n};
       std::vector<std::string> phic, lin;
       for (double mu : mus("finite_size.mu")) {
@@ -383,7 +387,9 @@ Plan Builder::build() {
       for (const auto& k : lin) j.args.insert(j.args.end(), {"--linear", k});
       const auto key = pipeline::fit_g0_dz_key(with(sets), {}, phic, lin);
       j.inputs = key.inputs;
-      f.manifest.add("g0.N" + std::to_string(n), "fit_g0_dz", add(j, key));
+      const std::string size = "N" + std::to_string(n);
+      f.manifest.add(size + ".g0", "fit_g0_dz", add(j, key));
+      for (const auto& k : phic) f.manifest.add(size + ".phic", "find_phic", k);
     }
   }
   // The static response of every compression the figures use: the report sets G_static beside

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "figures/FiniteSizeTable.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/StageCli.h"
@@ -413,6 +414,7 @@ const std::map<std::string, Maker>& makers() {
          return per_mu_summary(in, "Z0", [](const PhicInput& p) { return p.z0; });
        }},
       {"S8", s8},
+      {"finite_size", finite_size_tables},
   };
   return m;
 }
@@ -422,7 +424,7 @@ const std::map<std::string, Maker>& makers() {
 const std::vector<std::string>& known_products() {
   static const std::vector<std::string> names = {"fig1", "fig2", "fig3", "fig4", "fig5",
                                                  "S1",   "S2",   "S3",   "S4",   "S5",
-                                                 "S6",   "S7",   "S8"};
+                                                 "S6",   "S7",   "S8",   "finite_size"};
   return names;
 }
 
@@ -431,7 +433,7 @@ std::vector<DataTable> figure_tables(const FigureInputs& in) {
   const auto it = makers().find(product);
   if (it == makers().end())
     throw pipeline::InputError(in.manifest_name() + ": unknown product '" + product +
-                               "' (render knows fig1..fig5, S1..S8)");
+                               "' (render knows fig1..fig5, S1..S8, finite_size)");
   return it->second(in);
 }
 

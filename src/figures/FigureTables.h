@@ -11,7 +11,7 @@
 
 namespace fj::figures {
 
-// The products render knows: fig1..fig5, S1..S8.
+// The products render knows: fig1..fig5, S1..S8, finite_size.
 const std::vector<std::string>& known_products();
 
 // The tables of inputs.manifest().product; InputError (exit 2) for an unknown product, a

@@ -17,6 +17,7 @@ add_library(fj_report
   ProtocolTable.cpp
   Markdown.cpp
   StaticComparison.cpp
+  FiniteSizeSection.cpp
 )
 target_include_directories(fj_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_report PUBLIC fj_analysis)

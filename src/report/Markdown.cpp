@@ -1,9 +1,10 @@
 #include "report/Markdown.h"
 
-#include "report/Thresholds.h"
-
 #include <cmath>
 #include <sstream>
+
+#include "report/FiniteSizeSection.h"
+#include "report/Thresholds.h"
 
 namespace fj::report {
 
@@ -83,7 +84,8 @@ void static_section(std::ostringstream& s, const std::vector<StaticComparison>& 
 
 std::string render(const Header& h, const std::vector<ClaimRow>& claims,
                    const std::vector<ProtocolRow>& protocol,
-                   const std::vector<StaticComparison>& statics) {
+                   const std::vector<StaticComparison>& statics,
+                   const std::vector<analysis::SizePoint>& finite_size) {
   std::ostringstream s;
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
@@ -112,6 +114,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   }
 
   static_section(s, statics);
+  if (!finite_size.empty()) s << finite_size_section(finite_size);
 
   s << "\n## The thresholds of the rules (src/report/Thresholds.h)\n\n" << thresholds_markdown();
 

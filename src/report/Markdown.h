@@ -1,11 +1,12 @@
 #pragma once
 // The report as Markdown: a table writer (cells escaped, so a '|' in a value cannot break a row)
 // and the whole page: header, the claims table, the protocol table, the static limit beside the
-// dynamic G, and how each row was made.
+// dynamic G, the finite-size table, and how each row was made.
 
 #include <string>
 #include <vector>
 
+#include "analysis/FiniteSize.h"
 #include "report/Claims.h"
 #include "report/StaticComparison.h"
 
@@ -24,6 +25,7 @@ std::string short_key(const std::string& key);
 
 std::string render(const Header& header, const std::vector<ClaimRow>& claims,
                    const std::vector<ProtocolRow>& protocol,
-                   const std::vector<StaticComparison>& statics = {});
+                   const std::vector<StaticComparison>& statics = {},
+                   const std::vector<analysis::SizePoint>& finite_size = {});
 
 }  // namespace fj::report

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/FiniteSize.h"
+
 namespace fj::report {
 
 // One shear artifact: results/moduli, its sample (compress key), omega, G per cycle, and the
@@ -72,6 +74,13 @@ struct Methods {
   double t_relax_min = NAN;        // relax.t_relax_min of the figures' compressions
 };
 
+// The finite-size table (issue 14): each N's samples' phi_c and its fit_g0_dz per_mu rows
+// (groups finite_size.N<n>.phic and finite_size.N<n>.g0; the preset's own N among them).
+struct FiniteSize {
+  std::vector<analysis::SizeSample> samples;
+  std::vector<analysis::SizeFit> fits;
+};
+
 // Everything the report reads, by figure group; an absent group is empty (or nullopt).
 struct ReportData {
   std::vector<Shear> fig1, fig2, fig3, s1;
@@ -82,6 +91,7 @@ struct ReportData {
   std::optional<G0Dz> g0;
   std::optional<double> fig1_phi, fig3_mu, s1_mu, s1_gamma0;
   Methods methods;
+  FiniteSize finite_size;
 };
 
 }  // namespace fj::report

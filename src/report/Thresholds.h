@@ -44,6 +44,9 @@ inline constexpr Threshold kThresholds[] = {
      "G0 = s (Z0 - 3): the intercept c of the weighted G0 = c + s (Z0 - 3) must lie within "
      "0 ± this fraction of the largest G0"},
     {"omega_linear", 1e-2, "claim 6: G independent of omega for omega tau below this"},
+    {"finite_size_sigma", 2.0,
+     "finite-size table: a quantity still moves with N when its change between the two "
+     "largest N exceeds this many of the change's sigma (the two errors in quadrature)"},
 };
 
 // The table as Markdown rows "| name | value | rule |".

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/FiniteSizeSection.h"
 #include "report/Markdown.h"
 
 namespace fj::report {
@@ -24,6 +25,43 @@ TEST(Markdown, PageHasHeaderTablesAndKeys) {
   EXPECT_NE(page.find("`ffffffffffff`"), std::string::npos);
   EXPECT_EQ(page.find(std::string(13, 'f')), std::string::npos);
   EXPECT_NE(page.find("Not run in this preset"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fj::report
+
+// The finite-size section: a row per (quantity, mu at every N), the change between the two
+// largest N judged against finite_size_sigma, and a mu that one N lacks left out.
+namespace fj::report {
+namespace {
+
+analysis::SizePoint size_point(std::int64_t n, double mu, double phi_c, double phi_c_error, double g0) {
+  analysis::SizePoint p;
+  p.n = n, p.mu = mu, p.samples = 2, p.phi_c = phi_c, p.phi_c_error = phi_c_error;
+  p.z0 = 3.5, p.z0_error = 0.1, p.g0 = g0, p.g0_error = 0.001, p.a = 0.5, p.a_error = 0.05;
+  p.converged = true;
+  return p;
+}
+
+TEST(FiniteSizeSection, JudgesTheChangeBetweenTheTwoLargestN) {
+  const std::string s = finite_size_section({
+      size_point(500, 0.01, 0.830, 0.001, 0.050), size_point(1000, 0.01, 0.835, 0.001, 0.051),
+      size_point(4000, 0.01, 0.840, 0.001, 0.0515),  // phi_c: 0.005 / 0.0014 = 3.5 sigma
+      size_point(500, 0.5, 0.800, 0.001, 0.01),       // not at every N: left out
+  });
+  EXPECT_NE(s.find("| N = 500 | N = 1000 | N = 4000 |"), std::string::npos) << s;
+  EXPECT_NE(s.find("| phi_c | 0.01 |"), std::string::npos) << s;
+  EXPECT_EQ(s.find("| phi_c | 0.5 |"), std::string::npos) << s;
+  EXPECT_NE(s.find("(3.536σ): still moves with N"), std::string::npos) << s;
+  // G0: 0.0005 against 0.0014: within errors; Z0 and a did not change at all.
+  EXPECT_NE(s.find("(0.3536σ): within errors"), std::string::npos) << s;
+  EXPECT_NE(s.find("| a | 0.01 |"), std::string::npos) << s;
+}
+
+TEST(FiniteSizeSection, SaysSoWhenNotRun) {
+  EXPECT_NE(finite_size_section({}).find("Not run in this preset"), std::string::npos);
+  EXPECT_NE(finite_size_section({size_point(4000, 0.01, 0.84, 0.001, 0.05)}).find("Not run"),
+            std::string::npos);
 }
 
 }  // namespace

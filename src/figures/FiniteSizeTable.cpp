@@ -1,0 +1,84 @@
+#include "figures/FiniteSizeTable.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "analysis/FiniteSize.h"
+#include "pipeline/FitInputs.h"
+#include "pipeline/StageCli.h"
+#include "store/Table.h"
+
+namespace fj::figures {
+
+namespace {
+
+// "N4000.g0" -> 4000; InputError for a group that does not name N.
+std::int64_t n_of_group(const FigureInputs& in, const std::string& group) {
+  const auto dot = group.find('.');
+  const std::string n = group.substr(1, dot - 1);
+  if (group[0] != 'N' || dot == std::string::npos || n.empty() ||
+      n.find_first_not_of("0123456789") != std::string::npos)
+    throw pipeline::InputError(in.manifest_name() + ": group '" + group +
+                               "' is not N<number>.g0 or N<number>.phic");
+  return std::stoll(n);
+}
+
+std::string mu_series(double mu) {
+  char b[32];
+  std::snprintf(b, sizeof b, "μ = %g", mu);
+  return b;
+}
+
+}  // namespace
+
+std::vector<DataTable> finite_size_tables(const FigureInputs& in) {
+  std::set<std::string> groups;
+  for (const auto& i : in.manifest().inputs) groups.insert(i.group);
+  std::vector<analysis::SizeSample> samples;
+  std::vector<analysis::SizeFit> fits;
+  for (const std::string& g : groups) {
+    const std::int64_t n = n_of_group(in, g);
+    const std::string kind = g.substr(g.find('.') + 1);
+    if (kind == "phic") {
+      for (const store::Artifact* a : in.group(g, "find_phic")) {
+        const pipeline::PhicInput p = pipeline::phic_input(*a);
+        samples.push_back({n, p.mu, p.phi_c});
+      }
+    } else if (kind == "g0") {
+      for (const store::Artifact* a : in.group(g, "fit_g0_dz")) {
+        const store::Table t = store::get_table(a->content, "per_mu");
+        for (std::size_t k = 0; k < t.rows(); ++k)
+          fits.push_back({n, t.column("mu")[k], t.column("Z0")[k], t.column("Z0_error")[k],
+                          t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
+                          t.column("a_error")[k], t.column("converged")[k] == 1.0});
+      }
+    } else {
+      throw pipeline::InputError(in.manifest_name() + ": group '" + g +
+                                 "' is not N<number>.g0 or N<number>.phic");
+    }
+  }
+  // Only the mu that every N has phi_c samples for (the finite-size chains' finite_size.mu):
+  // the preset's own fit has more.
+  std::map<double, std::set<std::int64_t>> sizes_of_mu;
+  std::set<std::int64_t> sizes;
+  for (const auto& s : samples) sizes_of_mu[s.mu].insert(s.n), sizes.insert(s.n);
+  DataTable t("finite_size",
+              {"N", "inv_sqrt_N", "mu", "samples", "phi_c", "phi_c_error", "Z0", "Z0_error", "G0",
+               "G0_error", "a", "a_error", "converged"},
+              true);
+  const auto points = analysis::finite_size_points(samples, fits);
+  for (const auto& [mu, ns] : sizes_of_mu) {
+    if (ns != sizes) continue;
+    t.add_series(mu_series(mu));
+    for (const auto& p : points)
+      if (p.mu == mu)
+        t.add_row({static_cast<double>(p.n), 1.0 / std::sqrt(static_cast<double>(p.n)), p.mu,
+                   static_cast<double>(p.samples), p.phi_c, p.phi_c_error, p.z0, p.z0_error, p.g0,
+                   p.g0_error, p.a, p.a_error, p.converged ? 1.0 : 0.0});
+  }
+  return {t};
+}
+
+}  // namespace fj::figures

@@ -1,0 +1,90 @@
+#include "report/FiniteSizeSection.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "report/Markdown.h"
+#include "report/Thresholds.h"
+#include "report/Verdict.h"
+
+namespace fj::report {
+
+namespace {
+
+struct Quantity {
+  std::string name, paper;
+  std::function<double(const analysis::SizePoint&)> value, error;
+};
+
+// "0.0013 (2.1σ): moves" / "(0.4σ): within errors" between the two largest N.
+std::string shift(const analysis::SizePoint& small, const analysis::SizePoint& large,
+                  const Quantity& q) {
+  const double d = q.value(large) - q.value(small);
+  const double s = std::hypot(q.error(large), q.error(small));
+  if (!std::isfinite(d)) return "-";
+  if (!(s > 0.0) || !std::isfinite(s)) return fmt(d) + " (no error)";
+  const double k = std::fabs(d) / s;
+  return fmt(d) + " (" + fmt(k) + "σ): " +
+         (k > threshold("finite_size_sigma") ? "still moves with N" : "within errors");
+}
+
+}  // namespace
+
+std::string finite_size_section(const std::vector<analysis::SizePoint>& points) {
+  std::ostringstream s;
+  s << "\n## How the answers move with N\n\n";
+  std::set<std::int64_t> sizes;
+  std::map<double, std::map<std::int64_t, analysis::SizePoint>> by_mu;
+  for (const auto& p : points) sizes.insert(p.n), by_mu[p.mu][p.n] = p;
+  std::vector<double> mus;  // the mu that every N has, with samples
+  for (const auto& [mu, at] : by_mu) {
+    bool all = at.size() == sizes.size();
+    for (const auto& [n, p] : at) all = all && p.samples > 0;
+    if (all) mus.push_back(mu);
+  }
+  if (sizes.size() < 2 || mus.empty()) {
+    s << "Not run in this preset (finite_size.N is empty).\n";
+    return s.str();
+  }
+  const std::vector<Quantity> quantities = {
+      {"phi_c", "≃ 0.84 (μ = 0.01; falls with μ, Fig S5)",
+       [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; }},
+      {"Z0", "falls with μ, > Z_iso = 3 (Fig S7)", [](const auto& p) { return p.z0; },
+       [](const auto& p) { return p.z0_error; }},
+      {"G0", "> 0, falls with μ (Fig 5)", [](const auto& p) { return p.converged ? p.g0 : NAN; },
+       [](const auto& p) { return p.g0_error; }},
+      {"a", "0.52 ± 0.01 (text), ± 0.1 (supplement)",
+       [](const auto& p) { return p.converged ? p.a : NAN; },
+       [](const auto& p) { return p.a_error; }},
+  };
+  std::vector<std::string> header = {"quantity", "μ"};
+  for (std::int64_t n : sizes) header.push_back("N = " + std::to_string(n));
+  header.push_back("paper (N = 4000)");
+  header.push_back("largest two N: change");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& q : quantities)
+    for (double mu : mus) {
+      const auto& at = by_mu[mu];
+      std::vector<std::string> row = {q.name, fmt(mu)};
+      for (std::int64_t n : sizes) {
+        const auto& p = at.at(n);
+        row.push_back(std::isfinite(q.value(p)) ? fmt_pm(q.value(p), q.error(p)) : "not converged");
+      }
+      row.push_back(q.paper);
+      row.push_back(shift(at.at(*std::next(sizes.rbegin())), at.at(*sizes.rbegin()), q));
+      rows.push_back(row);
+    }
+  s << table(header, rows);
+  s << "\nSame protocol at every N (the preset's compress and relax keys; find_phic and G_lin by "
+       "the static method, SPEC §7); samples = generate.seeds at each N. phi_c: mean ± standard "
+       "error over the samples; Z0: the fit_g0_dz's mean ± standard error over samples; G0 and a: "
+       "the fit G_lin = G0 + A (phi - phi_c)^a at that N, errors including phi_c's. The last "
+       "column: the change from the second largest to the largest N, in units of its sigma; a "
+       "row that is *within errors* there is not limited by the system size at that precision.\n";
+  return s.str();
+}
+
+}  // namespace fj::report
