@@ -8,12 +8,12 @@
 #include <set>
 
 #include "dem/Observables.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/GenerateArtifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
 #include "protocol/Progress.h"
-#include "store/StateIO.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "generate")
       throw pipeline::InputError("--in must be a generate artifact, not " + in.provenance.stage);
-    const dem::SystemState start = store::get_state(in.content);
+    const dem::SystemState start = pipeline::generated_state(in);
     const std::vector<double> grid = pipeline::save_grid(start.packing_fraction(), p);
 
     const pipeline::RunKey key = pipeline::compress_key(p, mu, in.provenance.key);
@@ -52,25 +52,25 @@ int main(int argc, char** argv) {
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       store::Content out;
-      store::Table index({"phi", "z", "z_raw", "pressure"});
+      std::vector<pipeline::CompressRow> index;
       const double phi0 = start.packing_fraction(), phi_end = grid.back();
       protocol::Progress progress("compress", phi_end - phi0);
-      int saved = 0;
+      std::size_t saved = 0;
       protocol::compress(
           start, spec,
           [&](double phi, const dem::SystemState& s) {
             const dem::Coordination z = dem::coordination(s, mu > 0.0);
             dem::Simulation probe(s, spec.law, dem::ShearProtocol{}, spec.integrator);
             const double pressure = dem::stress(probe.measure(), s.box.L).pressure();
-            index.add_row({phi, z.without_rattlers, z.raw, pressure});
-            store::put_state(out, s, "states/" + std::to_string(saved++) + "/");
+            index.push_back({phi, z.without_rattlers, z.raw, pressure});
+            pipeline::put_compress_state(out, saved++, s);
           },
           [&](double phi) {
             char detail[64];
             std::snprintf(detail, sizeof detail, "phi = %.5f", phi);
             progress.update(phi - phi0, detail);
           });
-      store::put_table(out, "states/index", index);
+      pipeline::put_compress_index(out, index);
       return out;
     });
   });

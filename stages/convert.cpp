@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "interchange/LammpsData.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "store/Sha256.h"
 #include "store/StateIO.h"
@@ -23,8 +25,10 @@ int main(int argc, char** argv) {
   auto* to = app.add_subcommand("to-lammps", "state artifact -> LAMMPS data file");
   to->add_option("--in", input, "state artifact: file or key")->required();
   to->add_option("--state", prefix,
-                 "prefix of the state inside the artifact, e.g. states/3/ for a compress "
-                 "artifact, final/ for a shear artifact (default: the artifact's only state)");
+                 "prefix of the state inside the artifact, e.g. " +
+                     pipeline::compress_state_prefix(3) + " for a compress artifact, " +
+                     pipeline::shear_final_prefix() +
+                     " for a shear artifact (default: the artifact's only state)");
   to->add_option("--out", output, "LAMMPS data file to write")->required();
   to->add_option("--root", root, "results folder, to find an artifact by key")->capture_default_str();
   auto* from = app.add_subcommand("from-lammps", "LAMMPS data file -> state artifact in the store");
@@ -39,8 +43,10 @@ int main(int argc, char** argv) {
         s = store::get_state(in.content, prefix);
       } catch (const std::exception& e) {
         throw pipeline::InputError("no state under '" + prefix + "' in " + in.file.string() +
-                                   " (a compress artifact holds states/<k>/, listed in its "
-                                   "table states/index; a shear artifact final/): " + e.what());
+                                   " (a compress artifact holds " +
+                                   pipeline::compress_state_prefix(0) + ", " +
+                                   pipeline::compress_state_prefix(1) + ", ...; a shear "
+                                   "artifact " + pipeline::shear_final_prefix() + "): " + e.what());
       }
       const std::string tmp = output + ".tmp";
       {

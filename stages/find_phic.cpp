@@ -19,14 +19,13 @@
 #include "analysis/Format.h"
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
+#include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/ShearRun.h"
-#include "store/FitResult.h"
-#include "store/StateIO.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -34,19 +33,17 @@ namespace {
 
 using fj::analysis::fmt_g;
 
-double phase_code(analysis::ScanPhase phase) {
+pipeline::PhicPhase phase_of(analysis::ScanPhase phase) {
   switch (phase) {
     case analysis::ScanPhase::kCoarse:
-      return 0.0;
+      return pipeline::PhicPhase::kCoarse;
     case analysis::ScanPhase::kFine:
-      return 1.0;
+      return pipeline::PhicPhase::kFine;
     case analysis::ScanPhase::kConfirm:
-      return 2.0;
+      return pipeline::PhicPhase::kConfirm;
   }
-  return NAN;
+  throw std::logic_error("find_phic: unknown scan phase");
 }
-
-constexpr double kStaticPhase = 3.0;  // every saved state, G from the linear artifact
 
 }  // namespace
 
@@ -75,9 +72,9 @@ int main(int argc, char** argv) {
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
                                  " (" + in.file.string() + ")");
-    const store::Table index = store::get_table(in.content, "states/index");
-    const std::vector<double>& grid = index.column("phi");
-    const double mu = YAML::Load(in.provenance.parameters)["compress"]["mu"].as<double>();
+    const pipeline::CompressInput compress = pipeline::compress_input(in);
+    const std::vector<double> grid = compress.phis();
+    const double mu = compress.mu;
     const bool by_static = pipeline::static_phi_c(p);
     const double gamma0 = by_static ? 0.0 : p.real("find_phic.gamma0");
     const double g_th = p.real("find_phic.G_th");
@@ -105,8 +102,7 @@ int main(int argc, char** argv) {
       const auto g_dynamic = [&](double phi) {
         const auto it = std::lower_bound(grid.begin(), grid.end(), phi);
         const std::size_t k = static_cast<std::size_t>(it - grid.begin());
-        const dem::SystemState state =
-            store::get_state(in.content, "states/" + std::to_string(k) + "/");
+        const dem::SystemState state = pipeline::compress_state(in, k);
         const protocol::ShearRecord r =
             protocol::shear(state, spec, [&](std::uint64_t step, std::uint64_t total) {
               if (step % 1000000 == 0 && step > 0)  // the paper's shears are ~2.5e6 steps
@@ -137,46 +133,41 @@ int main(int argc, char** argv) {
       }
       std::fprintf(stderr, "[find_phic] %s\n", jp.message.c_str());
 
-      store::Content out;
+      pipeline::PhicResult result;
+      const pipeline::CompressRow& at = compress.index[jp.index];
+      result.phi_c = jp.phi_c;
       // phi_c is known only to the save grid's step there: its error is step / sqrt 12 (a
-      // uniform distribution over the step below it). The other values are exact (error 0;
-      // flags and counts: NaN).
-      const std::size_t k = jp.index;
-      const double step = k > 0 ? grid[k] - grid[k - 1] : (grid.size() > 1 ? grid[1] - grid[0] : NAN);
-      store::FitResult scalars;
-      scalars.add("phi_c", jp.phi_c, step / std::sqrt(12.0));
-      scalars.add("Z0", index.column("z")[jp.index], 0.0);
-      scalars.add("Z0_raw", index.column("z_raw")[jp.index], 0.0);
-      scalars.add("pressure", index.column("pressure")[jp.index], 0.0);
-      scalars.add("mu", mu, 0.0);
-      scalars.add("gamma0", gamma0, 0.0);
-      scalars.add("G_th", g_th, 0.0);
-      scalars.add("index", static_cast<double>(jp.index), NAN);
-      scalars.add("found", jp.found ? 1.0 : 0.0, NAN);
-      scalars.add("at_grid_start", jp.at_grid_start ? 1.0 : 0.0, NAN);
-      scalars.add("step_confirmed", jp.step_confirmed ? 1.0 : 0.0, NAN);
-      scalars.add("grid_size", static_cast<double>(grid.size()), NAN);
-      scalars.add("shears", by_static ? 0.0 : static_cast<double>(jp.trials.size()), NAN);
-      if (by_static) scalars.add("static", 1.0, NAN);
-      store::put_fit(out, "fit/scalars", scalars);
-      out.set_attribute("fit/scalars", "message", jp.message);
-
-      // In the order tried; phase 0 coarse, 1 fine, 2 confirm; static: every state, phase 3.
-      store::Table trials({"index", "phi", "G", "G_loss", "phase", "z", "z_raw"});
+      // uniform distribution over the step below it).
+      const std::size_t j = jp.index;
+      const double step = j > 0 ? grid[j] - grid[j - 1] : (grid.size() > 1 ? grid[1] - grid[0] : NAN);
+      result.phi_c_error = step / std::sqrt(12.0);
+      result.z0 = at.z;
+      result.z0_raw = at.z_raw;
+      result.pressure = at.pressure;
+      result.mu = mu;
+      result.gamma0 = gamma0;
+      result.g_th = g_th;
+      result.index = jp.index;
+      result.found = jp.found;
+      result.at_grid_start = jp.at_grid_start;
+      result.step_confirmed = jp.step_confirmed;
+      result.grid_size = grid.size();
+      result.shears = by_static ? 0 : jp.trials.size();
+      result.by_static = by_static;
+      result.message = jp.message;
+      // In the order tried; static: every state.
       if (by_static) {
         for (std::size_t k = 0; k < grid.size(); ++k)
-          trials.add_row({static_cast<double>(k), grid[k], statics->states[k].g, NAN,
-                          kStaticPhase, index.column("z")[k], index.column("z_raw")[k]});
+          result.trials.push_back({k, grid[k], statics->states[k].g, NAN,
+                                   pipeline::PhicPhase::kStatic, compress.index[k].z,
+                                   compress.index[k].z_raw});
       } else {
         for (const auto& t : jp.trials)
-          trials.add_row({static_cast<double>(t.index), t.phi, t.g, g_loss.at(t.phi),
-                          phase_code(t.phase), index.column("z")[t.index],
-                          index.column("z_raw")[t.index]});
+          result.trials.push_back({t.index, t.phi, t.g, g_loss.at(t.phi), phase_of(t.phase),
+                                   compress.index[t.index].z, compress.index[t.index].z_raw});
       }
-      store::put_table(out, "trials", trials);
-      out.set_attribute("trials", "phase_codes",
-                        by_static ? std::vector<std::string>{"3 static: every saved state"}
-                                  : std::vector<std::string>{"0 coarse", "1 fine", "2 confirm"});
+      store::Content out;
+      pipeline::put_phic(out, result);
       return out;
     });
   });

@@ -15,10 +15,9 @@
 #include "analysis/G0Fit.h"
 #include "analysis/LineFit.h"
 #include "pipeline/FitInputs.h"
+#include "pipeline/G0Artifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -158,9 +157,7 @@ int main(int argc, char** argv) {
     return pipeline::finish_stage(run, options, [&] {
       // Errors of G0, A, a include phi_c's (its part also alone, *_phi_c); Z0_error is the
       // standard error over samples.
-      store::Table per_mu({"mu", "states", "samples", "phi_c", "Z0", "Z0_raw", "Z_iso", "dZ", "G0",
-                           "G0_error", "A", "A_error", "a", "a_error", "chi2", "dof", "converged",
-                           "in_line", "Z0_error", "G0_error_phi_c", "a_error_phi_c", "weighted"});
+      std::vector<pipeline::G0MuRow> per_mu;
       std::vector<double> dz, g0, g0_error;
       for (const auto& [mu, g] : groups) {
         const double n = static_cast<double>(g.samples);
@@ -195,15 +192,15 @@ int main(int argc, char** argv) {
           g0.push_back(fit.g0);
           g0_error.push_back(fit.g0_error);
         }
-        per_mu.add_row({mu, static_cast<double>(g.sweeps.size()), n, g.phi_c_sum / n, z0,
-                        g.z0_raw_sum / n, z_iso, z0 - z_iso, fitted ? fit.g0 : NAN,
-                        fitted ? fit.g0_error : NAN, fitted ? fit.amplitude : NAN,
-                        fitted ? fit.amplitude_error : NAN, fitted ? fit.exponent : NAN,
-                        fitted ? fit.exponent_error : NAN, fitted ? fit.chi2 : NAN,
-                        fitted ? static_cast<double>(fit.dof) : NAN,
-                        fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0, z0_error,
-                        fitted ? with.g0_phi_c : NAN, fitted ? with.a_phi_c : NAN,
-                        fitted ? (with.weighted ? 1.0 : 0.0) : NAN});
+        per_mu.push_back({mu, static_cast<double>(g.sweeps.size()), n, g.phi_c_sum / n, z0,
+                          g.z0_raw_sum / n, z_iso, z0 - z_iso, fitted ? fit.g0 : NAN,
+                          fitted ? fit.g0_error : NAN, fitted ? fit.amplitude : NAN,
+                          fitted ? fit.amplitude_error : NAN, fitted ? fit.exponent : NAN,
+                          fitted ? fit.exponent_error : NAN, fitted ? fit.chi2 : NAN,
+                          fitted ? static_cast<double>(fit.dof) : NAN,
+                          fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0, z0_error,
+                          fitted ? with.g0_phi_c : NAN, fitted ? with.a_phi_c : NAN,
+                          fitted ? (with.weighted ? 1.0 : 0.0) : NAN});
       }
       // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so
       // that figures and the report can say "not resolved" (the per_mu table says why).
@@ -228,19 +225,7 @@ int main(int argc, char** argv) {
       }
 
       store::Content out;
-      store::put_table(out, "per_mu", per_mu);
-      store::FitResult r;
-      r.add("slope", line.slope, line.slope_error);
-      r.add("r_squared", line.r_squared, NAN);
-      r.add("r_squared_centered", line.r_squared_centered, NAN);
-      r.add("rss", line.chi2, NAN);
-      r.add("n", static_cast<double>(line.n), NAN);
-      store::put_fit(out, "fit/line", r);
-      out.set_attribute("fit/line", "model", std::string("G0 = slope (Z0 - Z_iso), mu > 0"));
-      store::Table t = pipeline::g_lin_table(inputs, sweeps);
-      t.add_column("used", used);
-      store::put_table(out, "g_lin", t);
-      out.set_attribute("g_lin", "samples", inputs.samples);
+      pipeline::put_g0(out, per_mu, line, inputs, sweeps, used);
       return out;
     });
   });

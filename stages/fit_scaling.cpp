@@ -12,22 +12,16 @@
 #include "analysis/Format.h"
 #include "analysis/ScalingFit.h"
 #include "pipeline/FitInputs.h"
+#include "pipeline/ScalingArtifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 using namespace fj;
 
 namespace {
 
 using fj::analysis::fmt_g;
-
-// Why a point is not in the fit (the `reason` column).
-enum Reason { kUsed = 0, kSecondPlateau = 1, kNoGLin = 2, kNotAbovePhiC = 3, kNonPositiveG = 4 };
-const std::vector<std::string> kReasonNames = {"0 used", "1 second plateau (G at the mu = 0 value)",
-                                               "2 no G_lin (too few amplitudes >= fit.gamma0_min)",
-                                               "3 phi <= phi_c", "4 G <= 0 or G_lin <= 0"};
+using Reason = fj::pipeline::ScalingReason;
 
 }  // namespace
 
@@ -61,7 +55,7 @@ int main(int argc, char** argv) {
     // The candidate points: every mu > 0 shear; its sweep gives phi_c and G_lin.
     struct Row {
       std::size_t shear, sweep;
-      int reason;
+      Reason reason;
       double g_fl;
     };
     std::vector<Row> rows;
@@ -78,14 +72,14 @@ int main(int argc, char** argv) {
       if (!sw.phi_c_own) averaged_mu.insert(sw.mu);
       for (std::size_t k : sw.shears) {
         const pipeline::ShearInput& s = inputs.shears[k];
-        Row row{k, w, kUsed, pipeline::frictionless_g(inputs, s.phi, s.gamma0)};
+        Row row{k, w, Reason::kUsed, pipeline::frictionless_g(inputs, s.phi, s.gamma0)};
         if (!sw.has_g_lin)
-          row.reason = kNoGLin;
+          row.reason = Reason::kNoGLin;
         else if (!(sw.dphi() > 0.0))
-          row.reason = kNotAbovePhiC;
+          row.reason = Reason::kNotAbovePhiC;
         else if (!(s.g > 0.0) || !(sw.g_lin.g_lin > 0.0))
-          row.reason = kNonPositiveG;
-        if (row.reason == kUsed) {
+          row.reason = Reason::kNonPositiveG;
+        if (row.reason == Reason::kUsed) {
           points.push_back({s.mu, sw.dphi(), s.gamma0, s.g, sw.g_lin.g_lin, row.g_fl, 0.0});
           point_row.push_back(rows.size());
         }
@@ -99,14 +93,14 @@ int main(int argc, char** argv) {
                    fmt_g(mu).c_str());
     if (points.size() < 5) {
       std::size_t counts[5] = {};
-      for (const Row& r : rows) ++counts[r.reason];
+      for (const Row& r : rows) ++counts[static_cast<int>(r.reason)];
       throw pipeline::InputError(
           "fit_scaling needs at least 5 points with G_lin, phi > phi_c and G > 0; the mu > 0 "
           "shears give " +
           std::to_string(points.size()) + " (of " + std::to_string(rows.size()) +
-          "; without G_lin " + std::to_string(counts[kNoGLin]) + ", phi <= phi_c " +
-          std::to_string(counts[kNotAbovePhiC]) + ", G <= 0 " +
-          std::to_string(counts[kNonPositiveG]) + ")");
+          "; without G_lin " + std::to_string(counts[static_cast<int>(Reason::kNoGLin)]) + ", phi <= phi_c " +
+          std::to_string(counts[static_cast<int>(Reason::kNotAbovePhiC)]) + ", G <= 0 " +
+          std::to_string(counts[static_cast<int>(Reason::kNonPositiveG)]) + ")");
     }
 
     analysis::ScalingFitOptions fit_options;
@@ -117,7 +111,7 @@ int main(int argc, char** argv) {
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
-      for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = kSecondPlateau;
+      for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = Reason::kSecondPlateau;
       // phi_c's error: the fit again with every phi - phi_c moved by -/+ its state's phi_c error;
       // half the change of each parameter (all of it when one side leaves phi > phi_c) joins its
       // error in quadrature.
@@ -154,37 +148,8 @@ int main(int argc, char** argv) {
                    fit.std_errors.a1, fit.converged ? "" : " (NOT CONVERGED)");
       if (!fit.converged) std::fprintf(stderr, "[fit_scaling] %s\n", fit.message.c_str());
 
-      store::Content out;
-      store::FitResult r;
-      r.add("b1", fit.params.b1, fit.std_errors.b1);
-      r.add("b2", fit.params.b2, fit.std_errors.b2);
-      r.add("A0", fit.params.a0, fit.std_errors.a0);
-      r.add("A1", fit.params.a1, fit.std_errors.a1);
-      r.add("c", fit.params.a1, fit.std_errors.a1);
-      // The phi_c parts of the errors above, alone.
-      r.add("b1_phi_c", phi_c_errors.b1, NAN);
-      r.add("b2_phi_c", phi_c_errors.b2, NAN);
-      r.add("A0_phi_c", phi_c_errors.a0, NAN);
-      r.add("A1_phi_c", phi_c_errors.a1, NAN);
-      r.add("chi2", fit.chi2, NAN);
-      r.add("dof", static_cast<double>(fit.dof), NAN);
-      r.add("reduced_chi2", fit.reduced_chi2, NAN);
-      r.add("iterations", static_cast<double>(fit.iterations), NAN);
-      r.add("converged", fit.converged ? 1.0 : 0.0, NAN);
-      r.add("points", static_cast<double>(rows.size()), NAN);
-      r.add("used", static_cast<double>(fit.used.size()), NAN);
-      r.add("second_plateau", static_cast<double>(fit.excluded.size()), NAN);
-      r.add("phi_c_averaged_mu", static_cast<double>(averaged_mu.size()), NAN);
-      store::put_fit(out, "fit/scaling", r);
-      out.set_attribute("fit/scaling", "message", fit.message);
-      out.set_attribute("fit/scaling", "residual", std::string("log: ln(G/G_lin) - ln F(x)"));
-      out.put("fit/covariance", std::vector<double>(fit.covariance), {4, 4});
-      out.set_attribute("fit/covariance", "order",
-                        std::vector<std::string>{"b1", "b2", "A0", "A1"});
-
       // Every mu > 0 shear, for Fig 4: x and F with the fitted b1, b2, A0, A1.
-      store::Table t({"sample", "mu", "phi", "phi_c", "dphi", "gamma0", "G", "G_lin", "x",
-                      "G_over_G_lin", "F", "G_frictionless", "used", "reason"});
+      std::vector<pipeline::ScalingRow> table;
       for (const Row& row : rows) {
         const pipeline::ShearInput& s = inputs.shears[row.shear];
         const pipeline::Sweep& sw = sweeps[row.sweep];
@@ -192,17 +157,14 @@ int main(int argc, char** argv) {
         const double x = sw.dphi() > 0.0
                              ? analysis::scaling_variable({s.mu, sw.dphi(), s.gamma0}, fit.params)
                              : NAN;
-        t.add_row(
+        table.push_back(
             {static_cast<double>(inputs.sample_index(s.sample)), s.mu, s.phi, sw.phi_c, sw.dphi(),
              s.gamma0, s.g, g_lin, x, s.g / g_lin,
              std::isnan(x) ? NAN : analysis::scaling_function(x, fit.params.a0, fit.params.a1),
-             row.g_fl, row.reason == kUsed ? 1.0 : 0.0, static_cast<double>(row.reason)});
+             row.g_fl, row.reason == Reason::kUsed ? 1.0 : 0.0, row.reason});
       }
-      store::put_table(out, "points", t);
-      out.set_attribute("points", "reason_codes", kReasonNames);
-      out.set_attribute("points", "samples", inputs.samples);
-      store::put_table(out, "g_lin", pipeline::g_lin_table(inputs, sweeps));
-      out.set_attribute("g_lin", "samples", inputs.samples);
+      store::Content out;
+      pipeline::put_scaling(out, fit, phi_c_errors, averaged_mu.size(), table, inputs, sweeps);
       return out;
     });
   });

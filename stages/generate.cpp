@@ -4,17 +4,18 @@
 
 #include <cstdio>
 
+#include "pipeline/GenerateArtifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Generate.h"
-#include "store/StateIO.h"
 
 using namespace fj;
 
 int main(int argc, char** argv) {
   CLI::App app{"generate: random placement of N bidisperse disks at phi_I from a seed, relaxed "
-               "by the damped dynamics (no shear, no friction) until T < T_th. Writes one state "
-               "artifact; prints its path.", "generate"};
+               "by the damped dynamics (no shear, no friction; the normal law model.kn, "
+               "model.eta_n) until T < T_th. Writes one state artifact; prints its path.",
+               "generate"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
   std::int64_t seed = 0;
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
     spec.n = static_cast<std::size_t>(p.integer("generate.N"));
     spec.phi_initial = p.real("generate.phi_I");
     spec.seed = static_cast<std::uint64_t>(seed);
+    spec.kn = p.real("model.kn");  // the law the key records
+    spec.eta_n = p.real("model.eta_n");
     spec.integrator = pipeline::integrator(p, options);
     spec.relax.temperature_threshold = p.real("relax.T_th");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
@@ -39,7 +42,7 @@ int main(int argc, char** argv) {
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       store::Content out;
-      store::put_state(out, protocol::generate(spec));
+      pipeline::put_generated(out, protocol::generate(spec));
       return out;
     });
   });

@@ -14,11 +14,10 @@
 
 #include "analysis/Format.h"
 #include "linear/StaticResponse.h"
+#include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
-#include "store/StateIO.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -49,21 +48,22 @@ int main(int argc, char** argv) {
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
-      const store::Table index = store::get_table(in.content, "states/index");
-      const std::size_t n = index.rows();
+      const pipeline::CompressInput compress = pipeline::compress_input(in);
+      const std::size_t n = compress.index.size();
       std::vector<pipeline::LinearRow> rows(n);
       std::size_t done = 0;
       // One state per thread at a time; each solve is sequential, so the result does not
       // depend on the thread count.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(pipeline::threads_used(options))
       for (std::size_t k = 0; k < n; ++k) {
-        const dem::SystemState s = store::get_state(in.content, "states/" + std::to_string(k) + "/");
+        const dem::SystemState s = pipeline::compress_state(in, k);
         pipeline::LinearRow& row = rows[k];
+        const pipeline::CompressRow& at = compress.index[k];
         row.state = k;
-        row.phi = index.column("phi")[k];
-        row.z = index.column("z")[k];
-        row.z_raw = index.column("z_raw")[k];
-        row.pressure = index.column("pressure")[k];
+        row.phi = at.phi;
+        row.z = at.z;
+        row.z_raw = at.z_raw;
+        row.pressure = at.pressure;
         row.result = linear::static_response(s, law, solve);
         const linear::ShearResponse& r = row.result.response;
 #pragma omp critical(linear_progress)

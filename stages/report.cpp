@@ -5,24 +5,24 @@
 //
 //   build/bin/report --manifest results/<preset>/manifests/report.txt --out results/<preset>/report.md
 
-#include <yaml-cpp/yaml.h>
-
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
 
-#include "pipeline/FitInputs.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/GenerateArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ScalingArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "report/Claims.h"
 #include "report/Markdown.h"
 #include "store/AtomicFile.h"
-#include "store/FitResult.h"
 #include "store/StageRun.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -52,10 +52,11 @@ class Reader {
     if (it == cache_.end()) it = cache_.emplace(key, pipeline::read_input(root_, key)).first;
     return it->second;
   }
-  // A parameter of an upstream artifact's provenance (YAML path a.b), NaN when absent.
-  double upstream_param(const std::string& key, const char* section, const char* name) {
-    const YAML::Node p = YAML::Load(get(key).provenance.parameters);
-    return p[section] && p[section][name] ? p[section][name].as<double>() : NAN;
+  // N of the generate artifact under a compress artifact, NaN when it is not recorded.
+  double particles_under(const std::string& compress) {
+    const std::string& generate = pipeline::compress_input(get(compress)).generate;
+    if (generate.empty()) return NAN;
+    return pipeline::generated_n(get(generate)).value_or(NAN);
   }
 
  private:
@@ -66,11 +67,11 @@ class Reader {
 report::Shear shear_row(const store::Artifact& a, bool with_loop) {
   const pipeline::ShearInput in = pipeline::shear_input(a);
   report::Shear s{in.key, in.sample, in.mu, in.phi, in.gamma0, in.omega, in.g, in.g_loss, {}, {},
-                  store::get_table(a.content, "observables/cycles").column("G")};
+                  pipeline::shear_cycle_g(a)};
   if (with_loop) {
-    const store::Table loop = store::get_table(a.content, "observables/loop");
-    s.loop_strain = loop.column("strain");
-    s.loop_stress = loop.column("stress_change");
+    pipeline::ShearLoop loop = pipeline::shear_loop(a);
+    s.loop_strain = std::move(loop.strain);
+    s.loop_stress = std::move(loop.stress_change);
   }
   return s;
 }
@@ -113,6 +114,11 @@ int main(int argc, char** argv) {
     Reader reader(root);
     report::ReportData d;
     std::set<std::string> dates, commits, n_particles, shear_keys;
+    std::map<std::string, double> n_of;  // N by its text in n_particles: no text read back
+    auto add_n = [&](double n) {
+      n_particles.insert(report::fmt(n));
+      n_of.emplace(report::fmt(n), n);
+    };
     auto opt = [&](const std::string& name) -> std::optional<double> {
       if (!m.has_param(name)) return std::nullopt;
       return m.param(name);
@@ -149,21 +155,17 @@ int main(int argc, char** argv) {
       } else if (in.stage == "find_phic") {
         const pipeline::PhicInput p = pipeline::phic_input(a);
         // t_relax_min is a compress parameter; N a generate parameter, one step further up.
-        const double t_relax = reader.upstream_param(p.sample, "relax", "t_relax_min");
-        const auto& compress = reader.get(p.sample);
-        if (!compress.provenance.input_keys.empty()) {
-          const double n = reader.upstream_param(compress.provenance.input_keys[0], "generate", "N");
-          if (std::isfinite(n)) n_particles.insert(report::fmt(n));
-        }
-        const double phi_c_error = store::get_fit(a.content, "fit/scalars").at("phi_c").error;
-        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, phi_c_error};
+        const pipeline::CompressInput compress = pipeline::compress_input(reader.get(p.sample));
+        const double t_relax = compress.t_relax_min;
+        const double n = reader.particles_under(p.sample);
+        if (std::isfinite(n)) add_n(n);
+        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, p.phi_c_error};
         // How phi_c was found (the figures' own compressions, not the t_relax variants).
         if (g != "trelax.phic") {
-          const YAML::Node fp = YAML::Load(a.provenance.parameters)["find_phic"];
-          d.methods.phi_c = fp && fp["method"] ? fp["method"].as<std::string>() : "dynamic";
-          if (fp && fp["gamma0"]) d.methods.phi_c_gamma0 = fp["gamma0"].as<double>();
+          d.methods.phi_c = p.method;
+          d.methods.phi_c_gamma0 = p.method_gamma0;
           d.methods.t_relax_min = t_relax;
-          d.methods.delta_phi = reader.upstream_param(p.sample, "compress", "delta_phi");
+          d.methods.delta_phi = compress.delta_phi;
         }
         if (g == "fig3.phic") d.fig3_phic.push_back(row);
         else if (g == "S1.phic") d.s1_phic.push_back(row);
@@ -175,39 +177,31 @@ int main(int argc, char** argv) {
           d.statics.push_back({l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
                                static_cast<int>(st.status)});
       } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
-        const store::FitResult f = store::get_fit(a.content, "fit/scaling");
-        const store::Table pts = store::get_table(a.content, "points");
+        const pipeline::ScalingOutput f = pipeline::scaling_output(a);
         report::Scaling s;
-        s.key = a.provenance.key;
-        s.b1 = f.at("b1").value, s.b1_error = f.at("b1").error;
-        s.b2 = f.at("b2").value, s.b2_error = f.at("b2").error;
-        s.a0 = f.at("A0").value, s.a0_error = f.at("A0").error;
-        s.c = f.at("c").value, s.c_error = f.at("c").error;
-        s.converged = f.at("converged").value == 1.0;
-        s.used = f.at("used").value;
-        s.points = f.at("points").value;
-        s.reduced_chi2 = f.at("reduced_chi2").value;
-        s.point_mu = pts.column("mu");
-        s.point_reason = pts.column("reason");
-        s.point_g_frictionless = pts.column("G_frictionless");
+        s.key = f.key;
+        s.b1 = f.b1.value, s.b1_error = f.b1.error;
+        s.b2 = f.b2.value, s.b2_error = f.b2.error;
+        s.a0 = f.a0.value, s.a0_error = f.a0.error;
+        s.c = f.c.value, s.c_error = f.c.error;
+        s.converged = f.converged;
+        s.used = f.used;
+        s.points = f.points;
+        s.reduced_chi2 = f.reduced_chi2;
+        for (const pipeline::ScalingRow& r : f.rows) {
+          s.point_mu.push_back(r.mu);
+          s.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));
+          s.point_g_frictionless.push_back(r.g_frictionless);
+        }
         d.scaling = s;
       } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
-        const store::Table t = store::get_table(a.content, "per_mu");
+        const pipeline::G0Output g0 = pipeline::g0_output(a);
         report::G0Dz z;
-        z.key = a.provenance.key;
-        const auto column = [&](const std::string& name, std::size_t k) {
-          const auto& names = t.names();
-          return std::find(names.begin(), names.end(), name) != names.end() ? t.column(name)[k] : NAN;
-        };
-        for (std::size_t k = 0; k < t.rows(); ++k)
-          z.per_mu.push_back({t.column("mu")[k], t.column("states")[k], t.column("samples")[k],
-                              t.column("phi_c")[k], t.column("Z0")[k], column("Z0_error", k),
-                              t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
-                              t.column("a_error")[k], t.column("dof")[k],
-                              t.column("converged")[k] == 1.0});
-        const YAML::Node fit = YAML::Load(a.provenance.parameters)["fit"];
-        d.methods.g_lin = fit && fit["g_lin_method"] ? fit["g_lin_method"].as<std::string>()
-                                                      : "extrapolated";
+        z.key = g0.key;
+        for (const pipeline::G0MuRow& r : g0.per_mu)
+          z.per_mu.push_back({r.mu, r.states, r.samples, r.phi_c, r.z0, r.z0_error, r.g0,
+                              r.g0_error, r.a, r.a_error, r.dof, r.converged == 1.0});
+        d.methods.g_lin = g0.g_lin_method;
         d.g0 = z;
       }
     }
@@ -215,16 +209,15 @@ int main(int argc, char** argv) {
     if (n_particles.empty())
       for (const auto* v : {&d.fig1, &d.fig3, &d.s1, &d.fig2})
         for (const auto& s : *v) {
-          const auto& compress = reader.get(s.sample);
-          if (compress.provenance.input_keys.empty()) continue;
-          const double n = reader.upstream_param(compress.provenance.input_keys[0], "generate", "N");
-          if (std::isfinite(n)) n_particles.insert(report::fmt(n));
+          const double n = reader.particles_under(s.sample);
+          if (!std::isfinite(n)) continue;
+          add_n(n);
           break;
         }
 
     if (!unused_groups.empty())
       std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
-    if (!n_particles.empty()) d.methods.n = std::stod(*n_particles.begin());
+    if (!n_particles.empty()) d.methods.n = n_of.at(*n_particles.begin());
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
     const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d),
                                             report::static_comparison(d.shears, d.statics));

@@ -8,13 +8,13 @@
 #include <cstdio>
 
 #include "analysis/Moduli.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/ShearRun.h"
-#include "store/FitResult.h"
-#include "store/StateIO.h"
-#include "store/Table.h"
 
 using namespace fj;
 
@@ -42,32 +42,28 @@ int main(int argc, char** argv) {
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage);
+    const pipeline::CompressInput compress = pipeline::compress_input(in);
     std::string phic_key;
     if (!phic_input.empty()) {
       const store::Artifact phic = pipeline::read_input(options.root, phic_input);
       if (phic.provenance.stage != "find_phic" || phic.provenance.input_keys.empty() ||
           phic.provenance.input_keys[0] != in.provenance.key)
         throw pipeline::InputError("--phic must be a find_phic artifact made from the --in compress artifact");
-      phi = store::get_fit(phic.content, "fit/scalars").at("phi_c").value + dphi;
+      phi = pipeline::phic_input(phic).phi_c + dphi;
       phic_key = phic.provenance.key;
     } else if (phi_opt->count() == 0) {
       throw pipeline::InputError("give --phi, or --phic with --dphi");
     }
     // The saved state nearest to phi, which must be within 1e-9.
-    const store::Table index = store::get_table(in.content, "states/index");
-    const auto& phis = index.column("phi");
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < phis.size(); ++k)
-      if (std::fabs(phis[k] - phi) < std::fabs(phis[best] - phi)) best = k;
-    if (phis.empty() || std::fabs(phis[best] - phi) > 1e-9) {
+    const std::size_t best = compress.index.empty() ? 0 : compress.nearest(phi);
+    if (compress.index.empty() || std::fabs(compress.index[best].phi - phi) > 1e-9) {
       char msg[160];
       std::snprintf(msg, sizeof msg, "the compress artifact has no state at phi = %.6g (nearest %.6g)",
-                    phi, phis.empty() ? 0.0 : phis[best]);
+                    phi, compress.index.empty() ? 0.0 : compress.index[best].phi);
       throw pipeline::InputError(msg);
     }
-    const dem::SystemState state = store::get_state(in.content, "states/" + std::to_string(best) + "/");
-    const YAML::Node compress_params = YAML::Load(in.provenance.parameters);
-    const double mu = compress_params["compress"]["mu"].as<double>();
+    const dem::SystemState state = pipeline::compress_state(in, best);
+    const double mu = compress.mu;
 
     // The key holds the question as asked: --phi, or the find_phic artifact and --dphi.
     const pipeline::RunKey key =
@@ -89,27 +85,7 @@ int main(int argc, char** argv) {
       const auto loop = analysis::stress_strain_loop(r.time, r.shear_stress, shear);
 
       store::Content out;
-      store::Table series({"time", "strain", "shear_stress", "pressure", "sliding_fraction"});
-      for (std::size_t k = 0; k < r.time.size(); ++k)
-        series.add_row({r.time[k], r.strain[k], r.shear_stress[k], r.pressure[k], r.sliding_fraction[k]});
-      store::put_table(out, "observables/shear", series);
-      store::Table per_cycle({"cycle", "G", "G_loss", "Z", "Z_raw"});
-      for (std::size_t c = 0; c < cycles.size(); ++c)
-        per_cycle.add_row({static_cast<double>(cycles[c].cycle), cycles[c].storage, cycles[c].loss,
-                           c < r.z.size() ? r.z[c] : NAN, c < r.z_raw.size() ? r.z_raw[c] : NAN});
-      store::put_table(out, "observables/cycles", per_cycle);
-      store::Table loop_table({"strain", "stress_change"});
-      for (std::size_t k = 0; k < loop.gamma.size(); ++k) loop_table.add_row({loop.gamma[k], loop.dsigma[k]});
-      store::put_table(out, "observables/loop", loop_table);
-      if (cycles.empty()) throw std::runtime_error("shear: no complete cycle recorded");
-      store::FitResult moduli;
-      moduli.add("G", cycles.back().storage, 0.0);
-      moduli.add("G_loss", cycles.back().loss, 0.0);
-      moduli.add("mu", mu, 0.0);
-      moduli.add("phi", phis[best], 0.0);
-      moduli.add("gamma0", gamma0, 0.0);
-      store::put_fit(out, "results/moduli", moduli);
-      store::put_state(out, r.final_state, "final/");
+      pipeline::put_shear(out, r, cycles, loop, mu, compress.index[best].phi, gamma0);
       std::fprintf(stderr, "[shear] G = %.6e, G'' = %.6e (last cycle)\n", cycles.back().storage,
                    cycles.back().loss);
       return out;

@@ -12,6 +12,8 @@ add_executable(dem_tests
   dem/test_determinism.cpp
   dem/test_relaxation.cpp
   dem/test_coordination.cpp
+  dem/test_kinetic_stress.cpp
+  dem/test_mutable_particles.cpp
 )
 target_link_libraries(dem_tests PRIVATE fj_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
@@ -62,14 +64,22 @@ add_executable(analysis_tests
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(params_tests params/test_params.cpp)
+add_executable(params_tests params/test_params.cpp params/test_number.cpp)
 target_link_libraries(params_tests PRIVATE fj_params fj_store GTest::gtest_main)
 target_compile_definitions(params_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)
 
+# The artifact schemas of src/pipeline (docs/store.md, "Layouts") and the rules they share.
+add_executable(pipeline_tests
+  pipeline/test_artifact_schemas.cpp
+  pipeline/test_sample_phi_c.cpp
+)
+target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
+gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+
 # The stages run by hand, as a user would, on the smoke preset.
 add_executable(state_stage_tests stages/test_state_stages.cpp)
-target_link_libraries(state_stage_tests PRIVATE fj_store GTest::gtest_main)
+target_link_libraries(state_stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 target_compile_definitions(state_stage_tests PRIVATE
   FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
@@ -98,6 +108,7 @@ endfunction()
 # The stages run by hand through their executables (smoke preset) and on synthetic artifacts.
 add_executable(stage_tests
   stages/test_find_phic_stage.cpp
+  stages/test_generate_stage.cpp
   stages/test_fit_stages.cpp
   stages/test_smoke_chain.cpp
   stages/test_linear_stage.cpp
@@ -110,7 +121,7 @@ gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
 # render on smoke artifacts made by the stages (tests/figures). One ctest entry for the whole
 # suite: the smoke artifacts are made once per process (~15 s), which per-test discovery would
 # repeat for each test.
-add_executable(figure_tests figures/test_render.cpp)
+add_executable(figure_tests figures/test_render.cpp figures/test_phi_c_of_shear.cpp)
 target_link_libraries(figure_tests PRIVATE fj_figures GTest::gtest_main)
 fj_uses_stages(figure_tests)
 add_test(NAME figure_tests COMMAND figure_tests)

@@ -99,6 +99,13 @@ void Simulation::rebuild() {
   max_disp_ = 0.0;
 }
 
+// The displacement bookkeeping knows only the steps' own moves, so an edit rebuilds the list.
+void Simulation::apply_edits() {
+  if (!dirty_) return;
+  refresh_kinematics();
+  rebuild();
+}
+
 void Simulation::resize_pair_buffers(bool measure) {
   const std::size_t m = list_.pair_count();
   const std::size_t slots = list_.slot_width * p_.size();
@@ -272,7 +279,7 @@ StepSample Simulation::collect(bool measure, double t, double strain, double rat
 // stop) without a third. Rebuilds run on one thread.
 std::uint64_t Simulation::advance(std::uint64_t steps, std::uint64_t measure_every,
                                   const std::function<bool(const StepSample&)>* done) {
-  if (dirty_) refresh_kinematics();
+  apply_edits();
   if (steps == 0) return 0;
   const bool any_measure = measure_every != 0 && measure_every <= steps;
   if (any_measure && m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
@@ -356,7 +363,7 @@ void Simulation::add_pair_sums(StepSample& m) const {
 }
 
 StepSample Simulation::measure() {
-  if (dirty_) refresh_kinematics();
+  apply_edits();
   if (list_.stale(max_disp_, box_)) rebuild();
   if (m_state_.size() != list_.pair_count()) resize_pair_buffers(true);
   StepSample m;
@@ -381,7 +388,7 @@ StepSample Simulation::measure() {
 
 void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy,
                                 std::vector<double>& torque) {
-  if (dirty_) refresh_kinematics();
+  apply_edits();
   if (list_.stale(max_disp_, box_)) rebuild();
   const std::size_t n = p_.size();
   const double rate = shear_.active() ? shear_.rate(time()) : 0.0;

@@ -92,7 +92,9 @@ class Simulation {
   void set_shear(const ShearProtocol& shear) { shear_ = shear; }
   void set_time(double t);
 
-  // Direct access for drivers and tests; call after editing positions or momenta.
+  // Direct access for drivers and tests. Edits may move disks anywhere (or change them): the
+  // next step, measure() or compute_forces() rebuilds the derived data and the neighbour list,
+  // so no contact the new positions make is missed (a rebuild never changes a trajectory).
   Particles& mutable_particles() { dirty_ = true; return p_; }
 
   const Particles& particles() const { return p_; }
@@ -122,6 +124,7 @@ class Simulation {
 
   void refresh_kinematics();
   void rebuild();
+  void apply_edits();  // after mutable_particles(): refresh_kinematics() and rebuild()
   void resize_pair_buffers(bool measure);
   std::uint64_t advance(std::uint64_t steps, std::uint64_t measure_every,
                         const std::function<bool(const StepSample&)>* done);

@@ -7,11 +7,14 @@
 #include <limits>
 #include <map>
 
-#include "pipeline/FitInputs.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/GLinTable.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/SamplePhiC.h"
+#include "pipeline/ScalingArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 namespace fj::figures {
 
@@ -83,20 +86,29 @@ std::vector<ShearInput> rows_where(const std::vector<ShearInput>& s, Keep keep,
   return rows;
 }
 
-// The phi_c of a shear's own sample; InputError naming the shear when that find_phic is absent.
-double own_phi_c(const FigureInputs& in, const std::vector<PhicInput>& phic, const ShearInput& s) {
-  for (const auto& p : phic)
-    if (p.sample == s.sample) return p.phi_c;
-  throw pipeline::InputError(in.manifest_name() + ": no find_phic artifact of the sample (compress " +
-                             s.sample + ") of shear " + s.key + " in group 'phic'");
+// The phi_c of a shear's sample (pipeline::phi_c_of: its own find_phic, else the mean at its mu,
+// said on stderr); InputError naming the shear when no find_phic of its mu is in group 'phic'.
+double phi_c_of_shear(const FigureInputs& in, const std::vector<PhicInput>& phic,
+                      const ShearInput& s) {
+  const pipeline::SamplePhiC p = pipeline::phi_c_of(s.sample, s.mu, phic);
+  if (!p.found())
+    throw pipeline::InputError(in.manifest_name() + ": no find_phic artifact of the sample " +
+                               "(compress " + s.sample + ") of shear " + s.key +
+                               ", nor of its mu, in group 'phic'");
+  if (!p.own)
+    std::fprintf(stderr,
+                 "%s: no find_phic of the sample (compress %s) of shear %s: phi_c is the mean "
+                 "over the %zu find_phic artifacts of mu = %s\n",
+                 in.manifest_name().c_str(), s.sample.c_str(), s.key.c_str(), p.samples,
+                 legend_number(s.mu).c_str());
+  return p.value;
 }
 
 // The loop of one shear: sigma - sigma(0) against gamma over the last cycle.
 void add_loop_rows(DataTable& t, const store::Artifact& a, const ShearInput& s) {
-  const store::Table loop = store::get_table(a.content, "observables/loop");
-  const auto& strain = loop.column("strain");
-  const auto& ds = loop.column("stress_change");
-  for (std::size_t k = 0; k < loop.rows(); ++k) t.add_row({strain[k], ds[k], s.gamma0, s.mu});
+  const pipeline::ShearLoop loop = pipeline::shear_loop(a);
+  for (std::size_t k = 0; k < loop.strain.size(); ++k)
+    t.add_row({loop.strain[k], loop.stress_change[k], s.gamma0, s.mu});
 }
 
 std::string mu_title(double mu) {
@@ -160,20 +172,13 @@ std::vector<DataTable> fig3(const FigureInputs& in) {
   return {t, phic_rows(phic)};
 }
 
-DataTable fit_row(const std::string& name, const store::FitResult& fit,
-                  const std::vector<std::string>& with_errors,
-                  const std::vector<std::string>& plain) {
+// One row of named values.
+DataTable one_row(const std::string& name, const std::vector<std::pair<std::string, double>>& v) {
   std::vector<std::string> cols;
   Row row;
-  for (const auto& n : with_errors) {
+  for (const auto& [n, x] : v) {
     cols.push_back(n);
-    cols.push_back(n + "_error");
-    row.push_back(fit.at(n).value);
-    row.push_back(fit.at(n).error);
-  }
-  for (const auto& n : plain) {
-    cols.push_back(n);
-    row.push_back(fit.at(n).value);
+    row.push_back(x);
   }
   DataTable t(name, cols, false);
   t.add_row(row);
@@ -182,13 +187,12 @@ DataTable fit_row(const std::string& name, const store::FitResult& fit,
 
 // fig4: G/G_lin vs x, a series per (gamma0, mu), and the fitted parameters.
 std::vector<DataTable> fig4(const FigureInputs& in) {
-  const store::Artifact& a = single(in, "scaling", "fit_scaling");
-  const store::Table p = store::get_table(a.content, "points");
+  const pipeline::ScalingOutput f = pipeline::scaling_output(single(in, "scaling", "fit_scaling"));
   DataTable t("points", {"x", "G_over_G_lin", "used", "reason", "mu", "gamma0", "dphi", "phi", "sample"},
               true);
   std::vector<std::pair<double, double>> pairs;  // (gamma0, mu), first appearance order
-  for (std::size_t k = 0; k < p.rows(); ++k) {
-    const std::pair<double, double> key{p.column("gamma0")[k], p.column("mu")[k]};
+  for (const auto& p : f.rows) {
+    const std::pair<double, double> key{p.gamma0, p.mu};
     if (std::none_of(pairs.begin(), pairs.end(), [&](const auto& q) {
           return same(q.first, key.first) && same(q.second, key.second);
         }))
@@ -197,33 +201,34 @@ std::vector<DataTable> fig4(const FigureInputs& in) {
   std::sort(pairs.begin(), pairs.end());
   for (const auto& [g0, mu] : pairs) {
     t.add_series(legend_number(g0) + ", " + legend_number(mu));  // the key title says (gamma0, mu)
-    for (std::size_t k = 0; k < p.rows(); ++k)
-      if (same(p.column("gamma0")[k], g0) && same(p.column("mu")[k], mu))
-        t.add_row({p.column("x")[k], p.column("G_over_G_lin")[k], p.column("used")[k],
-                   p.column("reason")[k], mu, g0, p.column("dphi")[k], p.column("phi")[k],
-                   p.column("sample")[k]});
+    for (const auto& p : f.rows)
+      if (same(p.gamma0, g0) && same(p.mu, mu))
+        t.add_row({p.x, p.g_over_g_lin, p.used, static_cast<double>(static_cast<int>(p.reason)), mu,
+                   g0, p.dphi, p.phi, p.sample});
   }
-  const store::FitResult fit = store::get_fit(a.content, "fit/scaling");
-  return {t, fit_row("fit", fit, {"b1", "b2", "A0", "A1", "c"}, {"converged", "used", "points"})};
+  return {t, one_row("fit", {{"b1", f.b1.value}, {"b1_error", f.b1.error},
+                             {"b2", f.b2.value}, {"b2_error", f.b2.error},
+                             {"A0", f.a0.value}, {"A0_error", f.a0.error},
+                             {"A1", f.a1.value}, {"A1_error", f.a1.error},
+                             {"c", f.c.value},   {"c_error", f.c.error},
+                             {"converged", f.converged ? 1.0 : 0.0},
+                             {"used", f.used},   {"points", f.points}})};
 }
 
-// The per_mu table of a fit_g0_dz artifact, with the columns asked for.
-DataTable per_mu_rows(const std::string& name, const store::Artifact& a,
-                      const std::vector<std::string>& cols) {
-  const store::Table pm = store::get_table(a.content, "per_mu");
+// The per_mu rows of a fit_g0_dz artifact, with the columns `row` gives.
+DataTable per_mu_rows(const std::string& name, const pipeline::G0Output& g,
+                      const std::vector<std::string>& cols,
+                      const std::function<Row(const pipeline::G0MuRow&)>& row) {
   DataTable t(name, cols, false);
-  for (std::size_t k = 0; k < pm.rows(); ++k) {
-    Row row;
-    for (const auto& c : cols) row.push_back(pm.column(c)[k]);
-    t.add_row(row);
-  }
+  for (const auto& r : g.per_mu) t.add_row(row(r));
   return t;
 }
 
 // fig5: G0 vs mu (every row of per_mu; the script plots the converged ones).
 std::vector<DataTable> fig5(const FigureInputs& in) {
-  const store::Artifact& a = single(in, "g0", "fit_g0_dz");
-  return {per_mu_rows("G0", a, {"mu", "G0", "G0_error", "converged", "states"})};
+  const pipeline::G0Output g = pipeline::g0_output(single(in, "g0", "fit_g0_dz"));
+  return {per_mu_rows("G0", g, {"mu", "G0", "G0_error", "converged", "states"},
+                      [](const auto& r) -> Row { return {r.mu, r.g0, r.g0_error, r.converged, r.states}; })};
 }
 
 // S1, S2: G and G'' vs omega at one (mu, gamma0), a series per phi - phi_c (descending); and
@@ -236,7 +241,7 @@ std::vector<DataTable> s1_s2(const FigureInputs& in) {
   const auto statics = linears(in, "linear");
   DataTable st("static", {"omega", "G_static", "G_stuck", "dphi", "phi", "key"}, true);
   std::vector<double> dphi_of;
-  for (const auto& r : s) dphi_of.push_back(r.phi - own_phi_c(in, phic, r));
+  for (const auto& r : s) dphi_of.push_back(r.phi - phi_c_of_shear(in, phic, r));
   // phi - phi_c carries the rounding of both; offsets that differ by < 1e-9 are one series.
   std::vector<double> levels;
   for (double d : dphi_of) {
@@ -357,10 +362,15 @@ std::vector<DataTable> per_mu_summary(const FigureInputs& in, const std::string&
 
 // S6: G0 vs Z0 - Z_iso, and the line through the origin.
 std::vector<DataTable> s6(const FigureInputs& in) {
-  const store::Artifact& a = single(in, "g0", "fit_g0_dz");
-  const store::FitResult line = store::get_fit(a.content, "fit/line");
-  return {per_mu_rows("G0", a, {"dZ", "G0", "G0_error", "mu", "in_line", "converged"}),
-          fit_row("line", line, {"slope"}, {"r_squared", "n"})};
+  const pipeline::G0Output g = pipeline::g0_output(single(in, "g0", "fit_g0_dz"));
+  return {per_mu_rows("G0", g, {"dZ", "G0", "G0_error", "mu", "in_line", "converged"},
+                      [](const auto& r) -> Row {
+                        return {r.dz, r.g0, r.g0_error, r.mu, r.in_line, r.converged};
+                      }),
+          one_row("line", {{"slope", g.line.slope},
+                           {"slope_error", g.line.slope_error},
+                           {"r_squared", g.line.r_squared},
+                           {"n", static_cast<double>(g.line.n)}})};
 }
 
 // S8: G_lin - G0 vs phi - phi_c, a series per listed mu; the exponent a per mu (inset).
@@ -369,27 +379,25 @@ std::vector<DataTable> s8(const FigureInputs& in) {
   const std::vector<double> mus = in.manifest().param_list("mu");
   if (mus.empty())
     throw pipeline::InputError(in.manifest_name() + ": product S8 needs the param list 'mu'");
-  const store::Table pm = store::get_table(a.content, "per_mu");
-  const store::Table gl = store::get_table(a.content, "g_lin");
+  const pipeline::G0Output g = pipeline::g0_output(a);
+  const pipeline::GLinTable gl = pipeline::g_lin_table_of(a);
   DataTable t("dG", {"dphi", "dG", "G_lin", "G0", "used", "mu", "phi", "sample"}, true);
   for (double mu : mus) {
     t.add_series(mu_title(mu));
     double g0 = kNaN;
-    for (std::size_t k = 0; k < pm.rows(); ++k)
-      if (same(pm.column("mu")[k], mu) && pm.column("converged")[k] == 1.0) g0 = pm.column("G0")[k];
-    std::vector<std::size_t> rows;
-    for (std::size_t k = 0; k < gl.rows(); ++k)
-      if (same(gl.column("mu")[k], mu)) rows.push_back(k);
-    std::stable_sort(rows.begin(), rows.end(), [&](std::size_t x, std::size_t y) {
-      return gl.column("dphi")[x] < gl.column("dphi")[y];
-    });
-    for (std::size_t k : rows) {
-      const double g_lin = gl.column("G_lin")[k];
-      t.add_row({gl.column("dphi")[k], g_lin - g0, g_lin, g0, gl.column("used")[k], mu,
-                 gl.column("phi")[k], gl.column("sample")[k]});
-    }
+    for (const auto& r : g.per_mu)
+      if (same(r.mu, mu) && r.converged == 1.0) g0 = r.g0;
+    std::vector<const pipeline::GLinRow*> rows;
+    for (const auto& r : gl.rows)
+      if (same(r.mu, mu)) rows.push_back(&r);
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const auto* x, const auto* y) { return x->dphi < y->dphi; });
+    for (const auto* r : rows)
+      t.add_row({r->dphi, r->g_lin - g0, r->g_lin, g0, r->used, mu, r->phi, r->sample});
   }
-  return {t, per_mu_rows("a", a, {"mu", "a", "a_error", "converged"})};
+  return {t, per_mu_rows("a", g, {"mu", "a", "a_error", "converged"}, [](const auto& r) -> Row {
+            return {r.mu, r.a, r.a_error, r.converged};
+          })};
 }
 
 using Maker = std::function<std::vector<DataTable>(const FigureInputs&)>;

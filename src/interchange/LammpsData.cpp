@@ -6,11 +6,14 @@
 #include <istream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "params/Number.h"
 
 namespace fj::interchange {
 
@@ -73,25 +76,29 @@ dem::SystemState read_lammps_data(std::istream& in) {
     for (std::string t; ls >> t;) w.push_back(t);
     if (w.empty()) continue;
     auto num = [&](std::size_t k) {
-      try {
-        return std::stod(w.at(k));
-      } catch (const std::exception&) {
-        fail(number, "expected a number in column " + std::to_string(k + 1));
-      }
+      const std::optional<double> v = k < w.size() ? params::parse_real(w[k]) : std::nullopt;
+      if (!v) fail(number, "expected a number in column " + std::to_string(k + 1));
+      return *v;
+    };
+    auto whole = [&](std::size_t k, const char* what) {
+      const std::optional<std::int64_t> v =
+          k < w.size() ? params::parse_integer(w[k]) : std::nullopt;
+      if (!v) fail(number, std::string("expected ") + what + " in column " + std::to_string(k + 1));
+      return static_cast<long>(*v);
     };
     if (w.size() == 1 && (w[0] == "Atoms" || w[0] == "Velocities")) {
       section = w[0];
       continue;
     }
     if (section.empty()) {
-      if (w.size() == 2 && w[1] == "atoms") n_atoms = std::stol(w[0]);
+      if (w.size() == 2 && w[1] == "atoms") n_atoms = whole(0, "the number of atoms");
       else if (w.size() == 4 && w[2] == "xlo") xlo = num(0), xhi = num(1), have_x = true;
       else if (w.size() == 4 && w[2] == "ylo") ylo = num(0), yhi = num(1), have_y = true;
       else if (w.size() == 6 && w[3] == "xy") tilt = num(0);
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(w[0][0]))) fail(number, "unsupported section " + w[0]);
-    const long id = std::stol(w[0]);
+    const long id = whole(0, "an atom id");
     if (section == "Atoms") {
       if (w.size() < 7) fail(number, "an atom_style sphere line needs 7 columns");
       Atom& a = atoms[id];

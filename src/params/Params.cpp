@@ -2,9 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <fstream>
 #include <functional>
 #include <sstream>
+
+#include "params/Number.h"
 
 namespace fj::params {
 
@@ -20,26 +23,6 @@ const char* kind_name(Kind k) {
     case Kind::kIntegerList: return "a list of integers";
   }
   return "?";
-}
-
-bool parse_real(std::string s, double& out) {
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end && std::isfinite(out);
-}
-
-bool parse_integer(std::string s, std::int64_t& out) {
-  if (!s.empty() && s[0] == '+') s.erase(0, 1);
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  if (r.ec == std::errc() && r.ptr == end) return true;
-  double d;  // 1e8 is accepted where it is a whole number
-  if (parse_real(s, d) && d == std::floor(d) && std::fabs(d) < 9.2e18) {
-    out = static_cast<std::int64_t>(d);
-    return true;
-  }
-  return false;
 }
 
 bool is_name(const std::string& s) {
@@ -101,10 +84,14 @@ Params Params::parse(const std::string& text, const std::string& source,
     auto number = [&](const YAML::Node& n, bool integral, double& real, std::int64_t& integer) {
       if (!n.IsScalar()) return false;
       if (integral) {
-        if (!parse_integer(n.Scalar(), integer)) return false;
+        const std::optional<std::int64_t> i = parse_integer(n.Scalar());
+        if (!i) return false;
+        integer = *i;
         real = static_cast<double>(integer);
-      } else if (!parse_real(n.Scalar(), real)) {
-        return false;
+      } else {
+        const std::optional<double> r = parse_real(n.Scalar());
+        if (!r) return false;
+        real = *r;
       }
       return true;
     };
@@ -140,8 +127,8 @@ Params Params::parse(const std::string& text, const std::string& source,
           items.push_back(node);  // a single value is a list of one
         if (items.empty()) return bad("is an empty list"), false;
         for (const auto& item : items) {
-          double r;
-          std::int64_t i;
+          double r = 0.0;
+          std::int64_t i = 0;
           if (!number(item, integral, r, i)) return bad("is not " + std::string(kind_name(rule.kind))), false;
           if (!rule.range.contains(r)) return bad("has " + shown(item) + " out of range: allowed " + range), false;
           v.reals.push_back(r);

@@ -1,18 +1,15 @@
 #include "pipeline/FitInputs.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include "analysis/Format.h"
+#include "pipeline/RecordedParams.h"
+#include "pipeline/SamplePhiC.h"
 #include "pipeline/StageCli.h"
-#include "store/CanonicalParams.h"
-#include "store/FitResult.h"
 
 namespace fj::pipeline {
 
@@ -27,25 +24,8 @@ bool close(double a, double b) {
 // The shear params that must agree between shears that are compared: all but the state (phi, or
 // dphi above a find_phic) and gamma0.
 std::string shared_shear_params(const store::Artifact& a) {
-  YAML::Node params = YAML::Load(a.provenance.parameters);
-  if (params["shear"]) {
-    params["shear"].remove("phi");
-    params["shear"].remove("gamma0");
-    params["shear"].remove("dphi");
-  }
   return "algorithm_version " + std::to_string(a.provenance.algorithm_version) + " " +
-         store::canonical_params(params);
-}
-
-// The compress artifact: the first input (a shear at phi_c + dphi also has its find_phic, a
-// static find_phic its linear artifact).
-const std::string& sample_of(const store::Artifact& a) {
-  const std::size_t allowed = a.provenance.stage == "shear" || a.provenance.stage == "find_phic" ? 2 : 1;
-  if (a.provenance.input_keys.empty() || a.provenance.input_keys.size() > allowed)
-    throw InputError(a.file.string() + ": a " + a.provenance.stage +
-                     " artifact should have its compress artifact as first input; it has " +
-                     std::to_string(a.provenance.input_keys.size()) + " inputs");
-  return a.provenance.input_keys[0];
+         recorded_params_except(a, {"shear.phi", "shear.gamma0", "shear.dphi"});
 }
 
 // G_lin = G_static of the sweep's state in its sample's linear artifact; `g_smallest` is G at the
@@ -66,22 +46,6 @@ void set_static_g_lin(const FitInputs& inputs, Sweep& w, double g_smallest) {
 }
 
 }  // namespace
-
-ShearInput shear_input(const store::Artifact& a) {
-  const store::FitResult m = store::get_fit(a.content, "results/moduli");
-  const YAML::Node params = YAML::Load(a.provenance.parameters);
-  const double omega = params["shear"] && params["shear"]["omega"]
-                           ? params["shear"]["omega"].as<double>()
-                           : std::numeric_limits<double>::quiet_NaN();
-  return {a.provenance.key, sample_of(a), a.file, m.at("mu").value, m.at("phi").value,
-          m.at("gamma0").value, m.at("G").value, m.at("G_loss").value, omega};
-}
-
-PhicInput phic_input(const store::Artifact& a) {
-  const store::FitResult s = store::get_fit(a.content, "fit/scalars");
-  return {a.provenance.key, sample_of(a), a.file, s.at("mu").value,
-          s.at("phi_c").value, s.at("Z0").value, s.at("Z0_raw").value, s.at("phi_c").error};
-}
 
 std::vector<std::string> FitInputs::keys() const {
   std::vector<std::string> k;
@@ -209,34 +173,12 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
                          ", phi = " + fmt_g(w.phi) +
                          ") at one gamma0: " + inputs.shears[w.shears[k - 1]].file.string() +
                          " and " + inputs.shears[w.shears[k]].file.string());
-    // phi_c: the sample's own, else the mean over the samples of this mu.
-    std::vector<double> same_mu;
-    double grid = 0.0;
-    for (const auto& f : inputs.phic) {
-      if (f.sample == w.sample) {
-        w.phi_c = f.phi_c;
-        w.phi_c_error = f.phi_c_error;
-        w.phi_c_own = true;
-        w.phi_c_samples = 1;
-        break;
-      }
-      if (f.mu == w.mu) {
-        same_mu.push_back(f.phi_c);
-        grid = std::max(grid, f.phi_c_error);
-      }
-    }
-    if (!w.phi_c_own && !same_mu.empty()) {
-      double sum = 0.0;
-      for (double v : same_mu) sum += v;
-      const double n = static_cast<double>(same_mu.size());
-      w.phi_c = sum / n;
-      double ss = 0.0;
-      for (double v : same_mu) ss += (v - w.phi_c) * (v - w.phi_c);
-      const double se = same_mu.size() > 1 ? std::sqrt(ss / (n - 1.0) / n) : 0.0;
-      w.phi_c_error = std::max(se, grid);
-      w.phi_c_samples = same_mu.size();
-    }
-    w.has_phi_c = w.phi_c_samples > 0;
+    const SamplePhiC phi_c = phi_c_of(w.sample, w.mu, inputs.phic);
+    w.has_phi_c = phi_c.found();
+    w.phi_c = phi_c.found() ? phi_c.value : 0.0;
+    w.phi_c_error = phi_c.found() ? phi_c.error : 0.0;
+    w.phi_c_own = phi_c.own;
+    w.phi_c_samples = phi_c.samples;
     if (!inputs.linear.empty()) {
       set_static_g_lin(inputs, w, inputs.shears[w.shears.front()].g);
       sweeps.push_back(std::move(w));
@@ -285,24 +227,6 @@ std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<doub
     return std::tie(a.mu, a.sample, a.phi) < std::tie(b.mu, b.sample, b.phi);
   });
   return sweeps;
-}
-
-store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& sweeps) {
-  store::Table t({"sample", "mu", "phi", "phi_c", "phi_c_own", "phi_c_samples", "dphi",
-                  "amplitudes", "G_lin", "G_lin_error", "slope", "plateau", "n_used",
-                  "relative_drop", "static"});
-  for (const Sweep& w : sweeps) {
-    const bool g = w.has_g_lin;
-    t.add_row(
-        {static_cast<double>(inputs.sample_index(w.sample)), w.mu, w.phi,
-         w.has_phi_c ? w.phi_c : NAN, w.phi_c_own ? 1.0 : 0.0, static_cast<double>(w.phi_c_samples),
-         w.has_phi_c ? w.dphi() : NAN, static_cast<double>(w.shears.size()),
-         g ? w.g_lin.g_lin : NAN, g ? w.g_lin.uncertainty : NAN, g ? w.g_lin.slope : NAN,
-         g ? (w.g_lin.method == analysis::LinearLimitMethod::kPlateauMean ? 1.0 : 0.0) : NAN,
-         g ? static_cast<double>(w.g_lin.used.size()) : 0.0, g ? w.g_lin.relative_drop : NAN,
-         g && w.g_lin.method == analysis::LinearLimitMethod::kStatic ? 1.0 : 0.0});
-  }
-  return t;
 }
 
 double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {

@@ -5,8 +5,11 @@
 //
 // - A sample is a compress artifact: a shear's and a find_phic's input key. A sweep is the
 //   shears of one sample at one phi (every gamma0): one state, one G_lin.
-// - phi_c of a sweep: its own sample's find_phic when given; otherwise the mean phi_c of the
-//   find_phic artifacts at the same mu (phi_c_samples says how many; phi_c_own = false).
+// - phi_c of a sweep: phi_c_of its sample (SamplePhiC.h): its own find_phic when given;
+//   otherwise the mean phi_c of the find_phic artifacts at the same mu (phi_c_samples says how
+//   many; phi_c_own = false).
+// - The artifacts are read through their schemas (ShearArtifact.h, PhicArtifact.h,
+//   LinearArtifact.h); the fits' g_lin table is GLinTable.h.
 // - Inputs are deduplicated by key and sorted (shears first, then find_phic), because their
 //   order enters the key.
 
@@ -19,26 +22,11 @@
 #include "analysis/LinearExtrapolation.h"
 #include "params/Params.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/Table.h"
 
 namespace fj::pipeline {
-
-struct ShearInput {
-  std::string key;
-  std::string sample;  // the compress key
-  std::filesystem::path file;
-  double mu = 0.0, phi = 0.0, gamma0 = 0.0, g = 0.0, g_loss = 0.0;
-  double omega = 0.0;
-};
-
-struct PhicInput {
-  std::string key;
-  std::string sample;
-  std::filesystem::path file;
-  double mu = 0.0, phi_c = 0.0, z0 = 0.0, z0_raw = 0.0;
-  double phi_c_error = 0.0;  // the save grid's step at phi_c / sqrt 12
-};
 
 struct FitInputs {
   std::vector<ShearInput> shears;         // sorted by key
@@ -52,11 +40,6 @@ struct FitInputs {
   const LinearInput* linear_of(const std::string& compress_key) const;
   std::size_t sample_index(const std::string& compress_key) const;
 };
-
-// One verified artifact as a row (no checks of its stage): for figures and the report, which
-// also compare shears of different omega.
-ShearInput shear_input(const store::Artifact& shear);
-PhicInput phic_input(const store::Artifact& find_phic);
 
 // Reads every artifact (file or key); InputError (exit 2) for a missing artifact, a wrong
 // stage, shear artifacts whose shear params (other than phi and gamma0) differ, two linear
@@ -98,10 +81,6 @@ std::vector<Sweep> make_sweeps(const FitInputs& inputs,
 // find_phic and a linear artifact, at each phi_c + dphi, G_lin = G_static there. InputError when
 // a phi_c + dphi is not a saved state of the compression.
 std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<double>& dphi);
-
-// One row per sweep: sample, mu, phi, phi_c, phi_c_own, phi_c_samples, dphi, amplitudes, G_lin,
-// G_lin_error, slope, plateau (1 when the mean of a plateau), n_used, relative_drop.
-store::Table g_lin_table(const FitInputs& inputs, const std::vector<Sweep>& sweeps);
 
 // The mean G of the mu = 0 shears at this phi and gamma0 (to 1e-9), NaN when there is none.
 double frictionless_g(const FitInputs& inputs, double phi, double gamma0);

@@ -1,10 +1,12 @@
 #include "pipeline/Manifest.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "params/Number.h"
 #include "params/Params.h"
 #include "store/AtomicFile.h"
 
@@ -110,10 +112,9 @@ Manifest Manifest::parse(const std::string& text, const std::string& where) {
         (word == "product" ? m.product : m.preset) = a;
       } else if (word == "param") {
         words >> b;
-        std::size_t used = 0;
-        const double v = std::stod(b, &used);
-        if (used != b.size()) fail("param " + a + ": '" + b + "' is not a number");
-        m.param(a, v);
+        const std::optional<double> v = params::parse_real(b);
+        if (!v) fail("param " + a + ": '" + b + "' is not a number");
+        m.param(a, *v);
       } else if (word == "input") {
         words >> b >> c;
         m.add(a, b, c);

@@ -58,24 +58,6 @@ dem::ContactLaw contact_law(const params::Params& p, double mu) {
   return law;
 }
 
-dem::ContactLaw contact_law_of(const store::Artifact& a) {
-  const YAML::Node p = YAML::Load(a.provenance.parameters);
-  const YAML::Node model = p["model"], compress = p["compress"];
-  if (a.provenance.stage != "compress" || !model || !compress || !compress["mu"])
-    throw InputError(a.file.string() + " is not a compress artifact with model.* and compress.mu "
-                     "in its parameters");
-  dem::ContactLaw law;
-  law.kn = model["kn"].as<double>();
-  law.kt = model["kt"].as<double>();
-  law.eta_n = model["eta_n"].as<double>();
-  law.eta_t = model["eta_t"].as<double>();
-  law.mu = compress["mu"].as<double>();
-  law.rule = model["tangential_rule"].as<std::string>() == "rescale"
-                 ? dem::TangentialRule::kRescale
-                 : dem::TangentialRule::kFrozen;
-  return law;
-}
-
 dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& o) {
   return {p.real("integrator.dt"), p.real("integrator.skin"), o.threads};
 }

@@ -42,11 +42,9 @@ store::Artifact read_input(const std::filesystem::path& root, const std::string&
 int threads_used(const StageOptions& options);
 store::ExecutionSettings execution(const StageOptions& options);
 
-// The contact law of the model.* keys with friction mu, and the integrator settings.
+// The contact law of the model.* keys with friction mu (a compress artifact's own law:
+// CompressArtifact.h, contact_law_of), and the integrator settings.
 dem::ContactLaw contact_law(const params::Params& p, double mu);
-// The contact law a compress artifact was made with: its recorded model.* keys and
-// compress.mu (all in its key). InputError when they are missing.
-dem::ContactLaw contact_law_of(const store::Artifact& compress);
 dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& options);
 
 // Parses the command line and runs `body`; maps exceptions to exit codes with a message on

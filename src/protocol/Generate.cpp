@@ -5,7 +5,10 @@
 namespace fj::protocol {
 
 dem::SystemState generate(const GenerateSpec& spec) {
-  dem::Simulation sim(dem::random_placement(spec.n, spec.phi_initial, spec.seed), dem::ContactLaw{},
+  dem::ContactLaw law;  // mu = 0
+  law.kn = spec.kn;
+  law.eta_n = spec.eta_n;
+  dem::Simulation sim(dem::random_placement(spec.n, spec.phi_initial, spec.seed), law,
                       dem::ShearProtocol{}, spec.integrator);
   dem::relax(sim, spec.relax);
   dem::SystemState s = dem::sorted_by_cells(sim.state());

@@ -14,6 +14,10 @@ struct GenerateSpec {
   std::size_t n = 1000;
   double phi_initial = 0.75;
   std::uint64_t seed = 1;
+  // The normal law (model.kn, model.eta_n): without friction kt, eta_t and the tangential rule
+  // play no part.
+  double kn = 1.0;
+  double eta_n = 1.0;
   dem::IntegratorSettings integrator;
   dem::RelaxSettings relax;  // T_th, t_relax_min, step cap; progress reporting
 };

@@ -1,6 +1,6 @@
 // Claim 3 (SPEC §6): at gamma0 = 1e-6, G jumps at phi_c ~ 0.84 (mu = 0.01); at larger gamma0 the
 // jump shrinks and G ~ (phi - phi_c). Data: fig3.shear (G at fig3.mu, per gamma0 and phi) and
-// fig3.phic (each sample's own phi_c: ClaimSupport phi_c_of).
+// fig3.phic (each sample's own phi_c: pipeline::phi_c_of, SamplePhiC.h).
 //
 // The jump is tested against the continuous alternative (analysis/JumpTest.h): at the smallest
 // gamma0, G = J + A dphi^a against G = A (phi - phi_0)^beta with the onset phi_0 anywhere between

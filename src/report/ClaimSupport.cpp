@@ -70,24 +70,6 @@ std::vector<Shear> at_phi(const std::vector<Shear>& shears, const std::optional<
   return out;
 }
 
-PhiC phi_c_of(const std::string& sample, double mu, const std::vector<Phic>& phic) {
-  PhiC out;
-  std::vector<double> values;
-  double grid = 0.0;
-  for (const auto& f : phic) {
-    if (f.sample == sample) return {f.phi_c, f.phi_c_error, true, 1};
-    if (same_value(f.mu, mu)) {
-      values.push_back(f.phi_c);
-      grid = std::max(grid, f.phi_c_error);
-    }
-  }
-  if (values.empty()) return out;
-  out.value = mean(values);
-  out.error = std::max(values.size() > 1 ? standard_error(values) : 0.0, grid);
-  out.samples = values.size();
-  return out;
-}
-
 Estimate trend_in_ln_mu(const std::vector<double>& mu, const std::vector<double>& y,
                         const std::vector<double>& y_error) {
   std::vector<double> x;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/SamplePhiC.h"
 #include "report/Claims.h"
 #include "report/Rows.h"
 #include "report/Verdict.h"
@@ -41,15 +42,10 @@ Estimate ratio(const Estimate& a, const Estimate& b);
 // The shears at one phi (all when no phi is given).
 std::vector<Shear> at_phi(const std::vector<Shear>& shears, const std::optional<double>& phi);
 
-// phi_c of a state's sample: its own find_phic (error: the grid step / sqrt 12), else the mean
-// over the find_phic rows of its mu, with the error the larger of their standard error and the
-// grid's. The one rule of the report (docs/report.md).
-struct PhiC {
-  double value = NAN, error = NAN;
-  bool own = false;
-  std::size_t samples = 0;
-};
-PhiC phi_c_of(const std::string& sample, double mu, const std::vector<Phic>& phic);
+// phi_c of a state's sample: pipeline::phi_c_of (pipeline/SamplePhiC.h) over report::Phic rows,
+// the one rule the fits and the figures use too (docs/report.md).
+using PhiC = pipeline::SamplePhiC;
+using pipeline::phi_c_of;
 
 // A trend d y / d ln mu by the weighted line (errors when all are > 0), with its dof.
 Estimate trend_in_ln_mu(const std::vector<double>& mu, const std::vector<double>& y,

@@ -19,10 +19,10 @@
 #include "common/RunExecutable.h"
 #include "common/TempDir.h"
 #include "pipeline/Manifest.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
 #include "store/StorePaths.h"
-#include "store/Table.h"
 
 namespace fj::figures::test {
 namespace {
@@ -95,9 +95,7 @@ struct Smoke {
         const RunResult fp = stage(FJ_FIND_PHIC_EXE, {"--in", comp.path()});
         if (!ok(fp, "find_phic " + id)) return;
         phic[id] = key_of(fp.path());
-        phi_c[id] = store::get_fit(store::read_artifact(fp.path()).content, "fit/scalars")
-                        .at("phi_c")
-                        .value;
+        phi_c[id] = pipeline::phic_input(store::read_artifact(fp.path())).phi_c;
       }
     }
     for (const char* mu : {"0.01/1", "0/1"})
@@ -228,7 +226,7 @@ TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
   for (const auto& k : s().fixed_phi) {
     const auto f = store::find_artifact(s().root, k);
     ASSERT_TRUE(f);
-    const double g = store::get_fit(store::read_artifact(*f).content, "results/moduli").at("G").value;
+    const double g = pipeline::shear_input(store::read_artifact(*f)).g;
     ASSERT_TRUE(g_of.count(k)) << k;
     EXPECT_EQ(g_of[k], g) << k;  // bit for bit: %.17g round-trips
   }

@@ -71,5 +71,22 @@ TEST(LammpsData, MalformedInputNamesTheLine) {
   }
 }
 
+// Every field is read whole (params/Number.h): "1.5" is no atom id and "0.5x" no coordinate,
+// where std::stol and std::stod took their leading digits.
+TEST(LammpsData, FieldsAreReadWholeAndFailuresNameLineAndColumn) {
+  const std::string head = "t\n\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n\nAtoms\n\n";
+  for (const auto& [atom, what] :
+       {std::pair<std::string, std::string>{"1.5 1 1 1 0 0 0\n", "expected an atom id in column 1"},
+        {"1 1 1 1 0.5x 0 0\n", "expected a number in column 5"}}) {
+    std::stringstream file(head + atom);
+    try {
+      read_lammps_data(file);
+      FAIL() << atom;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("line 9: " + what), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fj::interchange

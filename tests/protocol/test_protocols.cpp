@@ -38,6 +38,18 @@ TEST(Generate, RelaxedSpatiallyOrderedAndReproducible) {
     EXPECT_GE(a.particles.y[i], a.particles.y[i - 1] - 1.0 - 1e-12);
 }
 
+// The placement overlaps, so the relaxation's path, and the state it ends in, depend on the
+// normal law it is given.
+TEST(Generate, RelaxesWithTheNormalLawItIsGiven) {
+  const dem::SystemState reference = generate(small_generate(3));
+  GenerateSpec stiff = small_generate(3);
+  stiff.kn = 2.0;
+  GenerateSpec damped = small_generate(3);
+  damped.eta_n = 0.5;
+  EXPECT_NE(generate(stiff).particles.x, reference.particles.x);
+  EXPECT_NE(generate(damped).particles.x, reference.particles.x);
+}
+
 TEST(Compress, SavesEveryRequestedPhiRelaxedAndOnTheGrid) {
   const dem::SystemState start = generate(small_generate(5));
   CompressSpec spec;

@@ -10,10 +10,10 @@
 #include <fstream>
 
 #include "../stages/StageTestUtil.h"
+#include "pipeline/CompressArtifact.h"
 #include "pipeline/Manifest.h"
+#include "pipeline/PhicArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
@@ -55,9 +55,8 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
       m.add("fig1.shear", "shear", key_of(s.path()));
       if (std::string(g) == "1e-6") m.add("fig2.shear", "shear", key_of(s.path()));
     }
-  const double phi_c =
-      store::get_fit(store::read_artifact(f1.path()).content, "fit/scalars").at("phi_c").value;
-  const auto grid = store::get_table(store::read_artifact(c1.path()).content, "states/index").column("phi");
+  const double phi_c = pipeline::phic_input(store::read_artifact(f1.path())).phi_c;
+  const auto grid = pipeline::compress_input(store::read_artifact(c1.path())).phis();
   std::vector<std::string> fit_in = {"--in"};
   for (double dphi : {0.002, 0.004, 0.008, 0.016}) {
     const auto it = std::find_if(grid.begin(), grid.end(), [&](double p) { return std::fabs(p - phi_c - dphi) < 1e-9; });

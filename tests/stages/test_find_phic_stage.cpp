@@ -6,16 +6,13 @@
 #include <set>
 
 #include "StageTestUtil.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
-
-double scalar(const store::Artifact& a, const std::string& name) {
-  return store::get_fit(a.content, "fit/scalars").at(name).value;
-}
 
 TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
   TempDir dir;
@@ -33,31 +30,34 @@ TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
   EXPECT_EQ(a.provenance.input_keys, std::vector<std::string>{compress.provenance.key});
 
   // phi_c is a saved phi; Z0 is the index table's Z there.
-  const store::Table index = store::get_table(compress.content, "states/index");
-  const auto& grid = index.column("phi");
-  const double phi_c = scalar(a, "phi_c");
-  const auto k = static_cast<std::size_t>(scalar(a, "index"));
-  ASSERT_LT(k, grid.size());
-  EXPECT_EQ(grid[k], phi_c);
-  EXPECT_EQ(scalar(a, "Z0"), index.column("z")[k]);
-  EXPECT_EQ(scalar(a, "Z0_raw"), index.column("z_raw")[k]);
-  EXPECT_GT(scalar(a, "Z0"), 0.0);
-  EXPECT_EQ(scalar(a, "mu"), 0.01);
-  EXPECT_EQ(scalar(a, "found"), 1.0);
-  EXPECT_EQ(scalar(a, "at_grid_start"), 0.0);  // the smoke grid starts at phi_I = 0.75
+  const std::vector<pipeline::CompressRow> index = pipeline::compress_input(compress).index;
+  const pipeline::PhicResult result = pipeline::phic_result(a);
+  const double phi_c = result.phi_c;
+  const std::size_t k = result.index;
+  ASSERT_LT(k, index.size());
+  EXPECT_EQ(index[k].phi, phi_c);
+  EXPECT_EQ(result.z0, index[k].z);
+  EXPECT_EQ(result.z0_raw, index[k].z_raw);
+  EXPECT_EQ(result.pressure, index[k].pressure);
+  EXPECT_GT(result.z0, 0.0);
+  EXPECT_EQ(result.mu, 0.01);
+  EXPECT_TRUE(result.found);
+  EXPECT_FALSE(result.at_grid_start);  // the smoke grid starts at phi_I = 0.75
+  EXPECT_FALSE(result.by_static);
 
   // The trials: grid points, none twice, unjammed below phi_c and jammed at it; coarse first.
-  const double g_th = scalar(a, "G_th");
-  const store::Table trials = store::get_table(a.content, "trials");
-  ASSERT_EQ(trials.rows(), static_cast<std::size_t>(scalar(a, "shears")));
+  const double g_th = result.g_th;
+  const std::vector<pipeline::PhicTrial>& trials = result.trials;
+  ASSERT_EQ(trials.size(), result.shears);
   std::set<double> seen;
   bool saw_phi_c = false;
-  for (std::size_t r = 0; r < trials.rows(); ++r) {
-    const auto i = static_cast<std::size_t>(trials.column("index")[r]);
-    const double phi = trials.column("phi")[r], g = trials.column("G")[r];
-    ASSERT_LT(i, grid.size());
-    EXPECT_EQ(grid[i], phi);
-    EXPECT_EQ(trials.column("z")[r], index.column("z")[i]);
+  double g_phi_c = 0.0;
+  for (const pipeline::PhicTrial& t : trials) {
+    const std::size_t i = t.index;
+    const double phi = t.phi, g = t.g;
+    ASSERT_LT(i, index.size());
+    EXPECT_EQ(index[i].phi, phi);
+    EXPECT_EQ(t.z, index[i].z);
     EXPECT_TRUE(seen.insert(phi).second) << "phi " << phi << " tried twice";
     if (phi < phi_c) {
       EXPECT_LE(g, g_th) << "phi " << phi << " below phi_c is jammed";
@@ -65,22 +65,20 @@ TEST(FindPhicStage, SmokeScanDeterminismAndExitCodes) {
     if (phi == phi_c) {
       EXPECT_GT(g, g_th);
       saw_phi_c = true;
+      g_phi_c = g;
     }
   }
   EXPECT_TRUE(saw_phi_c);
-  EXPECT_EQ(trials.column("phase")[0], 0.0);
+  EXPECT_EQ(trials[0].phase, pipeline::PhicPhase::kCoarse);
 
   // The in-process G is the shear stage's G for the same state and amplitude, bit for bit.
-  const auto at_phi_c = std::find(trials.column("phi").begin(), trials.column("phi").end(), phi_c);
-  const double g_phi_c = trials.column("G")[at_phi_c - trials.column("phi").begin()];
   char phi_text[32];
   std::snprintf(phi_text, sizeof phi_text, "%.17g", phi_c);
   const RunResult sh =
       stage(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", phi_text, "--gamma0", "1e-4"});
   ASSERT_EQ(sh.rc, 0) << sh.err;
-  ASSERT_EQ(scalar(a, "gamma0"), 1e-4);  // the smoke preset's find_phic.gamma0
-  EXPECT_EQ(store::get_fit(store::read_artifact(sh.path()).content, "results/moduli").at("G").value,
-            g_phi_c);
+  ASSERT_EQ(result.gamma0, 1e-4);  // the smoke preset's find_phic.gamma0
+  EXPECT_EQ(pipeline::shear_input(store::read_artifact(sh.path())).g, g_phi_c);
 
   // Determinism: the same command gives the same key and content.
   const RunResult again = stage(FJ_FIND_PHIC_EXE, root, {"--in", compress.provenance.key});

@@ -12,11 +12,14 @@
 #include "StageTestUtil.h"
 #include "analysis/ScalingFit.h"
 #include "params/Params.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/GLinTable.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ScalingArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
 #include "store/Sha256.h"
 #include "store/StageRun.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
@@ -31,13 +34,7 @@ std::string write_shear(const fs::path& root, const std::string& sample, double 
   p["shear"]["gamma0"] = params::real_value(gamma0);
   store::StageRun run(root, "shear", 1, p, {sample});
   store::Content c;
-  store::FitResult m;
-  m.add("G", g, 0.0);
-  m.add("G_loss", 0.0, 0.0);
-  m.add("mu", mu, 0.0);
-  m.add("phi", phi, 0.0);
-  m.add("gamma0", gamma0, 0.0);
-  store::put_fit(c, "results/moduli", m);
+  pipeline::put_shear_moduli(c, {g, 0.0, mu, phi, gamma0});
   run.finish(c);
   return run.output_path().string();
 }
@@ -48,12 +45,13 @@ std::string write_phic(const fs::path& root, const std::string& sample, double m
   p["find_phic"]["gamma0"] = params::real_value(1e-7);
   store::StageRun run(root, "find_phic", 1, p, {sample});
   store::Content c;
-  store::FitResult s;
-  s.add("phi_c", phi_c, 0.0);
-  s.add("Z0", z0, 0.0);
-  s.add("Z0_raw", z0 + 0.1, 0.0);
-  s.add("mu", mu, 0.0);
-  store::put_fit(c, "fit/scalars", s);
+  pipeline::PhicResult s;
+  s.phi_c = phi_c;
+  s.z0 = z0;
+  s.z0_raw = z0 + 0.1;
+  s.mu = mu;
+  s.found = true;
+  pipeline::put_phic(c, s);
   run.finish(c);
   return run.output_path().string();
 }
@@ -119,49 +117,52 @@ TEST(FitScalingStage, RecoversTheScalingLawAndExcludesTheSecondPlateau) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const store::Artifact a = store::read_artifact(r.path());
   EXPECT_EQ(a.provenance.stage, "fit_scaling");
-  const store::FitResult fit = store::get_fit(a.content, "fit/scaling");
-  EXPECT_EQ(fit.at("converged").value, 1.0);
+  const pipeline::ScalingOutput fit = pipeline::scaling_output(a);
+  EXPECT_TRUE(fit.converged);
   // Noise-free data, so the only error is G_lin's: the line through the three smallest
   // amplitudes overestimates G_lin by up to ~3.5e-4 relative where x(1e-7) ~ 5e-3
   // (docs/analysis.md; checked below), which moves b1, b2, c by ~1e-4 and A0 by ~6e-4 here.
-  EXPECT_NEAR(fit.at("b1").value, kTrue.b1, 1e-3);
-  EXPECT_NEAR(fit.at("b2").value, kTrue.b2, 1e-3);
-  EXPECT_NEAR(fit.at("A1").value, kTrue.a1, 1e-3);
-  EXPECT_EQ(fit.at("c").value, fit.at("A1").value);
-  EXPECT_NEAR(fit.at("A0").value, kTrue.a0, 5e-3);
-  EXPECT_GT(fit.at("b1").error, 0.0);
+  EXPECT_NEAR(fit.b1.value, kTrue.b1, 1e-3);
+  EXPECT_NEAR(fit.b2.value, kTrue.b2, 1e-3);
+  EXPECT_NEAR(fit.a1.value, kTrue.a1, 1e-3);
+  EXPECT_EQ(fit.c.value, fit.a1.value);
+  EXPECT_NEAR(fit.a0.value, kTrue.a0, 5e-3);
+  EXPECT_GT(fit.b1.error, 0.0);
 
   // G_lin of each of the 10 mu > 0 states (plus the mu = 0 one), against the truth.
-  const store::Table gl = store::get_table(a.content, "g_lin");
-  ASSERT_EQ(gl.rows(), 11u);
-  for (std::size_t k = 0; k < gl.rows(); ++k) {
-    if (gl.column("mu")[k] == 0.0) continue;
-    EXPECT_EQ(gl.column("phi_c_own")[k], 1.0);
-    const double truth = g_lin_of(gl.column("dphi")[k]);
-    EXPECT_NEAR(gl.column("G_lin")[k] / truth, 1.0, 1e-3) << "state " << k;
-    EXPECT_GE(gl.column("G_lin")[k], truth);  // the line's bias is upward on F's concave start
+  const pipeline::GLinTable gl = pipeline::g_lin_table_of(a);
+  ASSERT_EQ(gl.rows.size(), 11u);
+  for (std::size_t k = 0; k < gl.rows.size(); ++k) {
+    const pipeline::GLinRow& row = gl.rows[k];
+    if (row.mu == 0.0) continue;
+    EXPECT_EQ(row.phi_c_own, 1.0);
+    const double truth = g_lin_of(row.dphi);
+    EXPECT_NEAR(row.g_lin / truth, 1.0, 1e-3) << "state " << k;
+    EXPECT_GE(row.g_lin, truth);  // the line's bias is upward on F's concave start
   }
 
   // Points: every mu > 0 shear; exactly the injected plateau points are excluded, as such.
-  const store::Table pts = store::get_table(a.content, "points");
-  ASSERT_EQ(pts.rows(), 10 * kAmplitudes.size());
+  ASSERT_EQ(fit.rows.size(), 10 * kAmplitudes.size());
   std::size_t excluded = 0;
-  for (std::size_t k = 0; k < pts.rows(); ++k) {
-    const bool plateau = pts.column("mu")[k] == mu_p && pts.column("G")[k] == g_fl;
-    EXPECT_EQ(pts.column("reason")[k], plateau ? 1.0 : 0.0) << "point " << k;
-    EXPECT_EQ(pts.column("used")[k], plateau ? 0.0 : 1.0);
-    if (pts.column("mu")[k] == mu_p) {
-      EXPECT_EQ(pts.column("G_frictionless")[k], g_fl);
+  for (std::size_t k = 0; k < fit.rows.size(); ++k) {
+    const pipeline::ScalingRow& p = fit.rows[k];
+    const bool plateau = p.mu == mu_p && p.g == g_fl;
+    EXPECT_EQ(p.reason, plateau ? pipeline::ScalingReason::kSecondPlateau
+                                : pipeline::ScalingReason::kUsed)
+        << "point " << k;
+    EXPECT_EQ(p.used, plateau ? 0.0 : 1.0);
+    if (p.mu == mu_p) {
+      EXPECT_EQ(p.g_frictionless, g_fl);
     } else {
-      EXPECT_TRUE(std::isnan(pts.column("G_frictionless")[k]));
+      EXPECT_TRUE(std::isnan(p.g_frictionless));
     }
     if (!plateau) {
-      EXPECT_NEAR(pts.column("G_over_G_lin")[k] / pts.column("F")[k], 1.0, 1e-3);
+      EXPECT_NEAR(p.g_over_g_lin / p.f, 1.0, 1e-3);
     }
     excluded += plateau;
   }
   EXPECT_EQ(excluded, injected);
-  EXPECT_EQ(fit.at("second_plateau").value, static_cast<double>(injected));
+  EXPECT_EQ(fit.second_plateau, static_cast<double>(injected));
 
   // The key does not depend on the order (or repetition) of the inputs.
   std::vector<std::string> shuffled = shears;
@@ -217,35 +218,32 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
   ASSERT_EQ(r.rc, 0) << r.err;
   const store::Artifact a = store::read_artifact(r.path());
   EXPECT_EQ(a.provenance.stage, "fit_g0_dz");
-  const store::Table per_mu = store::get_table(a.content, "per_mu");
-  ASSERT_EQ(per_mu.rows(), 3u);
+  const pipeline::G0Output out = pipeline::g0_output(a);
+  ASSERT_EQ(out.per_mu.size(), 3u);
   const std::map<double, std::pair<double, double>> truth = {
       {0.01, {g0_a, 3.8}}, {0.1, {g0_b, 3.4}}, {1.0, {g0_c, 3.15}}};
-  for (std::size_t k = 0; k < 3; ++k) {
-    const double mu = per_mu.column("mu")[k];
+  for (const pipeline::G0MuRow& row : out.per_mu) {
+    const double mu = row.mu;
     ASSERT_TRUE(truth.count(mu)) << mu;
-    EXPECT_EQ(per_mu.column("states")[k], mu == 1.0 ? 5.0 : 10.0);
-    EXPECT_EQ(per_mu.column("converged")[k], 1.0);
-    EXPECT_EQ(per_mu.column("in_line")[k], 1.0);
-    EXPECT_NEAR(per_mu.column("Z0")[k], truth.at(mu).second, 1e-12);
-    EXPECT_EQ(per_mu.column("Z_iso")[k], 3.0);
-    EXPECT_NEAR(per_mu.column("G0")[k], truth.at(mu).first, 1e-6 * truth.at(mu).first);
-    EXPECT_NEAR(per_mu.column("A")[k], amplitude, 1e-6);
-    EXPECT_NEAR(per_mu.column("a")[k], exponent, 1e-6);
+    EXPECT_EQ(row.states, mu == 1.0 ? 5.0 : 10.0);
+    EXPECT_EQ(row.converged, 1.0);
+    EXPECT_EQ(row.in_line, 1.0);
+    EXPECT_NEAR(row.z0, truth.at(mu).second, 1e-12);
+    EXPECT_EQ(row.z_iso, 3.0);
+    EXPECT_NEAR(row.g0, truth.at(mu).first, 1e-6 * truth.at(mu).first);
+    EXPECT_NEAR(row.amplitude, amplitude, 1e-6);
+    EXPECT_NEAR(row.a, exponent, 1e-6);
   }
-  const store::FitResult line = store::get_fit(a.content, "fit/line");
-  EXPECT_NEAR(line.at("slope").value, slope, 1e-6 * slope);
-  EXPECT_NEAR(line.at("r_squared").value, 1.0, 1e-9);
-  EXPECT_EQ(line.at("n").value, 3.0);
+  EXPECT_NEAR(out.line.slope, slope, 1e-6 * slope);
+  EXPECT_NEAR(out.line.r_squared, 1.0, 1e-9);
+  EXPECT_EQ(out.line.n, 3u);
 
   // The sample without find_phic is marked as using the mean phi_c.
-  const store::Table gl = store::get_table(a.content, "g_lin");
-  const auto& samples =
-      std::get<std::vector<std::string>>(*a.content.attribute("g_lin", "samples"));
-  for (std::size_t k = 0; k < gl.rows(); ++k) {
-    const std::string& s = samples.at(static_cast<std::size_t>(gl.column("sample")[k]));
-    EXPECT_EQ(gl.column("phi_c_own")[k], s == sample_key("b2") ? 0.0 : 1.0);
-    EXPECT_EQ(gl.column("used")[k], 1.0);
+  const pipeline::GLinTable gl = pipeline::g_lin_table_of(a);
+  for (const pipeline::GLinRow& row : gl.rows) {
+    const std::string& s = gl.samples.at(static_cast<std::size_t>(row.sample));
+    EXPECT_EQ(row.phi_c_own, s == sample_key("b2") ? 0.0 : 1.0);
+    EXPECT_EQ(row.used, 1.0);
   }
 
   // One mu only: its G0 fit, and no line (NaN, with a warning).
@@ -253,8 +251,9 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
   const RunResult one = stage(FJ_FIT_G0_DZ_EXE, root, with_inputs({}, one_mu, phic));
   ASSERT_EQ(one.rc, 0) << one.err;
   const store::Artifact b = store::read_artifact(one.path());
-  EXPECT_EQ(store::get_table(b.content, "per_mu").rows(), 1u);
-  EXPECT_TRUE(std::isnan(store::get_fit(b.content, "fit/line").at("slope").value));
+  const pipeline::G0Output one_out = pipeline::g0_output(b);
+  EXPECT_EQ(one_out.per_mu.size(), 1u);
+  EXPECT_TRUE(std::isnan(one_out.line.slope));
   EXPECT_NE(one.err.find("needs 2: stored as NaN"), std::string::npos) << one.err;
 
   // Too few states for any G0 fit: bad input, exit 2.

@@ -7,12 +7,12 @@
 
 #include "StageTestUtil.h"
 #include "linear/StaticResponse.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/GLinTable.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/PhicArtifact.h"
 #include "pipeline/StageCli.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
-#include "store/StateIO.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
@@ -54,11 +54,11 @@ TEST_F(LinearStage, EveryStateSolvedTheSameForOneAndTwoThreads) {
   EXPECT_EQ(a.provenance.stage, "linear");
   EXPECT_EQ(a.provenance.input_keys, std::vector<std::string>{c.provenance.key});
   const pipeline::LinearInput in = pipeline::linear_input(a);
-  const store::Table index = store::get_table(c.content, "states/index");
-  ASSERT_EQ(in.states.size(), index.rows());
+  const std::vector<double> grid = pipeline::compress_input(c).phis();
+  ASSERT_EQ(in.states.size(), grid.size());
   std::size_t rigid = 0, unjammed = 0;
   for (std::size_t k = 0; k < in.states.size(); ++k) {
-    EXPECT_EQ(in.states[k].phi, index.column("phi")[k]);
+    EXPECT_EQ(in.states[k].phi, grid[k]);
     if (in.states[k].status == linear::ResponseStatus::kRigid) {
       ++rigid;
       EXPECT_GT(in.states[k].g, 0.0) << "phi " << in.states[k].phi;
@@ -73,8 +73,7 @@ TEST_F(LinearStage, EveryStateSolvedTheSameForOneAndTwoThreads) {
   // The stage's row is the library's answer for that state under the compression's own law.
   const std::size_t last = in.states.size() - 1;
   const linear::StaticResult r = linear::static_response(
-      store::get_state(c.content, "states/" + std::to_string(last) + "/"),
-      pipeline::contact_law_of(c));
+      pipeline::compress_state(c, last), pipeline::contact_law_of(c));
   EXPECT_EQ(in.states[last].g, r.response.g);
   EXPECT_EQ(in.states[last].g_stuck, r.all_stuck.g);
 
@@ -95,15 +94,16 @@ TEST_F(LinearStage, StaticPhiCIsTheFirstStateAboveTheThreshold) {
   ASSERT_EQ(fp.rc, 0) << fp.err;
   const store::Artifact a = store::read_artifact(fp.path());
   EXPECT_EQ(a.provenance.input_keys.size(), 2u);
-  const store::FitResult s = store::get_fit(a.content, "fit/scalars");
+  const pipeline::PhicResult s = pipeline::phic_result(a);
   const pipeline::LinearInput in = pipeline::linear_input(store::read_artifact(linear_[0]));
-  const double g_th = s.at("G_th").value;
+  const double g_th = s.g_th;
   std::size_t first = 0;
   while (first < in.states.size() && !(in.states[first].g > g_th)) ++first;
   ASSERT_LT(first, in.states.size());
-  EXPECT_EQ(s.at("phi_c").value, in.states[first].phi);
-  EXPECT_EQ(s.at("static").value, 1.0);
-  EXPECT_EQ(store::get_table(a.content, "trials").rows(), in.states.size()) << "every state";
+  EXPECT_EQ(s.phi_c, in.states[first].phi);
+  EXPECT_TRUE(s.by_static);
+  EXPECT_EQ(s.trials.size(), in.states.size()) << "every state";
+  for (const pipeline::PhicTrial& t : s.trials) EXPECT_EQ(t.phase, pipeline::PhicPhase::kStatic);
 
   // The dynamic find_phic of the same compression is another artifact.
   const RunResult dynamic = stage(FJ_FIND_PHIC_EXE, root(), {"--in", compress_[0]});
@@ -123,12 +123,12 @@ TEST_F(LinearStage, StaticG0FitNeedsNoShear) {
   ASSERT_EQ(fit.rc, 0) << fit.err;
   const store::Artifact a = store::read_artifact(fit.path());
   EXPECT_EQ(a.provenance.input_keys.size(), 4u) << "two find_phic and two linear artifacts";
-  const store::Table g_lin = store::get_table(a.content, "g_lin");
-  ASSERT_EQ(g_lin.rows(), 4u) << "two samples x figures.fig5.dphi = [2e-3, 4e-3] of smoke";
-  for (std::size_t k = 0; k < g_lin.rows(); ++k) {
-    EXPECT_EQ(g_lin.column("static")[k], 1.0);
-    EXPECT_EQ(g_lin.column("amplitudes")[k], 0.0);
-    EXPECT_GT(g_lin.column("G_lin")[k], 0.0);
+  const pipeline::GLinTable g_lin = pipeline::g_lin_table_of(a);
+  ASSERT_EQ(g_lin.rows.size(), 4u) << "two samples x figures.fig5.dphi = [2e-3, 4e-3] of smoke";
+  for (const pipeline::GLinRow& r : g_lin.rows) {
+    EXPECT_EQ(r.by_static, 1.0);
+    EXPECT_EQ(r.amplitudes, 0.0);
+    EXPECT_GT(r.g_lin, 0.0);
   }
 }
 

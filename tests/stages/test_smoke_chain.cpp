@@ -8,9 +8,11 @@
 #include <cstdio>
 
 #include "StageTestUtil.h"
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ScalingArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
@@ -28,11 +30,9 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
     const RunResult fp = stage(FJ_FIND_PHIC_EXE, root, {"--in", comp.path()});
     ASSERT_EQ(fp.rc, 0) << fp.err;
     phic.push_back(fp.path());
-    const double phi_c =
-        store::get_fit(store::read_artifact(fp.path()).content, "fit/scalars").at("phi_c").value;
+    const double phi_c = pipeline::phic_input(store::read_artifact(fp.path())).phi_c;
     // Four states at phi_c + 0.002 * 2^k, a geometric ladder like the paper's phi - phi_c.
-    const auto grid =
-        store::get_table(store::read_artifact(comp.path()).content, "states/index").column("phi");
+    const auto grid = pipeline::compress_input(store::read_artifact(comp.path())).phis();
     std::size_t states = 0;
     for (double dphi : {0.002, 0.004, 0.008, 0.016}) {
       const auto it = std::find_if(grid.begin(), grid.end(), [&](double phi) {
@@ -62,12 +62,11 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   ASSERT_EQ(fs_run.rc, 0) << fs_run.err;
   const store::Artifact scaling = store::read_artifact(fs_run.path());
   EXPECT_EQ(scaling.provenance.input_keys.size(), shears.size() + phic.size());
-  const store::Table pts = store::get_table(scaling.content, "points");
-  EXPECT_EQ(pts.rows(), shears.size());
-  for (std::size_t k = 0; k < pts.rows(); ++k) EXPECT_GT(pts.column("dphi")[k], 0.0);
-  const store::FitResult fit = store::get_fit(scaling.content, "fit/scaling");
-  for (const char* name : {"b1", "b2", "A0", "A1", "chi2"})
-    EXPECT_TRUE(std::isfinite(fit.at(name).value)) << name;
+  const pipeline::ScalingOutput fit = pipeline::scaling_output(scaling);
+  EXPECT_EQ(fit.rows.size(), shears.size());
+  for (const auto& p : fit.rows) EXPECT_GT(p.dphi, 0.0);
+  for (double v : {fit.b1.value, fit.b2.value, fit.a0.value, fit.a1.value, fit.chi2})
+    EXPECT_TRUE(std::isfinite(v));
 
   // 64 disks give a G_lin(phi) that is mostly noise, and G0 + A dphi^a may not converge on it
   // (it does not for seed 1: the fit runs to a -> 0). The stage still stores its artifact (the
@@ -76,13 +75,12 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   const RunResult g0_run = stage(FJ_FIT_G0_DZ_EXE, root, args);
   ASSERT_EQ(g0_run.rc, 0) << g0_run.err;
   const store::Artifact g0 = store::read_artifact(g0_run.path());
-  const store::Table per_mu = store::get_table(g0.content, "per_mu");
-  ASSERT_EQ(per_mu.rows(), 2u);
-  EXPECT_EQ(per_mu.column("states")[0] + per_mu.column("states")[1],
-            static_cast<double>(expected_states));
+  const pipeline::G0Output out = pipeline::g0_output(g0);
+  ASSERT_EQ(out.per_mu.size(), 2u);
+  EXPECT_EQ(out.per_mu[0].states + out.per_mu[1].states, static_cast<double>(expected_states));
   double in_line = 0.0;
-  for (double v : per_mu.column("in_line")) in_line += v;
-  const double slope = store::get_fit(g0.content, "fit/line").at("slope").value;
+  for (const auto& r : out.per_mu) in_line += r.in_line;
+  const double slope = out.line.slope;
   EXPECT_EQ(std::isfinite(slope), in_line >= 2.0) << g0_run.err;
   if (in_line < 2.0) {
     EXPECT_NE(g0_run.err.find("needs 2: stored as NaN"), std::string::npos) << g0_run.err;

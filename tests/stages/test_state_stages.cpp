@@ -12,8 +12,10 @@
 #include <sstream>
 #include <string>
 
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/GenerateArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
 #include "store/StateIO.h"
 #include "store/Table.h"
 
@@ -66,7 +68,7 @@ TEST_F(StateStages, GenerateCompressShearByHand) {
   ASSERT_EQ(g.code, 0) << g.err;
   const store::Artifact generated = store::read_artifact(trim(g.out));
   EXPECT_EQ(generated.provenance.stage, "generate");
-  const dem::SystemState s0 = store::get_state(generated.content);
+  const dem::SystemState s0 = pipeline::generated_state(generated);
   EXPECT_EQ(s0.particles.size(), 64u);
   EXPECT_NEAR(s0.packing_fraction(), 0.75, 1e-12);
 
@@ -74,22 +76,22 @@ TEST_F(StateStages, GenerateCompressShearByHand) {
   ASSERT_EQ(c.code, 0) << c.err;
   const store::Artifact compressed = store::read_artifact(trim(c.out));
   EXPECT_EQ(compressed.provenance.input_keys, std::vector<std::string>{generated.provenance.key});
-  const store::Table index = store::get_table(compressed.content, "states/index");
-  ASSERT_GE(index.rows(), 5u);
-  EXPECT_NEAR(index.column("phi").back(), 0.86, 1e-12);
-  const dem::SystemState last =
-      store::get_state(compressed.content, "states/" + std::to_string(index.rows() - 1) + "/");
+  const pipeline::CompressInput index = pipeline::compress_input(compressed);
+  ASSERT_GE(index.index.size(), 5u);
+  EXPECT_NEAR(index.index.back().phi, 0.86, 1e-12);
+  const dem::SystemState last = pipeline::compress_state(compressed, index.index.size() - 1);
   EXPECT_NEAR(last.packing_fraction(), 0.86, 1e-12);
 
   const Result sh =
       run(FJ_SHEAR_EXE, common() + " --in " + compressed.provenance.key + " --phi 0.86 --gamma0 1e-6", dir_);
   ASSERT_EQ(sh.code, 0) << sh.err;
   const store::Artifact sheared = store::read_artifact(trim(sh.out));
-  const store::FitResult moduli = store::get_fit(sheared.content, "results/moduli");
-  EXPECT_GT(moduli.at("G").value, 0.0) << "a jammed packing at phi = 0.86 has rigidity";
-  EXPECT_EQ(moduli.at("mu").value, 0.01);
-  const store::Table cycles = store::get_table(sheared.content, "observables/cycles");
-  EXPECT_EQ(cycles.rows(), 2u);
+  const pipeline::ShearInput moduli = pipeline::shear_input(sheared);
+  EXPECT_GT(moduli.g, 0.0) << "a jammed packing at phi = 0.86 has rigidity";
+  EXPECT_EQ(moduli.mu, 0.01);
+  EXPECT_EQ(moduli.omega, 0.01) << "the smoke preset's shear.omega, as recorded";
+  EXPECT_EQ(pipeline::shear_cycle_g(sheared).size(), 2u);
+  // The time series (read by no stage): the layout of ShearArtifact.h.
   EXPECT_GT(store::get_table(sheared.content, "observables/shear").rows(), 400u);
 
   // A rerun is a cache hit in name and bitwise in content.

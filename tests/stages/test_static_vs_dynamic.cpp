@@ -10,9 +10,8 @@
 
 #include "StageTestUtil.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
-#include "store/FitResult.h"
-#include "store/Table.h"
 
 namespace fj::stages::test {
 namespace {
@@ -42,9 +41,8 @@ TEST(StaticVsDynamic, QuickStatesAtPhi087AgreeAsSpec7Says) {
     ASSERT_NE(state, nullptr);
     ASSERT_EQ(state->status, linear::ResponseStatus::kRigid);
     const store::Artifact shear = store::read_artifact(sh.path());
-    const double g = store::get_fit(shear.content, "results/moduli").at("G").value;
-    const store::Table per_cycle = store::get_table(shear.content, "observables/cycles");
-    const std::vector<double>& cycles = per_cycle.column("G");
+    const double g = pipeline::shear_input(shear).g;
+    const std::vector<double> cycles = pipeline::shear_cycle_g(shear);
     std::printf("mu = %s, phi = 0.87: G_static = %.9f (all stuck %.9f, %g sliding contacts); "
                 "dynamic G per cycle:", mu, state->g, state->g_stuck, state->sliding);
     for (double c : cycles) std::printf(" %.9f", c);

@@ -1,0 +1,91 @@
+#include "pipeline/CompressArtifact.h"
+
+#include <cmath>
+#include <optional>
+
+#include "pipeline/RecordedParams.h"
+#include "pipeline/StageCli.h"
+#include "store/StateIO.h"
+#include "store/Table.h"
+
+namespace fj::pipeline {
+
+namespace {
+
+const char* const kIndex = "states/index";
+const std::vector<std::string> kIndexColumns = {"phi", "z", "z_raw", "pressure"};
+
+void require_compress(const store::Artifact& a) {
+  if (a.provenance.stage != "compress")
+    throw InputError(a.file.string() + " is not a compress artifact but a " + a.provenance.stage +
+                     " artifact");
+}
+
+}  // namespace
+
+std::string compress_state_prefix(std::size_t k) { return "states/" + std::to_string(k) + "/"; }
+
+void put_compress_state(store::Content& content, std::size_t k, const dem::SystemState& state) {
+  store::put_state(content, state, compress_state_prefix(k));
+}
+
+void put_compress_index(store::Content& content, const std::vector<CompressRow>& rows) {
+  store::Table index(kIndexColumns);
+  for (const CompressRow& r : rows) index.add_row({r.phi, r.z, r.z_raw, r.pressure});
+  store::put_table(content, kIndex, index);
+}
+
+std::vector<double> CompressInput::phis() const {
+  std::vector<double> v;
+  for (const CompressRow& r : index) v.push_back(r.phi);
+  return v;
+}
+
+std::size_t CompressInput::nearest(double phi) const {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < index.size(); ++k)
+    if (std::fabs(index[k].phi - phi) < std::fabs(index[best].phi - phi)) best = k;
+  return best;
+}
+
+CompressInput compress_input(const store::Artifact& a) {
+  require_compress(a);
+  CompressInput in;
+  in.key = a.provenance.key;
+  in.file = a.file;
+  if (!a.provenance.input_keys.empty()) in.generate = a.provenance.input_keys[0];
+  in.mu = required_real(a, "compress.mu");
+  in.t_relax_min = recorded_real(a, "relax.t_relax_min").value_or(std::nan(""));
+  in.delta_phi = recorded_real(a, "compress.delta_phi").value_or(std::nan(""));
+  const store::Table t = store::get_table(a.content, kIndex);
+  const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
+             &pressure = t.column("pressure");
+  for (std::size_t k = 0; k < t.rows(); ++k) in.index.push_back({phi[k], z[k], z_raw[k], pressure[k]});
+  return in;
+}
+
+dem::SystemState compress_state(const store::Artifact& a, std::size_t k) {
+  require_compress(a);
+  return store::get_state(a.content, compress_state_prefix(k));
+}
+
+dem::ContactLaw contact_law_of(const store::Artifact& a) {
+  const std::optional<double> kn = recorded_real(a, "model.kn"), kt = recorded_real(a, "model.kt"),
+                              eta_n = recorded_real(a, "model.eta_n"),
+                              eta_t = recorded_real(a, "model.eta_t"),
+                              mu = recorded_real(a, "compress.mu");
+  const std::optional<std::string> rule = recorded_text(a, "model.tangential_rule");
+  if (a.provenance.stage != "compress" || !kn || !kt || !eta_n || !eta_t || !mu || !rule)
+    throw InputError(a.file.string() + " is not a compress artifact with model.* and compress.mu "
+                     "in its parameters");
+  dem::ContactLaw law;
+  law.kn = *kn;
+  law.kt = *kt;
+  law.eta_n = *eta_n;
+  law.eta_t = *eta_t;
+  law.mu = *mu;
+  law.rule = *rule == "rescale" ? dem::TangentialRule::kRescale : dem::TangentialRule::kFrozen;
+  return law;
+}
+
+}  // namespace fj::pipeline

@@ -1,0 +1,56 @@
+#pragma once
+// The compress artifact (stage `compress`, SPEC §4): the relaxed state at every phi of the save
+// grid of one (mu, sample), its one writer and its one reader (docs/store.md, "Layouts").
+//
+//   states/<k>/...  the k-th saved state, k = 0, 1, ... in the order saved (ascending phi), in
+//                   the layout of store/StateIO.h under the prefix "states/<k>/"
+//   states/index    table, one row per saved state, row k for states/<k>/:
+//                   phi, z (rattlers removed), z_raw (every contact), pressure
+//   inputs          [generate]; mu and the contact law are the recorded params compress.mu and
+//                   model.* (in the key, not in the data)
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/ContactLaw.h"
+#include "dem/SystemState.h"
+#include "store/Artifact.h"
+#include "store/Content.h"
+
+namespace fj::pipeline {
+
+struct CompressRow {
+  double phi = 0.0, z = 0.0, z_raw = 0.0, pressure = 0.0;
+};
+
+// The prefix of the k-th saved state ("states/<k>/").
+std::string compress_state_prefix(std::size_t k);
+
+// The writer: each saved state as it comes, then the index of all of them.
+void put_compress_state(store::Content& content, std::size_t k, const dem::SystemState& state);
+void put_compress_index(store::Content& content, const std::vector<CompressRow>& rows);
+
+struct CompressInput {
+  std::string key, generate;  // generate: the input key
+  std::filesystem::path file;
+  double mu = 0.0;
+  double t_relax_min = 0.0;        // relax.t_relax_min as recorded, NaN when it is not
+  double delta_phi = 0.0;          // compress.delta_phi as recorded, NaN when it is not
+  std::vector<CompressRow> index;  // row k describes states/<k>/
+
+  std::vector<double> phis() const;
+  // The row of the saved state nearest phi (the first of equals); index must not be empty.
+  std::size_t nearest(double phi) const;
+};
+
+// InputError naming the file when `a` is not a compress artifact (or does not record
+// compress.mu).
+CompressInput compress_input(const store::Artifact& a);
+// The k-th saved state.
+dem::SystemState compress_state(const store::Artifact& a, std::size_t k);
+// The contact law the compression ran with: its recorded model.* and compress.mu. InputError
+// when they are not recorded.
+dem::ContactLaw contact_law_of(const store::Artifact& compress);
+
+}  // namespace fj::pipeline

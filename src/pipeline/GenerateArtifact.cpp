@@ -1,0 +1,24 @@
+#include "pipeline/GenerateArtifact.h"
+
+#include "pipeline/RecordedParams.h"
+#include "pipeline/StageCli.h"
+#include "store/StateIO.h"
+
+namespace fj::pipeline {
+
+void put_generated(store::Content& content, const dem::SystemState& state) {
+  store::put_state(content, state);
+}
+
+dem::SystemState generated_state(const store::Artifact& a) {
+  if (a.provenance.stage != "generate")
+    throw InputError(a.file.string() + " is not a generate artifact but a " + a.provenance.stage +
+                     " artifact");
+  return store::get_state(a.content);
+}
+
+std::optional<double> generated_n(const store::Artifact& a) {
+  return recorded_real(a, "generate.N");
+}
+
+}  // namespace fj::pipeline

@@ -1,0 +1,24 @@
+#pragma once
+// The generate artifact (stage `generate`, SPEC §4): one relaxed random packing, its one writer
+// and its one reader (docs/store.md, "Layouts").
+//
+//   (root)       the state, in the layout of store/StateIO.h without a prefix: particles/all/*,
+//                connectivity/contacts/*, clock/*, observables/phi, the h5md header
+//   inputs       none; N, phi_I, the seed and the law (model.kn, model.eta_n) are recorded params
+
+#include <optional>
+
+#include "dem/SystemState.h"
+#include "store/Artifact.h"
+#include "store/Content.h"
+
+namespace fj::pipeline {
+
+void put_generated(store::Content& content, const dem::SystemState& state);
+
+// The state of a generate artifact; InputError naming the file when `a` is of another stage.
+dem::SystemState generated_state(const store::Artifact& a);
+// N as recorded (generate.N), nullopt when not recorded.
+std::optional<double> generated_n(const store::Artifact& a);
+
+}  // namespace fj::pipeline
