@@ -15,11 +15,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/RunExecutable.h"
 #include "common/TempDir.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/GLinTable.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
+#include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "store/Artifact.h"
 #include "store/StorePaths.h"
@@ -45,6 +49,60 @@ std::string num(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.17g", v);
   return b;
+}
+
+// A data table as render wrote it (figures/DataTable.h): its columns, and its rows per series
+// (one series when the table has none). Read here, not through the writer's code.
+struct DatFile {
+  std::vector<std::string> columns;
+  std::vector<std::string> titles;
+  std::vector<std::vector<std::vector<std::string>>> series;  // series -> rows -> cells
+
+  std::size_t col(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw std::runtime_error("no column " + name);
+    return static_cast<std::size_t>(it - columns.begin());
+  }
+  std::vector<std::vector<std::string>> rows() const {
+    std::vector<std::vector<std::string>> all;
+    for (const auto& s : series) all.insert(all.end(), s.begin(), s.end());
+    return all;
+  }
+};
+
+DatFile read_dat(const fs::path& f) {
+  DatFile d;
+  std::ifstream in(f);
+  if (!in) throw std::runtime_error("no table " + f.string());
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line.front() == '#') {
+      std::istringstream h(line.substr(1));
+      for (std::string c; h >> c;) d.columns.push_back(c);
+    } else if (line.front() == '"') {
+      d.titles.push_back(line.substr(1, line.size() - 2));
+      d.series.emplace_back();
+    } else {
+      if (d.series.empty()) d.series.emplace_back();
+      std::istringstream r(line);
+      std::vector<std::string> cells;
+      for (std::string c; r >> c;) cells.push_back(c);
+      d.series.back().push_back(cells);
+    }
+  }
+  return d;
+}
+
+// A cell as a number: "NaN" is NaN; %.17g round-trips, so a stored double comes back bit for bit.
+double number(const std::string& cell) { return std::strtod(cell.c_str(), nullptr); }
+
+// Equal bit for bit, or both NaN (a value the artifact does not have).
+::testing::AssertionResult same_value(double table, double expected) {
+  if ((std::isnan(table) && std::isnan(expected)) || table == expected)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << num(table) << " in the table, " << num(expected)
+                                       << " expected";
 }
 
 // The smoke artifacts every test renders from, made once.
@@ -183,6 +241,74 @@ class Render : public ::testing::Test {
     return ev;
   }
 
+  // A manifest of every product on the smoke artifacts.
+  std::map<std::string, pipeline::Manifest> every_manifest() {
+    Smoke& S = s();
+    std::map<std::string, pipeline::Manifest> ms;
+    auto make = [&](const std::string& product) -> pipeline::Manifest& {
+      pipeline::Manifest& m = ms[product];
+      m.product = product;
+      m.preset = "smoke";
+      return m;
+    };
+    {
+      auto& m = make("fig1");
+      m = fig1_manifest();
+    }
+    {
+      auto& m = make("fig2");
+      m.param("phi", 0.86);
+      m.param("gamma0", 1e-6);
+      m.add("shear", "shear", S.fixed_phi[0]);  // mu = 0.01, gamma0 = 1e-6
+      m.add("shear", "shear", S.fixed_phi[2]);  // mu = 0
+    }
+    {
+      auto& m = make("fig3");
+      m.param("mu", 0.01);
+      for (const auto& k : S.fig3_shears) m.add("shear", "shear", k);
+      m.add("shear", "shear", S.fixed_phi[0]);
+      m.add("phic", "find_phic", S.phic["0.01/1"]);
+    }
+    make("fig4").add("scaling", "fit_scaling", S.scaling);
+    make("fig5").add("g0", "fit_g0_dz", S.g0);
+    for (const char* p : {"S1", "S2"}) {
+      auto& m = make(p);
+      m.param("mu", 0.01);
+      m.param("gamma0", 1e-4);
+      for (const auto& k : S.omega_shears) m.add("shear", "shear", k);
+      for (std::size_t k = 3; k < 16; k += 4) m.add("shear", "shear", S.ladder[k]);  // 1e-4 rows
+      m.add("phic", "find_phic", S.phic["0.01/1"]);
+    }
+    {
+      auto& m = make("S3");
+      m.param("mu", 0.01);
+      m.param("phi", 0.86);
+      m.add("shear", "shear", S.fixed_phi[0]);
+      m.add("shear", "shear", S.fixed_phi[1]);
+      m.add("frictionless", "shear", S.fixed_phi[3]);
+    }
+    {
+      auto& m = make("S4");
+      m.param("mu", 0.01);
+      m.param("gamma0", 1e-4);
+      for (const auto& k : S.s4_shears) m.add("shear", "shear", k);
+      m.add("phic", "find_phic", S.phic["0.01/1"]);
+      m.add("phic", "find_phic", S.phic["0.01/2"]);
+    }
+    for (const char* p : {"S5", "S7"}) {
+      auto& m = make(p);
+      for (const auto& [id, k] : S.phic) m.add("phic", "find_phic", k);
+    }
+    make("S6").add("g0", "fit_g0_dz", S.g0);
+    {
+      auto& m = make("S8");
+      m.param("mu", 0.01);
+      m.param("mu", 0.1);
+      m.add("g0", "fit_g0_dz", S.g0);
+    }
+    return ms;
+  }
+
   static Smoke* smoke_;
 };
 
@@ -315,69 +441,7 @@ TEST_F(Render, FailingGnuplotExitsOneAndLeavesNoFigure) {
 }
 
 TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
-  auto& S = s();
-  std::map<std::string, pipeline::Manifest> ms;
-  auto make = [&](const std::string& product) -> pipeline::Manifest& {
-    pipeline::Manifest& m = ms[product];
-    m.product = product;
-    m.preset = "smoke";
-    return m;
-  };
-  {
-    auto& m = make("fig1");
-    m = fig1_manifest();
-  }
-  {
-    auto& m = make("fig2");
-    m.param("phi", 0.86);
-    m.param("gamma0", 1e-6);
-    m.add("shear", "shear", S.fixed_phi[0]);  // mu = 0.01, gamma0 = 1e-6
-    m.add("shear", "shear", S.fixed_phi[2]);  // mu = 0
-  }
-  {
-    auto& m = make("fig3");
-    m.param("mu", 0.01);
-    for (const auto& k : S.fig3_shears) m.add("shear", "shear", k);
-    m.add("shear", "shear", S.fixed_phi[0]);
-    m.add("phic", "find_phic", S.phic["0.01/1"]);
-  }
-  make("fig4").add("scaling", "fit_scaling", S.scaling);
-  make("fig5").add("g0", "fit_g0_dz", S.g0);
-  for (const char* p : {"S1", "S2"}) {
-    auto& m = make(p);
-    m.param("mu", 0.01);
-    m.param("gamma0", 1e-4);
-    for (const auto& k : S.omega_shears) m.add("shear", "shear", k);
-    for (std::size_t k = 3; k < 16; k += 4) m.add("shear", "shear", S.ladder[k]);  // 1e-4 rows
-    m.add("phic", "find_phic", S.phic["0.01/1"]);
-  }
-  {
-    auto& m = make("S3");
-    m.param("mu", 0.01);
-    m.param("phi", 0.86);
-    m.add("shear", "shear", S.fixed_phi[0]);
-    m.add("shear", "shear", S.fixed_phi[1]);
-    m.add("frictionless", "shear", S.fixed_phi[3]);
-  }
-  {
-    auto& m = make("S4");
-    m.param("mu", 0.01);
-    m.param("gamma0", 1e-4);
-    for (const auto& k : S.s4_shears) m.add("shear", "shear", k);
-    m.add("phic", "find_phic", S.phic["0.01/1"]);
-    m.add("phic", "find_phic", S.phic["0.01/2"]);
-  }
-  for (const char* p : {"S5", "S7"}) {
-    auto& m = make(p);
-    for (const auto& [id, k] : S.phic) m.add("phic", "find_phic", k);
-  }
-  make("S6").add("g0", "fit_g0_dz", S.g0);
-  {
-    auto& m = make("S8");
-    m.param("mu", 0.01);
-    m.param("mu", 0.1);
-    m.add("g0", "fit_g0_dz", S.g0);
-  }
+  const std::map<std::string, pipeline::Manifest> ms = every_manifest();
   ASSERT_EQ(ms.size(), 13u);
   for (const auto& [product, m] : ms) {
     const RunResult r = render(write_manifest(m), product);
@@ -400,6 +464,299 @@ TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
   std::ifstream t(out_dir() / "data" / "S1" / "G.dat");
   std::string text((std::istreambuf_iterator<char>(t)), {});
   EXPECT_NE(text.find("\"φ − φc = 4e-3\""), std::string::npos) << text;
+}
+
+// Every product's data tables hold the values of its input artifacts, checked against what the
+// artifacts' readers give and against values derived here (phi - phi_c from each sample's own
+// find_phic, G_lin - G0, the per-mu statistics), not through the table writers.
+TEST_F(Render, EveryTableHoldsTheValuesOfItsArtifacts) {
+  Smoke& S = s();
+  auto artifact = [&](const std::string& key) {
+    const auto f = store::find_artifact(S.root, key);
+    if (!f) throw std::runtime_error("no artifact " + key);
+    return store::read_artifact(*f);
+  };
+  auto shear = [&](const std::string& key) { return pipeline::shear_input(artifact(key)); };
+  // Each sample's own find_phic (every sample the manifests shear has one).
+  std::map<std::string, pipeline::PhicInput> own;
+  for (const auto& [id, key] : S.phic) {
+    const pipeline::PhicInput p = pipeline::phic_input(artifact(key));
+    own[p.sample] = p;
+  }
+  const std::map<std::string, pipeline::Manifest> ms = every_manifest();
+  std::map<std::string, fs::path> dir;
+  for (const auto& [product, m] : ms) {
+    const RunResult r = render(write_manifest(m), product);
+    ASSERT_EQ(r.rc, 0) << product << ": " << r.err;
+    dir[product] = out_dir() / "data" / product;
+  }
+  auto keys_of = [&](const std::string& product, const std::string& group) {
+    std::vector<std::string> k;
+    for (const auto& in : ms.at(product).inputs)
+      if (in.group == group) k.push_back(in.key);
+    return k;
+  };
+  // A table with one row per shear of `group`, found by its key column: each G, G'', phi, mu
+  // and gamma0 is the artifact's.
+  auto expect_shear_rows = [&](const std::string& product, const std::string& group,
+                               const DatFile& t) {
+    const std::vector<std::string> keys = keys_of(product, group);
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), keys.size()) << product;
+    for (const auto& key : keys) {
+      const auto it = std::find_if(rows.begin(), rows.end(),
+                                   [&](const auto& r) { return r[t.col("key")] == key; });
+      ASSERT_NE(it, rows.end()) << product << ": no row of " << key;
+      const pipeline::ShearInput in = shear(key);
+      EXPECT_TRUE(same_value(number((*it)[t.col("G")]), in.g)) << product << " " << key;
+      EXPECT_TRUE(same_value(number((*it)[t.col("G_loss")]), in.g_loss)) << product << " " << key;
+      EXPECT_TRUE(same_value(number((*it)[t.col("phi")]), in.phi)) << product << " " << key;
+      EXPECT_TRUE(same_value(number((*it)[t.col("mu")]), in.mu)) << product << " " << key;
+      EXPECT_TRUE(same_value(number((*it)[t.col("gamma0")]), in.gamma0)) << product << " " << key;
+    }
+  };
+  // A loop table: per series, the loops of `keys` in that order, point by point.
+  auto expect_loops = [&](const std::string& product, const DatFile& t,
+                          const std::vector<std::vector<std::string>>& keys_per_series) {
+    ASSERT_EQ(t.series.size(), keys_per_series.size()) << product;
+    for (std::size_t i = 0; i < t.series.size(); ++i) {
+      std::vector<double> strain, stress, gamma0, mu;
+      for (const auto& key : keys_per_series[i]) {
+        const store::Artifact a = artifact(key);
+        const pipeline::ShearLoop loop = pipeline::shear_loop(a);
+        const pipeline::ShearInput in = pipeline::shear_input(a);
+        strain.insert(strain.end(), loop.strain.begin(), loop.strain.end());
+        stress.insert(stress.end(), loop.stress_change.begin(), loop.stress_change.end());
+        gamma0.insert(gamma0.end(), loop.strain.size(), in.gamma0);
+        mu.insert(mu.end(), loop.strain.size(), in.mu);
+      }
+      const auto& rows = t.series[i];
+      ASSERT_EQ(rows.size(), strain.size()) << product << " series " << i;
+      ASSERT_GT(rows.size(), 1u) << product << " series " << i;
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        EXPECT_TRUE(same_value(number(rows[k][t.col("strain")]), strain[k])) << product << " " << k;
+        EXPECT_TRUE(same_value(number(rows[k][t.col("stress_change")]), stress[k])) << product << " " << k;
+        EXPECT_TRUE(same_value(number(rows[k][t.col("gamma0")]), gamma0[k])) << product << " " << k;
+        EXPECT_TRUE(same_value(number(rows[k][t.col("mu")]), mu[k])) << product << " " << k;
+      }
+    }
+  };
+
+  // fig2: the loops at gamma0 = 1e-6, mu = 0.01 then mu = 0.
+  expect_loops("fig2", read_dat(dir["fig2"] / "loop.dat"), {{S.fixed_phi[0]}, {S.fixed_phi[2]}});
+
+  // fig3: G per shear, one gamma0 per series in ascending phi; phi_c and Z0 of the find_phic.
+  {
+    const DatFile t = read_dat(dir["fig3"] / "G.dat");
+    expect_shear_rows("fig3", "shear", t);
+    for (const auto& series : t.series)
+      for (std::size_t k = 0; k < series.size(); ++k) {
+        EXPECT_EQ(series[k][t.col("gamma0")], series.front()[t.col("gamma0")]);
+        if (k > 0) {
+          EXPECT_LT(number(series[k - 1][t.col("phi")]), number(series[k][t.col("phi")]));
+        }
+      }
+    const DatFile pc = read_dat(dir["fig3"] / "phic.dat");
+    ASSERT_EQ(pc.rows().size(), 1u);
+    const pipeline::PhicInput p = pipeline::phic_input(artifact(S.phic.at("0.01/1")));
+    EXPECT_TRUE(same_value(number(pc.rows()[0][pc.col("phi_c")]), p.phi_c));
+    EXPECT_TRUE(same_value(number(pc.rows()[0][pc.col("Z0")]), p.z0));
+    EXPECT_EQ(pc.rows()[0][pc.col("key")], p.key);
+  }
+
+  // fig4: every point of the fit, with dphi = phi - (its sample's own phi_c) and G/G_lin = G of
+  // its shear over the G_lin of its state (the g_lin table); the fitted parameters as stored.
+  {
+    const store::Artifact a = artifact(S.scaling);
+    const pipeline::ScalingOutput f = pipeline::scaling_output(a);
+    const pipeline::GLinTable gl = pipeline::g_lin_table_of(a);
+    const DatFile t = read_dat(dir["fig4"] / "points.dat");
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), f.rows.size());
+    ASSERT_EQ(rows.size(), S.ladder.size());  // every ladder shear has mu > 0
+    std::size_t checked = 0;
+    for (const auto& key : S.ladder) {
+      const pipeline::ShearInput in = shear(key);
+      const double sample = static_cast<double>(
+          std::find(gl.samples.begin(), gl.samples.end(), in.sample) - gl.samples.begin());
+      const auto it = std::find_if(rows.begin(), rows.end(), [&](const auto& r) {
+        return number(r[t.col("sample")]) == sample && number(r[t.col("phi")]) == in.phi &&
+               number(r[t.col("gamma0")]) == in.gamma0;
+      });
+      ASSERT_NE(it, rows.end()) << "no point of " << key;
+      const auto& r = *it;
+      EXPECT_TRUE(same_value(number(r[t.col("mu")]), in.mu)) << key;
+      EXPECT_TRUE(same_value(number(r[t.col("dphi")]), in.phi - own.at(in.sample).phi_c)) << key;
+      double g_lin = NAN;
+      for (const auto& row : gl.rows)
+        if (row.sample == sample && row.phi == in.phi) g_lin = row.g_lin;
+      EXPECT_TRUE(same_value(number(r[t.col("G_over_G_lin")]), in.g / g_lin)) << key;
+      ++checked;
+    }
+    EXPECT_EQ(checked, S.ladder.size());
+    const DatFile fit = read_dat(dir["fig4"] / "fit.dat");
+    const auto fit_rows = fit.rows();
+    ASSERT_EQ(fit_rows.size(), 1u);
+    const auto& v = fit_rows[0];
+    EXPECT_TRUE(same_value(number(v[fit.col("b1")]), f.b1.value));
+    EXPECT_TRUE(same_value(number(v[fit.col("b1_error")]), f.b1.error));
+    EXPECT_TRUE(same_value(number(v[fit.col("b2")]), f.b2.value));
+    EXPECT_TRUE(same_value(number(v[fit.col("b2_error")]), f.b2.error));
+    EXPECT_TRUE(same_value(number(v[fit.col("A0")]), f.a0.value));
+    EXPECT_TRUE(same_value(number(v[fit.col("A1")]), f.a1.value));
+    EXPECT_TRUE(same_value(number(v[fit.col("c")]), f.c.value));
+    EXPECT_TRUE(same_value(number(v[fit.col("c_error")]), f.c.error));
+    EXPECT_TRUE(same_value(number(v[fit.col("used")]), f.used));
+    EXPECT_TRUE(same_value(number(v[fit.col("points")]), f.points));
+  }
+
+  // fig5, S6, S8's inset: the per_mu rows of the fit_g0_dz artifact, in order.
+  const pipeline::G0Output g0 = pipeline::g0_output(artifact(S.g0));
+  ASSERT_FALSE(g0.per_mu.empty());
+  {
+    const DatFile t = read_dat(dir["fig5"] / "G0.dat");
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), g0.per_mu.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_TRUE(same_value(number(rows[k][t.col("mu")]), g0.per_mu[k].mu));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("G0")]), g0.per_mu[k].g0));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("G0_error")]), g0.per_mu[k].g0_error));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("converged")]), g0.per_mu[k].converged));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("states")]), g0.per_mu[k].states));
+    }
+  }
+  {
+    // S6: dZ = Z0 - 3, Z0 that of the (one) find_phic of each mu of the fit.
+    const DatFile t = read_dat(dir["S6"] / "G0.dat");
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), g0.per_mu.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const double mu = g0.per_mu[k].mu;
+      EXPECT_TRUE(same_value(number(rows[k][t.col("mu")]), mu));
+      const auto p = std::find_if(own.begin(), own.end(), [&](const auto& o) {
+        return o.second.mu == mu && (o.first == S.compress.at("0.01/1") ||
+                                     o.first == S.compress.at("0.1/1"));
+      });
+      ASSERT_NE(p, own.end()) << mu;
+      EXPECT_TRUE(same_value(number(rows[k][t.col("dZ")]), p->second.z0 - 3.0)) << mu;
+      EXPECT_TRUE(same_value(number(rows[k][t.col("G0")]), g0.per_mu[k].g0));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("G0_error")]), g0.per_mu[k].g0_error));
+      EXPECT_TRUE(same_value(number(rows[k][t.col("in_line")]), g0.per_mu[k].in_line));
+    }
+    const DatFile line = read_dat(dir["S6"] / "line.dat");
+    ASSERT_EQ(line.rows().size(), 1u);
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("slope")]), g0.line.slope));
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("slope_error")]), g0.line.slope_error));
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("r_squared")]), g0.line.r_squared));
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("n")]), static_cast<double>(g0.line.n)));
+  }
+  {
+    // S8: per listed mu every state of the g_lin table, dphi = phi - its own phi_c and
+    // dG = G_lin - G0 of its mu.
+    const store::Artifact a = artifact(S.g0);
+    const pipeline::GLinTable gl = pipeline::g_lin_table_of(a);
+    const DatFile t = read_dat(dir["S8"] / "dG.dat");
+    ASSERT_EQ(t.series.size(), 2u);
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), gl.rows.size());
+    for (const auto& r : rows) {
+      const double mu = number(r[t.col("mu")]), phi = number(r[t.col("phi")]);
+      const std::string& sample = gl.samples.at(static_cast<std::size_t>(number(r[t.col("sample")])));
+      double g_lin = NAN, g0_of_mu = NAN;
+      for (const auto& row : gl.rows)
+        if (gl.samples.at(static_cast<std::size_t>(row.sample)) == sample && row.phi == phi)
+          g_lin = row.g_lin;
+      for (const auto& m : g0.per_mu)
+        if (m.mu == mu && m.converged == 1.0) g0_of_mu = m.g0;
+      EXPECT_TRUE(same_value(number(r[t.col("dphi")]), phi - own.at(sample).phi_c)) << phi;
+      EXPECT_TRUE(same_value(number(r[t.col("G_lin")]), g_lin)) << phi;
+      EXPECT_TRUE(same_value(number(r[t.col("G0")]), g0_of_mu)) << phi;
+      EXPECT_TRUE(same_value(number(r[t.col("dG")]), g_lin - g0_of_mu)) << phi;
+    }
+    const DatFile inset = read_dat(dir["S8"] / "a.dat");
+    ASSERT_EQ(inset.rows().size(), g0.per_mu.size());
+    for (std::size_t k = 0; k < g0.per_mu.size(); ++k) {
+      EXPECT_TRUE(same_value(number(inset.rows()[k][inset.col("a")]), g0.per_mu[k].a));
+      EXPECT_TRUE(same_value(number(inset.rows()[k][inset.col("a_error")]), g0.per_mu[k].a_error));
+    }
+  }
+
+  // S1, S2: G and G'' per shear at its recorded omega, dphi = phi - its sample's own phi_c.
+  for (const char* product : {"S1", "S2"}) {
+    const DatFile t = read_dat(dir[product] / "G.dat");
+    expect_shear_rows(product, "shear", t);
+    for (const auto& r : t.rows()) {
+      const pipeline::ShearInput in = shear(r[t.col("key")]);
+      const double phi_c = own.at(in.sample).phi_c;
+      EXPECT_TRUE(same_value(number(r[t.col("omega")]), in.omega)) << product;
+      EXPECT_TRUE(same_value(number(r[t.col("dphi")]), in.phi - phi_c)) << product;
+      EXPECT_NEAR(number(r[t.col("phi_c")]), phi_c, 1e-15) << product;  // phi - (phi - phi_c)
+    }
+    // No linear group: one empty (NaN) static series per offset.
+    const DatFile st = read_dat(dir[product] / "static.dat");
+    EXPECT_EQ(st.series.size(), t.series.size()) << product;
+  }
+
+  // S3: the loops at mu = 0.01, gamma0 descending; the frictionless one.
+  expect_loops("S3", read_dat(dir["S3"] / "loop.dat"), {{S.fixed_phi[1]}, {S.fixed_phi[0]}});
+  expect_loops("S3", read_dat(dir["S3"] / "frictionless.dat"), {{S.fixed_phi[3]}});
+
+  // S4: G per shear, a series per sample; each sample's own phi_c and Z0.
+  {
+    const DatFile t = read_dat(dir["S4"] / "G.dat");
+    expect_shear_rows("S4", "shear", t);
+    const std::vector<std::string> samples = {S.compress.at("0.01/1"), S.compress.at("0.01/2")};
+    for (const auto& r : t.rows())
+      EXPECT_EQ(samples.at(static_cast<std::size_t>(number(r[t.col("sample")])) - 1),
+                shear(r[t.col("key")]).sample);
+    const DatFile pc = read_dat(dir["S4"] / "phic.dat");
+    ASSERT_EQ(pc.rows().size(), samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      EXPECT_TRUE(same_value(number(pc.rows()[i][pc.col("phi_c")]), own.at(samples[i]).phi_c));
+      EXPECT_TRUE(same_value(number(pc.rows()[i][pc.col("Z0")]), own.at(samples[i]).z0));
+      EXPECT_EQ(pc.rows()[i][pc.col("key")], own.at(samples[i]).key);
+    }
+  }
+
+  // S5, S7: per mu the mean, min, max and standard error over the find_phic artifacts, computed
+  // here; and every sample's value.
+  for (const auto& [product, name] : std::vector<std::pair<std::string, std::string>>{
+           {"S5", "phi_c"}, {"S7", "Z0"}}) {
+    std::map<double, std::vector<double>> by_mu;
+    for (const auto& [sample, p] : own) by_mu[p.mu].push_back(name == "phi_c" ? p.phi_c : p.z0);
+    const DatFile t = read_dat(dir[product] / (name + ".dat"));
+    const auto rows = t.rows();
+    ASSERT_EQ(rows.size(), by_mu.size()) << product;
+    std::size_t k = 0;
+    for (const auto& [mu, v] : by_mu) {
+      const double n = static_cast<double>(v.size());
+      double sum = 0.0;
+      for (double x : v) sum += x;
+      const double mean = sum / n;
+      double ss = 0.0;
+      for (double x : v) ss += (x - mean) * (x - mean);
+      const auto& r = rows[k++];
+      EXPECT_TRUE(same_value(number(r[t.col("mu")]), mu)) << product;
+      EXPECT_NEAR(number(r[t.col("mean")]), mean, 1e-15 * std::fabs(mean)) << product << " " << mu;
+      EXPECT_TRUE(same_value(number(r[t.col("min")]), *std::min_element(v.begin(), v.end())));
+      EXPECT_TRUE(same_value(number(r[t.col("max")]), *std::max_element(v.begin(), v.end())));
+      EXPECT_TRUE(same_value(number(r[t.col("samples")]), n)) << product;
+      if (v.size() > 1)
+        EXPECT_NEAR(number(r[t.col("std_error")]), std::sqrt(ss / (n - 1.0) / n), 1e-12 * mean);
+      else
+        EXPECT_TRUE(std::isnan(number(r[t.col("std_error")]))) << product;
+    }
+    const DatFile each = read_dat(dir[product] / "samples.dat");
+    ASSERT_EQ(each.rows().size(), own.size()) << product;
+    for (const auto& r : each.rows()) {
+      const auto p = std::find_if(own.begin(), own.end(),
+                                  [&](const auto& o) { return o.second.key == r[each.col("key")]; });
+      ASSERT_NE(p, own.end()) << product;
+      EXPECT_TRUE(same_value(number(r[each.col(name)]),
+                             name == "phi_c" ? p->second.phi_c : p->second.z0)) << product;
+      EXPECT_TRUE(same_value(number(r[each.col("mu")]), p->second.mu)) << product;
+    }
+  }
 }
 
 }  // namespace
