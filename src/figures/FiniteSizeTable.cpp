@@ -6,9 +6,9 @@
 #include <string>
 
 #include "analysis/FiniteSize.h"
-#include "pipeline/FitInputs.h"
+#include "pipeline/G0Artifact.h"
+#include "pipeline/PhicArtifact.h"
 #include "pipeline/StageCli.h"
-#include "store/Table.h"
 
 namespace fj::figures {
 
@@ -47,13 +47,10 @@ std::vector<DataTable> finite_size_tables(const FigureInputs& in) {
         samples.push_back({n, p.mu, p.phi_c});
       }
     } else if (kind == "g0") {
-      for (const store::Artifact* a : in.group(g, "fit_g0_dz")) {
-        const store::Table t = store::get_table(a->content, "per_mu");
-        for (std::size_t k = 0; k < t.rows(); ++k)
-          fits.push_back({n, t.column("mu")[k], t.column("Z0")[k], t.column("Z0_error")[k],
-                          t.column("G0")[k], t.column("G0_error")[k], t.column("a")[k],
-                          t.column("a_error")[k], t.column("converged")[k] == 1.0});
-      }
+      for (const store::Artifact* a : in.group(g, "fit_g0_dz"))
+        for (const pipeline::G0MuRow& r : pipeline::g0_output(*a).per_mu)
+          fits.push_back({n, r.mu, r.z0, r.z0_error, r.g0, r.g0_error, r.a, r.a_error,
+                          r.converged == 1.0});
     } else {
       throw pipeline::InputError(in.manifest_name() + ": group '" + g +
                                  "' is not N<number>.g0 or N<number>.phic");
