@@ -11,12 +11,18 @@
 #   1e-3 to 1e-1 against the static omega -> 0 line) and the static-vs-dynamic table.
 # - compress.delta_phi = 1e-4 as in the paper; save_fine [0.80, 0.86] covers phi_c(mu) to
 #   phi_c + 0.02 for every mu (phi_c from 0.80 to 0.84 at N = 4000).
-# - relax.t_relax_min = 20 tau per step (SPEC §4's until T < T_th alone is ~5x dearer near
-#   jamming); at 5 tau phi_c moved by less than the sample spread (measured by hand on these
-#   seeds, README "N = 4000").
-# - Figure grids thinned to what the claims need (Fig 1's mu = 1e-5 and 1e-4 for the second
+# - relax.t_relax_min = 20 tau per step (paper preset: 1000 tau, ~50x the compression cost). Measured
+#   on these seeds by hand (linear and find_phic on their t_relax_min = 5 compressions; README,
+#   "N = 4000"): phi_c(mu = 0.01) = 0.8298, 0.8325 at 5 tau and 0.8337, 0.8338 at 20 tau;
+#   phi_c(mu = 1) = 0.8067, 0.8063 at 5 tau and 0.8069, 0.8094 at 20 tau. phi_c still rises with
+#   t_relax_min (by 1-2 sample spreads from 5 to 20 tau; at N = 500 from 20 to 100 tau by 0.013 at
+#   mu = 1): a cost compromise with a known bias toward lower phi_c, not a deviation shown to be
+#   harmless. report.t_relax_min is [] to stay within 3 CPU h (SPEC §4 wants the comparison in
+#   the report; [5.0] adds it for ~0.4 CPU h, the compressions exist).
+# - Figure grids thinned to what the claims need and finite_size at N = 500, 1000, 2000 (mu = 0.01,
+#   1), within 3 CPU h (Fig 1's mu = 1e-5 and 1e-4 for the second
 #   plateau, Fig 4's three mu and five gamma0 at two samples, Fig 5 / S5-S8's eight mu);
-#   Fig S1 without omega = 1e-4, 1e-5 (0.4 and 4 CPU h a point here).
+#   Fig S1 without omega = 1e-4, 1e-5 (0.13 and 1.3 CPU h a point here).
 preset: n4000
 model:
   kn: 1.0
