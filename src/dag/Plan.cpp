@@ -391,6 +391,7 @@ Plan Builder::build() {
       f.manifest.add(size + ".g0", "fit_g0_dz", add(j, key));
       for (const auto& k : phic) f.manifest.add(size + ".phic", "find_phic", k);
     }
+    for (const auto& in : f.manifest.inputs) report.add("finite_size." + in.group, in.stage, in.key);
   }
   // The static response of every compression the figures use: the report sets G_static beside
   // the dynamic G of each sheared state (SPEC §7).

@@ -58,6 +58,12 @@ TEST(PlanFiniteSize, EachOtherNIsAChainKeyedByItsN) {
   for (const auto& k : f.manifest.keys("N16.phic"))
     EXPECT_NE(std::find(fit16.inputs.begin(), fit16.inputs.end(), k), fit16.inputs.end());
   EXPECT_EQ(plan.job(f.manifest.keys("N64.g0").front()).label, "fit_g0_dz");
+  // The report reads the same groups (its finite-size table).
+  const Product& report = product(plan, "report");
+  for (const std::string size : {"N64", "N16", "N32"}) {
+    EXPECT_EQ(report.manifest.keys("finite_size." + size + ".g0"), f.manifest.keys(size + ".g0"));
+    EXPECT_EQ(report.manifest.keys("finite_size." + size + ".phic"), f.manifest.keys(size + ".phic"));
+  }
 }
 
 TEST(PlanFiniteSize, ThePresetsOwnJobsKeepTheirKeys) {
