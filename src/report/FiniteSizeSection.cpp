@@ -15,7 +15,8 @@ namespace fj::report {
 namespace {
 
 struct Quantity {
-  std::string name, paper;
+  std::string name;
+  std::function<std::string(double)> paper;  // the paper's reading at this mu
   std::function<double(const analysis::SizePoint&)> value, error;
 };
 
@@ -50,13 +51,14 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
     return s.str();
   }
   const std::vector<Quantity> quantities = {
-      {"phi_c", "≃ 0.84 (μ = 0.01; falls with μ, Fig S5)",
+      {"phi_c",
+       [](double mu) { return std::string(mu == 0.01 ? "≃ 0.84" : "falls with μ (Fig S5)"); },
        [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; }},
-      {"Z0", "falls with μ, > Z_iso = 3 (Fig S7)", [](const auto& p) { return p.z0; },
+      {"Z0", [](double) { return std::string("falls with μ, > Z_iso = 3 (Fig S7)"); }, [](const auto& p) { return p.z0; },
        [](const auto& p) { return p.z0_error; }},
-      {"G0", "> 0, falls with μ (Fig 5)", [](const auto& p) { return p.converged ? p.g0 : NAN; },
+      {"G0", [](double) { return std::string("> 0, falls with μ (Fig 5)"); }, [](const auto& p) { return p.converged ? p.g0 : NAN; },
        [](const auto& p) { return p.g0_error; }},
-      {"a", "0.52 ± 0.01 (text), ± 0.1 (supplement)",
+      {"a", [](double) { return std::string("0.52 ± 0.01 (text), ± 0.1 (supplement)"); },
        [](const auto& p) { return p.converged ? p.a : NAN; },
        [](const auto& p) { return p.a_error; }},
   };
@@ -73,7 +75,7 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
         const auto& p = at.at(n);
         row.push_back(std::isfinite(q.value(p)) ? fmt_pm(q.value(p), q.error(p)) : "not converged");
       }
-      row.push_back(q.paper);
+      row.push_back(q.paper(mu));
       row.push_back(shift(at.at(*std::next(sizes.rbegin())), at.at(*sizes.rbegin()), q));
       rows.push_back(row);
     }
