@@ -13,7 +13,7 @@
 #   phi_c + 0.02 for every mu (phi_c from 0.80 to 0.84 at N = 4000).
 # - relax.t_relax_min = 20 tau per step (paper preset: 1000 tau, ~50x the compression cost). Measured
 #   on these seeds by hand (linear and find_phic on their t_relax_min = 5 compressions; README,
-#   "N = 4000"): phi_c(mu = 0.01) = 0.8298, 0.8325 at 5 tau and 0.8337, 0.8338 at 20 tau;
+#   "Gallery at the paper's N"): phi_c(mu = 0.01) = 0.8298, 0.8325 at 5 tau and 0.8337, 0.8338 at 20 tau;
 #   phi_c(mu = 1) = 0.8067, 0.8063 at 5 tau and 0.8069, 0.8094 at 20 tau. phi_c still rises with
 #   t_relax_min (by 1-2 sample spreads from 5 to 20 tau; at N = 500 from 20 to 100 tau by 0.013 at
 #   mu = 1): a cost compromise with a known bias toward lower phi_c, not a deviation shown to be
