@@ -88,13 +88,11 @@ std::vector<report::G0Row> g0_rows(const pipeline::G0Output& g0) {
 
 // The N of a finite-size group, finite_size.N<n>.phic or finite_size.N<n>.g0; none otherwise.
 std::optional<std::int64_t> finite_size_n(const std::string& group) {
-  const std::string prefix = "finite_size.N";
+  const std::string prefix = "finite_size.";
   if (group.rfind(prefix, 0) != 0) return std::nullopt;
-  const auto dot = group.find('.', prefix.size());
-  const std::string n = group.substr(prefix.size(), dot - prefix.size());
-  if (dot == std::string::npos || n.empty() || n.find_first_not_of("0123456789") != std::string::npos)
-    throw pipeline::InputError("group " + group + " is not finite_size.N<number>.phic or .g0");
-  return std::stoll(n);
+  const auto n = pipeline::finite_size_of_group(group.substr(prefix.size()));
+  if (!n) throw pipeline::InputError("group " + group + " is not finite_size.N<number>.phic or .g0");
+  return n;
 }
 
 std::string date_range(std::set<std::string> dates) {

@@ -7,6 +7,7 @@
 
 #include "analysis/FiniteSize.h"
 #include "pipeline/G0Artifact.h"
+#include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/StageCli.h"
 
@@ -16,13 +17,11 @@ namespace {
 
 // "N4000.g0" -> 4000; InputError for a group that does not name N.
 std::int64_t n_of_group(const FigureInputs& in, const std::string& group) {
-  const auto dot = group.find('.');
-  const std::string n = group.substr(1, dot - 1);
-  if (group[0] != 'N' || dot == std::string::npos || n.empty() ||
-      n.find_first_not_of("0123456789") != std::string::npos)
+  const auto n = pipeline::finite_size_of_group(group);
+  if (!n)
     throw pipeline::InputError(in.manifest_name() + ": group '" + group +
                                "' is not N<number>.g0 or N<number>.phic");
-  return std::stoll(n);
+  return *n;
 }
 
 std::string mu_series(double mu) {

@@ -138,4 +138,14 @@ bool Manifest::write_if_changed(const std::filesystem::path& file) const {
   return store::write_file_if_changed(file, text());
 }
 
+std::optional<std::int64_t> finite_size_of_group(const std::string& group) {
+  const auto dot = group.find('.');
+  if (group.size() < 2 || group[0] != 'N' || dot == std::string::npos || dot < 2 ||
+      dot + 1 == group.size())
+    return std::nullopt;
+  const std::string n = group.substr(1, dot - 1);
+  if (n.find_first_not_of("0123456789") != std::string::npos || n.size() > 12) return std::nullopt;
+  return std::stoll(n);
+}
+
 }  // namespace fj::pipeline

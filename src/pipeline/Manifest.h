@@ -14,8 +14,10 @@
 //
 // Lines keep their order; render and report read groups by name.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,5 +55,9 @@ struct Manifest {
 
 // True when `name` is non-empty and only [A-Za-z0-9_.-].
 bool is_plain_name(const std::string& name);
+
+// The N that a group of the finite_size product names, "N<digits>.<kind>" (plan's finite-size
+// chains: N4000.g0, N500.phic); nullopt for any other group name.
+std::optional<std::int64_t> finite_size_of_group(const std::string& group);
 
 }  // namespace fj::pipeline

@@ -10,6 +10,7 @@
 
 #include "dag/Plan.h"
 #include "params/Params.h"
+#include "pipeline/Manifest.h"
 #include "pipeline/StageKeys.h"
 
 namespace fj::dag {
@@ -64,6 +65,13 @@ TEST(PlanFiniteSize, EachOtherNIsAChainKeyedByItsN) {
     EXPECT_EQ(report.manifest.keys("finite_size." + size + ".g0"), f.manifest.keys(size + ".g0"));
     EXPECT_EQ(report.manifest.keys("finite_size." + size + ".phic"), f.manifest.keys(size + ".phic"));
   }
+}
+
+TEST(PlanFiniteSize, AGroupNamesItsNOrNothing) {
+  EXPECT_EQ(pipeline::finite_size_of_group("N4000.g0"), 4000);
+  EXPECT_EQ(pipeline::finite_size_of_group("N500.phic"), 500);
+  for (const char* other : {"S5.phic", "N.g0", "Nx1.g0", "N4000", "N4000.", "N-4.g0", ""})
+    EXPECT_FALSE(pipeline::finite_size_of_group(other)) << other;
 }
 
 TEST(PlanFiniteSize, ThePresetsOwnJobsKeepTheirKeys) {
