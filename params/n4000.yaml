@@ -17,8 +17,9 @@
 #   phi_c(mu = 1) = 0.8067, 0.8063 at 5 tau and 0.8069, 0.8094 at 20 tau. phi_c still rises with
 #   t_relax_min (by 1-2 sample spreads from 5 to 20 tau; at N = 500 from 20 to 100 tau by 0.013 at
 #   mu = 1): a cost compromise with a known bias toward lower phi_c, not a deviation shown to be
-#   harmless. report.t_relax_min is [] to stay within 3 CPU h (SPEC §4 wants the comparison in
-#   the report; [5.0] adds it for ~0.4 CPU h, the compressions exist).
+#   harmless. The report's protocol table (SPEC §4) sets t_relax_min = 5 beside 20 at mu = 0.01
+#   and 1 (report.t_relax_min, report.t_relax_mu: the ends of fig5's mu; every fig5 mu would add
+#   0.5 CPU h more).
 # - Figure grids thinned to what the claims need and finite_size at N = 500, 1000, 2000 (mu = 0.01,
 #   1), within 3 CPU h (Fig 1's mu = 1e-5 and 1e-4 for the second
 #   plateau, Fig 4's three mu and five gamma0 at two samples, Fig 5 / S5-S8's eight mu);
@@ -72,4 +73,5 @@ finite_size:                # the report's finite-size table (issue 14): static 
   N: [500, 1000, 2000]
   mu: [0.01, 1.0]
 report:
-  t_relax_min: []
+  t_relax_min: [5.0]
+  t_relax_mu: [0.01, 1.0]

@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
         const double t_relax = compress.t_relax_min;
         const double n = reader.particles_under(p.sample);
         if (std::isfinite(n)) add_n(n);
-        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, p.phi_c_error};
+        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, p.phi_c_error, p.g_th};
         // How phi_c was found (the figures' own compressions, not the t_relax variants).
         if (g != "trelax.phic") {
           d.methods.phi_c = p.method;
@@ -247,10 +247,13 @@ int main(int argc, char** argv) {
       std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
     if (!n_particles.empty()) d.methods.n = n_of.at(*n_particles.begin());
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
-    const std::string text = report::render(h, report::all_claims(d), report::protocol_rows(d),
-                                            report::static_comparison(d.shears, d.statics),
-                                            analysis::finite_size_points(d.finite_size.samples,
-                                                                         d.finite_size.fits));
+    const auto claims = report::all_claims(d);
+    const auto protocol = report::protocol_rows(d);
+    const auto statics = report::static_comparison(d.shears, d.statics);
+    const auto sizes = analysis::finite_size_points(d.finite_size.samples, d.finite_size.fits);
+    const std::string text =
+        report::render(h, claims, protocol, statics, sizes,
+                       report::attribute(claims, d, protocol, statics, sizes));
     store::write_file_atomically(out, text);
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

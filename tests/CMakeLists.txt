@@ -61,6 +61,7 @@ add_executable(analysis_tests
   analysis/test_line_fit.cpp
   analysis/test_jamming_point.cpp
   analysis/test_finite_size.cpp
+  analysis/test_jump_test.cpp
 )
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
@@ -131,6 +132,7 @@ set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
 # The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
 # smoke artifacts made by running the stages by hand.
 add_executable(report_tests
+  report/test_attribution.cpp
   report/test_claims.cpp
   report/test_markdown.cpp
   report/test_report_stage.cpp

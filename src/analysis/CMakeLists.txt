@@ -7,6 +7,7 @@ add_library(fj_analysis
   G0Fit.cpp
   LineFit.cpp
   JumpTest.cpp
+  OnsetWindow.cpp
   JammingPoint.cpp
   FiniteSize.cpp
 )

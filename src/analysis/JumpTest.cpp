@@ -80,7 +80,11 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
     const double a = 0.05 * k;
     for (std::size_t i = 0; i < n; ++i) t[i] = std::pow(dphi[i], a);
     double c0 = 0, c1 = 0, var = 0;
-    const double chi2 = linear_fit(t, g, w, true, c0, c1, var);
+    double chi2 = linear_fit(t, g, w, true, c0, c1, var);
+    if (c0 < 0.0) {  // J >= 0: the least squares on the bound J = 0 (var from the free fit)
+      double unused = 0;
+      chi2 = linear_fit(t, g, w, false, c0, c1, unused);
+    }
     if (chi2 < r.chi2_jump) {
       r.chi2_jump = chi2;
       r.jump = c0;

@@ -3,11 +3,14 @@
 // phi_c, dphi = phi - phi_c >= 0, each with three parameters, fitted by profiling a grid of the
 // non-linear ones with the linear ones solved exactly (weighted when errors are given):
 //
-//   jump        G = J + A dphi^a           (a on 0.05, 0.10, ..., 3; J, A linear)
+//   jump        G = J + A dphi^a           (a on 0.05, 0.10, ..., 3; J >= 0, A linear)
 //   continuous  G = A (dphi + eps)^beta    (eps on 40 points of [0, gap], the onset phi_0 =
 //                                           phi_c - eps lies between the last unjammed state and
 //                                           phi_c; beta on 0.05, ..., 3; A linear)
 //
+// J >= 0: a packing's G cannot step down at its own onset. Unbounded, a steep continuous rise
+// (G ~ 0 at the first state above phi_c) is fitted by a -> 0 and J far below 0, a degenerate
+// "jump"; on the bound J = 0 the jump model is the continuous one with its onset at phi_c.
 // The continuous model is the alternative: with eps -> gap and beta -> 0 it can mimic a step
 // only as far as the grid allows. `delta` = (chi2_cont - chi2_jump) / s, the continuous model's
 // excess in units s of the better model's reduced chi^2 (at least 1 with given errors: the

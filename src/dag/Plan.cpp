@@ -350,8 +350,14 @@ Plan Builder::build() {
     for (const auto& [name, value] : f.manifest.params) report.param(f.name + "." + name, value);
     for (const auto& in : f.manifest.inputs) report.add(f.name + "." + in.group, in.stage, in.key);
   }
+  std::vector<double> trelax_mus = mus("report.t_relax_mu");
+  for (double mu : trelax_mus)
+    if (const auto& fig5 = mus("figures.fig5.mu"); std::find(fig5.begin(), fig5.end(), mu) == fig5.end())
+      throw ParamError(where("report.t_relax_mu") + ": mu = " + fmt_g(mu) +
+                       " is not in figures.fig5.mu, whose phi_c(mu) the protocol table compares");
+  if (trelax_mus.empty()) trelax_mus = mus("figures.fig5.mu");
   for (double t : p_.reals("report.t_relax_min"))
-    for (double mu : mus("figures.fig5.mu"))
+    for (double mu : trelax_mus)
       for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, Variant{t, {}}));
   // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
   // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.

@@ -134,6 +134,10 @@ const Schema& pipeline_schema() {
        "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
        "each, and the report sets their phi_c(mu) and Z0(mu) beside the preset's ([]: none)",
        false, true},
+      {"report.t_relax_mu", Kind::kRealList, at_least(0), {}, "[]",
+       "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
+       "figures.fig5.mu)",
+       false, true},
   });
   return schema;
 }

@@ -64,6 +64,7 @@ PhicInput phic_input(const store::Artifact& a) {
                s.at("Z0_raw").value, s.at("phi_c").error};
   in.method = recorded_text(a, "find_phic.method").value_or("dynamic");
   in.method_gamma0 = recorded_real(a, "find_phic.gamma0").value_or(std::nan(""));
+  in.g_th = recorded_real(a, "find_phic.G_th").value_or(std::nan(""));
   return in;
 }
 

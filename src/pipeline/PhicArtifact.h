@@ -55,6 +55,7 @@ struct PhicInput {
   // recorded) and find_phic.gamma0 (NaN when not recorded).
   std::string method = "dynamic";
   double method_gamma0 = 0.0;
+  double g_th = 0.0;  // find_phic.G_th: phi_c is the first saved phi with G > G_th (NaN: not recorded)
 };
 
 // InputError when `a` is not a find_phic artifact with its compress artifact as first input.

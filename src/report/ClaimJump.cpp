@@ -7,7 +7,12 @@
 // the last unjammed state and phi_c. Reproduced when the continuous model is rejected (its chi2
 // exceeds the jump model's by more than jump_delta_chi2) and J's 2σ interval is above 0;
 // deviates when the jump model is the one rejected, or J's interval is below 0; not resolved
-// otherwise ("a continuous model fits as well").
+// otherwise ("a continuous model fits as well"). J >= 0 (JumpTest.h).
+//
+// Both models, and the exponent, assume one branch of G(phi) from phi_c on. With the static
+// method each sample's saved states show whether that holds (analysis/OnsetWindow.h): where
+// states above and below G_th alternate past phi_c, a fitted state inside that onset window
+// makes each of the three rows not resolved, with the window stated.
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +20,7 @@
 
 #include "analysis/JumpTest.h"
 #include "analysis/LineFit.h"
+#include "analysis/OnsetWindow.h"
 #include "report/ClaimSupport.h"
 #include "report/Thresholds.h"
 
@@ -24,6 +30,7 @@ namespace {
 
 struct Point {
   double dphi, g, error;
+  bool in_window;  // inside its sample's onset window (not on one branch of G(phi))
 };
 
 // The states of one gamma0 relative to their own sample's phi_c, and the smallest gap between
@@ -32,9 +39,65 @@ struct Sweep {
   std::vector<Point> above;  // dphi >= 0
   double gap = INFINITY;
   double g_top = NAN;        // G at the largest phi
+  std::size_t in_window() const {
+    return static_cast<std::size_t>(
+        std::count_if(above.begin(), above.end(), [](const Point& p) { return p.in_window; }));
+  }
 };
 
-std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vector<Phic>& phic) {
+using Windows = std::map<std::string, analysis::OnsetWindow>;  // by sample (compress key)
+
+// Each sample's onset window from its saved states' G_static (the static.linear group) and its
+// find_phic's G_th; none without them (the dynamic method).
+Windows windows_of(const std::vector<Phic>& phic, const std::vector<StaticState>& statics) {
+  Windows out;
+  for (const auto& f : phic) {
+    if (!std::isfinite(f.g_th)) continue;
+    std::vector<double> phi, g;
+    for (const auto& st : statics)
+      if (st.sample == f.sample) {
+        phi.push_back(st.phi);
+        g.push_back(st.g);
+      }
+    if (!phi.empty()) out[f.sample] = analysis::onset_window(phi, g, f.g_th);
+  }
+  return out;
+}
+
+bool inside(const Windows& w, const std::string& sample, double phi) {
+  const auto it = w.find(sample);
+  if (it == w.end() || it->second.is_step() || !std::isfinite(it->second.first)) return false;
+  const auto& o = it->second;
+  return phi >= o.first - 1e-9 && (!std::isfinite(o.steady) || phi < o.steady - 1e-9);
+}
+
+std::string window_text(const Windows& w) {
+  std::string out;
+  for (const auto& [sample, o] : w) {
+    if (!std::isfinite(o.first)) continue;
+    if (!out.empty()) out += "; ";
+    out += sample.substr(0, 12);
+    out += ": ";
+    if (o.is_step()) {
+      out += "a step at ";
+      out += fmt(o.first);
+      continue;
+    }
+    out += "[";
+    out += fmt(o.first);
+    out += ", ";
+    out += std::isfinite(o.steady) ? fmt(o.steady) : std::string("never");
+    out += "), ";
+    out += std::to_string(o.above);
+    out += " of ";
+    out += std::to_string(o.states);
+    out += " states above G_th";
+  }
+  return out.empty() ? out : "onset window (saved states' G_static) " + out;
+}
+
+std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vector<Phic>& phic,
+                                  const Windows& windows) {
   std::map<double, std::map<std::string, std::vector<const Shear*>>> by_gamma;
   for (const auto& s : sh) {
     double g0 = s.gamma0;
@@ -53,7 +116,7 @@ std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vecto
       for (const Shear* s : ss) {
         const double d = s->phi - pc.value;
         if (d < -1e-9) below = std::max(below, s->phi);
-        else w.above.push_back({std::max(d, 0.0), s->g, s->g_error()});
+        else w.above.push_back({std::max(d, 0.0), s->g, s->g_error(), inside(windows, sample, s->phi)});
         if (s->phi > top_phi) {
           top_phi = s->phi;
           w.g_top = s->g;
@@ -116,8 +179,20 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   }
   std::vector<std::string> keys = keys_of(sh);
   for (const auto& f : d.fig3_phic) keys.push_back(f.key);
-  const std::map<double, Sweep> sweeps = sweeps_of(sh, d.fig3_phic);
+  const Windows windows = windows_of(d.fig3_phic, d.statics);
+  const std::map<double, Sweep> sweeps = sweeps_of(sh, d.fig3_phic, windows);
   std::vector<ClaimRow> rows;
+  // Not one branch: the verdict of a row whose fitted states lie in an onset window.
+  const std::string window = window_text(windows);
+  auto on_branch = [&](const Sweep& w, const Verdict& v) {
+    const std::size_t k = w.in_window();
+    if (k == 0) return v;
+    return not_resolved("non-monotone onset: " + std::to_string(k) + " of the " +
+                        std::to_string(w.above.size()) +
+                        " states at or above phi_c in the onset window, where saved states above "
+                        "and below G_th alternate; the fit needs one branch of G(phi)");
+  };
+  const std::string window_note = window.empty() ? "" : "; " + window;
 
   const double limit = threshold("jump_delta_chi2");
   const auto& [g_small, w_small] = *sweeps.begin();
@@ -140,8 +215,9 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
                                              : "J: " + positive.detail);
     rows.push_back(make_row(qa + " = " + fmt(g_small), "discontinuous (a finite step)",
                             "J/G(top) = " + fmt_pm(js.relative) + " (G = J + A dphi^" +
-                                fmt(js.fit.exponent) + ", " + std::to_string(js.fit.n) + " states)",
-                            v, how + "; rule: the continuous model rejected by jump_delta_chi2 and "
+                                fmt(js.fit.exponent) + ", " + std::to_string(js.fit.n) + " states" +
+                                window_note + ")",
+                            on_branch(w_small, v), how + "; rule: the continuous model rejected by jump_delta_chi2 and "
                                      "J's 2σ interval above 0",
                             keys, method));
   }
@@ -161,8 +237,8 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
                           std::min(jl.relative.dof, js.relative.dof)};
       rows.push_back(make_row(qb, "J(largest gamma0) < J(smallest)",
                               "J/G(top) at " + fmt(g_large) + ": " + fmt_pm(jl.relative) + " vs at " +
-                                  fmt(g_small) + ": " + fmt_pm(js.relative),
-                              judge(diff, band_below(0.0)),
+                                  fmt(g_small) + ": " + fmt_pm(js.relative) + window_note,
+                              on_branch(w_large.in_window() ? w_large : w_small, judge(diff, band_below(0.0))),
                               how + "; rule: the difference's 2σ interval below 0", keys, method));
     }
   }
@@ -196,9 +272,9 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const Estimate exponent{slope, std::hypot(err, systematic), n >= 3 ? static_cast<double>(n - 2) : NAN};
   const double reading = threshold("exponent_reading");
   rows.push_back(make_row(qc + " = " + fmt(sweeps.rbegin()->first), "~1 (read as 1 ± " + fmt(reading) + ")",
-                          fmt_pm(exponent) + " (" + std::to_string(n) + " states)",
+                          fmt_pm(exponent) + " (" + std::to_string(n) + " states" + window_note + ")",
                           n < 3 ? not_resolved("fewer than 3 states above phi_c")
-                                : judge(exponent, band_pm(1.0, reading)),
+                                : on_branch(largest, judge(exponent, band_pm(1.0, reading))),
                           how + "; exponent = weighted least squares of ln G on ln(phi - phi_c), "
                                 "phi_c's error propagated; rule: value",
                           keys, method));

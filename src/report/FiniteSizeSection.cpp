@@ -20,19 +20,60 @@ struct Quantity {
   std::function<double(const analysis::SizePoint&)> value, error;
 };
 
-// "0.0013 (2.1σ): moves" / "(0.4σ): within errors" between the two largest N.
+SizeChange change_of(const analysis::SizePoint& small, const analysis::SizePoint& large,
+                     const Quantity& q) {
+  SizeChange c;
+  c.change = q.value(large) - q.value(small);
+  const double s = std::hypot(q.error(large), q.error(small));
+  if (s > 0.0 && std::isfinite(s)) c.sigmas = std::fabs(c.change) / s;
+  c.moves = std::isfinite(c.sigmas) && c.sigmas > threshold("finite_size_sigma");
+  return c;
+}
+
+// "0.0013 (2.1σ): still moves with N" / "(0.4σ): within errors" between the two largest N.
 std::string shift(const analysis::SizePoint& small, const analysis::SizePoint& large,
                   const Quantity& q) {
-  const double d = q.value(large) - q.value(small);
-  const double s = std::hypot(q.error(large), q.error(small));
-  if (!std::isfinite(d)) return "-";
-  if (!(s > 0.0) || !std::isfinite(s)) return fmt(d) + " (no error)";
-  const double k = std::fabs(d) / s;
-  return fmt(d) + " (" + fmt(k) + "σ): " +
-         (k > threshold("finite_size_sigma") ? "still moves with N" : "within errors");
+  const SizeChange c = change_of(small, large, q);
+  if (!std::isfinite(c.change)) return "-";
+  if (!std::isfinite(c.sigmas)) return fmt(c.change) + " (no error)";
+  return fmt(c.change) + " (" + fmt(c.sigmas) + "σ): " + (c.moves ? "still moves with N" : "within errors");
+}
+
+const std::vector<Quantity>& quantities() {
+  static const std::vector<Quantity> q = {
+      {"phi_c",
+       [](double mu) { return std::string(mu == 0.01 ? "≃ 0.84" : "falls with μ (Fig S5)"); },
+       [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; }},
+      {"Z0", [](double) { return std::string("falls with μ, > Z_iso = 3 (Fig S7)"); }, [](const auto& p) { return p.z0; },
+       [](const auto& p) { return p.z0_error; }},
+      {"G0", [](double) { return std::string("> 0, falls with μ (Fig 5)"); }, [](const auto& p) { return p.converged ? p.g0 : NAN; },
+       [](const auto& p) { return p.g0_error; }},
+      {"a", [](double) { return std::string("0.52 ± 0.01 (text), ± 0.1 (supplement)"); },
+       [](const auto& p) { return p.converged ? p.a : NAN; },
+       [](const auto& p) { return p.a_error; }},
+  };
+  return q;
 }
 
 }  // namespace
+
+std::optional<SizeChange> size_change(const std::vector<analysis::SizePoint>& points, double mu,
+                                      const std::string& quantity) {
+  const Quantity* q = nullptr;
+  for (const auto& x : quantities())
+    if (x.name == quantity) q = &x;
+  if (q == nullptr) return std::nullopt;
+  std::map<std::int64_t, const analysis::SizePoint*> at;
+  std::set<std::int64_t> sizes;
+  for (const auto& p : points) {
+    sizes.insert(p.n);
+    if (std::fabs(p.mu - mu) <= 1e-12 * std::fabs(mu) && p.samples > 0) at[p.n] = &p;
+  }
+  if (sizes.size() < 2 || at.size() != sizes.size()) return std::nullopt;
+  const SizeChange c = change_of(*at.at(*std::next(sizes.rbegin())), *at.at(*sizes.rbegin()), *q);
+  if (!std::isfinite(c.change)) return std::nullopt;
+  return c;
+}
 
 std::string finite_size_section(const std::vector<analysis::SizePoint>& points) {
   std::ostringstream s;
@@ -50,24 +91,12 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
     s << "Not run in this preset (finite_size.N is empty).\n";
     return s.str();
   }
-  const std::vector<Quantity> quantities = {
-      {"phi_c",
-       [](double mu) { return std::string(mu == 0.01 ? "≃ 0.84" : "falls with μ (Fig S5)"); },
-       [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; }},
-      {"Z0", [](double) { return std::string("falls with μ, > Z_iso = 3 (Fig S7)"); }, [](const auto& p) { return p.z0; },
-       [](const auto& p) { return p.z0_error; }},
-      {"G0", [](double) { return std::string("> 0, falls with μ (Fig 5)"); }, [](const auto& p) { return p.converged ? p.g0 : NAN; },
-       [](const auto& p) { return p.g0_error; }},
-      {"a", [](double) { return std::string("0.52 ± 0.01 (text), ± 0.1 (supplement)"); },
-       [](const auto& p) { return p.converged ? p.a : NAN; },
-       [](const auto& p) { return p.a_error; }},
-  };
   std::vector<std::string> header = {"quantity", "μ"};
   for (std::int64_t n : sizes) header.push_back("N = " + std::to_string(n));
   header.push_back("paper (N = 4000)");
   header.push_back("largest two N: change");
   std::vector<std::vector<std::string>> rows;
-  for (const auto& q : quantities)
+  for (const auto& q : quantities())
     for (double mu : mus) {
       const auto& at = by_mu[mu];
       std::vector<std::string> row = {q.name, fmt(mu)};

@@ -85,7 +85,8 @@ void static_section(std::ostringstream& s, const std::vector<StaticComparison>& 
 std::string render(const Header& h, const std::vector<ClaimRow>& claims,
                    const std::vector<ProtocolRow>& protocol,
                    const std::vector<StaticComparison>& statics,
-                   const std::vector<analysis::SizePoint>& finite_size) {
+                   const std::vector<analysis::SizePoint>& finite_size,
+                   const std::vector<Attribution>& attribution) {
   std::ostringstream s;
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
@@ -119,6 +120,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
 
   static_section(s, statics);
   if (!finite_size.empty()) s << finite_size_section(finite_size);
+  s << attribution_section(attribution);
 
   s << "\n## The thresholds of the rules (src/report/Thresholds.h)\n\n" << thresholds_markdown();
 

@@ -1,13 +1,14 @@
 #pragma once
 // The report as Markdown: a table writer (cells escaped, so a '|' in a value cannot break a row)
 // and the whole page: header, the claims table, the protocol table, the static limit beside the
-// dynamic G, the finite-size table, and how each row was made.
+// dynamic G, the finite-size table, where each deviation points, and how each row was made.
 
 #include <string>
 #include <vector>
 
 #include "analysis/FiniteSize.h"
 #include "report/Claims.h"
+#include "report/Attribution.h"
 #include "report/StaticComparison.h"
 
 namespace fj::report {
@@ -26,6 +27,7 @@ std::string short_key(const std::string& key);
 std::string render(const Header& header, const std::vector<ClaimRow>& claims,
                    const std::vector<ProtocolRow>& protocol,
                    const std::vector<StaticComparison>& statics = {},
-                   const std::vector<analysis::SizePoint>& finite_size = {});
+                   const std::vector<analysis::SizePoint>& finite_size = {},
+                   const std::vector<Attribution>& attribution = {});
 
 }  // namespace fj::report

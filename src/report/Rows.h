@@ -39,6 +39,7 @@ struct Phic {
   std::string key, sample;
   double mu = 0.0, phi_c = 0.0, z0 = 0.0, t_relax_min = 0.0;
   double phi_c_error = 0.0;  // the grid step at phi_c / sqrt(12): phi_c is known to a step
+  double g_th = NAN;         // find_phic.G_th (phi_c: the first saved phi with G > G_th)
 };
 
 // One fit_scaling artifact: fit/scaling (errors include phi_c's) and the points table's mu and

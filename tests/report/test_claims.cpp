@@ -207,6 +207,37 @@ TEST(Claim3, JumpAgainstTheContinuousAlternative) {
       << find(claim3_rows(claim3(step, 0.3)), "[3] jump").verdict.text();
 }
 
+// The static method's saved states of sample s1 on a 1e-3 grid from 0.835: G_static above G_th
+// = 1e-3 from phi_c = 0.84 on, except at the phis in `below` (states that lost rigidity again).
+void add_statics(ReportData& d, const std::vector<double>& below) {
+  d.fig3_phic.front().g_th = 1e-3;
+  for (int i = 0; i <= 35; ++i) {
+    const double phi = 0.835 + 1e-3 * i;
+    bool lost = false;
+    for (double b : below) lost = lost || std::fabs(phi - b) < 1e-9;
+    const double g = phi < 0.84 - 1e-9 || lost ? 0.0 : 0.2;
+    d.statics.push_back({key(8), "s1", 0.01, phi, g, g, 0.0, g > 0.0 ? 0 : 1});
+  }
+}
+
+// A step on one branch stays reproduced with the static states beside it; where saved states
+// above and below G_th alternate past phi_c (here up to 0.846) the fitted states at 0.84-0.843
+// are not on one branch and every claim-3 row is not resolved, naming the window.
+TEST(Claim3, NonMonotoneOnsetIsNotOneBranch) {
+  const auto step = [](double x) { return 0.2 + 2.0 * std::sqrt(x); };
+  ReportData one = claim3(step, 1e-3);
+  add_statics(one, {});
+  EXPECT_EQ(outcome(claim3_rows(one), "[3] jump"), R) << find(claim3_rows(one), "[3] jump").verdict.text();
+  ReportData alternating = claim3(step, 1e-3);
+  add_statics(alternating, {0.842, 0.845});
+  const auto rows = claim3_rows(alternating);
+  EXPECT_EQ(outcome(rows, "[3] jump"), N);
+  EXPECT_NE(find(rows, "[3] jump").verdict.text().find("non-monotone onset: 3 of the 8 states"), std::string::npos)
+      << find(rows, "[3] jump").verdict.text();
+  EXPECT_NE(find(rows, "[3] jump").ours.find("[0.84, 0.846), 4 of 6 states above G_th"), std::string::npos)
+      << find(rows, "[3] jump").ours;
+}
+
 // phi_c's error enters every phi - phi_c: with a fine grid (1e-5) the exponent is resolved, with
 // the coarse one (1e-3, against a nearest dphi of 1e-3) it is not.
 TEST(Claim3, ExponentAtTheLargestAmplitude) {

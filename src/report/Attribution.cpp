@@ -1,0 +1,166 @@
+#include "report/Attribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "report/FiniteSizeSection.h"
+#include "report/Markdown.h"
+#include "report/Thresholds.h"
+#include "report/Verdict.h"
+
+namespace fj::report {
+
+namespace {
+
+bool starts(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// "phi_c(mu = 0.01)" -> 0.01 (NaN when the quantity names no mu).
+double mu_in(const std::string& quantity) {
+  const auto at = quantity.find("(mu = ");
+  return at == std::string::npos ? NAN : std::strtod(quantity.c_str() + at + 6, nullptr);
+}
+
+// What a claim rests on: the finite-size quantities and the mu of its phi_c.
+struct Basis {
+  std::vector<std::string> sizes;  // "phi_c", "Z0", "G0", "a"
+  std::vector<double> mus;         // empty: G at a fixed phi, not relative to phi_c
+};
+
+Basis basis_of(const std::string& q, const ReportData& d, const std::vector<ProtocolRow>& protocol) {
+  std::set<double> all;
+  for (const auto& p : protocol) all.insert(p.mu);
+  const double mu = mu_in(q);
+  if (starts(q, "[3,5] phi_c") || starts(q, "[5] Z0(")) return {{starts(q, "[5] Z0(") ? "Z0" : "phi_c"}, {mu}};
+  if (starts(q, "[3]")) return {{"phi_c"}, {d.fig3_mu.value_or(NAN)}};
+  if (starts(q, "[4]")) {
+    std::set<double> m;
+    if (d.scaling)
+      for (double x : d.scaling->point_mu) m.insert(x);
+    return {{"phi_c"}, {m.begin(), m.end()}};
+  }
+  if (starts(q, "[5]")) return {{"G0", "phi_c"}, {all.begin(), all.end()}};
+  if (starts(q, "[7]")) return {{"a", "phi_c"}, {all.begin(), all.end()}};
+  return {};  // [1], [2], [6]: G at a fixed phi
+}
+
+void append(std::string& list, const std::string& item) {
+  if (!list.empty()) list += "; ";
+  list += item;
+}
+
+bool same(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
+
+Evidence size_evidence(const Basis& b, const std::vector<analysis::SizePoint>& sizes) {
+  Evidence e;
+  std::set<double> table_mus;
+  for (const auto& p : sizes) table_mus.insert(p.mu);
+  std::vector<double> mus = b.mus;
+  if (std::find(b.sizes.begin(), b.sizes.end(), "a") != b.sizes.end() ||
+      std::find(b.sizes.begin(), b.sizes.end(), "G0") != b.sizes.end())
+    mus.assign(table_mus.begin(), table_mus.end());
+  for (const auto& q : b.sizes)
+    for (double mu : mus) {
+      const auto c = size_change(sizes, mu, q);
+      if (!c) continue;
+      append(e.text, q + "(mu = " + fmt(mu) + ") " +
+                         (std::isfinite(c->sigmas) ? fmt(c->sigmas) + "σ" : std::string("no error")));
+      e.points = e.points || c->moves;
+    }
+  if (e.text.empty())
+    return {b.sizes.empty() ? "not in the table (G at a fixed phi: no shears at other N)"
+                            : "not in the table (no finite-size row at this mu)",
+            false};
+  e.text += e.points ? ": still moves with N" : ": within errors";
+  return e;
+}
+
+Evidence protocol_evidence(const Basis& b, const std::vector<ProtocolRow>& protocol) {
+  if (b.mus.empty()) return {"not tested (the protocol table compares phi_c and Z0, not G at a fixed phi)", false};
+  Evidence e;
+  for (double mu : b.mus) {
+    double lo = INFINITY, hi = -INFINITY, spread = 0.0;
+    std::set<double> ts;
+    for (const auto& r : protocol)
+      if (same(r.mu, mu)) {
+        lo = std::min(lo, r.phi_c);
+        hi = std::max(hi, r.phi_c);
+        spread = std::max(spread, r.phi_c_spread);
+        ts.insert(r.t_relax_min);
+      }
+    if (ts.size() < 2) continue;
+    const bool moves = hi - lo > 2.0 * spread;
+    append(e.text, std::string("phi_c(mu = ") + fmt(mu) + ") moves " + fmt(hi - lo) + " over t_relax_min " +
+                       fmt(*ts.begin()) + "-" + fmt(*ts.rbegin()) + " (spread " + fmt(spread) +
+                       (moves ? "): depends" : "): within the spread"));
+    e.points = e.points || moves;
+  }
+  if (e.text.empty()) return {"not run at this mu (one t_relax_min)", false};
+  return e;
+}
+
+// The states a claim uses: those at its mu (relative to phi_c), or at Fig 1's phi.
+Evidence method_evidence(const ClaimRow& c, const Basis& b, const ReportData& d,
+                         const std::vector<StaticComparison>& statics) {
+  if (c.method.empty()) return {"as the paper", false};
+  auto used = [&](const StaticComparison& s) {
+    if (b.mus.empty()) return d.fig1_phi && same(s.phi, *d.fig1_phi);
+    return std::any_of(b.mus.begin(), b.mus.end(), [&](double mu) { return same(s.mu, mu); });
+  };
+  std::vector<double> rel;
+  for (const auto& s : statics)
+    if (s.status == 0 && std::isfinite(s.relative) && used(s)) rel.push_back(std::fabs(s.relative));
+  if (rel.empty()) return {"differs (" + c.method + "); no static-vs-dynamic state to compare", false};
+  std::sort(rel.begin(), rel.end());
+  const double median = rel.size() % 2 ? rel[rel.size() / 2] : 0.5 * (rel[rel.size() / 2 - 1] + rel[rel.size() / 2]);
+  const bool points = median > threshold("ratio_band");
+  return {"median |G/G_static - 1| = " + fmt(median) + " over " + std::to_string(rel.size()) +
+              " rigid states " + (b.mus.empty() ? "at phi = " + fmt(d.fig1_phi.value_or(NAN)) : std::string("at its mu")) +
+              (points ? ": differ" : ": agree"),
+          points};
+}
+
+}  // namespace
+
+std::vector<Attribution> attribute(const std::vector<ClaimRow>& claims, const ReportData& d,
+                                   const std::vector<ProtocolRow>& protocol,
+                                   const std::vector<StaticComparison>& statics,
+                                   const std::vector<analysis::SizePoint>& sizes) {
+  std::vector<Attribution> out;
+  for (const auto& c : claims) {
+    if (c.verdict.outcome != Outcome::kDeviates) continue;
+    const Basis b = basis_of(c.quantity, d, protocol);
+    Attribution a{c.quantity, size_evidence(b, sizes), protocol_evidence(b, protocol), method_evidence(c, b, d, statics), ""};
+    for (const auto& [name, e] : {std::pair{"finite size", &a.finite_size}, std::pair{"protocol", &a.protocol},
+                                  std::pair{"method", &a.method}})
+      if (e->points) {
+        if (!a.points_to.empty()) a.points_to += ", ";
+        a.points_to += name;
+      }
+    if (a.points_to.empty()) a.points_to = "none of the three";
+    out.push_back(a);
+  }
+  return out;
+}
+
+std::string attribution_section(const std::vector<Attribution>& rows) {
+  if (rows.empty()) return "";
+  std::ostringstream s;
+  s << "\n## Where each deviation points\n\n";
+  std::vector<std::vector<std::string>> t;
+  for (const auto& a : rows)
+    t.push_back({a.quantity, a.finite_size.text, a.protocol.text, a.method.text, a.points_to});
+  s << table({"deviating quantity", "finite size (N table)", "protocol (t_relax_min table)",
+              "method (static vs dynamic table)", "points to"},
+             t);
+  s << "\nFinite size: the change between the two largest N of what the claim rests on, above "
+       "finite_size_sigma; protocol: phi_c's shift between t_relax_min values above twice the "
+       "sample spread; method: the median |G/G_static - 1| over the rigid states of the static "
+       "table above ratio_band (omega and gamma0 against the static limit). \"None of the three\": "
+       "these tables rule them out or cannot test them at this size; the deviation is then "
+       "unexplained here.\n";
+  return s.str();
+}
+
+}  // namespace fj::report

@@ -1,0 +1,78 @@
+// Where each deviation points (report/Attribution.h): each of the three causes is named when,
+// and only when, its table says so.
+
+#include <gtest/gtest.h>
+
+#include "report/Attribution.h"
+#include "report/Verdict.h"
+
+namespace fj::report {
+namespace {
+
+ClaimRow deviating(const std::string& quantity) {
+  return {quantity, "paper", "ours", deviates("outside"), "how", {}, "phi_c from the stiffness matrix"};
+}
+
+analysis::SizePoint at(std::int64_t n, double phi_c) {
+  analysis::SizePoint p;
+  p.n = n;
+  p.mu = 0.01;
+  p.samples = 2;
+  p.phi_c = phi_c;
+  p.phi_c_error = 1e-4;
+  return p;
+}
+
+ProtocolRow trelax(double t, double phi_c) {
+  ProtocolRow r;
+  r.mu = 0.01;
+  r.t_relax_min = t;
+  r.samples = 2;
+  r.phi_c = phi_c;
+  r.phi_c_spread = 2e-4;
+  return r;
+}
+
+StaticComparison state(double relative) {
+  StaticComparison s;
+  s.mu = 0.01;
+  s.phi = 0.86;
+  s.status = 0;
+  s.relative = relative;
+  return s;
+}
+
+std::string points_to(double phi_c_4000, double phi_c_slow, double relative) {
+  const ReportData d;
+  const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)"),
+                                        {"[5] Z0 falls", "", "", reproduced(), "", {}, ""}};
+  const auto rows = attribute(claims, d, {trelax(5, 0.834), trelax(20, phi_c_slow)},
+                              {state(relative)}, {at(2000, 0.834), at(4000, phi_c_4000)});
+  EXPECT_EQ(rows.size(), 1u) << "only deviating rows";
+  return rows.empty() ? "" : rows.front().points_to;
+}
+
+TEST(Attribution, NamesWhatTheTablesShow) {
+  EXPECT_EQ(points_to(0.834, 0.834, 0.01), "none of the three");
+  EXPECT_EQ(points_to(0.838, 0.834, 0.01), "finite size");   // 4e-3 = 28σ between N = 2000, 4000
+  EXPECT_EQ(points_to(0.834, 0.836, 0.01), "protocol");      // 2e-3 > 2 spreads
+  EXPECT_EQ(points_to(0.834, 0.834, 0.5), "method");         // dynamic 50% off the static limit
+  EXPECT_EQ(points_to(0.838, 0.836, 0.5), "finite size, protocol, method");
+}
+
+TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {
+  ReportData d;
+  d.fig1_phi = 0.86;
+  const auto rows = attribute({deviating("[1] G(mu>0)/G(mu=0) at the largest gamma0")}, d,
+                              {trelax(5, 0.80), trelax(20, 0.84)}, {state(0.01)},
+                              {at(2000, 0.80), at(4000, 0.84)});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].points_to, "none of the three");
+  EXPECT_NE(rows[0].protocol.text.find("not tested"), std::string::npos);
+  EXPECT_NE(rows[0].finite_size.text.find("not in the table"), std::string::npos);
+  EXPECT_TRUE(attribution_section({}).empty());
+  EXPECT_NE(attribution_section(rows).find("## Where each deviation points"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fj::report
