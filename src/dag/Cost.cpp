@@ -21,10 +21,24 @@ namespace {
 // needs about kCompressExtraSteps beyond t_relax_min per step near and above jamming.
 constexpr double kGenerateSteps = 1.0e6;  // at N = 500
 constexpr double kCompressExtraSteps = 100.0;
-// The static solves of one state, one thread: 0.18 s at N = 4000 on average over a compress
-// artifact's 608 states (mu = 0.01: 0.02 s unjammed, 0.24 s rigid, 1.4 s flowing near phi_c),
-// growing as N^1.5 (the sparse factorisations of a 2D contact network).
-constexpr double kLinearSecondsAt4000 = 0.18;
+// The static solves of one state, one thread, at N = 4000, growing as N^1.5 (the sparse
+// factorisations of a 2D contact network): kUnjammedSeconds below phi_c, kJammedSeconds at or
+// above it (rigid or flowing: the factorisations and the least-squares QR). Fitted to the CPU
+// time of two whole n4000 compressions in one run (`/usr/bin/time linear --threads 1`, 608
+// states each): mu = 0.01 99.3 s (263 states above phi_c), mu = 1 147.0 s (523 above).
+constexpr double kUnjammedSeconds = 0.084;
+constexpr double kJammedSeconds = 0.267;
+// Where the jammed states start: phi_c(mu) of the n4000 preset (N = 4000, t_relax_min = 20),
+// log-linear between mu = 0.01, 0.1 and 1, flat outside. Higher mu jams lower, so a compression
+// has more jammed states and costs more (mu = 1: 1.5x mu = 0.01).
+double phi_c_estimate(double mu) {
+  constexpr double kMu[] = {0.01, 0.1, 1.0}, kPhi[] = {0.834, 0.825, 0.808};
+  if (!(mu > kMu[0])) return kPhi[0];
+  if (mu >= kMu[2]) return kPhi[2];
+  const int i = mu < kMu[1] ? 0 : 1;
+  const double t = std::log(mu / kMu[i]) / std::log(kMu[i + 1] / kMu[i]);
+  return kPhi[i] + t * (kPhi[i + 1] - kPhi[i]);
+}
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -55,10 +69,12 @@ double find_phic_steps(const params::Params& p) {
   return 1.5 * std::ceil(std::sqrt(grid)) * shear_steps(p);  // 8-17 trials measured at 171
 }
 
-double linear_seconds(const params::Params& p) {
-  const double states =
-      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
-  return states * kLinearSecondsAt4000 * std::pow(n_disks(p) / 4000.0, 1.5);
+double linear_seconds(const params::Params& p, double mu) {
+  double seconds = 0.0;
+  const double phi_c = phi_c_estimate(mu);
+  for (double phi : pipeline::save_grid(p.real("generate.phi_I"), p))
+    seconds += phi >= phi_c ? kJammedSeconds : kUnjammedSeconds;
+  return seconds * std::pow(n_disks(p) / 4000.0, 1.5);
 }
 
 std::vector<StageCost> cost_by_stage(const Plan& plan) {

@@ -24,8 +24,10 @@ double generate_steps(const params::Params& p);
 double compress_steps(const params::Params& p);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
-// CPU seconds of the static solves of one compression's saved states (bench_linear).
-double linear_seconds(const params::Params& p);
+// CPU seconds of the static solves of one compression's saved states at friction mu: a cost
+// per unjammed and per jammed state (measured at N = 4000, scaled as N^1.5), the jammed ones
+// those above an estimate of phi_c(mu).
+double linear_seconds(const params::Params& p, double mu);
 
 struct StageCost {
   std::string stage;

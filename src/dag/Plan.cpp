@@ -140,7 +140,7 @@ class Builder {
     Job j{"linear", "", {"--in", c}, sets, {c},
           "linear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label(), 0.0,
           ""};
-    j.solve_seconds = linear_seconds(q);
+    j.solve_seconds = linear_seconds(q, mu);
     return add(j, pipeline::linear_key(q, c));
   }
 

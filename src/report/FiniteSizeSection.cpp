@@ -114,7 +114,9 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
        "error over the samples; Z0: the fit_g0_dz's mean ± standard error over samples; G0 and a: "
        "the fit G_lin = G0 + A (phi - phi_c)^a at that N, errors including phi_c's. The last "
        "column: the change from the second largest to the largest N, in units of its sigma; a "
-       "row that is *within errors* there is not limited by the system size at that precision.\n";
+       "row that is *within errors* there is not limited by the system size at that precision. "
+       "b1, b2 and c are at the preset's own N only: the finite-size chains end in fit_g0_dz, "
+       "and fit_scaling at another N would need Fig 4's shears at that N.\n";
   return s.str();
 }
 
