@@ -53,6 +53,7 @@ void append(std::string& list, const std::string& item) {
 bool same(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
 
 Evidence size_evidence(const Basis& b, const std::vector<analysis::SizePoint>& sizes) {
+  if (sizes.empty()) return {"not run in this preset (finite_size.N is empty)", false};
   Evidence e;
   std::set<double> table_mus;
   for (const auto& p : sizes) table_mus.insert(p.mu);
