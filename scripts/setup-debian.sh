@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   slurm-wlm munge    # the cluster suite (tests/slurm) runs a one-node Slurm; clusters run srun
+  lammps             # tests/interchange and tests/stages check the data files against real LAMMPS (~30 s)
 )
 
 missing=()

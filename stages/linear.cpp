@@ -5,24 +5,97 @@
 // and all stuck. The contact law is the compression's own (its model.* and compress.mu).
 //
 //   build/bin/linear --params params/smoke.yaml --in <compress key or file>
+//   build/bin/linear ... --in <compress key or file> --state 3      (the 4th saved state alone)
+//   build/bin/linear ... --in <convert key or file> --mu 0.01       (its one state, law model.*)
 
 #include <omp.h>
 
 #include <cstdio>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "analysis/Format.h"
+#include "dem/Observables.h"
 #include "linear/StaticResponse.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
+#include "pipeline/StateInput.h"
 
 using namespace fj;
 
+namespace {
+
+void print_row(const pipeline::LinearRow& row, std::size_t done, std::size_t n) {
+  const linear::ShearResponse& r = row.result.response;
+  std::fprintf(stderr,
+               "[linear] %zu/%zu phi = %.5f: %s G = %.6e (stuck %.6e), %zu rattlers, "
+               "%zu sliding, %zu floppy modes, residual %.1e%s%s\n",
+               done, n, row.phi, linear::to_string(r.status).c_str(), r.g, row.result.all_stuck.g,
+               row.result.rattlers, row.result.sliding, r.floppy.floppy_modes, r.residual,
+               r.message.empty() ? "" : ": ", r.message.c_str());
+}
+
+// A solve that failed and that no floppy mode explains is a runtime fault (exit 1).
+void require_solved(const std::vector<pipeline::LinearRow>& rows) {
+  for (const pipeline::LinearRow& row : rows)
+    for (const linear::ShearResponse* r : {&row.result.response, &row.result.all_stuck})
+      if (r->status == linear::ResponseStatus::kFailed)
+        throw std::runtime_error("the static solve of state " + std::to_string(row.state) +
+                                 " (phi = " + analysis::fmt_g(row.phi) + ") failed: " +
+                                 r->message);
+}
+
+// The one state of a convert or generate artifact, with friction --mu and the law of model.*.
+int single_state_response(const store::Artifact& in, const params::Params& p,
+                          const pipeline::StageOptions& options,
+                          const linear::StaticOptions& solve, bool state_given,
+                          std::optional<double> mu_given) {
+  if (state_given)
+    throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
+                               " artifact, which holds one state: --state chooses among the "
+                               "saved states of a compress artifact");
+  if (!mu_given)
+    throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
+                               " artifact, which records no friction: give --mu");
+  const double mu = pipeline::friction_option(*mu_given);
+  const dem::ContactLaw law = pipeline::contact_law(p, mu);
+  const pipeline::RunKey key = pipeline::linear_key_of_state(p, in.provenance.key, mu);
+  const dem::SystemState given = pipeline::single_state(in);
+  store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
+                      pipeline::execution(options));
+  return pipeline::finish_stage(run, options, [&] {
+    // A LAMMPS data file carries no contacts: the engine finds the overlapping pairs (fresh,
+    // stuck, delta = 0; a generate state keeps its own). z and the pressure are measured as
+    // the compress stage measures a saved state's.
+    dem::Simulation probe(given, law, dem::ShearProtocol{}, pipeline::integrator(p, options));
+    const double pressure = dem::stress(probe.measure(), given.box.L).pressure();
+    const dem::SystemState s = probe.state();
+    const dem::Coordination z = dem::coordination(s, law.frictional());
+    std::vector<pipeline::LinearRow> rows(1);
+    pipeline::LinearRow& row = rows[0];
+    row.phi = s.packing_fraction();
+    row.z = z.without_rattlers;
+    row.z_raw = z.raw;
+    row.pressure = pressure;
+    row.result = linear::static_response(s, law, solve);
+    print_row(row, 1, 1);
+    require_solved(rows);
+    store::Content out;
+    pipeline::put_linear(out, law.mu, rows);
+    return out;
+  });
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"linear: the static shear modulus of every state saved in a compress artifact, "
+  CLI::App app{"linear: the static shear modulus of every state saved in a compress artifact "
+               "(or of the one chosen by --state), or of the one state of a single-state "
+               "artifact (convert from-lammps, generate; with --mu and the law of model.*), "
                "from the frictional stiffness matrix (SPEC §7): one sparse solve per state "
                "instead of an oscillatory shear. Stores the table linear/states (phi, G and its "
                "affine and non-affine parts, status rigid/unjammed/flowing, floppy modes, "
@@ -32,32 +105,62 @@ int main(int argc, char** argv) {
                "linear"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input;
-  app.add_option("--in", input, "a compress artifact: file or key")->required();
+  std::string input, state_text;
+  double mu_option = 0.0;
+  app.add_option("--in", input,
+                 "a state artifact, file or key: a compress artifact (every saved state, or the "
+                 "one --state names) or a single-state artifact (convert, generate; give --mu)")
+      ->required();
+  auto* state_opt = app.add_option("--state", state_text,
+                                   "one saved state of a compress artifact: its index (0, 1, ... "
+                                   "in the order saved) or its phi (within 1e-9)");
+  auto* mu_opt = app.add_option("--mu", mu_option,
+                                "friction coefficient, for a single-state artifact only (a "
+                                "compress artifact's law is its compress.mu and model.*)");
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const store::Artifact in = pipeline::read_input(options.root, input);
-    if (in.provenance.stage != "compress")
-      throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
-                                 " (" + in.file.string() + ")");
-    const dem::ContactLaw law = pipeline::contact_law_of(in);
     const linear::StaticOptions solve{p.real("linear.max_residual")};
-    const pipeline::RunKey key = pipeline::linear_key(p, in.provenance.key);
+    if (pipeline::holds_one_state(in))
+      return single_state_response(in, p, options, solve, state_opt->count() > 0,
+                                   mu_opt->count() ? std::optional<double>(mu_option) : std::nullopt);
+    if (in.provenance.stage != "compress")
+      throw pipeline::InputError("--in must be a compress artifact or a single-state artifact "
+                                 "(convert, generate), not " + in.provenance.stage + " (" +
+                                 in.file.string() + ")");
+    if (mu_opt->count())
+      throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact's "
+                                 "law is its own compress.mu and model.*");
+    const dem::ContactLaw law = pipeline::contact_law_of(in);
+    // The saved states to solve: all of them, or the one --state names (the key says which).
+    std::optional<std::size_t> chosen;
+    if (state_opt->count()) {
+      const pipeline::CompressInput compress = pipeline::compress_input(in);
+      const pipeline::StateChoice choice = pipeline::parse_state_choice(state_text);
+      chosen = choice.index ? pipeline::saved_state_index(compress, *choice.index)
+                            : pipeline::saved_state_at(compress, *choice.phi);
+    }
+    const pipeline::RunKey key = chosen
+                                     ? pipeline::linear_key_of_saved_state(p, in.provenance.key, *chosen)
+                                     : pipeline::linear_key(p, in.provenance.key);
 
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       const pipeline::CompressInput compress = pipeline::compress_input(in);
-      const std::size_t n = compress.index.size();
+      std::vector<std::size_t> states(chosen ? 1 : compress.index.size());
+      std::iota(states.begin(), states.end(), chosen.value_or(0));
+      const std::size_t n = states.size();
       std::vector<pipeline::LinearRow> rows(n);
       std::size_t done = 0;
       // One state per thread at a time; each solve is sequential, so the result does not
       // depend on the thread count.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(pipeline::threads_used(options))
-      for (std::size_t k = 0; k < n; ++k) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = states[i];
         const dem::SystemState s = pipeline::compress_state(in, k);
-        pipeline::LinearRow& row = rows[k];
+        pipeline::LinearRow& row = rows[i];
         const pipeline::CompressRow& at = compress.index[k];
         row.state = k;
         row.phi = at.phi;
@@ -65,22 +168,10 @@ int main(int argc, char** argv) {
         row.z_raw = at.z_raw;
         row.pressure = at.pressure;
         row.result = linear::static_response(s, law, solve);
-        const linear::ShearResponse& r = row.result.response;
 #pragma omp critical(linear_progress)
-        std::fprintf(stderr,
-                     "[linear] %zu/%zu phi = %.5f: %s G = %.6e (stuck %.6e), %zu rattlers, "
-                     "%zu sliding, %zu floppy modes, residual %.1e%s%s\n",
-                     ++done, n, row.phi, linear::to_string(r.status).c_str(), r.g,
-                     row.result.all_stuck.g, row.result.rattlers, row.result.sliding,
-                     r.floppy.floppy_modes, r.residual, r.message.empty() ? "" : ": ",
-                     r.message.c_str());
+        print_row(row, ++done, n);
       }
-      for (const pipeline::LinearRow& row : rows)
-        for (const linear::ShearResponse* r : {&row.result.response, &row.result.all_stuck})
-          if (r->status == linear::ResponseStatus::kFailed)
-            throw std::runtime_error("the static solve of state " + std::to_string(row.state) +
-                                     " (phi = " + analysis::fmt_g(row.phi) + ") failed: " +
-                                     r->message);
+      require_solved(rows);
       store::Content out;
       pipeline::put_linear(out, law.mu, rows);
       return out;

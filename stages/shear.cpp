@@ -3,9 +3,12 @@
 // Z and the sliding fraction.
 //
 //   build/bin/shear --params params/smoke.yaml --in <compress key or file> --phi 0.86 --gamma0 1e-6
+//   build/bin/shear ... --in <compress key or file> --state 3 --gamma0 1e-6     (the 4th saved state)
+//   build/bin/shear ... --in <convert key or file> --mu 0.01 --gamma0 1e-6      (its one state)
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "analysis/Moduli.h"
 #include "pipeline/CompressArtifact.h"
@@ -14,25 +17,38 @@
 #include "pipeline/ShearSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
+#include "pipeline/StateInput.h"
 #include "protocol/ShearRun.h"
 
 using namespace fj;
 
 int main(int argc, char** argv) {
-  CLI::App app{"shear: oscillatory shear gamma(t) = gamma0 (1 - cos omega t) of the relaxed "
-               "state at phi from a compress artifact; stores sigma(t), G and G'' per cycle, the "
-               "last cycle's loop, Z and the sliding fraction. Prints the artifact path.", "shear"};
+  CLI::App app{"shear: oscillatory shear gamma(t) = gamma0 (1 - cos omega t) of one state: a "
+               "saved state of a compress artifact (--phi, --phic with --dphi, or --state), or "
+               "the one state of a single-state artifact (convert from-lammps, generate; with "
+               "--mu). Stores sigma(t), G and G'' per cycle, the last cycle's loop, Z and the "
+               "sliding fraction. Prints the artifact path.", "shear"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input, phic_input;
-  double phi = 0.0, dphi = 0.0, gamma0 = 0.0;
-  app.add_option("--in", input, "a compress artifact: file or key")->required();
+  std::string input, phic_input, state_text;
+  double phi = 0.0, dphi = 0.0, gamma0 = 0.0, mu_option = 0.0;
+  app.add_option("--in", input,
+                 "a state artifact, file or key: a compress artifact (choose the state with "
+                 "--phi, --phic or --state) or a single-state artifact (convert, generate; give "
+                 "--mu)")->required();
   auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear");
   auto* phic_opt = app.add_option("--phic", phic_input,
                                   "a find_phic artifact of the same compression: shear at its "
                                   "phi_c + --dphi instead of at --phi");
   auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic");
+  auto* state_opt = app.add_option("--state", state_text,
+                                   "the saved state of a compress artifact to shear: its index "
+                                   "(0, 1, ... in the order saved) or its phi (as --phi)");
+  auto* mu_opt = app.add_option("--mu", mu_option,
+                                "friction coefficient, for a single-state artifact only (a "
+                                "compress artifact's is its compress.mu)");
   phi_opt->excludes(phic_opt);
+  state_opt->excludes(phi_opt)->excludes(phic_opt);
   phic_opt->needs(dphi_opt);
   dphi_opt->needs(phic_opt);
   app.add_option("--gamma0", gamma0, "strain amplitude")->required()->check(CLI::PositiveNumber);
@@ -40,39 +56,62 @@ int main(int argc, char** argv) {
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const store::Artifact in = pipeline::read_input(options.root, input);
-    if (in.provenance.stage != "compress")
-      throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage);
-    const pipeline::CompressInput compress = pipeline::compress_input(in);
-    std::string phic_key;
-    if (!phic_input.empty()) {
-      const store::Artifact phic = pipeline::read_input(options.root, phic_input);
-      if (phic.provenance.stage != "find_phic" || phic.provenance.input_keys.empty() ||
-          phic.provenance.input_keys[0] != in.provenance.key)
-        throw pipeline::InputError("--phic must be a find_phic artifact made from the --in compress artifact");
-      phi = pipeline::phic_input(phic).phi_c + dphi;
-      phic_key = phic.provenance.key;
-    } else if (phi_opt->count() == 0) {
-      throw pipeline::InputError("give --phi, or --phic with --dphi");
+    // The state, its phi and mu, and the key, which holds the question as asked: --phi (or
+    // --state <phi>, the same question), --state <index>, the find_phic artifact and --dphi, or
+    // the single state and --mu.
+    dem::SystemState state;
+    double mu = 0.0, state_phi = 0.0;
+    std::optional<pipeline::RunKey> key;
+    if (pipeline::holds_one_state(in)) {
+      if (phi_opt->count() || phic_opt->count() || state_opt->count())
+        throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
+                                   " artifact, which holds one state: --phi, --phic and --state "
+                                   "choose among the saved states of a compress artifact");
+      if (mu_opt->count() == 0)
+        throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
+                                   " artifact, which records no friction: give --mu");
+      mu = pipeline::friction_option(mu_option);
+      state = pipeline::single_state(in);
+      state_phi = state.packing_fraction();
+      key = pipeline::shear_key_of_state(p, in.provenance.key, mu, gamma0);
+    } else {
+      if (in.provenance.stage != "compress")
+        throw pipeline::InputError("--in must be a compress artifact or a single-state artifact "
+                                   "(convert, generate), not " + in.provenance.stage);
+      if (mu_opt->count())
+        throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact "
+                                   "shears with its own compress.mu");
+      const pipeline::CompressInput compress = pipeline::compress_input(in);
+      std::optional<std::size_t> index;
+      if (state_opt->count()) {
+        const pipeline::StateChoice choice = pipeline::parse_state_choice(state_text);
+        if (choice.index) index = pipeline::saved_state_index(compress, *choice.index);
+        else phi = *choice.phi;
+      }
+      std::string phic_key;
+      if (!phic_input.empty()) {
+        const store::Artifact phic = pipeline::read_input(options.root, phic_input);
+        if (phic.provenance.stage != "find_phic" || phic.provenance.input_keys.empty() ||
+            phic.provenance.input_keys[0] != in.provenance.key)
+          throw pipeline::InputError("--phic must be a find_phic artifact made from the --in compress artifact");
+        phi = pipeline::phic_input(phic).phi_c + dphi;
+        phic_key = phic.provenance.key;
+      } else if (phi_opt->count() == 0 && state_opt->count() == 0) {
+        throw pipeline::InputError("give --phi, --state, or --phic with --dphi");
+      }
+      const std::size_t best = index ? *index : pipeline::saved_state_at(compress, phi);
+      state = pipeline::compress_state(in, best);
+      mu = compress.mu;
+      state_phi = compress.index[best].phi;
+      key = index ? pipeline::shear_key_of_saved_state(p, in.provenance.key, *index, gamma0)
+            : phic_key.empty()
+                ? pipeline::shear_key_at_phi(p, in.provenance.key, phi, gamma0)
+                : pipeline::shear_key_at_dphi(p, in.provenance.key, phic_key, dphi, gamma0);
     }
-    // The saved state nearest to phi, which must be within 1e-9.
-    const std::size_t best = compress.index.empty() ? 0 : compress.nearest(phi);
-    if (compress.index.empty() || std::fabs(compress.index[best].phi - phi) > 1e-9) {
-      char msg[160];
-      std::snprintf(msg, sizeof msg, "the compress artifact has no state at phi = %.6g (nearest %.6g)",
-                    phi, compress.index.empty() ? 0.0 : compress.index[best].phi);
-      throw pipeline::InputError(msg);
-    }
-    const dem::SystemState state = pipeline::compress_state(in, best);
-    const double mu = compress.mu;
-
-    // The key holds the question as asked: --phi, or the find_phic artifact and --dphi.
-    const pipeline::RunKey key =
-        phic_key.empty() ? pipeline::shear_key_at_phi(p, in.provenance.key, phi, gamma0)
-                         : pipeline::shear_key_at_dphi(p, in.provenance.key, phic_key, dphi, gamma0);
 
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
-    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
+    store::StageRun run(options.root, key->stage, key->version, key->params, key->inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
       const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
@@ -85,7 +124,7 @@ int main(int argc, char** argv) {
       const auto loop = analysis::stress_strain_loop(r.time, r.shear_stress, shear);
 
       store::Content out;
-      pipeline::put_shear(out, r, cycles, loop, mu, compress.index[best].phi, gamma0);
+      pipeline::put_shear(out, r, cycles, loop, mu, state_phi, gamma0);
       std::fprintf(stderr, "[shear] G = %.6e, G'' = %.6e (last cycle)\n", cycles.back().storage,
                    cycles.back().loss);
       return out;

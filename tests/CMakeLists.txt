@@ -24,8 +24,10 @@ add_executable(protocol_tests
 target_link_libraries(protocol_tests PRIVATE fj_protocol GTest::gtest_main)
 gtest_discover_tests(protocol_tests DISCOVERY_TIMEOUT 60)
 
+# The LAMMPS interchange: its own round trip, and against Debian's lammps (skipped without it).
 add_executable(interchange_tests
   interchange/test_lammps_data.cpp
+  interchange/test_lammps_real.cpp
 )
 target_link_libraries(interchange_tests PRIVATE fj_interchange GTest::gtest_main)
 gtest_discover_tests(interchange_tests DISCOVERY_TIMEOUT 60)
@@ -78,16 +80,19 @@ add_executable(pipeline_tests
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
-# The stages run by hand, as a user would, on the smoke preset.
-add_executable(state_stage_tests stages/test_state_stages.cpp)
+# The stages run by hand, as a user would, on the smoke preset; shear and linear on any state
+# artifact (--state, convert's, a LAMMPS packing's).
+add_executable(state_stage_tests stages/test_state_stages.cpp stages/test_state_inputs.cpp)
 target_link_libraries(state_stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 target_compile_definitions(state_stage_tests PRIVATE
   FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
   FJ_GENERATE_EXE="$<TARGET_FILE:generate>"
   FJ_COMPRESS_EXE="$<TARGET_FILE:compress>"
   FJ_SHEAR_EXE="$<TARGET_FILE:shear>"
+  FJ_LINEAR_EXE="$<TARGET_FILE:linear>"
   FJ_CONVERT_EXE="$<TARGET_FILE:convert>")
-add_dependencies(state_stage_tests generate compress shear convert)
+add_dependencies(state_stage_tests generate compress shear linear convert)
 gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)
 
 # Suites that run the stage executables: each knows every executable's path (FJ_<NAME>_EXE),

@@ -77,6 +77,38 @@ RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
   return {"shear", 1, key, {compress, find_phic}};
 }
 
+RunKey shear_key_of_saved_state(const params::Params& p, const std::string& compress,
+                                std::size_t index, double gamma0) {
+  YAML::Node key = p.resolved(shear_param_keys());
+  key["shear"]["state"] = std::to_string(index);
+  key["shear"]["gamma0"] = params::real_value(gamma0);
+  return {"shear", 1, key, {compress}};
+}
+
+RunKey shear_key_of_state(const params::Params& p, const std::string& state, double mu,
+                          double gamma0) {
+  // The state's artifact records no law: mu joins the key (model.* is in shear_param_keys).
+  YAML::Node key = p.resolved(shear_param_keys());
+  key["shear"]["mu"] = params::real_value(mu);
+  key["shear"]["gamma0"] = params::real_value(gamma0);
+  return {"shear", 1, key, {state}};
+}
+
+RunKey linear_key_of_saved_state(const params::Params& p, const std::string& compress,
+                                 std::size_t index) {
+  YAML::Node key = p.resolved({"linear.max_residual"});
+  key["linear"]["state"] = std::to_string(index);
+  return {"linear", 1, key, {compress}};
+}
+
+RunKey linear_key_of_state(const params::Params& p, const std::string& state, double mu) {
+  // Unlike a compression, the state records no law: model.* and mu join the key.
+  YAML::Node key = p.resolved({"linear.max_residual", "model.kn", "model.kt", "model.eta_n",
+                               "model.eta_t", "model.tangential_rule"});
+  key["linear"]["mu"] = params::real_value(mu);
+  return {"linear", 1, key, {state}};
+}
+
 namespace {
 
 // A fit's key: `keys`, then fit.gamma0_min and fit.lin_points for the extrapolated G_lin, or

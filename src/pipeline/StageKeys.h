@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,6 +37,17 @@ RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, do
                         double gamma0);
 RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
                          const std::string& find_phic, double dphi, double gamma0);
+// A shear of the saved state `index` of a compress artifact (shear --state <index>).
+RunKey shear_key_of_saved_state(const params::Params& p, const std::string& compress,
+                                std::size_t index, double gamma0);
+// A shear of the one state of a single-state artifact (convert, generate) with friction mu.
+RunKey shear_key_of_state(const params::Params& p, const std::string& state, double mu,
+                          double gamma0);
+// The static response of one saved state of a compress artifact (linear --state), and of the
+// one state of a single-state artifact with friction mu and the law of model.*.
+RunKey linear_key_of_saved_state(const params::Params& p, const std::string& compress,
+                                 std::size_t index);
+RunKey linear_key_of_state(const params::Params& p, const std::string& state, double mu);
 // The fits take shear keys, find_phic keys and, with fit.g_lin_method = static, the linear keys
 // whose G_static is G_lin (fit_g0_dz then needs no shears: its states are phi_c +
 // figures.fig5.dphi). Each list is deduplicated and sorted (the order of the command line must

@@ -115,9 +115,11 @@ TEST_F(StateStages, BadInputExitsWithTwoAndWritesNothing) {
 
   const Result g = run(FJ_GENERATE_EXE, common() + " --seed 2", dir_);
   ASSERT_EQ(g.code, 0);
+  // A generate artifact holds one state: shear takes it with --mu, and --phi has no saved states
+  // to choose among (tests/stages/test_state_inputs.cpp).
   const Result wrong = run(FJ_SHEAR_EXE, common() + " --in " + trim(g.out) + " --phi 0.75 --gamma0 1e-6", dir_);
   EXPECT_EQ(wrong.code, 2);
-  EXPECT_NE(wrong.err.find("must be a compress artifact"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("holds one state"), std::string::npos) << wrong.err;
 }
 
 TEST_F(StateStages, ConvertToLammpsAndBackKeepsPositions) {

@@ -1,0 +1,39 @@
+#pragma once
+// The one state a stage acts on, from any artifact that holds states (docs/store.md, "Stage
+// inputs"): a saved state of a compress artifact, chosen by --phi or --state, or the one state
+// of a single-state artifact (`convert from-lammps`, `generate`: the state layout of
+// store/StateIO.h at the root), which records no friction, so the stage asks for --mu.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "dem/SystemState.h"
+#include "pipeline/CompressArtifact.h"
+#include "store/Artifact.h"
+
+namespace fj::pipeline {
+
+// What --state names within a compress artifact: a saved state's index ("3") or its packing
+// fraction ("0.86", 0 < phi < 1, as --phi).
+struct StateChoice {
+  std::optional<std::size_t> index;
+  std::optional<double> phi;
+};
+// InputError naming the option and the forms it takes when `text` is neither.
+StateChoice parse_state_choice(const std::string& text);
+
+// The row of the saved state at phi (within 1e-9); InputError naming the nearest otherwise.
+std::size_t saved_state_at(const CompressInput& compress, double phi);
+// `index` itself; InputError naming the number of saved states when it is past the last.
+std::size_t saved_state_index(const CompressInput& compress, std::size_t index);
+
+// A `convert` or `generate` artifact: one state at the root of the layout.
+bool holds_one_state(const store::Artifact& a);
+// Its state; InputError naming the kinds of artifact a stage takes when `a` is neither.
+dem::SystemState single_state(const store::Artifact& a);
+
+// --mu for a single-state input: finite and >= 0 (compress.mu's range); InputError otherwise.
+double friction_option(double mu);
+
+}  // namespace fj::pipeline
