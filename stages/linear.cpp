@@ -126,9 +126,9 @@ int main(int argc, char** argv) {
       return single_state_response(in, p, options, solve, state_opt->count() > 0,
                                    mu_opt->count() ? std::optional<double>(mu_option) : std::nullopt);
     if (in.provenance.stage != "compress")
-      throw pipeline::InputError("--in must be a compress artifact or a single-state artifact "
-                                 "(convert, generate), not " + in.provenance.stage + " (" +
-                                 in.file.string() + ")");
+      throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
+                                 " (" + in.file.string() + "), or a single-state artifact "
+                                 "(convert, generate) with --mu");
     if (mu_opt->count())
       throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact's "
                                  "law is its own compress.mu and model.*");

@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
       key = pipeline::shear_key_of_state(p, in.provenance.key, mu, gamma0);
     } else {
       if (in.provenance.stage != "compress")
-        throw pipeline::InputError("--in must be a compress artifact or a single-state artifact "
-                                   "(convert, generate), not " + in.provenance.stage);
+        throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
+                                   ", or a single-state artifact (convert, generate) with --mu");
       if (mu_opt->count())
         throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact "
                                    "shears with its own compress.mu");

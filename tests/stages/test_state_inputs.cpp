@@ -154,7 +154,7 @@ TEST_F(StateInputs, LammpsPackingConvertedThenShearedGivesFiniteG) {
   EXPECT_NEAR(g.phi, phi, 1e-9);
 }
 
-// What does not fit is refused before any work: exit 2, the reason, nothing stored.
+// What does not fit is refused before any work: exit 2, the reason, nothing stored or logged.
 TEST_F(StateInputs, MismatchedChoicesAreRefusedAndNothingIsStored) {
   const pipeline::CompressInput c = pipeline::compress_input(store::read_artifact(compress_));
   const fs::path data = dir_->path() / "refused.data";
@@ -165,6 +165,8 @@ TEST_F(StateInputs, MismatchedChoicesAreRefusedAndNothingIsStored) {
   ASSERT_EQ(to.rc, 0) << to.err;
   const std::string converted = from_lammps(data);
   const std::size_t shears = stored("shear"), linears = stored("linear");
+  const std::size_t events = read_lines(root() / "events.jsonl").size();
+  ASSERT_GT(events, 0u);
   const std::string past = std::to_string(c.index.size());
   struct Case {
     const char* exe;
@@ -200,6 +202,7 @@ TEST_F(StateInputs, MismatchedChoicesAreRefusedAndNothingIsStored) {
   }
   EXPECT_EQ(stored("shear"), shears);
   EXPECT_EQ(stored("linear"), linears);
+  EXPECT_EQ(read_lines(root() / "events.jsonl").size(), events) << "refused before any run starts";
 }
 
 }  // namespace
