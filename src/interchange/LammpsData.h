@@ -2,7 +2,9 @@
 // A state as a LAMMPS data file (2D, atom_style sphere) and back, so that a packing can be
 // continued in LAMMPS or brought in from it.
 //
-// Conventions, checked against Debian's LAMMPS (29 Sep 2021):
+// Conventions, checked against Debian's LAMMPS (29 Sep 2021) by tests/interchange/
+// test_lammps_real.cpp whenever lmp is installed (a file LAMMPS writes reads back; LAMMPS reads
+// ours with our pair energy and pressure):
 // - the box is [-L/2, L/2) in x and y, z in [-0.5, 0.5], and the Lees-Edwards offset is the
 //   xy tilt (reduced to [-L/2, L/2), as LAMMPS requires);
 // - LAMMPS' read_data takes the density column as mass per 3D sphere volume even in 2D, so the
