@@ -3,6 +3,8 @@
 //   audit FIGURE_OR_ARTIFACT_OR_KEY   the lineage tree back to the params and commits
 //   audit --all                       every artifact, figure and log line
 //   audit --rebuild-index             rewrite <root>/index.json from the log alone
+//   audit --repair                    cut a torn last line of the log (a full disk, a crash),
+//                                     recorded as a `repaired` event (docs/store.md)
 //
 // Exit status: 0 nothing wrong (warnings allowed), 1 something wrong or a runtime failure,
 // 2 bad input.
@@ -14,6 +16,7 @@
 #include <iostream>
 
 #include "store/BuildInfo.h"
+#include "store/EventLog.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"
 
@@ -27,7 +30,7 @@ int main(int argc, char** argv) {
       "artifact back to its parameters and code. Exit 0 when nothing is wrong (warnings "
       "allowed), 1 when something is wrong, 2 on bad input."};
   std::string target;
-  bool all = false, as_json = false, rebuild = false;
+  bool all = false, as_json = false, rebuild = false, repair = false;
   std::string root = "results";
   std::string bin_dir = executable_path().parent_path().string();
   std::string head, source = build_info().source_dir;
@@ -35,6 +38,9 @@ int main(int argc, char** argv) {
   app.add_flag("--all", all, "check the whole store and the whole log");
   app.add_flag("--json", as_json, "machine-readable output (JSON) instead of text");
   app.add_flag("--rebuild-index", rebuild, "rebuild <root>/index.json from the event log alone");
+  app.add_flag("--repair", repair,
+               "cut a torn last line of the event log (left by a full disk or a crash) and "
+               "record that in a `repaired` event holding the removed bytes");
   app.add_option("--root", root, "the results folder")->capture_default_str();
   app.add_option("--bin", bin_dir,
                  "folder of the current build's executables, to compare executable hashes")
@@ -50,8 +56,8 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  if (target.empty() && !all && !rebuild) {
-    std::cerr << "audit: give a figure, artifact or key, or --all, or --rebuild-index\n"
+  if (target.empty() && !all && !rebuild && !repair) {
+    std::cerr << "audit: give a figure, artifact or key, or --all, --rebuild-index or --repair\n"
               << app.help();
     return 2;
   }
@@ -61,6 +67,17 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (repair) {
+      const auto done = EventLog(log_path(root)).repair_torn_tail();
+      if (done)
+        std::cout << "audit: repaired " << log_path(root).string() << ": cut a torn last line of "
+                  << (*done)["removed_bytes"] << " bytes at byte " << (*done)["truncated_at"]
+                  << ", recorded at line " << (*done)["seq"] << "\n";
+      else
+        std::cout << "audit: " << log_path(root).string() << " ends with a whole line; nothing "
+                  << "to repair\n";
+      if (target.empty() && !all && !rebuild) return 0;
+    }
     if (rebuild) {
       const StoreIndex index = rebuild_index(root);
       std::cout << "audit: rebuilt " << index_path(root).string() << " from " << index.log_lines()

@@ -43,6 +43,12 @@ class Hid {
   }
   hid_t get() const { return id_; }
   bool ok() const { return id_ >= 0; }
+  // Closes now and reports whether the close worked (a file's close writes its metadata).
+  herr_t close() {
+    const herr_t rc = id_ >= 0 && close_ != nullptr ? close_(id_) : 0;
+    id_ = -1;
+    return rc;
+  }
   operator hid_t() const { return id_; }
 
  private:
@@ -54,12 +60,36 @@ struct H5Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The system error under a failed HDF5 call, e.g. "No space left on device": the file driver
+// records it in its entry of HDF5's error stack as "error message = '...'".
+std::string system_error_of_hdf5() {
+  std::string found;
+  auto cb = [](unsigned, const H5E_error2_t* e, void* data) -> herr_t {
+    const std::string desc = e->desc ? e->desc : "";
+    const std::string tag = "error message = '";
+    const auto at = desc.find(tag);
+    auto* out = static_cast<std::string*>(data);
+    if (at != std::string::npos && out->empty()) {
+      const auto end = desc.find('\'', at + tag.size());
+      *out = desc.substr(at + tag.size(), end == std::string::npos ? end : end - at - tag.size());
+    }
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, cb, &found);
+  return found;
+}
+
+[[noreturn]] void fail_hdf5(const std::string& what) {
+  const std::string cause = system_error_of_hdf5();
+  throw H5Failure(cause.empty() ? what : what + ": " + cause);
+}
+
 hid_t check(hid_t id, const std::string& what) {
-  if (id < 0) throw H5Failure(what);
+  if (id < 0) fail_hdf5(what);
   return id;
 }
 void check_status(herr_t status, const std::string& what) {
-  if (status < 0) throw H5Failure(what);
+  if (status < 0) fail_hdf5(what);
 }
 
 Hid vlen_string_type() {
@@ -322,9 +352,12 @@ void write_hdf5(const fs::path& file, const Content& content, const Provenance& 
     Hid obj(check(H5Oopen(f, path.c_str(), H5P_DEFAULT), "cannot open " + path), H5Oclose);
     for (const auto& [name, value] : attrs) write_attribute(obj, name, value);
   }
-  Hid root(check(H5Gopen2(f, "/", H5P_DEFAULT), "root group"), H5Gclose);
-  write_provenance(root, provenance);
+  {
+    Hid root(check(H5Gopen2(f, "/", H5P_DEFAULT), "root group"), H5Gclose);
+    write_provenance(root, provenance);
+  }
   check_status(H5Fflush(f, H5F_SCOPE_GLOBAL), "flush");
+  check_status(f.close(), "close");  // the last metadata are written here
 }
 
 Dataset read_dataset(hid_t d, const std::string& path) {
@@ -394,6 +427,10 @@ Artifact load_artifact(const fs::path& file) {
     if (H5Fis_hdf5(file.c_str()) <= 0) throw H5Failure("not an HDF5 file");
     Hid f(check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open as HDF5"),
           H5Fclose);
+    haddr_t eoa = 0;
+    check_status(H5Fget_eoa(f, &eoa), "cannot read the HDF5 end of file");
+    art.hdf5_end = eoa;
+    art.file_size = fs::file_size(file);
     std::vector<std::string> paths;
     auto cb = [](hid_t, const char* name, const H5L_info_t* info, void* data) -> herr_t {
       if (info->type != H5L_TYPE_HARD) return -1;  // we never write soft or external links
@@ -430,6 +467,10 @@ std::vector<std::string> verify_artifact(const Artifact& art, bool check_file_na
   if (actual != p.content_hash)
     problems.push_back("content hash mismatch: the file records " + p.content_hash +
                        " but its data hash to " + actual + " (changed bytes)");
+  if (art.file_size > art.hdf5_end)
+    problems.push_back(std::to_string(art.file_size - art.hdf5_end) +
+                       " bytes after the HDF5 end of file at byte " +
+                       std::to_string(art.hdf5_end) + " (appended to the artifact)");
   if (Sha256::of(p.key_text) != p.key)
     problems.push_back("key " + p.key + " is not the SHA-256 of its recorded key text");
   try {
@@ -446,6 +487,20 @@ std::vector<std::string> verify_artifact(const Artifact& art, bool check_file_na
     problems.push_back("file name " + art.file.filename().string() + " does not match its key " +
                        p.key);
   return problems;
+}
+
+std::optional<std::string> stored_key(const fs::path& file) {
+  quiet_hdf5();
+  try {
+    if (!fs::is_regular_file(file) || H5Fis_hdf5(file.c_str()) <= 0) return std::nullopt;
+    Hid f(check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open"), H5Fclose);
+    Hid root(check(H5Gopen2(f, "/", H5P_DEFAULT), "root group"), H5Gclose);
+    if (H5Aexists(root, "key") <= 0) return std::nullopt;
+    const AttributeValue v = read_attribute(root, "key");
+    if (const auto* key = std::get_if<std::string>(&v)) return *key;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
 }
 
 Artifact read_artifact(const fs::path& file, bool check_file_name) {

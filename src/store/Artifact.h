@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,10 @@ struct Artifact {
   std::filesystem::path file;
   Provenance provenance;
   Content content;
+  // The file's size and HDF5's end of file (the superblock's end-of-file address): equal for a
+  // file write_artifact wrote; more bytes than that were appended to it.
+  std::uint64_t file_size = 0;
+  std::uint64_t hdf5_end = 0;
 };
 
 // Reads without verifying anything (for the audit, which reports rather than refuses).
@@ -74,10 +79,14 @@ struct Artifact {
 Artifact load_artifact(const std::filesystem::path& file);
 
 // What is wrong with an artifact, one sentence each; empty when it verifies: the recorded
-// content hash equals the hash of the data, the key is the SHA-256 of the key text, the key text
-// follows from the recorded stage, version, parameters and inputs, and (when check_file_name)
-// the file is named <key>.h5.
+// content hash equals the hash of the data, nothing follows the HDF5 end of file, the key is the
+// SHA-256 of the key text, the key text follows from the recorded stage, version, parameters and
+// inputs, and (when check_file_name) the file is named <key>.h5.
 std::vector<std::string> verify_artifact(const Artifact& artifact, bool check_file_name = true);
+
+// The key recorded in an HDF5 artifact (its root attribute `key`), without reading its data;
+// nullopt when the file is not an artifact.
+std::optional<std::string> stored_key(const std::filesystem::path& file);
 
 // load + verify; throws ArtifactError naming the file and every problem.
 Artifact read_artifact(const std::filesystem::path& file, bool check_file_name = true);

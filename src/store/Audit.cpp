@@ -13,6 +13,7 @@
 #include "store/CanonicalParams.h"
 #include "store/EventLog.h"
 #include "store/Placement.h"
+#include "store/ProvenanceHash.h"
 #include "store/Sha256.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"
@@ -76,6 +77,8 @@ class Auditor {
       if (type == "started") started_by_key_[e.value("key", "")] = line.number;
       if (type == "rendered") rendered_[e.value("figure", "")] = line.number;
       if (type == "finished") last_finished_by_key_[e.value("key", "")] = line.number;
+      if (type == "started") started_by_run_[e.value("run", "")] = line.number;
+      if (type == "finished") finished_by_run_[e.value("run", "")] = line.number;
       if (type == "collected") collected_[e.value("key", "")] = line.number;
     }
   }
@@ -97,6 +100,11 @@ class Auditor {
         if (open.erase(run) == 0)
           add(error("orphan_end", subject_line(line.number),
                     "a `" + type + "` event of run " + run + " that has no `started`"));
+      } else if (type == "repaired") {
+        add(warning("log_repaired", subject_line(line.number),
+                    "audit --repair cut a torn last line of " +
+                        std::to_string(e.value("removed_bytes", std::uint64_t{0})) +
+                        " bytes here (its text is kept in this event)"));
       } else if (type != "rendered" && type != "collected") {
         add(error("unknown_event", subject_line(line.number), "unknown event type '" + type + "'"));
       }
@@ -135,6 +143,8 @@ class Auditor {
         if (is_temporary_name(p)) {
           add(warning("temporary_file", p.string(),
                       "left by an interrupted write; the next write of that key removes it"));
+        } else if (p.extension() == ".h5" && entry.is_symlink() && !entry.is_regular_file()) {
+          add(error("artifact_symlink", p.string(), symlink_message(p)));
         } else if (p.extension() == ".h5" && entry.is_regular_file()) {
           const auto& c = check_artifact(p);
           for (const auto& f : c.findings) add(f);
@@ -284,6 +294,12 @@ class Auditor {
     std::vector<Finding> findings;
   };
 
+  static std::string symlink_message(const fs::path& file) {
+    std::error_code ec;
+    return "a symbolic link to " + fs::read_symlink(file, ec).string() +
+           ", not an artifact file (the store holds files, never links)";
+  }
+
   std::string subject_line(std::size_t number) const {
     return log_path(opt_.root).string() + ":" + std::to_string(number);
   }
@@ -294,6 +310,8 @@ class Auditor {
     ArtifactCheck& c = artifacts_[file.string()];
     ++report_.artifacts_checked;
     const std::string s = file.string();
+    // lstat: an artifact replaced by a link verifies through it, but the store holds files.
+    if (fs::is_symlink(file)) c.findings.push_back(error("artifact_symlink", s, symlink_message(file)));
     try {
       c.artifact = load_artifact(file);
     } catch (const std::exception& e) {
@@ -302,7 +320,8 @@ class Auditor {
     }
     const Provenance& p = c.artifact->provenance;
     for (const auto& problem : verify_artifact(*c.artifact)) {
-      const bool hash = problem.rfind("content hash mismatch", 0) == 0;
+      const bool hash = problem.rfind("content hash mismatch", 0) == 0 ||
+                        problem.find("after the HDF5 end of file") != std::string::npos;
       c.findings.push_back(error(hash ? "artifact_modified" : "artifact_invalid", s, problem));
     }
     if (file.parent_path().filename() != p.stage)
@@ -326,6 +345,7 @@ class Auditor {
                                          std::to_string(entry->content_hashes.size()) +
                                          " times with different content"));
     }
+    if (entry != nullptr) check_provenance(p, s, c.findings);
     if (opt_.head_commit && p.git_commit != *opt_.head_commit)
       c.findings.push_back(warning(
           "other_commit", s, "made by commit " + p.git_commit + ", HEAD is " + *opt_.head_commit));
@@ -335,6 +355,53 @@ class Auditor {
                   "made from a work tree with uncommitted changes (commit " + p.git_commit + ")"));
     check_executable(p, s, c.findings);
     return c;
+  }
+
+  // The provenance of a logged artifact against the events of its own run: the facts its
+  // `started` event holds, and the provenance hash its `finished` event recorded (which covers
+  // what the log does not repeat: compiler, flags, build type, threads, times).
+  void check_provenance(const Provenance& p, const std::string& s, std::vector<Finding>& out) {
+    const auto started = started_by_run_.find(p.run);
+    if (started == started_by_run_.end()) {
+      out.push_back(error("provenance_differs_from_log", s,
+                          "its run id " + p.run + " is in no `started` event of the log (the " +
+                              "artifact's provenance was edited)"));
+      return;
+    }
+    const json& e = *lines_[started->second - 1].event;
+    std::vector<std::string> differ;
+    auto same = [&](const char* field, bool equal) {
+      if (!equal) differ.push_back(field);
+    };
+    same("key", e.value("key", "") == p.key);
+    same("stage", e.value("stage", "") == p.stage);
+    same("algorithm_version", e.value("algorithm_version", std::int64_t{-1}) == p.algorithm_version);
+    same("parameters", e.value("parameters", "") == p.parameters);
+    same("input_keys", e.value("input_keys", std::vector<std::string>{}) == p.input_keys);
+    same("execution", e.value("execution", "") == p.execution);
+    same("git_commit", e.value("git_commit", "") == p.git_commit);
+    same("git_dirty", e.contains("git_dirty") && e["git_dirty"].is_boolean() &&
+                          e["git_dirty"].get<bool>() == p.git_dirty);
+    same("executable", e.value("executable", "") == p.executable);
+    same("executable_sha256", e.value("executable_sha256", "") == p.executable_sha256);
+    same("host", e.value("host", "") == p.host);
+    same("slurm", Placement::from_json(e.value("slurm", json::object())) == p.placement);
+    std::string where = "the `started` event at line " + std::to_string(started->second);
+    const auto finished = finished_by_run_.find(p.run);
+    if (finished != finished_by_run_.end()) {
+      const json& f = *lines_[finished->second - 1].event;
+      if (f.contains("provenance_sha256") && f["provenance_sha256"] != provenance_hash(p)) {
+        if (differ.empty()) differ.push_back("compiler, flags, build type, threads or times");
+        where += " and the provenance hash of the `finished` event at line " +
+                 std::to_string(finished->second);
+      }
+    }
+    if (differ.empty()) return;
+    std::string fields;
+    for (const auto& d : differ) fields += (fields.empty() ? "" : ", ") + d;
+    out.push_back(error("provenance_differs_from_log", s,
+                        "its provenance (" + fields + ") disagrees with " + where +
+                            " of its run " + p.run + " (edited after it was written)"));
   }
 
   void check_executable(const Provenance& p, const std::string& s, std::vector<Finding>& out) {
@@ -408,6 +475,8 @@ class Auditor {
   std::map<std::string, std::size_t> rendered_;        // figure -> line of its latest `rendered`
   std::map<std::string, std::size_t> last_finished_by_key_;  // key -> line of its latest `finished`
   std::map<std::string, std::size_t> collected_;             // key -> line of its `collected`
+  std::map<std::string, std::size_t> started_by_run_;        // run -> line of its `started`
+  std::map<std::string, std::size_t> finished_by_run_;       // run -> line of its `finished`
   std::map<std::string, ArtifactCheck> artifacts_;
   std::map<std::string, std::string> exe_hashes_;
 };

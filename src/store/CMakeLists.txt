@@ -39,6 +39,7 @@ add_library(fj_store
   Audit.cpp
   BuildInfo.cpp
   Placement.cpp
+  ProvenanceHash.cpp
   ${fj_git_info}
 )
 add_dependencies(fj_store fj_git_info)

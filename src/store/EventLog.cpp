@@ -72,27 +72,52 @@ class LockedFile {
   int fd_ = -1;
 };
 
-}  // namespace
+// Writes `line` at the end of the locked log, all or nothing: on a short or failed write (a full
+// disk, a file size limit) or a failed fdatasync, the file is cut back to its previous length,
+// so no torn line is ever left behind by an append.
+void append_whole_line(const LockedFile& f, const fs::path& file, const std::string& line) {
+  struct stat st;
+  if (fstat(f.fd(), &st) != 0) sys_fail(file, "fstat");
+  const off_t before = st.st_size;
+  auto roll_back = [&](const std::string& what, int err) {
+    const bool cut = ftruncate(f.fd(), before) == 0 && fdatasync(f.fd()) == 0;
+    throw std::runtime_error(
+        file.string() + ": " + what + ": " + std::strerror(err) +
+        (cut ? "; the log was cut back to its previous " + std::to_string(before) +
+                   " bytes, nothing was appended"
+             : "; and the log could not be cut back to " + std::to_string(before) +
+                   " bytes: run audit --repair"));
+  };
+  // One write() of the whole line: O_APPEND and the lock make it atomic with respect to others.
+  ssize_t n;
+  do {
+    n = write(f.fd(), line.data(), line.size());
+  } while (n < 0 && errno == EINTR);
+  if (n < 0) roll_back("cannot append to the event log", errno);
+  if (static_cast<std::size_t>(n) != line.size()) {
+    // A short write sets no errno; a second write of the rest says why (ENOSPC, EFBIG).
+    const ssize_t rest = write(f.fd(), line.data() + n, line.size() - static_cast<std::size_t>(n));
+    const int err = rest < 0 ? errno : ENOSPC;
+    roll_back("short write to the event log (" + std::to_string(n) + " of " +
+                  std::to_string(line.size()) + " bytes)",
+              err);
+  }
+  if (fdatasync(f.fd()) != 0) roll_back("fdatasync of the event log failed", errno);
+}
 
-nlohmann::json EventLog::append(nlohmann::json event) const {
-  if (!event.is_object() || !event.contains("type") || !event["type"].is_string())
-    throw std::invalid_argument("event log: an event is an object with a string type");
-  const fs::path dir = file_.parent_path().empty() ? fs::path(".") : file_.parent_path();
-  fs::create_directories(dir);
-  const bool created = !fs::exists(file_);
-  LockedFile f(file_);
+nlohmann::json append_locked(const LockedFile& f, const fs::path& file, nlohmann::json event) {
   bool torn = false;
   const std::string last = f.last_line(&torn);
   if (torn)
-    throw std::runtime_error(file_.string() +
-                             ": the last line is incomplete (a torn write); run audit before "
-                             "appending");
+    throw std::runtime_error(file.string() +
+                             ": the last line is incomplete (a torn write); run audit --repair "
+                             "(docs/store.md, \"Recovering from a full disk\")");
   std::uint64_t seq = 1;
   std::string prev = kGenesis;
   if (!last.empty()) {
     const auto j = nlohmann::json::parse(last, nullptr, false);
     if (!j.is_object() || !j.contains("seq") || !j["seq"].is_number_unsigned())
-      throw std::runtime_error(file_.string() + ": the last line is not a chained event");
+      throw std::runtime_error(file.string() + ": the last line is not a chained event");
     seq = j["seq"].get<std::uint64_t>() + 1;
     prev = Sha256::of(last);
   }
@@ -102,12 +127,45 @@ nlohmann::json EventLog::append(nlohmann::json event) const {
   // dump() escapes newlines, so this is one line; invalid UTF-8 (say in an error text) is replaced.
   const std::string line =
       event.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  // One write() of the whole line: O_APPEND and the lock make it atomic with respect to others.
-  const ssize_t n = write(f.fd(), line.data(), line.size());
-  if (n != static_cast<ssize_t>(line.size())) sys_fail(file_, "short write to the event log");
-  if (fdatasync(f.fd()) != 0) sys_fail(file_, "fdatasync");
+  append_whole_line(f, file, line);
+  return event;
+}
+
+}  // namespace
+
+nlohmann::json EventLog::append(nlohmann::json event) const {
+  if (!event.is_object() || !event.contains("type") || !event["type"].is_string())
+    throw std::invalid_argument("event log: an event is an object with a string type");
+  const fs::path dir = file_.parent_path().empty() ? fs::path(".") : file_.parent_path();
+  fs::create_directories(dir);
+  const bool created = !fs::exists(file_);
+  LockedFile f(file_);
+  event = append_locked(f, file_, std::move(event));
   if (created) fsync_path(dir);
   return event;
+}
+
+std::optional<nlohmann::json> EventLog::repair_torn_tail() const {
+  if (!fs::exists(file_)) return std::nullopt;
+  LockedFile f(file_);
+  bool torn = false;
+  const std::string tail = f.last_line(&torn);
+  if (!torn) return std::nullopt;
+  struct stat st;
+  if (fstat(f.fd(), &st) != 0) sys_fail(file_, "fstat");
+  const off_t keep = st.st_size - static_cast<off_t>(tail.size());
+  if (ftruncate(f.fd(), keep) != 0 || fdatasync(f.fd()) != 0)
+    sys_fail(file_, "cannot cut the torn last line");
+  // The removed bytes go into the event itself, so the repair loses nothing.
+  nlohmann::json repaired = {{"type", "repaired"},
+                             {"action", "truncated a torn last line"},
+                             {"truncated_at", static_cast<std::uint64_t>(keep)},
+                             {"removed_bytes", tail.size()},
+                             {"removed_sha256", Sha256::of(tail)},
+                             {"removed_text", tail},
+                             {"host", host_name()},
+                             {"pid", static_cast<std::int64_t>(getpid())}};
+  return append_locked(f, file_, std::move(repaired));
 }
 
 std::vector<EventLog::Line> EventLog::read(bool* torn_tail) const {
@@ -198,14 +256,16 @@ nlohmann::json started(const std::string& run, const std::string& stage, const s
 
 nlohmann::json finished(const std::string& run, const std::string& stage, const std::string& key,
                         const std::string& path, const std::string& content_hash,
-                        double wall_seconds) {
-  return {{"type", "finished"},
-          {"run", run},
-          {"stage", stage},
-          {"key", key},
-          {"path", path},
-          {"content_hash", content_hash},
-          {"wall_seconds", wall_seconds}};
+                        double wall_seconds, const std::string& provenance_sha256) {
+  nlohmann::json e = {{"type", "finished"},
+                      {"run", run},
+                      {"stage", stage},
+                      {"key", key},
+                      {"path", path},
+                      {"content_hash", content_hash},
+                      {"wall_seconds", wall_seconds}};
+  if (!provenance_sha256.empty()) e["provenance_sha256"] = provenance_sha256;
+  return e;
 }
 
 nlohmann::json failed(const std::string& run, const std::string& stage, const std::string& key,

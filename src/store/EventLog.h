@@ -5,7 +5,8 @@
 // the SHA-256 of the previous line's bytes (without the newline); the first line's prev is
 // kGenesis. append() holds an exclusive flock on the file while it reads the last line and
 // writes the new one with a single write() and an fsync, so concurrent stages (make -j) never
-// interleave or fork the chain.
+// interleave or fork the chain. An append is all or nothing: a short or failed write (a full disk)
+// cuts the file back to its previous length before it throws.
 
 #include <cstdint>
 #include <filesystem>
@@ -25,8 +26,14 @@ class EventLog {
   const std::filesystem::path& file() const { return file_; }
 
   // Appends `event` (an object with a "type") after adding seq, prev and time; returns the
-  // line as written. Throws if the log's last line is torn or not a chained event.
+  // line as written. Throws if the log's last line is torn or not a chained event, or if the
+  // line cannot be written whole (the log is then as it was).
   nlohmann::json append(nlohmann::json event) const;
+
+  // The recovery of audit --repair: when the file does not end with a newline, cuts the torn
+  // last line and appends a `repaired` event that holds the removed bytes (as text), their
+  // count and SHA-256. Returns that event; nullopt when there was nothing to repair.
+  std::optional<nlohmann::json> repair_torn_tail() const;
 
   struct Line {
     std::size_t number;                   // 1-based
@@ -52,9 +59,10 @@ namespace events {
 nlohmann::json started(const std::string& run, const std::string& stage, const std::string& key,
                        std::int64_t algorithm_version, const std::vector<std::string>& input_keys,
                        const std::string& parameters_yaml, const std::string& execution_yaml);
+// provenance_sha256: store::provenance_hash of the artifact written (omitted when empty).
 nlohmann::json finished(const std::string& run, const std::string& stage, const std::string& key,
                         const std::string& path, const std::string& content_hash,
-                        double wall_seconds);
+                        double wall_seconds, const std::string& provenance_sha256 = "");
 nlohmann::json failed(const std::string& run, const std::string& stage, const std::string& key,
                       const std::string& error);
 nlohmann::json rendered(const std::string& figure, const std::string& figure_sha256,

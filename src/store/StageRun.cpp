@@ -10,6 +10,7 @@
 
 #include "store/BuildInfo.h"
 #include "store/CanonicalParams.h"
+#include "store/ProvenanceHash.h"
 #include "store/Sha256.h"
 #include "store/StorePaths.h"
 
@@ -100,7 +101,7 @@ std::string StageRun::finish(const Content& content, const WriteOptions& options
   const std::string hash = write_artifact(output_, content, p, options);
   const std::string rel = output_.lexically_relative(root_).string();
   ended_ = true;  // the artifact exists; a failure to log it is reported by the audit
-  log_.append(events::finished(run_, stage_, key_, rel, hash, p.wall_seconds));
+  log_.append(events::finished(run_, stage_, key_, rel, hash, p.wall_seconds, provenance_hash(p)));
   return hash;
 }
 

@@ -29,6 +29,14 @@ std::optional<fs::path> find_artifact(const fs::path& root, const std::string& k
   return std::nullopt;
 }
 
+bool is_in_store(const fs::path& root, const fs::path& file) {
+  std::error_code ec;
+  const fs::path store = fs::weakly_canonical(fs::absolute(store_dir(root)), ec);
+  const fs::path abs = fs::weakly_canonical(fs::absolute(file), ec);
+  const fs::path rel = abs.lexically_relative(store);
+  return !rel.empty() && *rel.begin() != ".." && rel != ".";
+}
+
 namespace {
 fs::path project_dir(const fs::path& root) {
   return fs::weakly_canonical(fs::absolute(root)).parent_path();

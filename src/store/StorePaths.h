@@ -20,6 +20,9 @@ std::filesystem::path index_path(const std::filesystem::path& root);
 std::optional<std::filesystem::path> find_artifact(const std::filesystem::path& root,
                                                    const std::string& key);
 
+// True when `file` (symbolic links resolved) lies under <root>/store.
+bool is_in_store(const std::filesystem::path& root, const std::filesystem::path& file);
+
 // Figures are recorded relative to the folder that holds the root (the project folder), so that
 // the log does not depend on where the project is checked out. Absolute when outside it.
 std::string figure_record_path(const std::filesystem::path& root,

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -19,6 +20,7 @@
 
 #include "dem/SystemState.h"
 #include "store/Content.h"
+#include "store/Sha256.h"
 #include "store/StageRun.h"
 #include "store/StateIO.h"
 
@@ -135,6 +137,23 @@ using fj::test_support::read_lines;
 inline void write_lines(const fs::path& file, const std::vector<std::string>& lines) {
   std::ofstream out(file, std::ios::trunc | std::ios::binary);
   for (const auto& l : lines) out << l << "\n";
+}
+
+// Rewrites every event of the log through `edit` and chains the lines again (seq, prev), as a
+// log written that way from the start would be.
+inline void rewrite_log(const fs::path& file, const std::function<void(nlohmann::json&)>& edit) {
+  std::vector<std::string> out;
+  std::string prev(64, '0');
+  std::uint64_t seq = 0;
+  for (const auto& line : read_lines(file)) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    edit(e);
+    e["seq"] = ++seq;
+    e["prev"] = prev;
+    out.push_back(e.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    prev = Sha256::of(out.back());
+  }
+  write_lines(file, out);
 }
 
 inline void write_file(const fs::path& file, const std::string& bytes) {

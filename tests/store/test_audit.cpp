@@ -11,6 +11,7 @@
 #include "store/Audit.h"
 #include "store/BuildInfo.h"
 #include "store/EventLog.h"
+#include "store/ProvenanceHash.h"
 #include "store/Sha256.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"
@@ -170,6 +171,16 @@ TEST(Audit, CodeVersionDifferencesAreWarnings) {
   art.provenance.git_dirty = true;
   art.provenance.executable_sha256 = std::string(64, '0');
   write_artifact(run.output_path(), art.content, art.provenance);
+  // ... and its log says so (else the audit reports the provenance as edited).
+  test::rewrite_log(log_path(root.path()), [&](nlohmann::json& e) {
+    if (e["run"] != art.provenance.run) return;
+    if (e["type"] == "started") {
+      e["git_commit"] = art.provenance.git_commit;
+      e["git_dirty"] = true;
+      e["executable_sha256"] = art.provenance.executable_sha256;
+    }
+    if (e["type"] == "finished") e["provenance_sha256"] = provenance_hash(art.provenance);
+  });
   int rc = 0;
   const auto report = test::audit_json(root.path(), "--all --head " + std::string(40, 'e'), &rc);
   EXPECT_EQ(rc, 0) << report.dump(2);
