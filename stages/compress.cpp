@@ -10,6 +10,7 @@
 #include "dem/Observables.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/GenerateArtifact.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     spec.relax.min_time = p.real("relax.t_relax_min");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

@@ -16,6 +16,7 @@
 #include "analysis/LineFit.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/G0Artifact.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 
@@ -152,6 +153,7 @@ int main(int argc, char** argv) {
           "phi > phi_c; states per mu: " +
           counts);
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

@@ -13,6 +13,7 @@
 #include "analysis/ScalingFit.h"
 #include "pipeline/FitInputs.h"
 #include "pipeline/ScalingArtifact.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
     fit_options.second_plateau.plateau_rtol = p.real("fit.plateau_rtol");
     fit_options.second_plateau.max_frictionless_ratio = p.real("fit.max_frictionless_ratio");
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

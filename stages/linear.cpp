@@ -16,6 +16,7 @@
 #include "linear/StaticResponse.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     const linear::StaticOptions solve{p.real("linear.max_residual")};
     const pipeline::RunKey key = pipeline::linear_key(p, in.provenance.key);
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

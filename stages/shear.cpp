@@ -12,6 +12,7 @@
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/ShearSettings.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/ShearRun.h"
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
 
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

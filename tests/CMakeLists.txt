@@ -44,6 +44,8 @@ add_executable(store_tests
   store/test_crash.cpp
   store/test_audit.cpp
   store/test_placement.cpp
+  store/test_full_disk.cpp
+  store/test_store_faults.cpp
 )
 target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(store_tests PRIVATE
@@ -114,6 +116,7 @@ add_executable(stage_tests
   stages/test_smoke_chain.cpp
   stages/test_linear_stage.cpp
   stages/test_static_vs_dynamic.cpp
+  stages/test_stage_store_faults.cpp
 )
 target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 fj_uses_stages(stage_tests)

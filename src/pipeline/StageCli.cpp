@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "pipeline/OutPath.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
@@ -21,7 +22,8 @@ void add_common_options(CLI::App& app, StageOptions& o) {
   app.add_option("--threads", o.threads, "OpenMP threads (0: every core); never changes results")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--out", o.out, "also copy the artifact to this path");
+  app.add_option("--out", o.out,
+                 "also copy the artifact to this path: a new file, or an artifact of the same key");
 }
 
 store::Artifact read_input(const fs::path& root, const std::string& path_or_key) {
@@ -31,7 +33,17 @@ store::Artifact read_input(const fs::path& root, const std::string& path_or_key)
     if (!found) throw InputError("no input artifact '" + path_or_key + "' (neither a file nor a key in " + (root / "store").string() + ")");
     file = *found;
   }
-  return store::read_artifact(file);
+  store::Artifact art = store::read_artifact(file);
+  if (store::is_in_store(root, file)) return art;
+  // A file from elsewhere: what the output's lineage names must be in this store, or its audit
+  // fails (input_missing). The store's own artifact of that key is used when there is one.
+  const auto stored = store::find_artifact(root, art.provenance.key);
+  if (!stored)
+    throw InputError("input " + file.string() + " is outside the store " +
+                     store::store_dir(root).string() + ", which holds no artifact of its key " +
+                     art.provenance.key + ": an output made from it could not be audited. Make " +
+                     "it with --root " + root.string() + " (or give its key once it is there)");
+  return store::read_artifact(*stored);
 }
 
 int threads_used(const StageOptions& o) { return o.threads > 0 ? o.threads : omp_get_max_threads(); }
@@ -92,10 +104,12 @@ int finish_stage(store::StageRun& run, const StageOptions& o,
   if (code == 0) {
     std::cout << run.output_path().string() << "\n";
     if (!o.out.empty()) {
-      const fs::path tmp = fs::path(o.out).string() + ".tmp";
-      fs::copy_file(run.output_path(), tmp, fs::copy_options::overwrite_existing);
-      store::fsync_path(tmp);
-      fs::rename(tmp, o.out);
+      try {
+        copy_to_out(run.output_path(), o.out, run.key());
+      } catch (const std::exception& e) {
+        std::cerr << "the artifact is stored, but not copied: " << e.what() << "\n";
+        return 1;
+      }
     }
   }
   return code;

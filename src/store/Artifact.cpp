@@ -18,9 +18,13 @@ namespace fj::store {
 namespace fs = std::filesystem;
 namespace {
 
-// HDF5 prints its error stack on every failed call; we report errors ourselves.
+// HDF5 prints its error stack on every failed call; we report errors ourselves. And HDF5 must
+// not close what is still open at exit: a file whose close failed (a full disk) stays half
+// closed, and closing it again from HDF5's atexit handler segfaults (HDF5 1.10). Every file is
+// closed explicitly, so nothing is lost by skipping that handler.
 void quiet_hdf5() {
   static const bool once = [] {
+    H5dont_atexit();  // before the library initialises; harmless if it already has
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();

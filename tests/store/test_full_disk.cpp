@@ -94,7 +94,11 @@ TEST(FullDisk, AnAppendThatCannotWriteAtAllLeavesTheLogAsItWas) {
     try {
       log.append({{"type", "rendered"}, {"k", 1}});
     } catch (const std::runtime_error& e) {
-      return std::string(e.what()).find("File too large") != std::string::npos ? 0 : 3;
+      const std::string what = e.what();
+      return what.find("File too large") != std::string::npos &&
+                     what.find("nothing was appended") != std::string::npos
+                 ? 0
+                 : 3;
     }
     return 4;
   });
@@ -112,7 +116,8 @@ TEST(FullDisk, AnArtifactWriteThatRunsOutOfSpaceThrowsAndLeavesNothing) {
     try {
       write_artifact(file, big_content(), p);
     } catch (const ArtifactError& e) {
-      return std::string(e.what()).find("write failed") != std::string::npos ? 0 : 3;
+      // The system error is named, not only HDF5's call.
+      return std::string(e.what()).find("File too large") != std::string::npos ? 0 : 3;
     }
     return 4;
   });
@@ -129,7 +134,13 @@ TEST(FullDisk, OnARealFullDiskTheWriteAndTheAppendFailCleanly) {
   const fs::path file = artifact_path(root, "generate", std::string(64, 'b'));
   Provenance p;
   p.key = std::string(64, 'b');
-  EXPECT_THROW(write_artifact(file, big_content(), p), ArtifactError);
+  try {
+    write_artifact(file, big_content(), p);
+    ADD_FAILURE() << "wrote 1 MB onto a 256 kB disk";
+  } catch (const ArtifactError& e) {
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos)
+        << e.what();
+  }
   EXPECT_TRUE(fs::is_empty(file.parent_path()));
   // Fill the disk to the last byte, then append lines until one fails: the log keeps only whole
   // lines.

@@ -1,0 +1,83 @@
+#include "pipeline/OutPath.h"
+
+#include <unistd.h>
+
+#include <random>
+
+#include "pipeline/StageCli.h"
+#include "store/Artifact.h"
+
+namespace fj::pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string kind_of(fs::file_type t) {
+  switch (t) {
+    case fs::file_type::directory:
+      return "a folder";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::fifo:
+      return "a fifo";
+    case fs::file_type::socket:
+      return "a socket";
+    case fs::file_type::not_found:
+      return "nothing (a dangling link)";
+    default:
+      return "not a regular file";
+  }
+}
+
+}  // namespace
+
+void check_out_path(const std::string& out, const std::string& key) {
+  if (out.empty()) return;
+  const fs::path p(out);
+  const std::string at = "--out " + out + ": ";
+  if (!p.has_filename()) throw InputError(at + "names a folder, not a file");
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(at + "no folder " + dir.string());
+  const fs::file_status link = fs::symlink_status(p, ec);
+  if (link.type() == fs::file_type::not_found) return;  // a new file
+  const fs::file_status target = fs::status(p, ec);
+  const std::string link_text =
+      fs::is_symlink(link) ? "a symbolic link to " + fs::read_symlink(p, ec).string() + ", " : "";
+  if (!fs::is_regular_file(target))
+    throw InputError(at + link_text + kind_of(target.type()) +
+                     "; --out writes regular files only, and replaces only an artifact of the "
+                     "same key");
+  const auto its_key = store::stored_key(p);
+  if (its_key != key)
+    throw InputError(at + link_text + "exists and is " +
+                     (its_key ? "an artifact of another key (" + *its_key + ")"
+                              : std::string("not an artifact")) +
+                     "; refusing to overwrite it (this run's key is " + key +
+                     "): remove it or choose another path");
+}
+
+void copy_to_out(const fs::path& artifact, const std::string& out, const std::string& key) {
+  check_out_path(out, key);
+  const fs::path p(out);
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::random_device rd;
+  const fs::path tmp = dir / ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()) +
+                              "-" + std::to_string(rd()));
+  try {
+    fs::copy_file(artifact, tmp, fs::copy_options::none);  // fails if tmp exists
+    store::fsync_path(tmp);
+    fs::rename(tmp, p);
+    store::fsync_path(dir);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error("--out " + out + ": cannot copy " + artifact.string() + ": " +
+                             e.what());
+  }
+}
+
+}  // namespace fj::pipeline
