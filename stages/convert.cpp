@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
 
   return pipeline::stage_main(app, argc, argv, [&] {
     if (to->parsed()) {
-      const store::Artifact in = pipeline::read_input(root, input);
+      const store::Artifact in = pipeline::read_input(root, input, /*to_the_store=*/false);
       dem::SystemState s;
       try {
         s = store::get_state(in.content, prefix);

@@ -26,7 +26,8 @@ void add_common_options(CLI::App& app, StageOptions& o) {
                  "also copy the artifact to this path: a new file, or an artifact of the same key");
 }
 
-store::Artifact read_input(const fs::path& root, const std::string& path_or_key) {
+store::Artifact read_input(const fs::path& root, const std::string& path_or_key,
+                           bool to_the_store) {
   fs::path file = path_or_key;
   if (!fs::exists(file)) {
     const auto found = store::find_artifact(root, path_or_key);
@@ -34,7 +35,7 @@ store::Artifact read_input(const fs::path& root, const std::string& path_or_key)
     file = *found;
   }
   store::Artifact art = store::read_artifact(file);
-  if (store::is_in_store(root, file)) return art;
+  if (!to_the_store || store::is_in_store(root, file)) return art;
   // A file from elsewhere: what the output's lineage names must be in this store, or its audit
   // fails (input_missing). The store's own artifact of that key is used when there is one.
   const auto stored = store::find_artifact(root, art.provenance.key);

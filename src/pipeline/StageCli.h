@@ -34,8 +34,12 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// An input artifact named by its file or by its key (looked up in the store); verified.
-store::Artifact read_input(const std::filesystem::path& root, const std::string& path_or_key);
+// An input artifact named by its file or by its key (looked up in the store); verified. A file
+// outside <root>/store is refused (InputError) unless the store holds its key, whose artifact is
+// then used: an artifact made from it must be auditable. `to_the_store` = false (convert
+// to-lammps, which writes nothing into the store) reads any file.
+store::Artifact read_input(const std::filesystem::path& root, const std::string& path_or_key,
+                           bool to_the_store = true);
 
 // The threads a run uses (--threads, or every core), and the execution settings of this run
 // (recorded, never in the key).

@@ -79,6 +79,11 @@ TEST_F(LinearStage, EveryStateSolvedTheSameForOneAndTwoThreads) {
 
   // Issue 10, test 5: two threads, another root: the same key and the same content.
   TempDir other;
+  // The input must be in the other store too (an input from outside the store is refused).
+  const fs::path input_copy =
+      other.root() / fs::path(compress_[0]).lexically_relative(root());
+  fs::create_directories(input_copy.parent_path());
+  fs::copy_file(compress_[0], input_copy);
   const RunResult two = run(FJ_LINEAR_EXE,
                             {"--params", FJ_SMOKE_PARAMS, "--root", other.root().string(),
                              "--threads", "2", "--in", compress_[0]},
