@@ -21,6 +21,7 @@
 #include "linear/StaticResponse.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "pipeline/StateInput.h"
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
                                      ? pipeline::linear_key_of_saved_state(p, in.provenance.key, *chosen)
                                      : pipeline::linear_key(p, in.provenance.key);
 
+    pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {
