@@ -382,7 +382,7 @@ class Auditor {
     same("git_commit", e.value("git_commit", "") == p.git_commit);
     same("git_dirty", e.contains("git_dirty") && e["git_dirty"].is_boolean() &&
                           e["git_dirty"].get<bool>() == p.git_dirty);
-    same("executable", e.value("executable", "") == p.executable);
+    same("executable", same_executable(e.value("executable", ""), p.executable));
     same("executable_sha256", e.value("executable_sha256", "") == p.executable_sha256);
     same("host", e.value("host", "") == p.host);
     same("slurm", Placement::from_json(e.value("slurm", json::object())) == p.placement);

@@ -32,9 +32,19 @@ std::string host_name() {
 }
 
 std::filesystem::path executable_path() {
-  std::error_code ec;
-  auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path("/proc/self/exe") : p;
+  // Read once, at the run's start (its `started` event): a binary rebuilt while the stage runs
+  // would read back as "<path> (deleted)" at the end and disagree with the log.
+  static const std::filesystem::path path = [] {
+    std::error_code ec;
+    auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path("/proc/self/exe") : p;
+  }();
+  return path;
+}
+
+bool same_executable(const std::string& logged, const std::string& recorded) {
+  static const std::string kDeleted = " (deleted)";
+  return recorded == logged || recorded == logged + kDeleted;
 }
 
 const std::string& executable_sha256() {

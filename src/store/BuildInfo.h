@@ -23,7 +23,11 @@ struct BuildInfo {
 const BuildInfo& build_info();
 
 std::string host_name();
-std::filesystem::path executable_path();  // resolved /proc/self/exe
+std::filesystem::path executable_path();  // resolved /proc/self/exe, read once per process
+// An artifact's recorded executable against its `started` event's: equal, or the event's path
+// with the kernel's " (deleted)" (artifacts of builds before executable_path was read once,
+// whose binary was rebuilt while they ran).
+bool same_executable(const std::string& logged, const std::string& recorded);
 const std::string& executable_sha256();   // cached after the first call
 
 // HEAD and dirty state of a git work tree now, by running git; nullopt when git cannot tell.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "TestUtil.h"
+#include "store/BuildInfo.h"
 #include "store/Artifact.h"
 #include "store/StorePaths.h"
 
@@ -123,6 +124,22 @@ TEST(StoreFaults, AForgedProvenanceIsCaughtAndTheContentHashIsUntouched) {
     EXPECT_NE(m[0].find(named), std::string::npos) << m[0];
     fs::remove(file);  // the next field on a clean store
   }
+}
+
+}  // namespace
+}  // namespace fj::store
+
+namespace fj::store {
+namespace {
+
+// A stage whose binary was rebuilt while it ran recorded "<path> (deleted)" (older builds read
+// /proc/self/exe again at the end): the same executable as its `started` event's, not a forgery.
+TEST(StoreFaults, AnExecutableReplacedWhileItRanIsTheSameExecutable) {
+  EXPECT_TRUE(same_executable("/b/bin/compress", "/b/bin/compress"));
+  EXPECT_TRUE(same_executable("/b/bin/compress", "/b/bin/compress (deleted)"));
+  EXPECT_FALSE(same_executable("/b/bin/compress", "/b/bin/shear"));
+  EXPECT_FALSE(same_executable("/b/bin/compress (deleted)", "/b/bin/compress"));
+  EXPECT_EQ(executable_path(), executable_path());  // read once
 }
 
 }  // namespace
