@@ -10,6 +10,7 @@
 #include "dem/Observables.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/GenerateArtifact.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
@@ -27,7 +28,9 @@ int main(int argc, char** argv) {
   std::string input;
   double mu = 0.0;
   app.add_option("--in", input, "the generated state: artifact file or key")->required();
-  app.add_option("--mu", mu, "friction coefficient")->required()->check(CLI::NonNegativeNumber);
+  app.add_option("--mu", mu, "friction coefficient (one of compress.mu)")
+      ->required()
+      ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);

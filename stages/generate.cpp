@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "pipeline/GenerateArtifact.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Generate.h"
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
   std::int64_t seed = 0;
-  app.add_option("--seed", seed, "placement seed (one sample)")->required()->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "placement seed (one sample)")->required()
+      ->check(pipeline::integer_in(pipeline::range_of("generate.seeds")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);

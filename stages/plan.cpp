@@ -19,6 +19,7 @@
 #include "dag/MakeRules.h"
 #include "dag/Plan.h"
 #include "dag/Staleness.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "store/AtomicFile.h"
@@ -50,10 +51,10 @@ int main(int argc, char** argv) {
   app.add_flag("--cost", cost, "print runs, particle-steps and CPU hours per stage");
   app.add_option("--throughput", throughput,
                  "particle-steps/s per process for --cost (default: measured now)")
-      ->check(CLI::PositiveNumber);
+      ->check(pipeline::real_in({0, 1e12, false, true}));
   app.add_option("--cores", cores,
                  "for --cost: the cores the wall clock is bounded on, one job per core")
-      ->check(CLI::PositiveNumber)
+      ->check(pipeline::integer_in({1, 1024, true, true}))
       ->capture_default_str();
   app.add_flag("--explain", explain, "say why each stale target is stale");
   app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");

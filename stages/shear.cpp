@@ -9,6 +9,7 @@
 
 #include "analysis/Moduli.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/ShearSettings.h"
@@ -27,15 +28,19 @@ int main(int argc, char** argv) {
   std::string input, phic_input;
   double phi = 0.0, dphi = 0.0, gamma0 = 0.0;
   app.add_option("--in", input, "a compress artifact: file or key")->required();
-  auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear");
+  auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear")
+                      ->check(pipeline::real_in(pipeline::range_of("compress.phi_max")));
   auto* phic_opt = app.add_option("--phic", phic_input,
                                   "a find_phic artifact of the same compression: shear at its "
                                   "phi_c + --dphi instead of at --phi");
-  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic");
+  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic (as figures.*.dphi)")
+                       ->check(pipeline::real_in(pipeline::range_of("figures.fig4.dphi")));
   phi_opt->excludes(phic_opt);
   phic_opt->needs(dphi_opt);
   dphi_opt->needs(phic_opt);
-  app.add_option("--gamma0", gamma0, "strain amplitude")->required()->check(CLI::PositiveNumber);
+  app.add_option("--gamma0", gamma0, "strain amplitude (as figures.*.gamma0)")
+      ->required()
+      ->check(pipeline::real_in(pipeline::range_of("find_phic.gamma0")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);

@@ -74,6 +74,7 @@ gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)
 add_executable(pipeline_tests
   pipeline/test_artifact_schemas.cpp
   pipeline/test_sample_phi_c.cpp
+  pipeline/test_number_option.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
@@ -110,6 +111,7 @@ endfunction()
 add_executable(stage_tests
   stages/test_find_phic_stage.cpp
   stages/test_generate_stage.cpp
+  stages/test_input_validation.cpp
   stages/test_fit_stages.cpp
   stages/test_smoke_chain.cpp
   stages/test_linear_stage.cpp

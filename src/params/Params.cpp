@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <set>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -33,7 +34,17 @@ bool is_name(const std::string& s) {
   return true;
 }
 
+// A scalar written in quotes (or as a block, or tagged !!str) is a string to YAML: where a number
+// is expected it is refused, not coerced. yaml-cpp tags a plain scalar "?" and a non-plain one
+// "!"; an explicit !!int or !!float stays a number.
+bool is_string_scalar(const YAML::Node& n) {
+  if (!n.IsScalar()) return false;
+  const std::string& tag = n.Tag();
+  return tag != "?" && tag != "tag:yaml.org,2002:int" && tag != "tag:yaml.org,2002:float";
+}
+
 std::string shown(const YAML::Node& n) {
+  if (is_string_scalar(n)) return "\"" + n.Scalar() + "\"";
   YAML::Emitter e;
   e << YAML::Flow << n;
   return e.c_str();
@@ -58,11 +69,25 @@ class Problems {
 
 Params Params::load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
                     const Schema& schema) {
-  std::ifstream in(file);
+  // A regular file of at most kMaxFileBytes, read no further than that: /dev/zero, a FIFO or a
+  // huge file would otherwise be read until memory runs out (or forever).
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw ParamError(file.string() + ": cannot open the params file");
+  if (!std::filesystem::is_regular_file(status))
+    throw ParamError(file.string() + ": the params file is not a regular file");
+  const std::string cap = "1 MiB (" + std::to_string(kMaxFileBytes) + " bytes)";
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw ParamError(file.string() + ": cannot read the params file's size");
+  if (size > kMaxFileBytes) throw ParamError(file.string() + ": the params file is larger than " + cap);
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw ParamError(file.string() + ": cannot open the params file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), file.string(), overrides, schema);
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes)  // it grew since file_size
+    throw ParamError(file.string() + ": the params file is larger than " + cap);
+  return parse(text, file.string(), overrides, schema);
 }
 
 Params Params::parse(const std::string& text, const std::string& source,
@@ -73,7 +98,9 @@ Params Params::parse(const std::string& text, const std::string& source,
   Problems problems;
 
   // Converts one YAML value for `rule`; reports into `problems` under `where`.
+  std::set<std::string> given;  // keys with a value, good or bad: a bad one is not also "missing"
   auto convert = [&](const Rule& rule, const YAML::Node& node, const std::string& where) {
+    given.insert(rule.key);
     Value v;
     v.kind = rule.kind;
     v.origin = where;
@@ -99,6 +126,7 @@ Params Params::parse(const std::string& text, const std::string& source,
       case Kind::kInteger:
       case Kind::kReal: {
         const bool integral = rule.kind == Kind::kInteger;
+        if (is_string_scalar(node)) return bad("is a quoted string, not " + std::string(kind_name(rule.kind))), false;
         if (!number(node, integral, v.real, v.integer)) return bad("is not " + std::string(kind_name(rule.kind))), false;
         if (!rule.range.contains(v.real)) return bad("is out of range: allowed " + range), false;
         if (rule.even && v.integer % 2 != 0) return bad("must be even"), false;
@@ -129,6 +157,7 @@ Params Params::parse(const std::string& text, const std::string& source,
         for (const auto& item : items) {
           double r = 0.0;
           std::int64_t i = 0;
+          if (is_string_scalar(item)) return bad("has " + shown(item) + ", a quoted string, not a number"), false;
           if (!number(item, integral, r, i)) return bad("is not " + std::string(kind_name(rule.kind))), false;
           if (!rule.range.contains(r)) return bad("has " + shown(item) + " out of range: allowed " + range), false;
           if (integral && rule.even && i % 2 != 0) return bad("has " + shown(item) + ", which is not even"), false;
@@ -142,7 +171,9 @@ Params Params::parse(const std::string& text, const std::string& source,
     return true;
   };
 
-  // The file: walk the maps; every leaf must be a known key.
+  // The file: walk the maps; every leaf must be a known key, and every key appear once: yaml-cpp
+  // keeps both of a duplicated pair, and the last would silently win. A key counts by its full
+  // dotted path, so `generate.N: 64` and `generate: {N: 128}` are one key given twice.
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -150,11 +181,20 @@ Params Params::parse(const std::string& text, const std::string& source,
     throw ParamError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
   if (!root.IsNull() && !root.IsMap()) throw ParamError(source + ": the params file must be a map of keys");
+  std::map<std::string, std::string> first_seen;  // full key -> file:line
   std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& map,
                                                                         const std::string& prefix) {
     for (const auto& kv : map) {
-      const std::string key = prefix + kv.first.as<std::string>();
       const std::string where = source + ":" + std::to_string(kv.first.Mark().line + 1);
+      if (!kv.first.IsScalar()) {
+        problems.add(where, "a key must be a plain name, not " + shown(kv.first));
+        continue;
+      }
+      const std::string key = prefix + kv.first.Scalar();
+      if (const auto [first, fresh] = first_seen.emplace(key, where); !fresh) {
+        problems.add(where, "duplicate key '" + key + "' (first at " + first->second + ")");
+        continue;
+      }
       if (const Rule* rule = schema.find(key)) {
         convert(*rule, kv.second, where);
       } else if (kv.second.IsMap()) {
@@ -187,7 +227,7 @@ Params Params::parse(const std::string& text, const std::string& source,
   }
 
   for (const Rule& rule : schema.rules()) {
-    if (p.values_.count(rule.key)) continue;
+    if (given.count(rule.key)) continue;
     if (rule.fallback)
       convert(rule, YAML::Load(*rule.fallback), "default");
     else

@@ -3,6 +3,8 @@
 // value of the right type and in range, or loading fails with the file, the line, the key and
 // the allowed range, before any work is done. `--set key=value` overrides are checked the same
 // way. Keys the file leaves out take the schema's default; a required key left out is an error.
+// Strict means: a key given twice, a number written in quotes ("64") and a file that is not a
+// small regular file are refused too, never resolved by a rule of thumb.
 
 #include <yaml-cpp/yaml.h>
 
@@ -31,6 +33,9 @@ std::string real_text(double v);
 
 class Params {
  public:
+  // A params file is a page of keys; anything larger is refused unread (and anything that is not
+  // a regular file: /dev/zero, a FIFO).
+  static constexpr std::uintmax_t kMaxFileBytes = 1 << 20;  // the message says "1 MiB"
   static Params load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
                      const Schema& schema = pipeline_schema());
   // The same from text; `source` names it in messages.

@@ -13,6 +13,9 @@ Range closed(double lo, double hi) { return {lo, hi, true, true}; }
 Range above(double lo) { return {lo, kInf, false, false}; }
 Range at_least(double lo) { return {lo, kInf, true, false}; }
 Range left_open(double lo, double hi) { return {lo, hi, false, true}; }
+// A strain amplitude: the moduli are asked of small strains (the paper's largest is 1e-2), and
+// gamma(t) reaches 2 gamma0: more than 1 would shear the box by more than two sides.
+Range strain_amplitude() { return left_open(0, 1); }
 }  // namespace
 
 const Schema& pipeline_schema() {
@@ -64,7 +67,7 @@ const Schema& pipeline_schema() {
       {"shear.samples_per_cycle", Kind::kInteger, closed(16, 1e8), {}, "1000",
        "stress samples per period"},
       // find_phic (SPEC §4).
-      {"find_phic.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "strain amplitude of the G test"},
+      {"find_phic.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "strain amplitude of the G test"},
       {"find_phic.G_th", Kind::kReal, above(0), {}, "1.0e-3", "jammed when G > G_th (k_n)"},
       {"find_phic.method", Kind::kChoice, {}, {"dynamic", "static"}, "dynamic",
        "G of the jamming test: dynamic (a shear at find_phic.gamma0, the paper's) or static "
@@ -73,7 +76,7 @@ const Schema& pipeline_schema() {
       {"linear.max_residual", Kind::kReal, left_open(0, 1e-2), {}, "1.0e-8",
        "largest relative residual |K q - b| / |b| of an exact static solve"},
       // fit_scaling, fit_g0_dz (SPEC §4, docs/fit-stages.md).
-      {"fit.gamma0_min", Kind::kReal, above(0), {}, "1.0e-7",
+      {"fit.gamma0_min", Kind::kReal, strain_amplitude(), {}, "1.0e-7",
        "G_lin = G extrapolated to gamma0 -> 0 from the amplitudes >= this"},
       {"fit.lin_points", Kind::kInteger, closed(3, 100), {}, "3",
        "G_lin from this many smallest amplitudes >= fit.gamma0_min (a line in gamma0)"},
@@ -88,37 +91,37 @@ const Schema& pipeline_schema() {
       // are the paper's.
       {"figures.fig1.phi", Kind::kReal, open(0, 0.95), {}, "0.87", "Fig 1: G vs gamma0 at this phi"},
       {"figures.fig1.mu", Kind::kRealList, at_least(0), {}, "[1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 0.0]", "Fig 1: friction values"},
-      {"figures.fig1.gamma0", Kind::kRealList, above(0), {}, "[1.0e-8, 3.0e-8, 1.0e-7, 3.0e-7, 1.0e-6, 3.0e-6, 1.0e-5, 3.0e-5, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]", "Fig 1: amplitudes"},
+      {"figures.fig1.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-8, 3.0e-8, 1.0e-7, 3.0e-7, 1.0e-6, 3.0e-6, 1.0e-5, 3.0e-5, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]", "Fig 1: amplitudes"},
       {"figures.fig2.phi", Kind::kReal, open(0, 0.95), {}, "0.87", "Fig 2: loops at this phi"},
-      {"figures.fig2.gamma0", Kind::kReal, above(0), {}, "1.0e-6", "Fig 2: amplitude"},
+      {"figures.fig2.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-6", "Fig 2: amplitude"},
       {"figures.fig2.mu", Kind::kRealList, at_least(0), {}, "[1.0e-4, 1.0e-5, 1.0e-6, 0.0]", "Fig 2: friction values"},
       {"figures.fig3.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig 3: G vs phi at this mu"},
-      {"figures.fig3.gamma0", Kind::kRealList, above(0), {}, "[1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 3: amplitudes"},
+      {"figures.fig3.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 3: amplitudes"},
       {"figures.fig3.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
        "Fig 3: packing fractions (saved states of the compression)"},
       {"figures.fig4.mu", Kind::kRealList, above(0), {}, "[1.0e-3, 1.0e-2, 1.0e-1]", "Fig 4: friction values"},
-      {"figures.fig4.gamma0", Kind::kRealList, above(0), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
+      {"figures.fig4.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
       {"figures.fig4.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
        "Fig 4 (and S8): phi - phi_c values"},
       {"figures.fig5.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]",
        "Figs 5, S5, S6, S7: friction values"},
       {"figures.fig5.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
        "Figs 5, S6, S8: phi - phi_c of the states whose G_lin enters G_lin = G0 + A dphi^a"},
-      {"figures.fig5.gamma0", Kind::kRealList, above(0), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
+      {"figures.fig5.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
        "Figs 5, S6, S8: amplitudes sheared at each state to extrapolate G_lin (>= fit.gamma0_min)"},
       {"figures.S1.mu", Kind::kReal, above(0), {}, "1.0", "Figs S1, S2: friction"},
-      {"figures.S1.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "Figs S1, S2: amplitude"},
+      {"figures.S1.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Figs S1, S2: amplitude"},
       {"figures.S1.dphi", Kind::kRealList, open(0, 0.2), {}, "[0.03, 0.003, 0.0003]",
        "Figs S1, S2: phi - phi_c values"},
       {"figures.S1.omega", Kind::kRealList, left_open(0, 1.0), {}, "[1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]",
        "Figs S1, S2: angular frequencies"},
       {"figures.S3.mu", Kind::kReal, above(0), {}, "1.0e-6", "Fig S3: friction"},
       {"figures.S3.phi", Kind::kReal, open(0, 0.95), {}, "0.87", "Fig S3: packing fraction"},
-      {"figures.S3.gamma0", Kind::kRealList, above(0), {}, "[3.0e-6, 1.0e-6, 1.0e-7]", "Fig S3: amplitudes"},
-      {"figures.S3.frictionless_gamma0", Kind::kReal, above(0), {}, "3.0e-6",
+      {"figures.S3.gamma0", Kind::kRealList, strain_amplitude(), {}, "[3.0e-6, 1.0e-6, 1.0e-7]", "Fig S3: amplitudes"},
+      {"figures.S3.frictionless_gamma0", Kind::kReal, strain_amplitude(), {}, "3.0e-6",
        "Fig S3: amplitude of the dotted frictionless loop"},
       {"figures.S4.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig S4: G vs phi, two samples"},
-      {"figures.S4.gamma0", Kind::kReal, above(0), {}, "1.0e-7", "Fig S4: amplitude"},
+      {"figures.S4.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Fig S4: amplitude"},
       {"figures.S4.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
        "Fig S4: packing fractions"},
       {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},

@@ -1,4 +1,4 @@
-add_library(fj_pipeline StageCli.cpp ShearSettings.cpp FitInputs.cpp Manifest.cpp StageKeys.cpp
+add_library(fj_pipeline StageCli.cpp NumberOption.cpp ShearSettings.cpp FitInputs.cpp Manifest.cpp StageKeys.cpp
   RecordedParams.cpp GenerateArtifact.cpp CompressArtifact.cpp LinearArtifact.cpp
   ShearArtifact.cpp PhicArtifact.cpp GLinTable.cpp ScalingArtifact.cpp G0Artifact.cpp)
 target_include_directories(fj_pipeline PUBLIC ${PROJECT_SOURCE_DIR}/src)

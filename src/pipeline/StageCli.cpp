@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "pipeline/NumberOption.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
@@ -19,7 +20,7 @@ void add_common_options(CLI::App& app, StageOptions& o) {
   app.add_option("--root", o.root, "results folder holding the store and the event log")
       ->capture_default_str();
   app.add_option("--threads", o.threads, "OpenMP threads (0: every core); never changes results")
-      ->check(CLI::NonNegativeNumber)
+      ->check(integer_in({0, 1024, true, true}))
       ->capture_default_str();
   app.add_option("--out", o.out, "also copy the artifact to this path");
 }

@@ -2,7 +2,11 @@
 // the file, line, key and allowed range; overrides and defaults; canonical resolved values.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <fstream>
+
+#include "common/TempDir.h"
 #include "params/Params.h"
 #include "store/CanonicalParams.h"
 
@@ -107,6 +111,97 @@ TEST(Params, ResolvedValuesAreCanonicalWhateverTheSpelling) {
   EXPECT_EQ(store::canonical_params(a.resolved(keys)), store::canonical_params(b.resolved(keys)));
   const Params c = Params::parse(kBase, "c.yaml", {"compress.phi_max=0.861"});
   EXPECT_NE(store::canonical_params(a.resolved(keys)), store::canonical_params(c.resolved(keys)));
+}
+
+TEST(Params, NanAndInfinityAreNotNumbers) {
+  // Every numeric kind, from the file and from --set, in every spelling YAML or C knows.
+  for (const char* bad : {"nan", "NaN", ".nan", "inf", "-inf", ".inf", "-.Inf", "1e400"}) {
+    const std::string v = bad;
+    EXPECT_NE(error_of(kBase, {"integrator.dt=" + v}).find("integrator.dt = " + v + " is not a number"),
+              std::string::npos) << v;
+    EXPECT_NE(error_of(kBase, {"relax.max_steps=" + v}).find("is not an integer"), std::string::npos) << v;
+    EXPECT_NE(error_of(kBase, {"compress.mu=[0.01, " + v + "]"}).find("is not a list of numbers"),
+              std::string::npos) << v;
+    std::string text = kBase;
+    text.replace(text.find("phi_max: 0.86"), 13, "phi_max: " + v);
+    EXPECT_NE(error_of(text).find("test.yaml:9: compress.phi_max = " + v + " is not a number"),
+              std::string::npos) << v;
+  }
+}
+
+TEST(Params, AStrainAmplitudeIsAtMostOne) {
+  for (const char* key : {"find_phic.gamma0", "fit.gamma0_min", "figures.fig2.gamma0"})
+    EXPECT_NE(error_of(kBase, {std::string(key) + "=1e300"}).find("is out of range: allowed (0, 1]"),
+              std::string::npos) << key;
+  EXPECT_NE(error_of(kBase, {"figures.fig1.gamma0=[1e-6, 2]"}).find("has 2 out of range: allowed (0, 1]"),
+            std::string::npos);
+  EXPECT_EQ(error_of(kBase, {"find_phic.gamma0=1"}), "");
+}
+
+TEST(Params, ADuplicatedKeyIsRefusedNamingBothLines) {
+  std::string text = kBase;
+  text.replace(text.find("  N: 64\n"), 8, "  N: 64\n  N: 128\n");
+  EXPECT_NE(error_of(text).find("test.yaml:6: duplicate key 'generate.N' (first at test.yaml:5)"),
+            std::string::npos) << error_of(text);
+  // The same key spelled dotted and nested, and a whole section given twice.
+  EXPECT_NE(error_of(kBase + "generate.N: 128\n").find("test.yaml:10: duplicate key 'generate.N' (first at test.yaml:5)"),
+            std::string::npos) << error_of(kBase + "generate.N: 128\n");
+  EXPECT_NE(error_of(kBase + "relax:\n  T_th: 1.0e-9\n").find("test.yaml:10: duplicate key 'relax' (first at test.yaml:2)"),
+            std::string::npos);
+}
+
+TEST(Params, AQuotedNumberIsAStringNotANumber) {
+  std::string n_quoted = kBase;
+  n_quoted.replace(n_quoted.find("N: 64"), 5, "N: \"64\"");
+  EXPECT_NE(error_of(n_quoted).find("test.yaml:5: generate.N = \"64\" is a quoted string, not an integer"),
+            std::string::npos) << error_of(n_quoted);
+  EXPECT_NE(error_of(kBase + "integrator:\n  dt: '0.05'\n")
+                .find("test.yaml:11: integrator.dt = \"0.05\" is a quoted string, not a number"),
+            std::string::npos) << error_of(kBase + "integrator:\n  dt: '0.05'\n");
+  std::string item_quoted = kBase;
+  item_quoted.replace(item_quoted.find("mu: [0.0, 0.01]"), 15, "mu: [0.0, \"0.01\"]");
+  EXPECT_NE(error_of(item_quoted).find("test.yaml:8: compress.mu = [0.0, 0.01] has \"0.01\", a quoted string"),
+            std::string::npos) << error_of(item_quoted);
+  EXPECT_EQ(error_of(item_quoted).find("missing required key"), std::string::npos)
+      << "a key given with a bad value is not also missing";
+  EXPECT_NE(error_of(kBase, {"generate.N=\"128\""}).find("is a quoted string, not an integer"),
+            std::string::npos);
+  // A quoted choice or name is still one; a plain number still a number.
+  EXPECT_EQ(error_of(kBase + "model:\n  tangential_rule: \"rescale\"\n"), "");
+  EXPECT_EQ(error_of(kBase, {"generate.N=128"}), "");
+}
+
+std::string load_error_of(const std::filesystem::path& file) {
+  try {
+    Params::load(file);
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Params, AParamsFileMustBeASmallRegularFile) {
+  const test_support::TempDir dir;
+  const std::filesystem::path big = dir / "big.yaml";
+  {
+    std::ofstream out(big);
+    out << kBase;
+    const std::string comment = "# " + std::string(1000, 'x') + "\n";
+    for (int k = 0; k < 1100; ++k) out << comment;  // valid YAML, just over 1 MiB
+  }
+  ASSERT_GT(std::filesystem::file_size(big), Params::kMaxFileBytes);
+  EXPECT_NE(load_error_of(big).find("big.yaml: the params file is larger than 1 MiB"), std::string::npos)
+      << load_error_of(big);
+  std::filesystem::resize_file(big, Params::kMaxFileBytes);  // at the cap: read, and parsed
+  EXPECT_EQ(load_error_of(big), "");
+
+  // Endless or blocking: refused by what they are, before a byte is read.
+  EXPECT_NE(load_error_of("/dev/zero").find("/dev/zero: the params file is not a regular file"),
+            std::string::npos);
+  const std::filesystem::path fifo = dir / "fifo.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(load_error_of(fifo).find("is not a regular file"), std::string::npos);
+  EXPECT_NE(load_error_of(dir.path()).find("is not a regular file"), std::string::npos);
 }
 
 TEST(Params, ThePresetsLoad) {
