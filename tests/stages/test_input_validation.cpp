@@ -167,27 +167,29 @@ TEST(InputValidation, StrictParamsFilesAreRefusedBeforeAnyEvent) {
     return std::to_string(1 + std::count(text.begin(), text.begin() + text.find(what), '\n'));
   };
   struct Case {
-    std::string name, text, why;
+    std::string name, text, why;  // why: "@" stands for the file's path
   };
   const std::string dup = with("  N: 64\n", "  N: 64\n  N: 128\n");
   const std::string n_quoted = with("  N: 64\n", "  N: \"64\"\n");
   const std::string dt_quoted = with("  dt: 0.05\n", "  dt: \"0.05\"\n");
   const std::vector<Case> cases = {
-      {"dup.yaml", dup, "dup.yaml:" + line_of(dup, "N: 128") + ": duplicate key 'generate.N' (first at dup.yaml:" +
+      {"dup.yaml", dup, "@:" + line_of(dup, "N: 128") + ": duplicate key 'generate.N' (first at @:" +
                             line_of(dup, "N: 64") + ")"},
-      {"n.yaml", n_quoted, "n.yaml:" + line_of(n_quoted, "N: \"64\"") + ": generate.N = \"64\" is a quoted string"},
-      {"dt.yaml", dt_quoted,
-       "dt.yaml:" + line_of(dt_quoted, "dt: \"0.05\"") + ": integrator.dt = \"0.05\" is a quoted string"},
+      {"n.yaml", n_quoted, "@:" + line_of(n_quoted, "N: \"64\"") + ": generate.N = \"64\" is a quoted string"},
+      {"dt.yaml", dt_quoted, "@:" + line_of(dt_quoted, "dt: \"0.05\"") + ": integrator.dt = \"0.05\" is a quoted string"},
       {"big.yaml", smoke + "# " + std::string(1 << 20, 'x') + "\n", "the params file is larger than 1 MiB"},
   };
   for (const Case& c : cases) {
     const fs::path file = in.dir / c.name;
     std::ofstream(file) << c.text;
+    std::string why = c.why;
+    for (auto at = why.find('@'); at != std::string::npos; at = why.find('@', at + 1))
+      why.replace(at, 1, file.string());
     const StoreSnapshot before = snapshot(in.root());
     const RunResult r = run(FJ_GENERATE_EXE, {"--params", file.string(), "--root", in.root().string(), "--seed", "7"},
                             in.dir.path());
     EXPECT_EQ(r.rc, 2) << c.name << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.why), std::string::npos) << c.name << "\n" << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << why << "\n" << r.err;
     EXPECT_TRUE(snapshot(in.root()) == before) << c.name << ": the store or the log changed";
   }
   // Endless: refused for what it is, at once (it used to be read until memory ran out).
