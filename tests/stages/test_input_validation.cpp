@@ -183,7 +183,7 @@ TEST(InputValidation, StrictParamsFilesAreRefusedBeforeAnyEvent) {
     const fs::path file = in.dir / c.name;
     std::ofstream(file) << c.text;
     std::string why = c.why;
-    for (auto at = why.find('@'); at != std::string::npos; at = why.find('@', at + 1))
+    for (auto at = why.find('@'); at != std::string::npos; at = why.find('@', at + file.string().size()))
       why.replace(at, 1, file.string());
     const StoreSnapshot before = snapshot(in.root());
     const RunResult r = run(FJ_GENERATE_EXE, {"--params", file.string(), "--root", in.root().string(), "--seed", "7"},
