@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in({0, 1e12, false, true}));
   app.add_option("--cores", cores,
                  "for --cost: the cores the wall clock is bounded on, one job per core")
-      ->check(pipeline::integer_in({1, 1024, true, true}))
+      ->check(pipeline::integer_in({1, 1e7, true, true}))  // a cluster's cores, for the estimate
       ->capture_default_str();
   app.add_flag("--explain", explain, "say why each stale target is stale");
   app.add_flag("--gc", gc, "remove artifacts that no plan of --keep-presets (and this one) references");

@@ -117,7 +117,7 @@ TEST(InputValidation, OptionsOutsideTheirStatedRangeAreRefused) {
   expect_refused({FJ_GENERATE_EXE, {"--seed", "0x10"}, "--seed", "is not a decimal integer"});
   expect_refused({FJ_GENERATE_EXE, {"--threads", "100000", "--seed", "1"}, "--threads",
                   "out of range: allowed [0, 1024]"}, false);
-  expect_refused({FJ_PLAN_EXE, {"--cost", "--cores", "0"}, "--cores", "out of range: allowed [1, 1024]"}, false);
+  expect_refused({FJ_PLAN_EXE, {"--cost", "--cores", "0"}, "--cores", "out of range: allowed [1, 1e+07]"}, false);
   expect_refused({FJ_PLAN_EXE, {"--cost", "--throughput", "-5"}, "--throughput", "out of range: allowed (0, 1e+12]"},
                  false);
 }
