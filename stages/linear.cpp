@@ -22,6 +22,7 @@
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/OutPath.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "pipeline/StateInput.h"
@@ -117,7 +118,8 @@ int main(int argc, char** argv) {
                                    "in the order saved) or its phi (within 1e-9)");
   auto* mu_opt = app.add_option("--mu", mu_option,
                                 "friction coefficient, for a single-state artifact only (a "
-                                "compress artifact's law is its compress.mu and model.*)");
+                                "compress artifact's law is its compress.mu and model.*)")
+                     ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);

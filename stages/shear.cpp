@@ -12,6 +12,7 @@
 
 #include "analysis/Moduli.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/ShearSettings.h"
@@ -37,22 +38,27 @@ int main(int argc, char** argv) {
                  "a state artifact, file or key: a compress artifact (choose the state with "
                  "--phi, --phic or --state) or a single-state artifact (convert, generate; give "
                  "--mu)")->required();
-  auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear");
+  auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear")
+                      ->check(pipeline::real_in(pipeline::range_of("compress.phi_max")));
   auto* phic_opt = app.add_option("--phic", phic_input,
                                   "a find_phic artifact of the same compression: shear at its "
                                   "phi_c + --dphi instead of at --phi");
-  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic");
+  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic (as figures.*.dphi)")
+                       ->check(pipeline::real_in(pipeline::range_of("figures.fig4.dphi")));
   auto* state_opt = app.add_option("--state", state_text,
                                    "the saved state of a compress artifact to shear: its index "
                                    "(0, 1, ... in the order saved) or its phi (as --phi)");
   auto* mu_opt = app.add_option("--mu", mu_option,
                                 "friction coefficient, for a single-state artifact only (a "
-                                "compress artifact's is its compress.mu)");
+                                "compress artifact's is its compress.mu)")
+                     ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
   phi_opt->excludes(phic_opt);
   state_opt->excludes(phi_opt)->excludes(phic_opt);
   phic_opt->needs(dphi_opt);
   dphi_opt->needs(phic_opt);
-  app.add_option("--gamma0", gamma0, "strain amplitude")->required()->check(CLI::PositiveNumber);
+  app.add_option("--gamma0", gamma0, "strain amplitude (as figures.*.gamma0)")
+      ->required()
+      ->check(pipeline::real_in(pipeline::range_of("find_phic.gamma0")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
