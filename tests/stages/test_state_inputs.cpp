@@ -183,13 +183,13 @@ TEST_F(StateInputs, MismatchedChoicesAreRefusedAndNothingIsStored) {
       {FJ_SHEAR_EXE, {"--in", converted}, "records no friction: give --mu"},
       {FJ_SHEAR_EXE, {"--in", converted, "--mu", "0.01", "--phi", "0.86"}, "holds one state"},
       {FJ_SHEAR_EXE, {"--in", converted, "--mu", "0.01", "--state", "0"}, "holds one state"},
-      {FJ_SHEAR_EXE, {"--in", converted, "--mu", "nan"}, "out of range"},
+      {FJ_SHEAR_EXE, {"--in", converted, "--mu", "nan"}, "is not a finite number"},
       {FJ_SHEAR_EXE, {"--in", converted, "--mu=-0.5"}, "out of range"},
       {FJ_LINEAR_EXE, {"--in", compress_, "--state", past}, "saved states, numbered from 0"},
       {FJ_LINEAR_EXE, {"--in", compress_, "--mu", "0.1"}, "--mu is for a single-state"},
       {FJ_LINEAR_EXE, {"--in", converted}, "records no friction: give --mu"},
       {FJ_LINEAR_EXE, {"--in", converted, "--mu", "0.01", "--state", "0"}, "holds one state"},
-      {FJ_LINEAR_EXE, {"--in", converted, "--mu", "inf"}, "out of range"},
+      {FJ_LINEAR_EXE, {"--in", converted, "--mu", "inf"}, "is not a finite number"},
   };
   for (const Case& k : cases) {
     std::vector<std::string> args = k.args;
