@@ -1,4 +1,4 @@
-# n4000: the paper's system size, N = 4000, in ~3.3 CPU hours on a 2-core machine (issue 14; `make cost`).
+# n4000: the paper's system size, N = 4000, in ~2.9 CPU hours on a 2-core machine (issue 14; `make cost`).
 # `make -j2 figures PRESET=n4000`; gallery in figures/gallery-n4000/. The paper's protocol
 # (params/paper.yaml) with these deviations, each with the measurement that allows it (the
 # numbers are quoted from this preset's own report, figures/gallery-n4000/report.md):
@@ -47,7 +47,7 @@ compress:
   delta_phi: 1.0e-4
   save_coarse: 0.01
   save_fine: [0.80, 0.86]
-  phi_max: 0.88
+  phi_max: 0.87           # the last state any stage asks for (Figs 1, 2, S3, S4 at 0.87)
 shear:
   omega: 2.0e-3
   cycles: 2
