@@ -54,16 +54,10 @@ void require_solved(const std::vector<pipeline::LinearRow>& rows) {
 // The one state of a convert or generate artifact, with friction --mu and the law of model.*.
 int single_state_response(const store::Artifact& in, const params::Params& p,
                           const pipeline::StageOptions& options,
-                          const linear::StaticOptions& solve, bool state_given,
-                          std::optional<double> mu_given) {
-  if (state_given)
-    throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
-                               " artifact, which holds one state: --state chooses among the "
-                               "saved states of a compress artifact");
-  if (!mu_given)
-    throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
-                               " artifact, which records no friction: give --mu");
-  const double mu = pipeline::friction_option(*mu_given);
+                          const linear::StaticOptions& solve,
+                          const pipeline::StateOptions& in_options) {
+  const double mu = pipeline::single_state_friction(in, in_options.state_given(), "--state",
+                                                    in_options.mu_given());
   const dem::ContactLaw law = pipeline::contact_law(p, mu);
   const pipeline::RunKey key = pipeline::linear_key_of_state(p, in.provenance.key, mu);
   const dem::SystemState given = pipeline::single_state(in);
@@ -107,40 +101,30 @@ int main(int argc, char** argv) {
                "linear"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input, state_text;
-  double mu_option = 0.0;
-  app.add_option("--in", input,
-                 "a state artifact, file or key: a compress artifact (every saved state, or the "
-                 "one --state names) or a single-state artifact (convert, generate; give --mu)")
-      ->required();
-  auto* state_opt = app.add_option("--state", state_text,
-                                   "one saved state of a compress artifact: its index (0, 1, ... "
-                                   "in the order saved) or its phi (within 1e-9)");
-  auto* mu_opt = app.add_option("--mu", mu_option,
-                                "friction coefficient, for a single-state artifact only (a "
-                                "compress artifact's law is its compress.mu and model.*)")
-                     ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
+  pipeline::StateOptions in_options;
+  pipeline::add_state_options(
+      app, in_options,
+      {"a state artifact, file or key: a compress artifact (every saved state, or the one "
+       "--state names) or a single-state artifact (convert, generate; give --mu)",
+       "one saved state of a compress artifact: its index (0, 1, ... in the order saved) or its "
+       "phi (within 1e-9)",
+       "friction coefficient, for a single-state artifact only (a compress artifact's law is its "
+       "compress.mu and model.*)"});
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    const store::Artifact in = pipeline::read_input(options.root, input);
+    const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     const linear::StaticOptions solve{p.real("linear.max_residual")};
     if (pipeline::holds_one_state(in))
-      return single_state_response(in, p, options, solve, state_opt->count() > 0,
-                                   mu_opt->count() ? std::optional<double>(mu_option) : std::nullopt);
-    if (in.provenance.stage != "compress")
-      throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
-                                 " (" + in.file.string() + "), or a single-state artifact "
-                                 "(convert, generate) with --mu");
-    if (mu_opt->count())
-      throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact's "
-                                 "law is its own compress.mu and model.*");
+      return single_state_response(in, p, options, solve, in_options);
+    pipeline::require_compress(in, in_options.mu_given().has_value(),
+                               "its own compress.mu (with model.*)");
     const dem::ContactLaw law = pipeline::contact_law_of(in);
     // The saved states to solve: all of them, or the one --state names (the key says which).
     std::optional<std::size_t> chosen;
-    if (state_opt->count()) {
+    if (in_options.state_given()) {
       const pipeline::CompressInput compress = pipeline::compress_input(in);
-      const pipeline::StateChoice choice = pipeline::parse_state_choice(state_text);
+      const pipeline::StateChoice choice = pipeline::parse_state_choice(in_options.state_text);
       chosen = choice.index ? pipeline::saved_state_index(compress, *choice.index)
                             : pipeline::saved_state_at(compress, *choice.phi);
     }

@@ -32,12 +32,17 @@ int main(int argc, char** argv) {
                "sliding fraction. Prints the artifact path.", "shear"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
-  std::string input, phic_input, state_text;
-  double phi = 0.0, dphi = 0.0, gamma0 = 0.0, mu_option = 0.0;
-  app.add_option("--in", input,
-                 "a state artifact, file or key: a compress artifact (choose the state with "
-                 "--phi, --phic or --state) or a single-state artifact (convert, generate; give "
-                 "--mu)")->required();
+  pipeline::StateOptions in_options;
+  pipeline::add_state_options(
+      app, in_options,
+      {"a state artifact, file or key: a compress artifact (choose the state with --phi, --phic "
+       "or --state) or a single-state artifact (convert, generate; give --mu)",
+       "the saved state of a compress artifact to shear: its index (0, 1, ... in the order "
+       "saved) or its phi (as --phi)",
+       "friction coefficient, for a single-state artifact only (a compress artifact's is its "
+       "compress.mu)"});
+  std::string phic_input;
+  double phi = 0.0, dphi = 0.0, gamma0 = 0.0;
   auto* phi_opt = app.add_option("--phi", phi, "packing fraction of the saved state to shear")
                       ->check(pipeline::real_in(pipeline::range_of("compress.phi_max")));
   auto* phic_opt = app.add_option("--phic", phic_input,
@@ -45,13 +50,7 @@ int main(int argc, char** argv) {
                                   "phi_c + --dphi instead of at --phi");
   auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic (as figures.*.dphi)")
                        ->check(pipeline::real_in(pipeline::range_of("figures.fig4.dphi")));
-  auto* state_opt = app.add_option("--state", state_text,
-                                   "the saved state of a compress artifact to shear: its index "
-                                   "(0, 1, ... in the order saved) or its phi (as --phi)");
-  auto* mu_opt = app.add_option("--mu", mu_option,
-                                "friction coefficient, for a single-state artifact only (a "
-                                "compress artifact's is its compress.mu)")
-                     ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
+  auto* state_opt = in_options.state;
   phi_opt->excludes(phic_opt);
   state_opt->excludes(phi_opt)->excludes(phic_opt);
   phic_opt->needs(dphi_opt);
@@ -62,7 +61,7 @@ int main(int argc, char** argv) {
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
-    const store::Artifact in = pipeline::read_input(options.root, input);
+    const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     // The state, its phi and mu, and the key, which holds the question as asked: --phi (or
     // --state <phi>, the same question), --state <index>, the find_phic artifact and --dphi, or
     // the single state and --mu.
@@ -70,28 +69,18 @@ int main(int argc, char** argv) {
     double mu = 0.0, state_phi = 0.0;
     std::optional<pipeline::RunKey> key;
     if (pipeline::holds_one_state(in)) {
-      if (phi_opt->count() || phic_opt->count() || state_opt->count())
-        throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
-                                   " artifact, which holds one state: --phi, --phic and --state "
-                                   "choose among the saved states of a compress artifact");
-      if (mu_opt->count() == 0)
-        throw pipeline::InputError(in.file.string() + " is a " + in.provenance.stage +
-                                   " artifact, which records no friction: give --mu");
-      mu = pipeline::friction_option(mu_option);
+      mu = pipeline::single_state_friction(
+          in, phi_opt->count() || phic_opt->count() || state_opt->count(),
+          "--phi, --phic and --state", in_options.mu_given());
       state = pipeline::single_state(in);
       state_phi = state.packing_fraction();
       key = pipeline::shear_key_of_state(p, in.provenance.key, mu, gamma0);
     } else {
-      if (in.provenance.stage != "compress")
-        throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
-                                   ", or a single-state artifact (convert, generate) with --mu");
-      if (mu_opt->count())
-        throw pipeline::InputError("--mu is for a single-state artifact: a compress artifact "
-                                   "shears with its own compress.mu");
+      pipeline::require_compress(in, in_options.mu_given().has_value(), "its own compress.mu");
       const pipeline::CompressInput compress = pipeline::compress_input(in);
       std::optional<std::size_t> index;
       if (state_opt->count()) {
-        const pipeline::StateChoice choice = pipeline::parse_state_choice(state_text);
+        const pipeline::StateChoice choice = pipeline::parse_state_choice(in_options.state_text);
         if (choice.index) index = pipeline::saved_state_index(compress, *choice.index);
         else phi = *choice.phi;
       }

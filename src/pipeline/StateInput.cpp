@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "params/Number.h"
+#include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "store/StateIO.h"
 
@@ -63,6 +64,36 @@ double friction_option(double mu) {
     throw InputError(msg);
   }
   return mu;
+}
+
+std::optional<double> StateOptions::mu_given() const {
+  return mu_option->count() ? std::optional<double>(mu) : std::nullopt;
+}
+
+void add_state_options(CLI::App& app, StateOptions& options, const StateOptionHelp& help) {
+  app.add_option("--in", options.input, help.in)->required();
+  options.state = app.add_option("--state", options.state_text, help.state);
+  options.mu_option = app.add_option("--mu", options.mu, help.mu)
+                          ->check(real_in(range_of("compress.mu")));
+}
+
+double single_state_friction(const store::Artifact& in, bool selector_given,
+                             const std::string& selectors, std::optional<double> mu) {
+  const std::string what = in.file.string() + " is a " + in.provenance.stage + " artifact, which ";
+  if (selector_given)
+    throw InputError(what + "holds one state: " + selectors +
+                     " name a saved state of a compress artifact");
+  if (!mu) throw InputError(what + "records no friction: give --mu");
+  return friction_option(*mu);
+}
+
+void require_compress(const store::Artifact& in, bool mu_given, const std::string& own_law) {
+  if (in.provenance.stage != "compress")
+    throw InputError("--in must be a compress artifact, not " + in.provenance.stage + " (" +
+                     in.file.string() + "), or a single-state artifact (convert, generate) with --mu");
+  if (mu_given)
+    throw InputError("--mu is for a single-state artifact: a compress artifact's friction is " +
+                     own_law);
 }
 
 }  // namespace fj::pipeline

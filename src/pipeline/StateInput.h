@@ -4,6 +4,8 @@
 // of a single-state artifact (`convert from-lammps`, `generate`: the state layout of
 // store/StateIO.h at the root), which records no friction, so the stage asks for --mu.
 
+#include <CLI/CLI.hpp>
+
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -35,5 +37,29 @@ dem::SystemState single_state(const store::Artifact& a);
 
 // --mu for a single-state input: finite and >= 0 (compress.mu's range); InputError otherwise.
 double friction_option(double mu);
+
+// The options by which a stage (shear, linear) names its one input: --in (required), --state and
+// --mu, each with the stage's own help text; the values land here.
+struct StateOptions {
+  std::string input;
+  std::string state_text;
+  double mu = 0.0;
+  CLI::Option* state = nullptr;
+  CLI::Option* mu_option = nullptr;
+  bool state_given() const { return state->count() > 0; }
+  std::optional<double> mu_given() const;
+};
+struct StateOptionHelp {
+  std::string in, state, mu;
+};
+void add_state_options(CLI::App& app, StateOptions& options, const StateOptionHelp& help);
+
+// The friction of a single-state input: InputError when one of the stage's state selectors is
+// given (`selectors`: their names, "--state" or "--phi, --phic and --state") or --mu is not.
+double single_state_friction(const store::Artifact& in, bool selector_given,
+                             const std::string& selectors, std::optional<double> mu);
+// Otherwise the input must be a compress artifact and --mu absent (`own_law`: what the compress
+// artifact's friction is instead); InputError naming the accepted kinds.
+void require_compress(const store::Artifact& in, bool mu_given, const std::string& own_law);
 
 }  // namespace fj::pipeline
