@@ -48,6 +48,7 @@ add_executable(store_tests
   store/test_placement.cpp
   store/test_full_disk.cpp
   store/test_store_faults.cpp
+  store/test_provenance_hash.cpp
 )
 target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(store_tests PRIVATE

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <type_traits>
 
 #include "store/CanonicalParams.h"
 #include "store/Sha256.h"
@@ -257,33 +258,14 @@ std::string random_hex(std::size_t bytes) {
 
 void write_provenance(hid_t root, const Provenance& p) {
   write_attribute(root, "schema", std::string(kArtifactSchema));
-  write_attribute(root, "key", p.key);
-  write_attribute(root, "content_hash", p.content_hash);
-  write_attribute(root, "stage", p.stage);
-  write_attribute(root, "algorithm_version", p.algorithm_version);
-  write_attribute(root, "parameters", p.parameters);
-  write_attribute(root, "key_text", p.key_text);
-  write_attribute(root, "input_keys", p.input_keys);
-  write_attribute(root, "run", p.run);
-  write_attribute(root, "git_commit", p.git_commit);
-  write_attribute(root, "git_dirty", std::int64_t{p.git_dirty ? 1 : 0});
-  write_attribute(root, "compiler", p.compiler);
-  write_attribute(root, "flags", p.flags);
-  write_attribute(root, "build_type", p.build_type);
-  write_attribute(root, "threads", p.threads);
-  write_attribute(root, "execution", p.execution);
-  write_attribute(root, "host", p.host);
-  if (p.placement.under_slurm()) {
-    write_attribute(root, "slurm_cluster", p.placement.cluster);
-    write_attribute(root, "slurm_job_id", p.placement.job_id);
-    write_attribute(root, "slurm_step_id", p.placement.step_id);
-    write_attribute(root, "slurm_node", p.placement.node);
-  }
-  write_attribute(root, "start_time", p.start_time);
-  write_attribute(root, "end_time", p.end_time);
-  write_attribute(root, "wall_seconds", p.wall_seconds);
-  write_attribute(root, "executable", p.executable);
-  write_attribute(root, "executable_sha256", p.executable_sha256);
+  for_each_field(p, [&](const std::string& name, const auto& field) {
+    // The placement is stored only under Slurm: its absence reads as "not placed".
+    if (name.starts_with("slurm_") && !p.placement.under_slurm()) return;
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, bool>)
+      write_attribute(root, name, std::int64_t{field ? 1 : 0});
+    else
+      write_attribute(root, name, field);
+  });
 }
 
 template <class T>

@@ -44,6 +44,39 @@ struct Provenance {
   std::string executable_sha256;
 };
 
+// Every field of a provenance as visit(name, field), in the one order in which the artifact stores
+// them and the provenance hash reads them (store/ProvenanceHash.h), so that no field is written
+// and not hashed. `P` is Provenance or const Provenance; fields are std::string, std::int64_t,
+// bool, double or std::vector<std::string>.
+template <class P, class Visit>
+void for_each_field(P& p, Visit&& visit) {
+  visit("key", p.key);
+  visit("content_hash", p.content_hash);
+  visit("stage", p.stage);
+  visit("algorithm_version", p.algorithm_version);
+  visit("parameters", p.parameters);
+  visit("key_text", p.key_text);
+  visit("input_keys", p.input_keys);
+  visit("run", p.run);
+  visit("git_commit", p.git_commit);
+  visit("git_dirty", p.git_dirty);
+  visit("compiler", p.compiler);
+  visit("flags", p.flags);
+  visit("build_type", p.build_type);
+  visit("threads", p.threads);
+  visit("execution", p.execution);
+  visit("host", p.host);
+  visit("slurm_cluster", p.placement.cluster);
+  visit("slurm_job_id", p.placement.job_id);
+  visit("slurm_step_id", p.placement.step_id);
+  visit("slurm_node", p.placement.node);
+  visit("start_time", p.start_time);
+  visit("end_time", p.end_time);
+  visit("wall_seconds", p.wall_seconds);
+  visit("executable", p.executable);
+  visit("executable_sha256", p.executable_sha256);
+}
+
 class ArtifactError : public std::runtime_error {
  public:
   ArtifactError(const std::filesystem::path& file, const std::string& what)
