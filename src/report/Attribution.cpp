@@ -14,35 +14,15 @@ namespace fj::report {
 
 namespace {
 
-bool starts(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
-
-// "phi_c(mu = 0.01)" -> 0.01 (NaN when the quantity names no mu).
-double mu_in(const std::string& quantity) {
-  const auto at = quantity.find("(mu = ");
-  return at == std::string::npos ? NAN : std::strtod(quantity.c_str() + at + 6, nullptr);
-}
-
-// What a claim rests on: the finite-size quantities and the mu of its phi_c.
-struct Basis {
-  std::vector<std::string> sizes;  // "phi_c", "Z0", "G0", "a"
-  std::vector<double> mus;         // empty: G at a fixed phi, not relative to phi_c
-};
-
-Basis basis_of(const std::string& q, const ReportData& d, const std::vector<ProtocolRow>& protocol) {
-  std::set<double> all;
-  for (const auto& p : protocol) all.insert(p.mu);
-  const double mu = mu_in(q);
-  if (starts(q, "[3,5] phi_c") || starts(q, "[5] Z0(")) return {{starts(q, "[5] Z0(") ? "Z0" : "phi_c"}, {mu}};
-  if (starts(q, "[3]")) return {{"phi_c"}, {d.fig3_mu.value_or(NAN)}};
-  if (starts(q, "[4]")) {
-    std::set<double> m;
-    if (d.scaling)
-      for (double x : d.scaling->point_mu) m.insert(x);
-    return {{"phi_c"}, {m.begin(), m.end()}};
+// What a claim rests on, with every_mu resolved to the mu of the protocol table.
+RestsOn basis_of(const ClaimRow& c, const std::vector<ProtocolRow>& protocol) {
+  RestsOn b = c.rests_on;
+  if (b.every_mu) {
+    std::set<double> all;
+    for (const auto& p : protocol) all.insert(p.mu);
+    b.mus.assign(all.begin(), all.end());
   }
-  if (starts(q, "[5]")) return {{"G0", "phi_c"}, {all.begin(), all.end()}};
-  if (starts(q, "[7]")) return {{"a", "phi_c"}, {all.begin(), all.end()}};
-  return {};  // [1], [2], [6]: G at a fixed phi
+  return b;
 }
 
 void append(std::string& list, const std::string& item) {
@@ -52,7 +32,7 @@ void append(std::string& list, const std::string& item) {
 
 bool same(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
 
-Evidence size_evidence(const Basis& b, const std::vector<analysis::SizePoint>& sizes) {
+Evidence size_evidence(const RestsOn& b, const std::vector<analysis::SizePoint>& sizes) {
   if (sizes.empty()) return {"not run in this preset (finite_size.N is empty)", false};
   Evidence e;
   std::set<double> table_mus;
@@ -77,7 +57,7 @@ Evidence size_evidence(const Basis& b, const std::vector<analysis::SizePoint>& s
   return e;
 }
 
-Evidence protocol_evidence(const Basis& b, const std::vector<ProtocolRow>& protocol) {
+Evidence protocol_evidence(const RestsOn& b, const std::vector<ProtocolRow>& protocol) {
   if (b.mus.empty()) return {"not tested (the protocol table compares phi_c and Z0, not G at a fixed phi)", false};
   Evidence e;
   for (double mu : b.mus) {
@@ -102,7 +82,7 @@ Evidence protocol_evidence(const Basis& b, const std::vector<ProtocolRow>& proto
 }
 
 // The states a claim uses: those at its mu (relative to phi_c), or at Fig 1's phi.
-Evidence method_evidence(const ClaimRow& c, const Basis& b, const ReportData& d,
+Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& d,
                          const std::vector<StaticComparison>& statics) {
   if (c.method.empty()) return {"as the paper", false};
   auto used = [&](const StaticComparison& s) {
@@ -131,7 +111,7 @@ std::vector<Attribution> attribute(const std::vector<ClaimRow>& claims, const Re
   std::vector<Attribution> out;
   for (const auto& c : claims) {
     if (c.verdict.outcome != Outcome::kDeviates) continue;
-    const Basis b = basis_of(c.quantity, d, protocol);
+    const RestsOn b = basis_of(c, protocol);
     Attribution a{c.quantity, size_evidence(b, sizes), protocol_evidence(b, protocol), method_evidence(c, b, d, statics), ""};
     for (const auto& [name, e] : {std::pair{"finite size", &a.finite_size}, std::pair{"protocol", &a.protocol},
                                   std::pair{"method", &a.method}})

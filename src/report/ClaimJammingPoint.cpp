@@ -81,6 +81,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
                               fmt_pm(m.phi_c) + n, no_paper_value("trend: see claim 5"), how,
                               m.keys, method));
     }
+    rows.back().rests_on = {{"phi_c"}, {m.mu}};
     const bool frictionless = m.mu == 0.0;
     const Band zb = band_pm(4.0, z_reading);
     rows.push_back(make_row("[5] Z0(" + mu_text(m.mu) + ")",
@@ -89,6 +90,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
                             fmt_pm(m.z0) + n,
                             frictionless ? judge(m.z0, zb) : no_paper_value("trend: see claim 5"),
                             how + (frictionless ? "; rule: value" : ""), m.keys, method));
+    rows.back().rests_on = {{"Z0"}, {m.mu}};
   }
   // Trends in ln mu of the per-mu means, weighted by their errors.
   const auto min_mu = static_cast<std::size_t>(threshold("min_trend_mu"));
@@ -115,6 +117,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
         group + ": weighted least squares of the per-mu means on ln mu over mu > 0; rule: the "
                 "slope's 2σ interval below 0",
         keys, method));
+    rows.back().rests_on = {{which == 0 ? "Z0" : "phi_c"}, {}, true};
   }
   return rows;
 }

@@ -13,12 +13,23 @@
 
 namespace fj::report {
 
+// What a row's number rests on, for "Where each deviation points" (Attribution.h): the
+// quantities of the finite-size table it is built from ("phi_c", "Z0", "G0", "a") and the mu
+// whose states it uses relative to phi_c (none: G at a fixed phi; every_mu: every mu of the
+// protocol table).
+struct RestsOn {
+  std::vector<std::string> sizes;
+  std::vector<double> mus;
+  bool every_mu = false;
+};
+
 struct ClaimRow {
   std::string quantity, paper, ours;
   Verdict verdict;
   std::string how;                // which artifacts, which rule
   std::vector<std::string> keys;  // full keys of the artifacts used
   std::string method;             // where our protocol differs from the paper's (empty: same)
+  RestsOn rests_on;               // set by all_claims (per group) and phic_rows (per mu)
 };
 
 // Claim 1 (fig1.shear): ClaimLinearRegime.cpp.

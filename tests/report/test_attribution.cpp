@@ -9,8 +9,9 @@
 namespace fj::report {
 namespace {
 
-ClaimRow deviating(const std::string& quantity) {
-  return {quantity, "paper", "ours", deviates("outside"), "how", {}, "phi_c from the stiffness matrix"};
+ClaimRow deviating(const std::string& quantity, RestsOn rests_on = {}) {
+  return {quantity, "paper", "ours", deviates("outside"), "how", {}, "phi_c from the stiffness matrix",
+          std::move(rests_on)};
 }
 
 analysis::SizePoint at(std::int64_t n, double phi_c) {
@@ -23,9 +24,9 @@ analysis::SizePoint at(std::int64_t n, double phi_c) {
   return p;
 }
 
-ProtocolRow trelax(double t, double phi_c) {
+ProtocolRow trelax(double t, double phi_c, double mu = 0.01) {
   ProtocolRow r;
-  r.mu = 0.01;
+  r.mu = mu;
   r.t_relax_min = t;
   r.samples = 2;
   r.phi_c = phi_c;
@@ -44,8 +45,8 @@ StaticComparison state(double relative) {
 
 std::string points_to(double phi_c_4000, double phi_c_slow, double relative) {
   const ReportData d;
-  const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)"),
-                                        {"[5] Z0 falls", "", "", reproduced(), "", {}, ""}};
+  const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)", {{"phi_c"}, {0.01}}),
+                                        {"[5] Z0 falls", "", "", reproduced(), "", {}, "", {}}};
   const auto rows = attribute(claims, d, {trelax(5, 0.834), trelax(20, phi_c_slow)},
                               {state(relative)}, {at(2000, 0.834), at(4000, phi_c_4000)});
   EXPECT_EQ(rows.size(), 1u) << "only deviating rows";
@@ -72,6 +73,20 @@ TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {
   EXPECT_NE(rows[0].finite_size.text.find("not in the table"), std::string::npos);
   EXPECT_TRUE(attribution_section({}).empty());
   EXPECT_NE(attribution_section(rows).find("## Where each deviation points"), std::string::npos);
+}
+
+TEST(Attribution, AClaimOverEveryMuReadsEveryMuOfTheProtocolTable) {
+  const ReportData d;
+  const std::vector<ProtocolRow> protocol = {trelax(5, 0.834, 0.01), trelax(20, 0.834, 0.01),
+                                             trelax(5, 0.80, 1.0), trelax(20, 0.81, 1.0)};
+  const auto every = attribute({deviating("[7] exponent a", {{"a", "phi_c"}, {}, true})}, d, protocol,
+                               {}, {});
+  ASSERT_EQ(every.size(), 1u);
+  EXPECT_EQ(every[0].points_to, "protocol") << every[0].protocol.text;  // mu = 1 moves 0.01
+  const auto one = attribute({deviating("[3,5] phi_c(mu = 0.01)", {{"phi_c"}, {0.01}})}, d, protocol,
+                             {}, {});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].points_to, "none of the three") << one[0].protocol.text;
 }
 
 }  // namespace

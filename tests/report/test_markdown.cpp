@@ -15,7 +15,7 @@ TEST(Markdown, TableEscapesPipesAndPadsShortRows) {
 
 TEST(Markdown, PageHasHeaderTablesAndKeys) {
   ClaimRow r{"[4] b1", "1.00 ± 0.02", "1.01 ± 0.01", reproduced("0.4 sigma"), "fit_scaling",
-             {std::string(64, 'f')}, ""};
+             {std::string(64, 'f')}, "", {}};
   const std::string page = render({"smoke", "2026-01-01", "64", "abc", 1}, {r}, {});
   EXPECT_NE(page.find("preset: smoke"), std::string::npos);
   EXPECT_NE(page.find("| [4] b1 | 1.00 ± 0.02 | 1.01 ± 0.01 | reproduced (0.4 sigma) | as the paper |"),
