@@ -21,7 +21,7 @@ OnsetWindow onset_window(std::span<const double> phi, std::span<const double> g,
   w.first = phi[*first];
   // The steady onset: one past the last state not above G_th (none after the first: a step).
   const auto last_below = std::find_if_not(order.rbegin(), order.rend(), above);
-  if (last_below.base() == order.begin() || last_below == order.rend() ||
+  if (last_below == order.rend() ||
       std::distance(order.begin(), last_below.base()) <= std::distance(order.begin(), first)) {
     w.steady = w.first;
     return w;
