@@ -28,6 +28,12 @@ constexpr double kCompressExtraSteps = 100.0;
 // states each): mu = 0.01 99.3 s (263 states above phi_c), mu = 1 147.0 s (523 above).
 constexpr double kUnjammedSeconds = 0.084;
 constexpr double kJammedSeconds = 0.267;
+}  // namespace
+
+// The engine's throughput in that session (`make cost` at its start, quiet, AMD EPYC 2 vCPUs).
+const double kSolveReferenceThroughput = 2.24e7;
+
+namespace {
 // Where the jammed states start: phi_c(mu) of the n4000 preset (N = 4000, t_relax_min = 20),
 // log-linear between mu = 0.01, 0.1 and 1, flat outside. Higher mu jams lower, so a compression
 // has more jammed states and costs more (mu = 1: 1.5x mu = 0.01).
@@ -97,8 +103,13 @@ std::vector<StageCost> cost_by_stage(const Plan& plan) {
   return out;
 }
 
+double solve_seconds_at(double reference_seconds, double particle_steps_per_second) {
+  return reference_seconds * kSolveReferenceThroughput / particle_steps_per_second;
+}
+
 double job_seconds(const Job& job, double particle_steps_per_second) {
-  return job.particle_steps / particle_steps_per_second + job.solve_seconds;
+  return job.particle_steps / particle_steps_per_second +
+         solve_seconds_at(job.solve_seconds, particle_steps_per_second);
 }
 
 double measure_throughput(std::size_t n) {
@@ -128,7 +139,8 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
     if (!std::filesystem::exists(plan.artifact(j))) stale_seconds += job_seconds(j, throughput);
   }
   for (const StageCost& c : cost_by_stage(plan)) {
-    const double hours = (c.particle_steps / throughput + c.solve_seconds) / 3600.0;
+    const double hours =
+        (c.particle_steps / throughput + solve_seconds_at(c.solve_seconds, throughput)) / 3600.0;
     std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e %10.3g\n", c.stage.c_str(),
                   c.runs, c.stale, c.particle_steps, c.stale_particle_steps, hours);
     o << line;
@@ -138,7 +150,7 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   std::snprintf(line, sizeof line,
                 "  total %.3e particle-steps and %.3g s of static solves = %.3g CPU hours (%.3g "
                 "still to run) at %.3g particle-steps/s per process (%s)\n",
-                total, solves, seconds / 3600.0, stale_seconds / 3600.0, throughput,
+                total, solve_seconds_at(solves, throughput), seconds / 3600.0, stale_seconds / 3600.0, throughput,
                 measured ? "measured now, one thread of this build" : "given");
   o << line;
   o << "  (shears exact; generate, compress, find_phic and linear estimated: src/dag/Cost.h)\n";

@@ -24,10 +24,17 @@ double generate_steps(const params::Params& p);
 double compress_steps(const params::Params& p);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
-// CPU seconds of the static solves of one compression's saved states at friction mu: a cost
-// per unjammed and per jammed state (measured at N = 4000, scaled as N^1.5), the jammed ones
-// those above an estimate of phi_c(mu).
+// CPU seconds of the static solves of one compression's saved states at friction mu, on the
+// machine they were timed on: a cost per unjammed and per jammed state (measured at N = 4000,
+// scaled as N^1.5), the jammed ones those above an estimate of phi_c(mu).
 double linear_seconds(const params::Params& p, double mu);
+
+// The engine's throughput (measure_throughput(4000), particle-steps/s) on the machine and in the
+// session where the static solves were timed. On another machine the solves are taken to scale
+// as the engine does (both one thread, CPU-bound): `reference_seconds` there take
+// reference_seconds * kSolveReferenceThroughput / particle_steps_per_second.
+extern const double kSolveReferenceThroughput;
+double solve_seconds_at(double reference_seconds, double particle_steps_per_second);
 
 struct StageCost {
   std::string stage;
@@ -40,7 +47,8 @@ struct StageCost {
 std::vector<StageCost> cost_by_stage(const Plan& plan);
 
 // The estimated seconds one job takes on one process running `particle_steps_per_second`: its
-// particle-steps at that rate plus its other work (the static solves of a linear job). The one
+// particle-steps at that rate plus its other work (the static solves of a linear job, scaled
+// by solve_seconds_at). The one
 // place a job's duration is computed (the total CPU hours here, the critical path in
 // CriticalPath.h, plan's "still to run").
 double job_seconds(const Job& job, double particle_steps_per_second);

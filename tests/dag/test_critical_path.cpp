@@ -57,6 +57,20 @@ TEST(CriticalPath, IsTheLongestChainOfInputs) {
   EXPECT_DOUBLE_EQ(fj::dag::job_seconds(p.jobs[2], 2.0), 10.0);
 }
 
+TEST(CriticalPath, StaticSolvesScaleAsTheEngineDoes) {
+  // A linear job's solves were timed on a machine running the engine at
+  // kSolveReferenceThroughput: there they take their seconds, on a machine twice as fast half.
+  Job j;
+  j.stage = "linear";
+  j.particle_steps = 0.0;
+  j.solve_seconds = 100.0;
+  const double ref = fj::dag::kSolveReferenceThroughput;
+  EXPECT_DOUBLE_EQ(fj::dag::job_seconds(j, ref), 100.0);
+  EXPECT_DOUBLE_EQ(fj::dag::job_seconds(j, 2.0 * ref), 50.0);
+  j.particle_steps = ref;  // one second of engine work beside them
+  EXPECT_DOUBLE_EQ(fj::dag::job_seconds(j, ref), 101.0);
+}
+
 TEST(CriticalPath, BoundsTheWallClockAtACoreCount) {
   fj::test_support::TempDir tmp;
   const CriticalPath c = fj::dag::critical_path(diamond(tmp.root()), 1.0);
