@@ -100,6 +100,13 @@ std::string date_range(std::set<std::string> dates) {
   return *dates.begin() == *dates.rbegin() ? *dates.begin() : *dates.begin() + " to " + *dates.rbegin();
 }
 
+// Every find_phic the report read, from any group.
+std::vector<report::Phic> every_phic(const report::ReportData& d) {
+  std::vector<report::Phic> all;
+  for (const auto* g : {&d.fig3_phic, &d.s1_phic, &d.s5, &d.trelax}) all.insert(all.end(), g->begin(), g->end());
+  return all;
+}
+
 std::string joined(const std::set<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -253,7 +260,8 @@ int main(int argc, char** argv) {
     const auto sizes = analysis::finite_size_points(d.finite_size.samples, d.finite_size.fits);
     const std::string text =
         report::render(h, claims, protocol, statics, sizes,
-                       report::attribute(claims, d, protocol, statics, sizes));
+                       report::attribute(claims, d, protocol, statics, sizes),
+                       report::onset_rows(d.statics, every_phic(d), d.methods.t_relax_min));
     store::write_file_atomically(out, text);
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

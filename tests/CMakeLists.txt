@@ -144,6 +144,7 @@ set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
 # smoke artifacts made by running the stages by hand.
 add_executable(report_tests
   report/test_attribution.cpp
+  report/test_onset_section.cpp
   report/test_claims.cpp
   report/test_markdown.cpp
   report/test_report_stage.cpp

@@ -18,6 +18,7 @@ add_library(fj_report
   Markdown.cpp
   StaticComparison.cpp
   FiniteSizeSection.cpp
+  OnsetSection.cpp
   Attribution.cpp
 )
 target_include_directories(fj_report PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -22,6 +22,7 @@
 #include "analysis/LineFit.h"
 #include "analysis/OnsetWindow.h"
 #include "report/ClaimSupport.h"
+#include "report/OnsetSection.h"
 #include "report/Thresholds.h"
 
 namespace fj::report {
@@ -53,13 +54,7 @@ Windows windows_of(const std::vector<Phic>& phic, const std::vector<StaticState>
   Windows out;
   for (const auto& f : phic) {
     if (!std::isfinite(f.g_th)) continue;
-    std::vector<double> phi, g;
-    for (const auto& st : statics)
-      if (st.sample == f.sample) {
-        phi.push_back(st.phi);
-        g.push_back(st.g);
-      }
-    if (!phi.empty()) out[f.sample] = analysis::onset_window(phi, g, f.g_th);
+    out[f.sample] = onset_window_of(statics, f.sample, f.g_th);  // none above: first is NaN
   }
   return out;
 }

@@ -86,7 +86,8 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
                    const std::vector<ProtocolRow>& protocol,
                    const std::vector<StaticComparison>& statics,
                    const std::vector<analysis::SizePoint>& finite_size,
-                   const std::vector<Attribution>& attribution) {
+                   const std::vector<Attribution>& attribution,
+                   const std::vector<OnsetRow>& onset) {
   std::ostringstream s;
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
@@ -118,6 +119,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
     s << "\n" << protocol_sentence(protocol) << "\n";
   }
 
+  s << onset_section(onset);
   static_section(s, statics);
   if (!finite_size.empty()) s << finite_size_section(finite_size);
   s << attribution_section(attribution);

@@ -1,0 +1,37 @@
+#pragma once
+// The onset of rigidity in each sample (analysis/OnsetWindow.h), from its saved states' G_static
+// (the static.linear group): phi_c, the first state above G_th; the state from which every later
+// one is above it; and how many states in between are. Inside that window saved states above and
+// below G_th alternate, so phi - phi_c there is not a distance from one onset: the states a claim
+// uses at phi_c + dphi with dphi inside a window are not on one branch of G(phi).
+
+#include <string>
+#include <vector>
+
+#include "analysis/OnsetWindow.h"
+#include "report/Rows.h"
+
+namespace fj::report {
+
+// The onset window of one sample (compress key) from its states in `statics`; an empty window
+// (first NaN) when the sample has no state there.
+analysis::OnsetWindow onset_window_of(const std::vector<StaticState>& statics,
+                                      const std::string& sample, double g_th);
+
+struct OnsetRow {
+  double mu = 0.0;
+  double t_relax_min = 0.0;
+  std::string sample;
+  analysis::OnsetWindow window;
+};
+
+// One row per sample of `statics` with a state above G_th, by mu and then sample key. G_th is
+// find_phic's (from any of `phic`; no rows without one: the dynamic method); t_relax_min that of
+// the sample's find_phic, else `t_relax_min` (the figures' compressions).
+std::vector<OnsetRow> onset_rows(const std::vector<StaticState>& statics,
+                                 const std::vector<Phic>& phic, double t_relax_min);
+
+// Markdown: the table and the widest window; nothing when `rows` is empty.
+std::string onset_section(const std::vector<OnsetRow>& rows);
+
+}  // namespace fj::report
