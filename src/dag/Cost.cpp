@@ -16,35 +16,47 @@ namespace fj::dag {
 
 namespace {
 
-// Measured on this project's presets: generate relaxes a random placement at phi_I = 0.75 to
-// T < 1e-8 in ~1e6 steps at N = 500 and ~5.3e6 at N = 4000 (so ~1e6 (N / 500)^0.8); compress
-// needs about kCompressExtraSteps beyond t_relax_min per step near and above jamming.
-constexpr double kGenerateSteps = 1.0e6;  // at N = 500
+// Measured in one make -j2 run of the n4000 preset (2026-12-18, AMD EPYC, 2 vCPUs; the wall
+// seconds of each job in the event log, one job per core): generate relaxes a random placement
+// at phi_I = 0.75 to T < 1e-8 in a time worth ~0.89e6 (N / 500)^0.75 steps of the dense
+// engine that measure_throughput times (fitted to the two seeds at N = 500, 1000, 2000, 4000:
+// 0.84e6, 1.43e6, 3.2e6, 3.6e6; a dilute gas steps faster than a dense packing, so this is less
+// than its true step count); compress needs about kCompressExtraSteps beyond t_relax_min per
+// step near and above jamming.
+constexpr double kGenerateSteps = 0.89e6;  // at N = 500
+constexpr double kGenerateExponent = 0.75;
 constexpr double kCompressExtraSteps = 100.0;
-// The static solves of one state, one thread, at N = 4000, growing as N^1.5 (the sparse
-// factorisations of a 2D contact network): kUnjammedSeconds below phi_c, kJammedSeconds at or
-// above it (rigid or flowing: the factorisations and the least-squares QR). Fitted to the CPU
-// time of two whole n4000 compressions in one run (`/usr/bin/time linear --threads 1`, 608
-// states each): mu = 0.01 99.3 s (263 states above phi_c), mu = 1 147.0 s (523 above).
-constexpr double kUnjammedSeconds = 0.084;
-constexpr double kJammedSeconds = 0.267;
+
+// The static solves of one saved state, one thread, at N = 4000, by friction: the mean over
+// the linear jobs of that run at each mu (its two seeds, and both t_relax_min at mu = 0.01 and
+// 1) of the job's wall seconds / its 607 saved states (save_fine [0.80, 0.86]: the share of
+// jammed states, which cost more, grows with mu as phi_c falls, and sliding contacts make the
+// least-squares QR of flowing states dearer), growing as N^1.5 (the sparse factorisations of a
+// 2D contact network; measured 2000 -> 4000: x2.9 at mu = 0.01, x2.6 at mu = 1). Log-linear in
+// mu between the measured mu, flat beyond them; mu = 0 on its own.
+constexpr double kSolveMu[] = {1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0};
+constexpr double kSolveSecondsPerState[] = {0.0873, 0.0672, 0.0890, 0.1244, 0.1947, 0.1562,
+                                            0.1813, 0.2815, 0.4059, 0.3658, 0.2665};
+constexpr double kSolveSecondsFrictionless = 0.0186;
+
+double solve_seconds_per_state(double mu) {
+  if (mu == 0.0) return kSolveSecondsFrictionless;
+  constexpr std::size_t n = std::size(kSolveMu);
+  if (mu <= kSolveMu[0]) return kSolveSecondsPerState[0];
+  if (mu >= kSolveMu[n - 1]) return kSolveSecondsPerState[n - 1];
+  std::size_t i = 0;
+  while (mu > kSolveMu[i + 1]) ++i;
+  const double t = std::log(mu / kSolveMu[i]) / std::log(kSolveMu[i + 1] / kSolveMu[i]);
+  return kSolveSecondsPerState[i] + t * (kSolveSecondsPerState[i + 1] - kSolveSecondsPerState[i]);
+}
+
 }  // namespace
 
-// The engine's throughput in that session (`make cost` at its start, quiet, AMD EPYC 2 vCPUs).
-const double kSolveReferenceThroughput = 2.24e7;
+// The engine's throughput in that session (measure_throughput(4000) by `make cost` before the
+// run, quiet: 2.60e7, 2.49e7, 2.58e7).
+const double kSolveReferenceThroughput = 2.557e7;
 
 namespace {
-// Where the jammed states start: phi_c(mu) of the n4000 preset (N = 4000, t_relax_min = 20),
-// log-linear between mu = 0.01, 0.1 and 1, flat outside. Higher mu jams lower, so a compression
-// has more jammed states and costs more (mu = 1: 1.5x mu = 0.01).
-double phi_c_estimate(double mu) {
-  constexpr double kMu[] = {0.01, 0.1, 1.0}, kPhi[] = {0.834, 0.825, 0.808};
-  if (!(mu > kMu[0])) return kPhi[0];
-  if (mu >= kMu[2]) return kPhi[2];
-  const int i = mu < kMu[1] ? 0 : 1;
-  const double t = std::log(mu / kMu[i]) / std::log(kMu[i + 1] / kMu[i]);
-  return kPhi[i] + t * (kPhi[i + 1] - kPhi[i]);
-}
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -55,7 +67,7 @@ double steps_per_shear(const params::Params& p, double cycles) {
 }  // namespace
 
 double generate_steps(const params::Params& p) {
-  return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, 0.8);
+  return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, kGenerateExponent);
 }
 
 double compress_steps(const params::Params& p) {
@@ -76,11 +88,9 @@ double find_phic_steps(const params::Params& p) {
 }
 
 double linear_seconds(const params::Params& p, double mu) {
-  double seconds = 0.0;
-  const double phi_c = phi_c_estimate(mu);
-  for (double phi : pipeline::save_grid(p.real("generate.phi_I"), p))
-    seconds += phi >= phi_c ? kJammedSeconds : kUnjammedSeconds;
-  return seconds * std::pow(n_disks(p) / 4000.0, 1.5);
+  const double states =
+      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
+  return states * solve_seconds_per_state(mu) * std::pow(n_disks(p) / 4000.0, 1.5);
 }
 
 std::vector<StageCost> cost_by_stage(const Plan& plan) {

@@ -4,11 +4,12 @@
 // engine at the preset's N) or given.
 //
 // Exact for shears (cycles x 2 pi / (omega dt) steps). Estimates elsewhere, stated as such:
-// - generate: relaxing a random placement is a cooling gas; ~1e6 (N / 500)^0.8 steps (measured
-//   at N = 500 and 4000; SPEC §4 says ~1e6 at N = 1000).
+// - generate: relaxing a random placement is a cooling gas; worth ~0.89e6 (N / 500)^0.75 dense
+//   steps (measured at N = 500 to 4000 in one n4000 run; SPEC §4 says ~1e6 steps at N = 1000).
 // - compress: every Delta phi step relaxes for t_relax_min and then until T < T_th; the second
 //   part is taken as kCompressExtraSteps per step.
 // - find_phic: a coarse-then-fine scan shears ~1.5 sqrt(grid size) states.
+// - linear: seconds per saved state by mu, measured at N = 4000 and scaled as N^1.5.
 
 #include <string>
 #include <vector>
@@ -25,8 +26,8 @@ double compress_steps(const params::Params& p);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
 // CPU seconds of the static solves of one compression's saved states at friction mu, on the
-// machine they were timed on: a cost per unjammed and per jammed state (measured at N = 4000,
-// scaled as N^1.5), the jammed ones those above an estimate of phi_c(mu).
+// machine they were timed on: a cost per saved state at that mu (measured at N = 4000 on
+// n4000's save grid, log-linear in mu between the measured ones), scaled as N^1.5.
 double linear_seconds(const params::Params& p, double mu);
 
 // The engine's throughput (measure_throughput(4000), particle-steps/s) on the machine and in the
