@@ -1,4 +1,4 @@
-# n4000: the paper's system size, N = 4000, in ~2.9 CPU hours on a 2-core machine (issue 14; `make cost`).
+# n4000: the paper's system size, N = 4000, in ~2.8 CPU hours on a 2-core machine (2.6 measured) (issue 14; `make cost`).
 # `make -j2 figures PRESET=n4000`; gallery in figures/gallery-n4000/. The paper's protocol
 # (params/paper.yaml) with these deviations, each with the measurement that allows it (the
 # numbers are quoted from this preset's own report, figures/gallery-n4000/report.md):
