@@ -111,6 +111,8 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
 
 namespace {
 
+constexpr int kFitVersion = 2;
+
 // A fit's key: `keys`, then fit.gamma0_min and fit.lin_points for the extrapolated G_lin, or
 // fit.g_lin_method and `static_keys` for the static one, whose linear artifacts join the inputs.
 RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<std::string> keys,
@@ -127,7 +129,10 @@ RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<st
     method.insert(method.end(), static_keys.begin(), static_keys.end());
   }
   keys.insert(keys.begin(), method.begin(), method.end());
-  return {stage, 1, p.resolved(keys),
+  // Version 2: the fits' numbers changed with phi_c per sample (SamplePhiC) and the schema
+  // readers (2026-12-16) while their keys stayed; a store made before then held fits that a
+  // fresh run no longer gives (the quick gallery's did), and version 2 makes it refit.
+  return {stage, kFitVersion, p.resolved(keys),
           concat(concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic))),
                  sorted_unique(std::move(linear)))};
 }

@@ -51,7 +51,7 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
 // The fits take shear keys, find_phic keys and, with fit.g_lin_method = static, the linear keys
 // whose G_static is G_lin (fit_g0_dz then needs no shears: its states are phi_c +
 // figures.fig5.dphi). Each list is deduplicated and sorted (the order of the command line must
-// not change the key). With the extrapolated G_lin the keys are those of algorithm version 1.
+// not change the key). Algorithm version 2 (the numbers of version 1 came from older code).
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
                        std::vector<std::string> find_phic, std::vector<std::string> linear = {});
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
