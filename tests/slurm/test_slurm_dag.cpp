@@ -327,10 +327,15 @@ TEST_F(SlurmDag, CancelledStepLeavesNothingAndTheNextRunCompletesIt) {
   const std::string output = first.output_text();
   EXPECT_EQ(end.state, "FAILED") << output;  // make failed with the step, so the script did
 
-  // Slurm said why, and make stopped on it.
-  EXPECT_NE(output.find("STEP " + placement.job_id + "." + placement.step_id), std::string::npos)
-      << output;
-  EXPECT_NE(output.find("CANCELLED"), std::string::npos) << output;
+  // Slurm said why, and make stopped on it. Slurm words it one of two ways, by a race between
+  // slurmstepd and srun: "*** STEP <job>.<step> ON <node> CANCELLED AT ..." or srun's own "Job
+  // step aborted" with the task "Killed" (seen on a clean-clone CI run, 2026-12-18).
+  const bool step_cancelled =
+      output.find("STEP " + placement.job_id + "." + placement.step_id) != std::string::npos &&
+      output.find("CANCELLED") != std::string::npos;
+  const bool step_aborted = output.find("Job step aborted") != std::string::npos &&
+                            output.find("Killed") != std::string::npos;
+  EXPECT_TRUE(step_cancelled || step_aborted) << output;
   EXPECT_NE(output.find("Error"), std::string::npos) << output;
 
   const std::string key = victim.value("key", ""), run = victim.value("run", "");
