@@ -283,33 +283,18 @@ Provenance parse_provenance(const std::map<std::string, AttributeValue>& a) {
   if (schema != kArtifactSchema)
     throw H5Failure("unknown artifact schema '" + schema + "' (this build reads '" +
                     kArtifactSchema + "')");
-  p.key = attr_as<std::string>(a, "key");
-  p.content_hash = attr_as<std::string>(a, "content_hash");
-  p.stage = attr_as<std::string>(a, "stage");
-  p.algorithm_version = attr_as<std::int64_t>(a, "algorithm_version");
-  p.parameters = attr_as<std::string>(a, "parameters");
-  p.key_text = attr_as<std::string>(a, "key_text");
-  p.input_keys = attr_as<std::vector<std::string>>(a, "input_keys");
-  p.run = attr_as<std::string>(a, "run");
-  p.git_commit = attr_as<std::string>(a, "git_commit");
-  p.git_dirty = attr_as<std::int64_t>(a, "git_dirty") != 0;
-  p.compiler = attr_as<std::string>(a, "compiler");
-  p.flags = attr_as<std::string>(a, "flags");
-  p.build_type = attr_as<std::string>(a, "build_type");
-  p.threads = attr_as<std::int64_t>(a, "threads");
-  p.execution = attr_as<std::string>(a, "execution");
-  p.host = attr_as<std::string>(a, "host");
-  // Absent outside Slurm (and in artifacts written before placements were recorded).
-  auto optional_text = [&](const std::string& name) {
-    return a.count(name) ? attr_as<std::string>(a, name) : std::string();
-  };
-  p.placement = {optional_text("slurm_cluster"), optional_text("slurm_job_id"),
-                 optional_text("slurm_step_id"), optional_text("slurm_node")};
-  p.start_time = attr_as<std::string>(a, "start_time");
-  p.end_time = attr_as<std::string>(a, "end_time");
-  p.wall_seconds = attr_as<double>(a, "wall_seconds");
-  p.executable = attr_as<std::string>(a, "executable");
-  p.executable_sha256 = attr_as<std::string>(a, "executable_sha256");
+  for_each_field(p, [&](const std::string& name, auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, bool>) {
+      field = attr_as<std::int64_t>(a, name) != 0;
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      // The placement is absent outside Slurm (and in artifacts written before placements were
+      // recorded): empty.
+      field = name.starts_with("slurm_") && !a.count(name) ? std::string() : attr_as<T>(a, name);
+    } else {
+      field = attr_as<T>(a, name);
+    }
+  });
   return p;
 }
 
