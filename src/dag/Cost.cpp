@@ -14,6 +14,10 @@
 
 namespace fj::dag {
 
+// The engine's throughput in the session the solve costs below were measured in
+// (measure_throughput(4000) by `make cost` before the run, quiet: 2.60e7, 2.49e7, 2.58e7).
+const double kSolveReferenceThroughput = 2.557e7;
+
 namespace {
 
 // Measured in one make -j2 run of the n4000 preset (2026-12-18, AMD EPYC, 2 vCPUs; the wall
@@ -49,14 +53,6 @@ double solve_seconds_per_state(double mu) {
   const double t = std::log(mu / kSolveMu[i]) / std::log(kSolveMu[i + 1] / kSolveMu[i]);
   return kSolveSecondsPerState[i] + t * (kSolveSecondsPerState[i + 1] - kSolveSecondsPerState[i]);
 }
-
-}  // namespace
-
-// The engine's throughput in that session (measure_throughput(4000) by `make cost` before the
-// run, quiet: 2.60e7, 2.49e7, 2.58e7).
-const double kSolveReferenceThroughput = 2.557e7;
-
-namespace {
 
 double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
 
@@ -160,7 +156,8 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   std::snprintf(line, sizeof line,
                 "  total %.3e particle-steps and %.3g s of static solves = %.3g CPU hours (%.3g "
                 "still to run) at %.3g particle-steps/s per process (%s)\n",
-                total, solve_seconds_at(solves, throughput), seconds / 3600.0, stale_seconds / 3600.0, throughput,
+                total, solve_seconds_at(solves, throughput), seconds / 3600.0,
+                stale_seconds / 3600.0, throughput,
                 measured ? "measured now, one thread of this build" : "given");
   o << line;
   o << "  (shears exact; generate, compress, find_phic and linear estimated: src/dag/Cost.h)\n";

@@ -49,9 +49,8 @@ std::vector<StageCost> cost_by_stage(const Plan& plan);
 
 // The estimated seconds one job takes on one process running `particle_steps_per_second`: its
 // particle-steps at that rate plus its other work (the static solves of a linear job, scaled
-// by solve_seconds_at). The one
-// place a job's duration is computed (the total CPU hours here, the critical path in
-// CriticalPath.h, plan's "still to run").
+// by solve_seconds_at). The one place a job's duration is computed (the total CPU hours here,
+// the critical path in CriticalPath.h, plan's "still to run").
 double job_seconds(const Job& job, double particle_steps_per_second);
 
 // Particle-steps per second of one thread of this build on `n` disks near jamming (~0.2 s).

@@ -1,7 +1,8 @@
 #pragma once
 // The report as Markdown: a table writer (cells escaped, so a '|' in a value cannot break a row)
 // and the whole page: header, the claims table, the protocol table, the onset of rigidity per
-// sample, the static limit beside the dynamic G, the finite-size table, where each deviation points, and how each row was made.
+// sample, the static limit beside the dynamic G, the finite-size table, where each deviation
+// points, and how each row was made.
 
 #include <string>
 #include <vector>
