@@ -3,7 +3,8 @@ add_executable(audit audit.cpp)
 target_link_libraries(audit PRIVATE fj_store CLI11::CLI11)
 
 # The stages (README "Running the stages by hand"; the fits: docs/fit-stages.md).
-foreach(stage generate compress linear shear find_phic fit_scaling fit_g0_dz convert report)
+foreach(stage generate compress linear shear find_phic fit_scaling fit_g0_dz convert report
+              check_rest)
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange fj_report)
 endforeach()

@@ -51,6 +51,21 @@ int main(int argc, char** argv) {
     spec.relax.temperature_threshold = p.real("relax.T_th");
     spec.relax.min_time = p.real("relax.t_relax_min");
     spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
+    if (p.text("relax.rule") == "rest") {  // docs/rest.md
+      spec.relax.mechanical_rest = true;
+      spec.relax.force_tolerance = p.real("relax.force_tol");
+      spec.relax.pressure_floor = p.real("relax.P_floor");
+      spec.relax.check_interval = p.real("relax.t_check");
+      spec.verify_time = p.real("relax.t_verify");
+      spec.verify_rtol = p.real("relax.verify_rtol");
+      spec.coarse_delta_phi = p.real("compress.coarse_delta_phi");
+      spec.fine_above = p.real("compress.fine_above");
+      const double steps = spec.coarse_delta_phi / spec.delta_phi;
+      if (spec.coarse_delta_phi > 0.0 && std::fabs(steps - std::round(steps)) > 1e-6)
+        throw params::ParamError(options.params_file + ": compress.coarse_delta_phi = " +
+                                 std::to_string(spec.coarse_delta_phi) +
+                                 " must be a whole multiple of compress.delta_phi");
+    }
 
     pipeline::check_out_path(options.out, key.key());  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
@@ -63,11 +78,19 @@ int main(int argc, char** argv) {
       std::size_t saved = 0;
       protocol::compress(
           start, spec,
-          [&](double phi, const dem::SystemState& s) {
+          [&](double phi, const dem::SystemState& s, const protocol::SavedRest& rest) {
             const dem::Coordination z = dem::coordination(s, mu > 0.0);
             dem::Simulation probe(s, spec.law, dem::ShearProtocol{}, spec.integrator);
             const double pressure = dem::stress(probe.measure(), s.box.L).pressure();
-            index.push_back({phi, z.without_rattlers, z.raw, pressure});
+            pipeline::CompressRow row{phi, z.without_rattlers, z.raw, pressure};
+            row.rest_class = static_cast<double>(rest.rest_class);
+            row.force_ratio = rest.rest.force_ratio;
+            row.temperature = rest.rest.temperature;
+            row.static_pressure = rest.rest.pressure;
+            row.pressure_change = rest.pressure_change;
+            row.relax_time = rest.relax_time;
+            row.windows = rest.windows;
+            index.push_back(row);
             pipeline::put_compress_state(out, saved++, s);
           },
           [&](double phi) {

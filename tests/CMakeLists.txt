@@ -11,6 +11,7 @@ add_executable(dem_tests
   dem/test_neighbour_list.cpp
   dem/test_determinism.cpp
   dem/test_relaxation.cpp
+  dem/test_rest.cpp
   dem/test_coordination.cpp
   dem/test_kinetic_stress.cpp
   dem/test_mutable_particles.cpp

@@ -4,6 +4,7 @@ add_library(fj_dem
   Simulation.cpp
   Observables.cpp
   Protocols.cpp
+  Rest.cpp
   SpatialOrder.cpp
   ThreadPinning.cpp
 )

@@ -44,16 +44,38 @@ RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {
     k += todo;
     report(k);
   }
+  const RestCriteria rest_criteria = criteria(settings);
+  const auto check_steps =
+      static_cast<std::uint64_t>(std::max(1.0, std::ceil(settings.check_interval / dt)));
+  auto result = [&](const RestMeasure& m) {
+    return RelaxResult{k, temperature(sim.sample(), n), m, classify(m, rest_criteria)};
+  };
+  RestMeasure last{};
   while (k < cap) {
-    const std::uint64_t todo = std::min(chunk, cap - k);
-    k += sim.run_until(todo, 0, cold);
-    if (cold(sim.sample())) return {k, temperature(sim.sample(), n)};
-    report(k);
+    k += sim.run_until(std::min(chunk, cap - k), 0, cold);
+    if (!cold(sim.sample())) {
+      report(k);
+      continue;
+    }
+    if (!settings.mechanical_rest) return result(measure_rest(sim.state(), sim.law()));
+    // Cold: test the static forces every check_interval until at rest (or warm again).
+    while (k < cap && cold(sim.sample())) {
+      last = measure_rest(sim.state(), sim.law());
+      if (at_rest(last, rest_criteria)) return result(last);
+      const std::uint64_t todo = std::min(check_steps, cap - k);
+      sim.run(todo);
+      if ((k + todo) / chunk != k / chunk) report(k + todo);
+      k += todo;
+    }
   }
   std::ostringstream msg;
-  msg << "relaxation did not reach T < " << settings.temperature_threshold << " within "
+  msg << "relaxation did not reach T < " << settings.temperature_threshold
+      << (settings.mechanical_rest ? " and mechanical rest" : "") << " within "
       << settings.max_steps << " steps (t = " << static_cast<double>(settings.max_steps) * dt
       << "): T = " << temperature(sim.sample(), n) << " at the last step";
+  if (settings.mechanical_rest)
+    msg << ", static force ratio " << last.force_ratio << " (tolerance "
+        << settings.force_tolerance << "), P = " << last.pressure;
   throw RelaxationError(msg.str());
 }
 

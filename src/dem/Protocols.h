@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "dem/Rest.h"
 #include "dem/Simulation.h"
 #include "dem/SystemState.h"
 
@@ -18,6 +19,13 @@ SystemState random_placement(std::size_t n, double phi, std::uint64_t seed);
 struct RelaxSettings {
   double temperature_threshold = 1e-8;  // T_th, in k_n d0^2
   double min_time = 0.0;                // t_relax_min: relax at least this long (SPEC §4)
+  // The rule of rest (Rest.h, docs/rest.md): when set, cold is not enough; the relaxation goes on
+  // until the state is balanced (static force ratio <= force_tolerance) or unjammed (P below
+  // pressure_floor), tested every check_interval once T < T_th.
+  bool mechanical_rest = false;
+  double force_tolerance = 1e-2;
+  double pressure_floor = 1e-7;
+  double check_interval = 1.0;  // tau
   std::uint64_t max_steps = 100'000'000;
   std::uint64_t report_every = 0;       // steps between progress calls; 0: never
   std::function<void(std::uint64_t step, double temperature)> progress;
@@ -26,15 +34,22 @@ struct RelaxSettings {
 struct RelaxResult {
   std::uint64_t steps;
   double temperature;
+  RestMeasure rest;     // of the final state (measured under either rule)
+  RestClass rest_class;  // of the final state, under criteria()
 };
+
+inline RestCriteria criteria(const RelaxSettings& s) {
+  return {s.temperature_threshold, s.force_tolerance, s.pressure_floor};
+}
 
 class RelaxationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// Runs the damped dynamics for at least min_time, then until T < T_th. Throws RelaxationError,
-// naming the temperature reached, when max_steps pass first.
+// Runs the damped dynamics for at least min_time, then until T < T_th (and, with
+// mechanical_rest, until at_rest()). Throws RelaxationError, naming the temperature (and the
+// force ratio) reached, when max_steps pass first.
 RelaxResult relax(Simulation& sim, const RelaxSettings& settings);
 
 // One affine compression step to packing fraction phi_new: L and every position about the centre

@@ -40,6 +40,20 @@ const Schema& pipeline_schema() {
       {"relax.t_relax_min", Kind::kReal, at_least(0), {}, std::nullopt,
        "relax at least this long (tau) after each compression step; the protocol depends on "
        "it (SPEC §4)"},
+      {"relax.rule", Kind::kChoice, {}, {"cold", "rest"}, "cold",
+       "when a compression step is relaxed: cold (t_relax_min, then T < T_th) or rest (also a "
+       "network in force balance or unjammed, docs/rest.md)"},
+      {"relax.force_tol", Kind::kReal, left_open(0, 1), {}, "1.0e-2",
+       "rule rest: largest static net force (or torque / radius) on a network disk, in units "
+       "of the mean contact force"},
+      {"relax.P_floor", Kind::kReal, open(0, 1e-2), {}, "1.0e-7",
+       "rule rest: a state with static pressure below this (k_n / d0) is unjammed"},
+      {"relax.t_check", Kind::kReal, left_open(0, 1000), {}, "1.0",
+       "rule rest: tau between two force tests once T < T_th"},
+      {"relax.t_verify", Kind::kReal, closed(0, 1e6), {}, "100.0",
+       "rule rest: verification window (tau) at each saved state; 0: none"},
+      {"relax.verify_rtol", Kind::kReal, open(0, 1), {}, "1.0e-3",
+       "rule rest: a saved state's static pressure may change by this fraction over the window"},
       {"relax.max_steps", Kind::kInteger, closed(1, 1e12), {}, "100000000",
        "step cap of one relaxation; reaching it is an error naming the T reached"},
       // generate (SPEC §4).
@@ -60,6 +74,11 @@ const Schema& pipeline_schema() {
        "save the relaxed state every this much in phi (rounded to whole Delta phi steps)"},
       {"compress.save_fine", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.85]",
        "[lo, hi]: save every relaxed state with lo <= phi <= hi (around phi_c)"},
+      {"compress.coarse_delta_phi", Kind::kReal, closed(0, 0.01), {}, "0",
+       "rule rest: coarse step below the first balanced state and fine_above past it "
+       "(a multiple of delta_phi; 0: every step is delta_phi)"},
+      {"compress.fine_above", Kind::kReal, left_open(0, 0.2), {}, "0.01",
+       "with coarse_delta_phi: fine steps up to this far past the first balanced state"},
       // shear (SPEC §4).
       {"shear.omega", Kind::kReal, left_open(0, 1.0), {}, "1.0e-4",
        "angular frequency of gamma(t) = gamma0 (1 - cos omega t), 1/tau"},

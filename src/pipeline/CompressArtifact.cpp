@@ -1,5 +1,6 @@
 #include "pipeline/CompressArtifact.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -13,7 +14,9 @@ namespace fj::pipeline {
 namespace {
 
 const char* const kIndex = "states/index";
-const std::vector<std::string> kIndexColumns = {"phi", "z", "z_raw", "pressure"};
+const std::vector<std::string> kIndexColumns = {
+    "phi",         "z",         "z_raw",           "pressure",   "rest_class", "force_ratio", "T",
+    "static_pressure", "pressure_change", "relax_time", "windows"};
 
 void require_compress(const store::Artifact& a) {
   if (a.provenance.stage != "compress")
@@ -31,7 +34,9 @@ void put_compress_state(store::Content& content, std::size_t k, const dem::Syste
 
 void put_compress_index(store::Content& content, const std::vector<CompressRow>& rows) {
   store::Table index(kIndexColumns);
-  for (const CompressRow& r : rows) index.add_row({r.phi, r.z, r.z_raw, r.pressure});
+  for (const CompressRow& r : rows)
+    index.add_row({r.phi, r.z, r.z_raw, r.pressure, r.rest_class, r.force_ratio, r.temperature,
+                   r.static_pressure, r.pressure_change, r.relax_time, r.windows});
   store::put_table(content, kIndex, index);
 }
 
@@ -60,7 +65,22 @@ CompressInput compress_input(const store::Artifact& a) {
   const store::Table t = store::get_table(a.content, kIndex);
   const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
              &pressure = t.column("pressure");
-  for (std::size_t k = 0; k < t.rows(); ++k) in.index.push_back({phi[k], z[k], z_raw[k], pressure[k]});
+  const auto has = [&](const char* name) {
+    return std::find(t.names().begin(), t.names().end(), name) != t.names().end();
+  };
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    CompressRow row{phi[k], z[k], z_raw[k], pressure[k]};
+    if (has("rest_class")) {  // written since the rest test (docs/rest.md)
+      row.rest_class = t.column("rest_class")[k];
+      row.force_ratio = t.column("force_ratio")[k];
+      row.temperature = t.column("T")[k];
+      row.static_pressure = t.column("static_pressure")[k];
+      row.pressure_change = t.column("pressure_change")[k];
+      row.relax_time = t.column("relax_time")[k];
+      row.windows = t.column("windows")[k];
+    }
+    in.index.push_back(row);
+  }
   return in;
 }
 

@@ -5,10 +5,16 @@
 //   states/<k>/...  the k-th saved state, k = 0, 1, ... in the order saved (ascending phi), in
 //                   the layout of store/StateIO.h under the prefix "states/<k>/"
 //   states/index    table, one row per saved state, row k for states/<k>/:
-//                   phi, z (rattlers removed), z_raw (every contact), pressure
+//                   phi, z (rattlers removed), z_raw (every contact), pressure (with the
+//                   kinetic and dashpot parts), and its rest test (docs/rest.md): rest_class
+//                   (0 moving, 1 balanced, 2 unjammed), force_ratio (largest static force on a
+//                   network disk / mean contact force), T, static_pressure (springs only),
+//                   pressure_change (|dP|/P over the last verification window, NaN: none),
+//                   relax_time (tau relaxed at this phi), windows (verification windows)
 //   inputs          [generate]; mu and the contact law are the recorded params compress.mu and
 //                   model.* (in the key, not in the data)
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +28,10 @@ namespace fj::pipeline {
 
 struct CompressRow {
   double phi = 0.0, z = 0.0, z_raw = 0.0, pressure = 0.0;
+  // The rest test of the saved state; NaN in artifacts written before it was recorded.
+  double rest_class = std::nan(""), force_ratio = std::nan(""), temperature = std::nan("");
+  double static_pressure = std::nan(""), pressure_change = std::nan(""), relax_time = std::nan("");
+  double windows = std::nan("");
 };
 
 // The prefix of the k-th saved state ("states/<k>/").

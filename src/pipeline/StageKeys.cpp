@@ -32,11 +32,22 @@ RunKey generate_key(const params::Params& p, std::int64_t seed) {
   return {"generate", 1, key, {}};
 }
 
+std::vector<std::string> compress_param_keys(const params::Params& p) {
+  std::vector<std::string> keys = {"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
+                                   "compress.save_fine", "relax.T_th", "relax.t_relax_min",
+                                   "integrator.dt", "model.kn", "model.kt", "model.eta_n",
+                                   "model.eta_t", "model.tangential_rule"};
+  // The rule of rest and its schedule join the key only when chosen, so that every compression
+  // of the cold rule keeps the key it had (docs/rest.md).
+  if (p.text("relax.rule") == "rest")
+    keys.insert(keys.end(), {"relax.rule", "relax.force_tol", "relax.P_floor", "relax.t_check",
+                             "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi",
+                             "compress.fine_above"});
+  return keys;
+}
+
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate) {
-  YAML::Node key = p.resolved({"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
-                               "compress.save_fine", "relax.T_th", "relax.t_relax_min",
-                               "integrator.dt", "model.kn", "model.kt", "model.eta_n",
-                               "model.eta_t", "model.tangential_rule"});
+  YAML::Node key = p.resolved(compress_param_keys(p));
   key["compress"]["mu"] = params::real_value(mu);
   return {"compress", 1, key, {generate}};
 }

@@ -25,6 +25,8 @@ struct RunKey {
 };
 
 RunKey generate_key(const params::Params& p, std::int64_t seed);
+// The params a compression reads: those of the cold rule, and the rule of rest's when chosen.
+std::vector<std::string> compress_param_keys(const params::Params& p);
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate);
 // The static linear response of every saved state of a compress artifact (SPEC §7).
 RunKey linear_key(const params::Params& p, const std::string& compress);

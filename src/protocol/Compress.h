@@ -1,8 +1,19 @@
 #pragma once
 // The compress protocol (SPEC §4): from a generated state, with friction mu on, repeat
-//   phi_{n+1} = phi_I + (n+1) Delta phi;  L, r_i scaled by sqrt(phi_n / phi_{n+1});  relax
-// (at least t_relax_min, then until T < T_th), and hand over the relaxed state at every phi of
-// the save grid.
+//   phi_{n+1} = phi_n + Delta phi;  L, r_i scaled by sqrt(phi_n / phi_{n+1});  relax
+// and hand over the relaxed state at every phi of the save grid.
+//
+// Relaxed means what spec.relax says: at least t_relax_min, then T < T_th (the cold rule), or
+// with relax.mechanical_rest also a balanced or unjammed network (dem/Rest.h, docs/rest.md).
+// Under the rest rule two more things hold (docs/rest.md):
+// - verification: a state to be saved is relaxed verify_time more and relaxed again; it is
+//   saved only when its static pressure changed by at most verify_rtol over that window
+//   (otherwise the window repeats, from where the trajectory now is: one trajectory, and the
+//   saved state is the one it reached), or when it is unjammed;
+// - schedule (coarse_delta_phi > 0): steps of coarse_delta_phi (stopping at every save phi)
+//   until the first balanced state; back to the last unjammed state before it, then steps of
+//   Delta phi up to fine_above past the first balanced one; then coarse steps again. The
+//   discarded excursion is never handed over, so every saved state lies on the trajectory.
 
 #include <functional>
 #include <vector>
@@ -18,13 +29,29 @@ struct CompressSpec {
   std::vector<double> save;     // packing fractions to hand over, on the grid phi_I + k Delta phi
   dem::IntegratorSettings integrator;
   dem::RelaxSettings relax;
+  double verify_time = 0.0;       // tau; 0: no verification window
+  double verify_rtol = 1e-3;      // |P_after - P_before| / P_before allowed over the window
+  int verify_max_windows = 1000;  // more is a RelaxationError
+  double coarse_delta_phi = 0.0;  // 0: every step is delta_phi (a multiple of delta_phi)
+  double fine_above = 0.01;       // fine steps up to this far past the first balanced state
 };
 
-// Calls `saved(phi, state)` for every phi of spec.save, in increasing order. The grid is
+// How a handed-over state was reached and tested.
+struct SavedRest {
+  dem::RestMeasure rest;            // of the saved state
+  dem::RestClass rest_class = dem::RestClass::kMoving;
+  double relax_time = 0.0;          // tau relaxed at this phi (with every verification window)
+  double pressure_change = 0.0;     // |dP| / P over the last verification window (NaN: none)
+  int windows = 0;                  // verification windows run
+};
+
+using SavedCallback =
+    std::function<void(double phi, const dem::SystemState& state, const SavedRest& rest)>;
+
+// Calls `saved(phi, state, rest)` for every phi of spec.save, in increasing order. The grid is
 // phi_I + k Delta phi with phi_I the packing fraction of `start`; a save phi off the grid by
 // more than 1e-9 is an error, reported before any work is done.
-void compress(const dem::SystemState& start, const CompressSpec& spec,
-              const std::function<void(double phi, const dem::SystemState& state)>& saved,
+void compress(const dem::SystemState& start, const CompressSpec& spec, const SavedCallback& saved,
               const std::function<void(double phi)>& progress = {});
 
 // The grid steps k (phi = phi_I + k Delta phi) of the save list, validated.

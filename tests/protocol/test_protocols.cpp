@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -60,7 +61,7 @@ TEST(Compress, SavesEveryRequestedPhiRelaxedAndOnTheGrid) {
   spec.relax.max_steps = 2'000'000;
   spec.integrator.threads = 1;
   std::vector<double> phis;
-  compress(start, spec, [&](double phi, const dem::SystemState& s) {
+  compress(start, spec, [&](double phi, const dem::SystemState& s, const SavedRest&) {
     phis.push_back(phi);
     EXPECT_NEAR(s.packing_fraction(), phi, 1e-12);
   });
@@ -76,9 +77,114 @@ TEST(Compress, RejectsASavePhiOffTheGridBeforeAnyWork) {
   spec.delta_phi = 1e-3;
   spec.save = {0.7605};
   int calls = 0;
-  EXPECT_THROW(compress(start, spec, [&](double, const dem::SystemState&) { ++calls; }),
+  EXPECT_THROW(compress(start, spec, [&](double, const dem::SystemState&, const SavedRest&) { ++calls; }),
                std::invalid_argument);
   EXPECT_EQ(calls, 0);
+}
+
+CompressSpec rest_spec(double mu) {
+  CompressSpec spec;
+  spec.law.mu = mu;
+  spec.delta_phi = 1e-3;
+  spec.relax.min_time = 1.0;
+  spec.relax.mechanical_rest = true;
+  spec.relax.force_tolerance = 1e-2;
+  spec.relax.max_steps = 2'000'000;
+  spec.verify_time = 20.0;
+  spec.verify_rtol = 1e-3;
+  spec.integrator.threads = 1;
+  for (int k = 0; k <= 14; ++k) spec.save.push_back(0.80 + 0.005 * k);  // 0.80 .. 0.87
+  return spec;
+}
+
+struct Saved {
+  double phi;
+  dem::SystemState state;
+  SavedRest rest;
+};
+
+std::vector<Saved> run(const dem::SystemState& start, const CompressSpec& spec,
+                       std::vector<double>* trajectory = nullptr) {
+  std::vector<Saved> out;
+  compress(
+      start, spec,
+      [&](double phi, const dem::SystemState& s, const SavedRest& r) { out.push_back({phi, s, r}); },
+      [&](double phi) {
+        if (trajectory) trajectory->push_back(phi);
+      });
+  return out;
+}
+
+TEST(Compress, RuleOfRestSavesStatesThatAreBalancedOrUnjammedAndVerified) {
+  const dem::SystemState start = generate(small_generate(5));
+  const CompressSpec spec = rest_spec(0.1);
+  const std::vector<Saved> saved = run(start, spec);
+  ASSERT_EQ(saved.size(), spec.save.size());
+  std::size_t balanced = 0, unjammed = 0;
+  for (const Saved& s : saved) {
+    // The record is the saved state's own: measured again, it says the same.
+    const dem::RestMeasure again = dem::measure_rest(s.state, spec.law);
+    EXPECT_EQ(again.force_ratio, s.rest.rest.force_ratio);
+    EXPECT_EQ(dem::classify(again, dem::criteria(spec.relax)), s.rest.rest_class);
+    EXPECT_NE(s.rest.rest_class, dem::RestClass::kMoving) << "phi = " << s.phi;
+    if (s.rest.rest_class == dem::RestClass::kBalanced) {
+      ++balanced;
+      EXPECT_LE(s.rest.rest.force_ratio, 1e-2);
+      EXPECT_GE(s.rest.windows, 1);
+      EXPECT_LE(s.rest.pressure_change, 1e-3) << "phi = " << s.phi;
+      EXPECT_GE(s.rest.relax_time, spec.verify_time);
+    } else {
+      ++unjammed;
+      EXPECT_LT(s.rest.rest.pressure, spec.relax.pressure_floor);
+    }
+  }
+  EXPECT_GT(balanced, 0u) << "0.87 is above phi_c of 64 disks";
+  EXPECT_GT(unjammed, 0u) << "0.80 is below it";
+}
+
+TEST(Compress, CoarseScheduleIsOneTrajectoryThroughEverySavePhi) {
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec fine = rest_spec(0.1);
+  fine.save = {0.80, 0.87};
+  for (int k = 1; k <= 69; ++k) fine.save.push_back(0.80 + 1e-3 * k);  // every step from 0.80
+  std::sort(fine.save.begin(), fine.save.end());
+  CompressSpec coarse = fine;
+  coarse.save = {0.76, 0.80, 0.87};
+  coarse.coarse_delta_phi = 5e-3;
+  coarse.fine_above = 0.01;
+  std::vector<double> path;
+  const std::vector<Saved> saved = run(start, coarse, &path);
+  ASSERT_EQ(saved.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(saved[k].phi, coarse.save[k], 1e-12);
+    EXPECT_NEAR(saved[k].state.packing_fraction(), coarse.save[k], 1e-12);
+    EXPECT_NE(saved[k].rest.rest_class, dem::RestClass::kMoving);
+  }
+  // One trajectory: phi only grows along the reported path, and the clock of the saved states
+  // too (the coarse excursion past the first balanced state is not part of it).
+  EXPECT_TRUE(std::is_sorted(path.begin(), path.end()));
+  EXPECT_EQ(std::adjacent_find(path.begin(), path.end()), path.end());
+  EXPECT_LT(saved[0].state.time(), saved[1].state.time());
+  EXPECT_LT(saved[1].state.time(), saved[2].state.time());
+  // Fine (1e-3) steps from the last unjammed coarse state through the first balanced one.
+  std::vector<double> fine_path;
+  const std::vector<Saved> all = run(start, fine, &fine_path);
+  double phi_j = 0.0;
+  for (const Saved& s : all)
+    if (s.rest.rest_class == dem::RestClass::kBalanced) { phi_j = s.phi; break; }
+  ASSERT_GT(phi_j, 0.0);
+  std::size_t fine_steps = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) fine_steps += path[k] - path[k - 1] < 1.5e-3;
+  EXPECT_GE(fine_steps, 5u) << "fine steps around phi_c";
+  EXPECT_LT(path.size(), fine_path.size()) << "coarse steps below and above";
+}
+
+TEST(Compress, CoarseScheduleNeedsTheRuleOfRest) {
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec spec = rest_spec(0.1);
+  spec.relax.mechanical_rest = false;
+  spec.coarse_delta_phi = 5e-3;
+  EXPECT_THROW(run(start, spec), std::invalid_argument);
 }
 
 TEST(Shear, RecordsCyclesAndAnElasticResponse) {
