@@ -23,10 +23,14 @@ declare -A RULES=(
   [rest-1e-3]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-8"
 )
 printf "rule\tmu\tseed\tphi_c\tZ0\tcompress_cpu_s\n"
-for rule in rest-1e-2 rest-1e-3 cold-20 cold-100; do
+for rule in ${RULE_ORDER:-rest-1e-3 rest-1e-2 cold-20 cold-100}; do
   for mu in 0.01 1.0; do
     for seed in 1 2 3; do
-      gen=$("$BIN"/generate --params "$PARAMS" --root "$ROOT" --seed $seed --threads 1 2>/dev/null)
+      gen=$(cat "$ROOT/generate-seed$seed.path" 2>/dev/null || true)
+      if [ ! -f "$gen" ]; then  # a stage always computes: generate each seed once
+        gen=$("$BIN"/generate --params "$PARAMS" --root "$ROOT" --seed $seed --threads 1 2>/dev/null)
+        echo "$gen" > "$ROOT/generate-seed$seed.path"
+      fi
       t0=$(date +%s.%N)
       # shellcheck disable=SC2086
       c=$("$BIN"/compress --params "$PARAMS" --root "$ROOT" --in "$gen" --mu $mu --threads 1 \

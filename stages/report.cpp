@@ -196,7 +196,9 @@ int main(int argc, char** argv) {
         const double t_relax = compress.t_relax_min;
         const double n = reader.particles_under(p.sample);
         if (std::isfinite(n)) add_n(n);
-        const report::Phic row{p.key, p.sample, p.mu, p.phi_c, p.z0, t_relax, p.phi_c_error, p.g_th};
+        const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
+                               p.z0,      t_relax,     p.phi_c_error, p.g_th,
+                               compress.rule_label()};
         // How phi_c was found (the figures' own compressions, not the t_relax variants).
         if (g != "trelax.phic") {
           d.methods.phi_c = p.method;

@@ -103,7 +103,7 @@ gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)
 
 # Suites that run the stage executables: each knows every executable's path (FJ_<NAME>_EXE),
 # the smoke params and the figure scripts, and depends on the executables being built.
-set(fj_stage_executables generate compress linear shear find_phic fit_scaling fit_g0_dz convert audit
+set(fj_stage_executables generate compress check_rest linear shear find_phic fit_scaling fit_g0_dz convert audit
     plan render report)
 function(fj_uses_stages target)
   set(defs FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
@@ -127,6 +127,7 @@ add_executable(stage_tests
   stages/test_linear_stage.cpp
   stages/test_static_vs_dynamic.cpp
   stages/test_stage_store_faults.cpp
+  stages/test_rest_stage.cpp
 )
 target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 fj_uses_stages(stage_tests)

@@ -31,6 +31,15 @@ constexpr double kGenerateSteps = 0.89e6;  // at N = 500
 constexpr double kGenerateExponent = 0.75;
 constexpr double kCompressExtraSteps = 100.0;
 
+// The rule of rest (docs/rest.md, "Cost") relaxes each step as long as it takes: the tau relaxed
+// per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
+// force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at
+// mu = 1, over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c),
+// log-linear in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent.
+constexpr double kRestTauMu[] = {0.01, 1.0};
+constexpr double kRestTauPerStep[] = {128.0, 216.0};
+constexpr double kRestTauExponent = 0.0;
+
 // The static solves of one saved state, one thread, at N = 4000, by friction: the mean over
 // the linear jobs of that run at each mu (its two seeds, and both t_relax_min at mu = 0.01 and
 // 1) of the job's wall seconds / its 607 saved states (save_fine [0.80, 0.86]: the share of
@@ -66,9 +75,19 @@ double generate_steps(const params::Params& p) {
   return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, kGenerateExponent);
 }
 
-double compress_steps(const params::Params& p) {
+double rest_tau_per_step(double mu) {
+  if (mu <= kRestTauMu[0]) return kRestTauPerStep[0];
+  if (mu >= kRestTauMu[1]) return kRestTauPerStep[1];
+  const double t = std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
+  return kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
+}
+
+double compress_steps(const params::Params& p, double mu) {
   const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
                                   p.real("compress.delta_phi"));
+  if (p.text("relax.rule") == "rest")
+    return n_disks(p) * steps * rest_tau_per_step(mu) *
+           std::pow(n_disks(p) / 1000.0, kRestTauExponent) / p.real("integrator.dt");
   return n_disks(p) * steps *
          (p.real("relax.t_relax_min") / p.real("integrator.dt") + kCompressExtraSteps);
 }

@@ -22,7 +22,9 @@ struct Plan;
 struct Job;
 
 double generate_steps(const params::Params& p);
-double compress_steps(const params::Params& p);
+// Particle-steps of one compression at friction mu: t_relax_min (+ a measured extra) per step
+// under the cold rule; the tau the rule of rest was measured to relax per step (docs/rest.md).
+double compress_steps(const params::Params& p, double mu);
 double shear_steps(const params::Params& p);
 double find_phic_steps(const params::Params& p);
 // CPU seconds of the static solves of one compression's saved states at friction mu, on the

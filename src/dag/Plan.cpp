@@ -93,22 +93,39 @@ class Builder {
     return n;
   }
 
-  // A chain's protocol beside the preset's own: another relaxation time (the report's protocol
-  // table) or another N (the finite-size table). Its overrides go into every key of the chain.
+  // A rule of the relaxation other than the preset's (docs/rest.md): the cold rule, or the rule
+  // of rest at another (force_tol, P_floor).
+  struct Rule {
+    bool rest = false;
+    double force_tol = 0.0, p_floor = 0.0;
+  };
+  // A chain's protocol beside the preset's own: another relaxation time or rule (the report's
+  // protocol table) or another N (the finite-size table). Its overrides go into every key of
+  // the chain.
   struct Variant {
     std::optional<double> t_relax;
     std::optional<std::int64_t> disks;
+    std::optional<Rule> rule;
     std::vector<std::string> sets() const {
       std::vector<std::string> out;
       if (disks) out.push_back("generate.N=" + std::to_string(*disks));
+      if (rule) out.push_back(rule->rest ? "relax.rule=rest" : "relax.rule=cold");
+      if (rule && rule->rest) {
+        out.push_back("relax.force_tol=" + real_text(rule->force_tol));
+        out.push_back("relax.P_floor=" + real_text(rule->p_floor));
+      }
       if (t_relax) out.push_back("relax.t_relax_min=" + real_text(*t_relax));
       return out;
     }
     std::string label() const {
-      return (disks ? " N=" + std::to_string(*disks) : std::string()) +
+      std::string rule_text;
+      if (rule)
+        rule_text = rule->rest ? " rest=" + fmt_g(rule->force_tol) + "/" + fmt_g(rule->p_floor)
+                               : std::string(" cold");
+      return (disks ? " N=" + std::to_string(*disks) : std::string()) + rule_text +
              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : std::string());
     }
-    bool preset() const { return !t_relax && !disks; }
+    bool preset() const { return !t_relax && !disks && !rule; }
   };
 
   std::string generate(std::size_t sample, const Variant& v = {}) {
@@ -128,7 +145,7 @@ class Builder {
     const Params& q = with(sets);
     Job j{"compress", "", {"--in", gen, "--mu", real_text(mu)}, sets, {gen},
           "compress mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label(),
-          compress_steps(q), ""};
+          compress_steps(q, mu), ""};
     return add(j, pipeline::compress_key(q, mu, gen));
   }
 
@@ -356,9 +373,23 @@ Plan Builder::build() {
       throw ParamError(where("report.t_relax_mu") + ": mu = " + fmt_g(mu) +
                        " is not in figures.fig5.mu, whose phi_c(mu) the protocol table compares");
   if (trelax_mus.empty()) trelax_mus = mus("figures.fig5.mu");
+  // The cold rule's t_relax_min (the old protocol, beside a preset of the rule of rest), and
+  // the rule of rest at other tolerances.
+  const bool rest_preset = p_.text("relax.rule") == "rest";
+  std::vector<Variant> protocols;
   for (double t : p_.reals("report.t_relax_min"))
+    protocols.push_back({t, {}, rest_preset ? std::optional<Rule>(Rule{}) : std::nullopt});
+  const std::vector<double> tols = p_.reals("report.rest_force_tol");
+  const std::vector<double> floors = p_.reals("report.rest_P_floor");
+  if (tols.size() != floors.size())
+    throw ParamError(where("report.rest_P_floor") + " must have one value per "
+                     "report.rest_force_tol (" + std::to_string(tols.size()) + "), not " +
+                     std::to_string(floors.size()));
+  for (std::size_t k = 0; k < tols.size(); ++k)
+    protocols.push_back({{}, {}, Rule{true, tols[k], floors[k]}});
+  for (const Variant& v : protocols)
     for (double mu : trelax_mus)
-      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, Variant{t, {}}));
+      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, v));
   // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
   // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.
   if (!p_.integers("finite_size.N").empty()) {

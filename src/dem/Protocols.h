@@ -23,8 +23,8 @@ struct RelaxSettings {
   // until the state is balanced (static force ratio <= force_tolerance) or unjammed (P below
   // pressure_floor), tested every check_interval once T < T_th.
   bool mechanical_rest = false;
-  double force_tolerance = 1e-2;
-  double pressure_floor = 1e-7;
+  double force_tolerance = 1e-3;
+  double pressure_floor = 1e-8;
   double check_interval = 1.0;  // tau
   std::uint64_t max_steps = 100'000'000;
   std::uint64_t report_every = 0;       // steps between progress calls; 0: never

@@ -18,9 +18,9 @@ namespace fj::dem {
 
 struct RestCriteria {
   double temperature_threshold = 1e-8;  // T_th, in k_n d0^2
-  double force_tolerance = 1e-2;        // largest static force (or torque / radius) on a network
+  double force_tolerance = 1e-3;        // largest static force (or torque / radius) on a network
                                         // disk, in units of the network's mean contact force
-  double pressure_floor = 1e-7;         // below it (k_n / d0 in 2D) the state is unjammed
+  double pressure_floor = 1e-8;         // below it (k_n / d0 in 2D) the state is unjammed
 };
 
 struct RestMeasure {

@@ -43,10 +43,10 @@ const Schema& pipeline_schema() {
       {"relax.rule", Kind::kChoice, {}, {"cold", "rest"}, "cold",
        "when a compression step is relaxed: cold (t_relax_min, then T < T_th) or rest (also a "
        "network in force balance or unjammed, docs/rest.md)"},
-      {"relax.force_tol", Kind::kReal, left_open(0, 1), {}, "1.0e-2",
+      {"relax.force_tol", Kind::kReal, left_open(0, 1), {}, "1.0e-3",
        "rule rest: largest static net force (or torque / radius) on a network disk, in units "
        "of the mean contact force"},
-      {"relax.P_floor", Kind::kReal, open(0, 1e-2), {}, "1.0e-7",
+      {"relax.P_floor", Kind::kReal, open(0, 1e-2), {}, "1.0e-8",
        "rule rest: a state with static pressure below this (k_n / d0) is unjammed"},
       {"relax.t_check", Kind::kReal, left_open(0, 1000), {}, "1.0",
        "rule rest: tau between two force tests once T < T_th"},
@@ -154,8 +154,15 @@ const Schema& pipeline_schema() {
       // The report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
       {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
        "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
-       "each, and the report sets their phi_c(mu) and Z0(mu) beside the preset's ([]: none)",
+       "each (under the cold rule), and the report sets their phi_c(mu) and Z0(mu) beside the "
+       "preset's ([]: none)",
        false, true},
+      {"report.rest_force_tol", Kind::kRealList, left_open(0, 1), {}, "[]",
+       "other tolerances of the rule of rest, paired with report.rest_P_floor: the protocol "
+       "table's compressions are rerun under relax.rule = rest with each pair (docs/rest.md)",
+       false, true},
+      {"report.rest_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
+       "the relax.P_floor of each report.rest_force_tol", false, true},
       {"report.t_relax_mu", Kind::kRealList, at_least(0), {}, "[]",
        "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
        "figures.fig5.mu)",

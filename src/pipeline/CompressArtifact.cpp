@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "pipeline/RecordedParams.h"
@@ -46,6 +47,13 @@ std::vector<double> CompressInput::phis() const {
   return v;
 }
 
+std::string CompressInput::rule_label() const {
+  if (relax_rule != "rest") return relax_rule;
+  char text[64];
+  std::snprintf(text, sizeof text, "rest %g/%g", force_tol, p_floor);
+  return text;
+}
+
 std::size_t CompressInput::nearest(double phi) const {
   std::size_t best = 0;
   for (std::size_t k = 1; k < index.size(); ++k)
@@ -62,6 +70,9 @@ CompressInput compress_input(const store::Artifact& a) {
   in.mu = required_real(a, "compress.mu");
   in.t_relax_min = recorded_real(a, "relax.t_relax_min").value_or(std::nan(""));
   in.delta_phi = recorded_real(a, "compress.delta_phi").value_or(std::nan(""));
+  in.relax_rule = recorded_text(a, "relax.rule").value_or("cold");
+  in.force_tol = recorded_real(a, "relax.force_tol").value_or(std::nan(""));
+  in.p_floor = recorded_real(a, "relax.P_floor").value_or(std::nan(""));
   const store::Table t = store::get_table(a.content, kIndex);
   const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
              &pressure = t.column("pressure");

@@ -51,10 +51,11 @@ std::vector<ClaimRow> exponent_rows(const ReportData& d);
 // Every row, in the order of SPEC §6.
 std::vector<ClaimRow> all_claims(const ReportData& d);
 
-// The protocol table (ProtocolTable.cpp): phi_c and Z0 per (mu, t_relax_min), mean and spread
-// over samples, and one sentence on how much they move with t_relax_min.
+// The protocol table (ProtocolTable.cpp): phi_c and Z0 per (mu, relaxation rule, t_relax_min),
+// mean and spread over samples, and one sentence on how much they move with the protocol.
 struct ProtocolRow {
   double mu = 0, t_relax_min = 0;
+  std::string rule = "cold";
   std::size_t samples = 0;
   double phi_c = 0, phi_c_spread = 0, z0 = 0, z0_spread = 0;
   std::vector<std::string> keys;

@@ -110,12 +110,14 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   s << "\n## phi_c and Z0 against the relaxation protocol\n\n";
   rows.clear();
   for (const auto& p : protocol)
-    rows.push_back({fmt(p.mu), fmt(p.t_relax_min), std::to_string(p.samples),
+    rows.push_back({fmt(p.mu), p.rule, fmt(p.t_relax_min), std::to_string(p.samples),
                     fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread)});
   if (rows.empty()) {
     s << "Not run in this preset (no S5.phic or trelax.phic group).\n";
   } else {
-    s << table({"mu", "t_relax_min", "samples", "phi_c (mean ± spread)", "Z0 (mean ± spread)"}, rows);
+    s << table({"mu", "rule (docs/rest.md)", "t_relax_min", "samples", "phi_c (mean ± spread)",
+                "Z0 (mean ± spread)"},
+               rows);
     s << "\n" << protocol_sentence(protocol) << "\n";
   }
 
@@ -138,7 +140,8 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   }
   if (!protocol.empty()) {
     s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by mu and "
-         "the relax.t_relax_min of their compress input; spread = sample standard deviation. "
+         "the relax.rule (cold, or rest force_tol/P_floor) and relax.t_relax_min of their "
+         "compress input; spread = sample standard deviation. "
          "Artifacts:";
     for (const auto& p : protocol)
       for (const auto& k : p.keys) s << " `" << short_key(k) << "`";

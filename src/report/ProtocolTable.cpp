@@ -1,10 +1,11 @@
-// The protocol table (SPEC §4): phi_c and Z0 per (mu, t_relax_min) over S5.phic and
-// trelax.phic, mean and sample spread, and one sentence on how much they move.
+// The protocol table (SPEC §4): phi_c and Z0 per (mu, relaxation rule, t_relax_min) over S5.phic
+// and trelax.phic, mean and sample spread, and one sentence on how much they move.
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "report/Claims.h"
 #include "report/Stats.h"
@@ -12,15 +13,16 @@
 namespace fj::report {
 
 std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
-  std::map<std::pair<double, double>, std::vector<const Phic*>> groups;
+  std::map<std::tuple<double, std::string, double>, std::vector<const Phic*>> groups;
   for (const auto* v : {&d.s5, &d.trelax})
-    for (const auto& f : *v) groups[{f.mu, f.t_relax_min}].push_back(&f);
+    for (const auto& f : *v) groups[{f.mu, f.rule, f.t_relax_min}].push_back(&f);
   std::vector<ProtocolRow> rows;
   for (const auto& [k, fs] : groups) {
     std::vector<double> pc, z;
     ProtocolRow r;
-    r.mu = k.first;
-    r.t_relax_min = k.second;
+    r.mu = std::get<0>(k);
+    r.rule = std::get<1>(k);
+    r.t_relax_min = std::get<2>(k);
     r.samples = fs.size();
     std::set<std::string> seen;
     for (const Phic* f : fs) {
@@ -40,12 +42,12 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
 }
 
 std::string protocol_sentence(const std::vector<ProtocolRow>& rows) {
-  std::set<double> ts;
-  for (const auto& r : rows) ts.insert(r.t_relax_min);
+  std::set<std::pair<std::string, double>> ts;
+  for (const auto& r : rows) ts.insert({r.rule, r.t_relax_min});
   if (ts.size() < 2)
-    return "Only one value of t_relax_min was run in this preset, so the protocol dependence is "
+    return "Only one relaxation protocol was run in this preset, so the protocol dependence is "
            "not shown here (not run in this preset).";
-  // Per mu: the largest change of phi_c and Z0 between t_relax_min values, against the spread.
+  // Per mu: the largest change of phi_c and Z0 between protocols, against the spread.
   std::map<double, std::vector<const ProtocolRow*>> by_mu;
   for (const auto& r : rows) by_mu[r.mu].push_back(&r);
   std::string worst_mu;
@@ -69,13 +71,13 @@ std::string protocol_sentence(const std::vector<ProtocolRow>& rows) {
       worst_sp = sp;
     }
   }
-  if (worst < 0.0) return "No value of mu was run at more than one t_relax_min.";
+  if (worst < 0.0) return "No value of mu was run under more than one protocol.";
   if (single)
-    return "Across t_relax_min the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
+    return "Across protocols the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
            ", with Z0 moving by " + fmt(worst_z) +
-           "), but some (mu, t_relax_min) have a single sample, so the sample spread is unknown "
+           "), but some (mu, protocol) have a single sample, so the sample spread is unknown "
            "and the protocol dependence is not resolved at this size.";
-  return "Across t_relax_min the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
+  return "Across protocols the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
          ", with Z0 moving by " + fmt(worst_z) + "), against a sample spread of up to " + fmt(worst_sp) +
          (worst > 2.0 * worst_sp ? ": the packings depend on the relaxation protocol."
                                  : ": within the sample spread, no protocol dependence resolved.");

@@ -34,12 +34,13 @@ struct StaticState {
   int status = 0;  // linear::ResponseStatus: 0 rigid, 1 unjammed, 3 flowing
 };
 
-// One find_phic artifact, with the t_relax_min of the compression it scanned.
+// One find_phic artifact, with the relaxation rule and t_relax_min of the compression it scanned.
 struct Phic {
   std::string key, sample;
   double mu = 0.0, phi_c = 0.0, z0 = 0.0, t_relax_min = 0.0;
   double phi_c_error = 0.0;  // the grid step at phi_c / sqrt(12): phi_c is known to a step
   double g_th = NAN;         // find_phic.G_th (phi_c: the first saved phi with G > G_th)
+  std::string rule = "cold";  // CompressInput::rule_label() of the compression
 };
 
 // One fit_scaling artifact: fit/scaling (errors include phi_c's) and the points table's mu and

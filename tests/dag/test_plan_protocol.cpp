@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
+#include "dag/Cost.h"
 #include "dag/Plan.h"
 #include "params/Params.h"
 
@@ -34,6 +38,73 @@ TEST(PlanProtocol, TheComparisonRunsAtTheChosenMu) {
   auto none = two_mu;
   none.push_back("report.t_relax_min=[]");
   EXPECT_EQ(trelax_runs(plan_with(none)), 0u);
+}
+
+const Job& job_of(const Plan& plan, const std::string& key) {
+  for (const Job& j : plan.jobs)
+    if (j.key == key) return j;
+  throw std::runtime_error("no job " + key);
+}
+
+// The compress job under a find_phic of trelax.phic.
+std::vector<const Job*> trelax_compressions(const Plan& plan) {
+  std::vector<const Job*> out;
+  for (const auto& p : plan.products)
+    if (p.name == "report")
+      for (const std::string& k : p.manifest.keys("trelax.phic"))
+        out.push_back(&job_of(plan, job_of(plan, k).inputs.at(0)));
+  return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+TEST(PlanProtocol, TheRuleOfRestAtOtherTolerancesJoinsTheComparison) {
+  const std::vector<std::string> base = {"figures.fig5.mu=[0.01]", "report.t_relax_min=[]",
+                                         "report.rest_force_tol=[1.0e-2, 1.0e-3]",
+                                         "report.rest_P_floor=[1.0e-7, 1.0e-8]"};
+  const Plan plan = plan_with(base);
+  const auto jobs = trelax_compressions(plan);
+  ASSERT_EQ(jobs.size(), 4u);  // 2 tolerances x 2 samples
+  std::set<std::string> keys;
+  for (const Job* j : jobs) {
+    EXPECT_TRUE(has(j->sets, "relax.rule=rest"));
+    keys.insert(j->key);
+  }
+  EXPECT_EQ(keys.size(), 4u) << "each tolerance names its own compressions";
+  const auto starts = [](const Job* j, const std::string& prefix) {
+    return std::count_if(j->sets.begin(), j->sets.end(),
+                         [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
+  };
+  EXPECT_EQ(starts(jobs[0], "relax.force_tol="), 1);
+  EXPECT_EQ(starts(jobs[0], "relax.P_floor="), 1);
+  auto unpaired = base;
+  unpaired.back() = "report.rest_P_floor=[1.0e-7]";
+  EXPECT_THROW(plan_with(unpaired), params::ParamError);
+}
+
+TEST(PlanProtocol, BesideARestPresetTheTRelaxMinRowsAreTheColdRule) {
+  const Plan cold = plan_with({"figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]"});
+  for (const Job* j : trelax_compressions(cold))
+    EXPECT_FALSE(has(j->sets, "relax.rule=cold")) << "a cold preset's keys and rules unchanged";
+  const Plan rest = plan_with({"figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]",
+                               "relax.rule=rest"});
+  const auto jobs = trelax_compressions(rest);
+  ASSERT_EQ(jobs.size(), 2u);
+  for (const Job* j : jobs) EXPECT_TRUE(has(j->sets, "relax.rule=cold"));
+}
+
+TEST(PlanProtocol, TheRuleOfRestCostsItsMeasuredRelaxationNotTRelaxMin) {
+  const params::Params cold = params::Params::load(kSmoke);
+  const params::Params rest = params::Params::load(kSmoke, {"relax.rule=rest"});
+  const params::Params rest_longer =
+      params::Params::load(kSmoke, {"relax.rule=rest", "relax.t_relax_min=50"});
+  EXPECT_EQ(compress_steps(rest, 0.01), compress_steps(rest_longer, 0.01));
+  EXPECT_NE(compress_steps(cold, 0.01), compress_steps(rest, 0.01));
+  EXPECT_GT(compress_steps(rest, 1.0), compress_steps(rest, 0.01)) << "measured: mu = 1 relaxes longer";
+  EXPECT_LT(compress_steps(cold, 0.01),
+            compress_steps(params::Params::load(kSmoke, {"relax.t_relax_min=50"}), 0.01));
 }
 
 TEST(PlanProtocol, AMuOutsideFig5IsRefusedNamingTheKey) {

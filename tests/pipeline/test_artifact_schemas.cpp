@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pipeline/CompressArtifact.h"
+#include "store/Table.h"
 #include "pipeline/G0Artifact.h"
 #include "pipeline/GLinTable.h"
 #include "pipeline/GenerateArtifact.h"
@@ -51,15 +52,40 @@ std::vector<std::string> strings(const store::Content& c, const std::string& pat
   return std::get<std::vector<std::string>>(*a);
 }
 
+TEST(CompressArtifact, AnIndexWrittenBeforeTheRestTestReadsAsNotMeasured) {
+  store::Content c;
+  put_compress_state(c, 0, two_disks());
+  store::Table old({"phi", "z", "z_raw", "pressure"});
+  old.add_row({0.80, 3.1, 3.3, 1e-4});
+  store::put_table(c, "states/index", old);
+  const store::Artifact a = artifact(
+      "compress", c, "compress:\n  mu: 1e-02\nrelax:\n  t_relax_min: 2e+01\n", {"generate-key"});
+  const CompressInput in = compress_input(a);
+  ASSERT_EQ(in.index.size(), 1u);
+  EXPECT_EQ(in.index[0].pressure, 1e-4);
+  EXPECT_TRUE(std::isnan(in.index[0].rest_class));
+  EXPECT_TRUE(std::isnan(in.index[0].relax_time));
+}
+
 TEST(CompressArtifact, StatesUnderTheirPrefixAndTheIndexTable) {
   store::Content c;
   put_compress_state(c, 0, two_disks());
   put_compress_state(c, 1, two_disks());
-  put_compress_index(c, {{0.80, 3.1, 3.3, 1e-4}, {0.81, 3.5, 3.6, 2e-4}});
+  CompressRow balanced{0.81, 3.5, 3.6, 2e-4};
+  balanced.rest_class = 1;
+  balanced.force_ratio = 5e-4;
+  balanced.temperature = 1e-12;
+  balanced.static_pressure = 1.9e-4;
+  balanced.pressure_change = 3e-5;
+  balanced.relax_time = 250;
+  balanced.windows = 1;
+  put_compress_index(c, {{0.80, 3.1, 3.3, 1e-4}, balanced});
   EXPECT_TRUE(c.has("states/0/particles/all/position"));
   EXPECT_TRUE(c.has("states/1/connectivity/contacts/delta"));
   EXPECT_EQ(strings(c, "states/index", "columns"),
-            (std::vector<std::string>{"phi", "z", "z_raw", "pressure"}));
+            (std::vector<std::string>{"phi", "z", "z_raw", "pressure", "rest_class", "force_ratio",
+                                      "T", "static_pressure", "pressure_change", "relax_time",
+                                      "windows"}));
   EXPECT_EQ(c.get<double>("states/index/z_raw"), (std::vector<double>{3.3, 3.6}));
   EXPECT_EQ(compress_state_prefix(7), "states/7/");
 
@@ -74,6 +100,12 @@ TEST(CompressArtifact, StatesUnderTheirPrefixAndTheIndexTable) {
   EXPECT_EQ(in.generate, "generate-key");
   ASSERT_EQ(in.index.size(), 2u);
   EXPECT_EQ(in.index[1].pressure, 2e-4);
+  EXPECT_EQ(in.index[1].rest_class, 1.0);
+  EXPECT_EQ(in.index[1].force_ratio, 5e-4);
+  EXPECT_EQ(in.index[1].pressure_change, 3e-5);
+  EXPECT_EQ(in.index[1].windows, 1.0);
+  EXPECT_TRUE(std::isnan(in.index[0].force_ratio)) << "not measured: NaN";
+  EXPECT_EQ(in.rule_label(), "cold") << "no relax.rule recorded: the cold rule";
   EXPECT_EQ(in.phis(), (std::vector<double>{0.80, 0.81}));
   EXPECT_EQ(in.nearest(0.8096), 1u);
   EXPECT_EQ(compress_state(a, 1).particles.y[1], 0.5);

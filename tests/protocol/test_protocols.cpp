@@ -10,6 +10,7 @@
 #include "dem/Observables.h"
 #include "protocol/Compress.h"
 #include "protocol/Generate.h"
+#include "protocol/RestCheck.h"
 #include "protocol/ShearRun.h"
 
 namespace fj::protocol {
@@ -185,6 +186,33 @@ TEST(Compress, CoarseScheduleNeedsTheRuleOfRest) {
   spec.relax.mechanical_rest = false;
   spec.coarse_delta_phi = 5e-3;
   EXPECT_THROW(run(start, spec), std::invalid_argument);
+}
+
+TEST(RestCheck, AStateAtRestKeepsItsClassAndGAndACreepingOneDoesNot) {
+  // A frictional packing well above phi_c, relaxed to a tight rest; then the same packing right
+  // after an affine step of 1e-2 (its contacts not yet rearranged). (The same test at mu = 0.5
+  // moves G_static by 3.4% while the force ratio stays ~1e-7 and P moves by 2e-5: G_static of
+  // a state at rest is not always as still as its forces; docs/rest.md.)
+  dem::ContactLaw law;
+  law.mu = 1.0;
+  const dem::IntegratorSettings integrator{0.05, 0.3, 1};
+  dem::Simulation sim(dem::random_placement(100, 0.87, 4), law, dem::ShearProtocol{}, integrator);
+  dem::RelaxSettings tight;
+  tight.mechanical_rest = true;
+  tight.force_tolerance = 1e-6;
+  tight.max_steps = 2'000'000;
+  dem::relax(sim, tight);
+  const RestCheck rest = check_rest(sim.state(), law, integrator, 200.0);
+  EXPECT_EQ(rest.before.status, linear::ResponseStatus::kRigid);
+  EXPECT_TRUE(rest.kept(0.01)) << "G " << rest.before.g << " -> " << rest.after.g;
+  EXPECT_LT(std::fabs(rest.g_change()), 1e-3);
+
+  dem::compress_to(sim, dem::packing_fraction(sim) + 1e-2);
+  sim.run(1);
+  const RestCheck creeping = check_rest(sim.state(), law, integrator, 200.0);
+  EXPECT_GT(creeping.before.rest.force_ratio, 1e-2);
+  EXPECT_LT(creeping.after.rest.force_ratio, creeping.before.rest.force_ratio);
+  EXPECT_FALSE(creeping.kept(0.01)) << "G " << creeping.before.g << " -> " << creeping.after.g;
 }
 
 TEST(Shear, RecordsCyclesAndAnElasticResponse) {

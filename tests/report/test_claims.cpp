@@ -415,6 +415,21 @@ TEST(Claims, ProtocolTableGroupsByMuAndTRelax) {
   EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
 }
 
+TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
+  ReportData d;
+  const double e = 1e-4 / std::sqrt(12.0);
+  d.s5 = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08"},
+          {key(2), "b", 1.0, 0.829, 3.2, 1, e, 1e-3, "rest 0.001/1e-08"}};
+  d.trelax = {{key(3), "c", 1.0, 0.818, 3.0, 1, e, 1e-3, "rest 0.01/1e-07"},
+              {key(4), "d", 1.0, 0.819, 3.0, 1, e, 1e-3, "rest 0.01/1e-07"}};
+  const auto rows = protocol_rows(d);
+  ASSERT_EQ(rows.size(), 2u) << "same mu and t_relax_min, two rules";
+  EXPECT_EQ(rows[0].rule, "rest 0.001/1e-08");
+  EXPECT_NEAR(rows[0].phi_c, 0.828, 1e-12);
+  EXPECT_NEAR(rows[1].phi_c, 0.8185, 1e-12);
+  EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
+}
+
 // docs/report.md prints every threshold, by name and value.
 TEST(Thresholds, DocsReportPrintsEveryOne) {
   std::ifstream in(std::string(FJ_SOURCE_DIR) + "/docs/report.md");

@@ -1,0 +1,73 @@
+// compress under the rule of rest and check_rest, run by hand on the smoke preset (docs/rest.md):
+// the rest test of every saved state in the index, the rule's params in the key (and the cold
+// rule's key unchanged by them), and check_rest's table and exit code.
+
+#include <sstream>
+
+#include "StageTestUtil.h"
+#include "pipeline/CompressArtifact.h"
+#include "store/Artifact.h"
+
+namespace fj::stages::test {
+namespace {
+
+const std::vector<std::string> kRest = {"--set", "relax.rule=rest", "--set", "relax.t_verify=20"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(RestStage, TheIndexCarriesTheRestTestAndTheKeyTheRule) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::vector<std::string> in = {"--in", gen.path(), "--mu", "0.01"};
+  const RunResult cold = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  const RunResult cold_with_tol =
+      stage(FJ_COMPRESS_EXE, dir.root(), with(in, {"--set", "relax.force_tol=0.5"}));
+  const RunResult rest = stage(FJ_COMPRESS_EXE, dir.root(), with(in, kRest));
+  const RunResult looser =
+      stage(FJ_COMPRESS_EXE, dir.root(), with(with(in, kRest), {"--set", "relax.force_tol=1e-2"}));
+  for (const RunResult* r : {&cold, &cold_with_tol, &rest, &looser}) ASSERT_EQ(r->rc, 0) << r->err;
+  EXPECT_EQ(cold.path(), cold_with_tol.path()) << "the cold rule does not read the rule of rest";
+  EXPECT_NE(cold.path(), rest.path());
+  EXPECT_NE(rest.path(), looser.path()) << "force_tol is in the key of the rule of rest";
+
+  const pipeline::CompressInput c = pipeline::compress_input(store::read_artifact(rest.path()));
+  EXPECT_EQ(c.relax_rule, "rest");
+  EXPECT_EQ(c.rule_label(), "rest 0.001/1e-08");
+  ASSERT_FALSE(c.index.empty());
+  for (const pipeline::CompressRow& row : c.index) {
+    EXPECT_TRUE(row.rest_class == 1 || row.rest_class == 2) << "phi " << row.phi;
+    EXPECT_LT(row.temperature, 1e-8);
+    if (row.rest_class == 1) {
+      EXPECT_LE(row.force_ratio, 1e-3);
+      EXPECT_LE(row.pressure_change, 1e-3);
+      EXPECT_GE(row.relax_time, 20.0);
+    } else {
+      EXPECT_LT(row.static_pressure, 1e-8);
+    }
+  }
+  EXPECT_EQ(pipeline::compress_input(store::read_artifact(cold.path())).rule_label(), "cold");
+
+  // check_rest: a header and one row per state in the window; exit 0 (all kept) or 3.
+  const RunResult check = stage(FJ_CHECK_REST_EXE, dir.root(),
+                                {"--in", rest.path(), "--time", "50", "--phi-min", "0.85"});
+  EXPECT_TRUE(check.rc == 0 || check.rc == 3) << check.err;
+  std::istringstream lines(check.out);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("state\tphi\tclass_before", 0), 0u) << line;
+  std::size_t rows = 0, expected = 0;
+  while (std::getline(lines, line)) ++rows;
+  for (const pipeline::CompressRow& row : c.index) expected += row.phi >= 0.85 - 1e-12;
+  EXPECT_EQ(rows, expected);
+  EXPECT_NE(check.err.find("kept their class"), std::string::npos) << check.err;
+  const RunResult empty = stage(FJ_CHECK_REST_EXE, dir.root(),
+                                {"--in", rest.path(), "--phi-min", "0.99"});
+  EXPECT_EQ(empty.rc, 2) << "no state in the window: bad input";
+}
+
+}  // namespace
+}  // namespace fj::stages::test
