@@ -95,8 +95,8 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   EXPECT_NE(md.find("not run in this preset: no S1.shear"), std::string::npos);
   EXPECT_NE(md.find("`" + key_of(fs_run.path()).substr(0, 12) + "`"), std::string::npos);
   // Both t_relax_min values (5 from the preset, 10 by --set) in the protocol table.
-  EXPECT_NE(md.find("| 0.01 | 5 | 1 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0.01 | 10 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.01 | cold | 5 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
 
   bool rendered = false;
   for (const auto& line : read_lines(root / "events.jsonl"))
