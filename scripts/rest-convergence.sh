@@ -22,7 +22,7 @@ declare -A RULES=(
   [rest-1e-2]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-2 --set relax.P_floor=1e-7"
   [rest-1e-3]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-8"
 )
-printf "rule\tmu\tseed\tphi_c\tZ0\tcompress_cpu_s\n"
+printf "rule\tmu\tseed\tphi_c\tZ0\tcompress_wall_s\n"
 for rule in ${RULE_ORDER:-rest-1e-3 rest-1e-2 cold-20 cold-100}; do
   for mu in 0.01 1.0; do
     for seed in 1 2 3; do
@@ -39,7 +39,7 @@ for rule in ${RULE_ORDER:-rest-1e-3 rest-1e-2 cold-20 cold-100}; do
       l=$("$BIN"/linear --params "$PARAMS" --root "$ROOT" --in "$c" --threads 1 2>/dev/null)
       f=$("$BIN"/find_phic --params "$PARAMS" --root "$ROOT" --in "$c" --linear "$l" --threads 1 2>/dev/null)
       printf "%s\t%s\t%s\t%s\t%s\t%.0f\n" $rule $mu $seed "$(scalar "$f" phi_c)" "$(scalar "$f" Z0)" \
-        "$(echo "$t1 - $t0" | bc)"
+        "$(awk -v a="$t0" -v b="$t1" 'BEGIN{print b - a}')"
     done
   done
 done
