@@ -33,9 +33,11 @@ constexpr double kCompressExtraSteps = 100.0;
 
 // The rule of rest (docs/rest.md, "Cost") relaxes each step as long as it takes: the tau relaxed
 // per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
-// force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at
-// mu = 1, over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c),
-// log-linear in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent.
+// force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at mu = 1,
+// over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c), log-linear
+// in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent. The exponent is
+// not measured (the N = 4000 compression did not finish; it crept longer per step than N =
+// 1000), so at N > 1000 this is a lower bound.
 constexpr double kRestTauMu[] = {0.01, 1.0};
 constexpr double kRestTauPerStep[] = {128.0, 216.0};
 constexpr double kRestTauExponent = 0.0;
