@@ -1,5 +1,6 @@
 // compress: from a generated state, with friction mu, compress by Delta phi and relax at each
-// step; saves the relaxed states of the save grid in one artifact (SPEC §4).
+// step (the cold rule, or the rule of rest: docs/rest.md); saves the relaxed states of the save
+// grid in one artifact (SPEC §4).
 //
 //   build/bin/compress --params params/smoke.yaml --in <generate key or file> --mu 0.01
 
@@ -22,8 +23,10 @@ using namespace fj;
 int main(int argc, char** argv) {
   CLI::App app{"compress: from a generated state, with friction mu on, repeat (scale L and "
                "positions by sqrt(phi_n/phi_n+1), relax for at least t_relax_min and until "
-               "T < T_th) up to phi_max. Writes one artifact holding the relaxed state at every "
-               "phi of the save grid; prints its path.", "compress"};
+               "T < T_th, and with relax.rule = rest until the static forces balance or the "
+               "state unjams, docs/rest.md) up to phi_max. Writes one artifact holding the "
+               "relaxed state at every phi of the save grid, with its rest test in the index; "
+               "prints its path.", "compress"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
   std::string input;
