@@ -8,7 +8,6 @@
 //   build/bin/check_rest ... --phi-min 0.83 --phi-max 0.845        (the states in a window)
 
 #include <cstdio>
-#include <limits>
 #include <vector>
 
 #include "pipeline/CompressArtifact.h"

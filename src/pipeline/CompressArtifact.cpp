@@ -76,21 +76,25 @@ CompressInput compress_input(const store::Artifact& a) {
   const store::Table t = store::get_table(a.content, kIndex);
   const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
              &pressure = t.column("pressure");
-  const auto has = [&](const char* name) {
-    return std::find(t.names().begin(), t.names().end(), name) != t.names().end();
-  };
-  for (std::size_t k = 0; k < t.rows(); ++k) {
-    CompressRow row{phi[k], z[k], z_raw[k], pressure[k]};
-    if (has("rest_class")) {  // written since the rest test (docs/rest.md)
-      row.rest_class = t.column("rest_class")[k];
-      row.force_ratio = t.column("force_ratio")[k];
-      row.temperature = t.column("T")[k];
-      row.static_pressure = t.column("static_pressure")[k];
-      row.pressure_change = t.column("pressure_change")[k];
-      row.relax_time = t.column("relax_time")[k];
-      row.windows = t.column("windows")[k];
+  // The rest test's columns are written since docs/rest.md; older artifacts read as NaN.
+  const bool rest_test =
+      std::find(t.names().begin(), t.names().end(), "rest_class") != t.names().end();
+  for (std::size_t k = 0; k < t.rows(); ++k) in.index.push_back({phi[k], z[k], z_raw[k], pressure[k]});
+  if (rest_test) {
+    const auto &cls = t.column("rest_class"), &ratio = t.column("force_ratio"),
+               &temperature = t.column("T"), &static_p = t.column("static_pressure"),
+               &change = t.column("pressure_change"), &time = t.column("relax_time"),
+               &windows = t.column("windows");
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+      CompressRow& row = in.index[k];
+      row.rest_class = cls[k];
+      row.force_ratio = ratio[k];
+      row.temperature = temperature[k];
+      row.static_pressure = static_p[k];
+      row.pressure_change = change[k];
+      row.relax_time = time[k];
+      row.windows = windows[k];
     }
-    in.index.push_back(row);
   }
   return in;
 }

@@ -82,7 +82,7 @@ void compress(const dem::SystemState& start, const CompressSpec& spec, const Sav
   dem::Simulation sim(start, spec.law, dem::ShearProtocol{}, spec.integrator);
   // The schedule: kSearch (coarse, until a balanced state), kFine, kAbove (coarse again).
   enum class Phase { kSearch, kFine, kAbove } phase = coarse > 1 ? Phase::kSearch : Phase::kFine;
-  long fine_until = std::numeric_limits<long>::max();
+  std::optional<long> fine_until;  // kFine: the last fine step, once a balanced state is seen
   std::optional<dem::SystemState> last_unjammed;  // kSearch: where to go back to
   long last_unjammed_k = 0;
 
@@ -115,8 +115,8 @@ void compress(const dem::SystemState& start, const CompressSpec& spec, const Sav
       last_unjammed = sim.state();
       last_unjammed_k = k;
     } else if (phase == Phase::kFine && coarse > 1) {
-      if (balanced && fine_until == std::numeric_limits<long>::max()) fine_until = k + fine_span;
-      if (k >= fine_until) phase = Phase::kAbove;
+      if (balanced && !fine_until) fine_until = k + fine_span;
+      if (fine_until && k >= *fine_until) phase = Phase::kAbove;
     }
   }
 }
