@@ -133,7 +133,7 @@ class Builder {
     if (v.disks) gen_sets.push_back("generate.N=" + std::to_string(*v.disks));
     const Params& g = with(gen_sets);
     Job j{"generate", "", {"--seed", std::to_string(seeds_[sample])}, gen_sets, {},
-          "generate seed=" + std::to_string(seeds_[sample]) + Variant{{}, v.disks}.label(),
+          "generate seed=" + std::to_string(seeds_[sample]) + Variant{{}, v.disks, {}}.label(),
           generate_steps(g), ""};
     return add(j, pipeline::generate_key(g, seeds_[sample]));
   }
@@ -407,7 +407,7 @@ Plan Builder::build() {
     for (double mu : mus("finite_size.mu"))
       for (std::size_t s = 0; s < all; ++s) f.manifest.add(own + ".phic", "find_phic", find_phic(mu, s));
     for (std::int64_t n : p_.integers("finite_size.N")) {
-      const Variant v{{}, n};
+      const Variant v{{}, n, {}};
       std::vector<std::string> phic, lin;
       for (double mu : mus("finite_size.mu")) {
         if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end())
