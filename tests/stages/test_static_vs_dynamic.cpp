@@ -30,7 +30,9 @@ TEST(StaticVsDynamic, QuickStatesAtPhi087AgreeAsSpec7Says) {
   for (const auto& [mu, tolerance] : {std::pair{"0.01", 1e-5}, std::pair{"0", 3e-3}}) {
     const RunResult comp = quick(FJ_COMPRESS_EXE, root, {"--in", gen.path(), "--mu", mu});
     ASSERT_EQ(comp.rc, 0) << comp.err;
-    const RunResult lin = quick(FJ_LINEAR_EXE, root, {"--in", comp.path()});
+    // Only the state compared: solving every saved state (the flowing ones by least squares)
+    // was 90% of this test's time.
+    const RunResult lin = quick(FJ_LINEAR_EXE, root, {"--in", comp.path(), "--state", "0.87"});
     ASSERT_EQ(lin.rc, 0) << lin.err;
     const RunResult sh =
         quick(FJ_SHEAR_EXE, root, {"--in", comp.path(), "--phi", "0.87", "--gamma0", "1e-6"});
