@@ -63,11 +63,12 @@ int main(int argc, char** argv) {
       spec.verify_rtol = p.real("relax.verify_rtol");
       spec.coarse_delta_phi = p.real("compress.coarse_delta_phi");
       spec.fine_above = p.real("compress.fine_above");
-      const double steps = spec.coarse_delta_phi / spec.delta_phi;
-      if (spec.coarse_delta_phi > 0.0 && std::fabs(steps - std::round(steps)) > 1e-6)
-        throw params::ParamError(options.params_file + ": compress.coarse_delta_phi = " +
-                                 std::to_string(spec.coarse_delta_phi) +
-                                 " must be a whole multiple of compress.delta_phi");
+    }
+    try {  // the schedule checked before anything is logged, named by its keys
+      protocol::check_schedule(spec);
+    } catch (const std::invalid_argument& e) {
+      throw params::ParamError(options.params_file + ": " + e.what() +
+                               " (compress.coarse_delta_phi, compress.delta_phi)");
     }
 
     pipeline::check_out_path(options.out, key.key());  // before anything is logged

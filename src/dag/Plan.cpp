@@ -118,10 +118,8 @@ class Builder {
       return out;
     }
     std::string label() const {
-      std::string rule_text;
-      if (rule)
-        rule_text = rule->rest ? " rest=" + fmt_g(rule->force_tol) + "/" + fmt_g(rule->p_floor)
-                               : std::string(" cold");
+      const std::string rule_text =
+          rule ? " " + pipeline::rule_label(rule->rest, rule->force_tol, rule->p_floor) : "";
       return (disks ? " N=" + std::to_string(*disks) : std::string()) + rule_text +
              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : std::string());
     }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include "pipeline/RecordedParams.h"
 #include "pipeline/StageCli.h"
+#include "pipeline/StageKeys.h"
 #include "store/StateIO.h"
 #include "store/Table.h"
 
@@ -48,10 +48,7 @@ std::vector<double> CompressInput::phis() const {
 }
 
 std::string CompressInput::rule_label() const {
-  if (relax_rule != "rest") return relax_rule;
-  char text[64];
-  std::snprintf(text, sizeof text, "rest %g/%g", force_tol, p_floor);
-  return text;
+  return relax_rule == "rest" ? pipeline::rule_label(true, force_tol, p_floor) : relax_rule;
 }
 
 std::size_t CompressInput::nearest(double phi) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "pipeline/ShearSettings.h"
 #include "store/CanonicalParams.h"
@@ -44,6 +45,13 @@ std::vector<std::string> compress_param_keys(const params::Params& p) {
                              "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi",
                              "compress.fine_above"});
   return keys;
+}
+
+std::string rule_label(bool rest, double force_tol, double p_floor) {
+  if (!rest) return "cold";
+  char text[64];
+  std::snprintf(text, sizeof text, "rest %g/%g", force_tol, p_floor);
+  return text;
 }
 
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate) {

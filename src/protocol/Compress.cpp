@@ -28,6 +28,21 @@ std::vector<long> grid_steps(double phi_initial, double delta_phi, const std::ve
   return steps;
 }
 
+void check_schedule(const CompressSpec& spec) {
+  if (!(spec.coarse_delta_phi > 0.0)) return;
+  if (!spec.relax.mechanical_rest)
+    throw std::invalid_argument(
+        "compress: a coarse schedule needs the rule of rest (it steps coarsely until a balanced "
+        "state, which the cold rule does not test)");
+  const double ratio = spec.coarse_delta_phi / spec.delta_phi;
+  if (ratio < 1.0 || std::fabs(ratio - std::round(ratio)) > 1e-6) {
+    std::ostringstream msg;  // a coarse step must land on the fine grid the saves are on
+    msg << "compress: coarse_delta_phi = " << spec.coarse_delta_phi
+        << " must be a whole multiple of delta_phi = " << spec.delta_phi;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
 namespace {
 
 // Relaxes at the current phi (and verifies, when the state is to be saved and a window is set).
@@ -68,12 +83,9 @@ void compress(const dem::SystemState& start, const CompressSpec& spec, const Sav
   const double phi_initial = start.packing_fraction();
   const std::vector<long> steps = grid_steps(phi_initial, spec.delta_phi, spec.save);
   if (steps.empty()) return;
-  if (spec.coarse_delta_phi > 0.0 && !spec.relax.mechanical_rest)
-    throw std::invalid_argument(
-        "compress: a coarse schedule needs the rule of rest (it steps coarsely until a balanced "
-        "state, which the cold rule does not test)");
+  check_schedule(spec);
   const long coarse = spec.coarse_delta_phi > 0.0
-                          ? std::max(1L, std::lround(spec.coarse_delta_phi / spec.delta_phi))
+                          ? std::lround(spec.coarse_delta_phi / spec.delta_phi)
                           : 1L;
   const long fine_span = std::lround(spec.fine_above / spec.delta_phi);
   const auto phi_of = [&](long k) { return phi_initial + static_cast<double>(k) * spec.delta_phi; };

@@ -54,6 +54,10 @@ using SavedCallback =
 void compress(const dem::SystemState& start, const CompressSpec& spec, const SavedCallback& saved,
               const std::function<void(double phi)>& progress = {});
 
+// Refuses a schedule compress cannot follow (std::invalid_argument): a coarse step without the
+// rule of rest, or one that is not a whole multiple of delta_phi. compress calls it first.
+void check_schedule(const CompressSpec& spec);
+
 // The grid steps k (phi = phi_I + k Delta phi) of the save list, validated.
 std::vector<long> grid_steps(double phi_initial, double delta_phi, const std::vector<double>& save);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <string>
 
 #include "dem/Observables.h"
 #include "protocol/Compress.h"
@@ -186,6 +187,40 @@ TEST(Compress, CoarseScheduleNeedsTheRuleOfRest) {
   spec.relax.mechanical_rest = false;
   spec.coarse_delta_phi = 5e-3;
   EXPECT_THROW(run(start, spec), std::invalid_argument);
+}
+
+TEST(Compress, CoarseStepMustLandOnTheFineGrid) {
+  CompressSpec spec = rest_spec(0.1);
+  spec.coarse_delta_phi = 2e-3;
+  EXPECT_NO_THROW(check_schedule(spec));
+  for (double bad : {2.5e-3, 5e-4}) {
+    spec.coarse_delta_phi = bad;
+    EXPECT_THROW(check_schedule(spec), std::invalid_argument) << bad;
+    int calls = 0;
+    const dem::SystemState start = generate(small_generate(5));
+    EXPECT_THROW(compress(start, spec, [&](double, const dem::SystemState&, const SavedRest&) {
+                   ++calls;
+                 }), std::invalid_argument);
+    EXPECT_EQ(calls, 0) << "refused before any state is handed over";
+  }
+}
+
+TEST(Compress, AVerificationThatNeverSettlesIsAnErrorNamingItsWindows) {
+  // verify_rtol = 0 asks for a pressure that does not change at all: no state gives it, so the
+  // cap on windows ends the compression with an error instead of relaxing forever.
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec spec = rest_spec(0.1);
+  spec.save = {0.87};
+  spec.verify_rtol = 0.0;
+  spec.verify_max_windows = 2;
+  try {
+    run(start, spec);
+    FAIL() << "a verification that never settles was accepted";
+  } catch (const dem::RelaxationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("0.87"), std::string::npos) << what;
+    EXPECT_NE(what.find("2 windows of 20 tau"), std::string::npos) << what;
+  }
 }
 
 TEST(RestCheck, AStateAtRestKeepsItsClassAndGAndACreepingOneDoesNot) {

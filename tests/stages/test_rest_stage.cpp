@@ -69,5 +69,21 @@ TEST(RestStage, TheIndexCarriesTheRestTestAndTheKeyTheRule) {
   EXPECT_EQ(empty.rc, 2) << "no state in the window: bad input";
 }
 
+TEST(RestStage, ACoarseStepOffTheFineGridIsRefusedBeforeAnyEvent) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::size_t events = read_lines(dir.root() / "events.jsonl").size();
+  // smoke's delta_phi is 2e-3 (params/smoke.yaml): 2.5e-3 is not a whole number of its steps.
+  const RunResult r = stage(FJ_COMPRESS_EXE, dir.root(),
+                            with({"--in", gen.path(), "--mu", "0.01"},
+                                 with(kRest, {"--set", "compress.coarse_delta_phi=2.5e-3"})));
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("smoke.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("whole multiple"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("compress.coarse_delta_phi"), std::string::npos) << r.err;
+  EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events);
+}
+
 }  // namespace
 }  // namespace fj::stages::test
