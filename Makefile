@@ -69,6 +69,8 @@ ifneq ($(filter $(PLAN_GOALS),$(MAKECMDGOALS)),)
 $(call fj_require,PRESET,$(fj_name_chars),A-Za-z0-9_.-)
 $(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS CORES,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
 $(if $(call fj_text,THROUGHPUT),$(call fj_require,THROUGHPUT,$(fj_name_chars) +,A-Za-z0-9_.+-))
+$(if $(wildcard $(PARAMS)),,$(error PRESET=$(PRESET): there is no params file $(PARAMS); the presets \
+  are: $(sort $(basename $(notdir $(wildcard params/*.yaml))))))
 endif
 
 DAG           := $(RESULTS)/$(PRESET)/dag.mk

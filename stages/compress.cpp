@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                                " (compress.coarse_delta_phi, compress.delta_phi)");
     }
 
-    pipeline::check_out_path(options.out, key.key());  // before anything is logged
+    pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         pipeline::find_phic_key(p, in.provenance.key, statics ? statics->key : "");
     const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
-    pipeline::check_out_path(options.out, key.key());  // before anything is logged
+    pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

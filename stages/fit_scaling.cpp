@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     fit_options.second_plateau.plateau_rtol = p.real("fit.plateau_rtol");
     fit_options.second_plateau.max_frictionless_ratio = p.real("fit.max_frictionless_ratio");
 
-    pipeline::check_out_path(options.out, key.key());  // before anything is logged
+    pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

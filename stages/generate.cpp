@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     spec.relax.progress = [](std::uint64_t step, double T) {
       std::fprintf(stderr, "[generate] step %llu, T = %.3e\n", static_cast<unsigned long long>(step), T);
     };
-    pipeline::check_out_path(options.out, key.key());  // before anything is logged
+    pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

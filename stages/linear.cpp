@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
                                      ? pipeline::linear_key_of_saved_state(p, in.provenance.key, *chosen)
                                      : pipeline::linear_key(p, in.provenance.key);
 
-    pipeline::check_out_path(options.out, key.key());  // before anything is logged
+    pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, [&] {

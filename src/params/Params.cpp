@@ -1,5 +1,6 @@
 #include "params/Params.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -14,23 +15,41 @@ namespace fj::params {
 
 namespace {
 
+// The line (1-based) of the `---` that starts a second document: the first marker after a line
+// of content (a marker before any content starts the first document).
+int second_document_line(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  bool content = false;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    const bool marker = line.rfind("---", 0) == 0 && (line.size() == 3 || std::isspace(
+                                                          static_cast<unsigned char>(line[3])));
+    if (marker && content) return n;
+    const auto first = line.find_first_not_of(" \t");
+    if (!marker && first != std::string::npos && line[first] != '#' && line[first] != '%')
+      content = true;
+  }
+  return 1;
+}
+
 const char* kind_name(Kind k) {
   switch (k) {
     case Kind::kInteger: return "an integer";
     case Kind::kReal: return "a number";
     case Kind::kChoice: return "one of the choices";
-    case Kind::kName: return "a name of letters, digits, '_', '-' and '.'";
+    case Kind::kName: return "a name: a letter, then letters, digits, '_' and '-' (not 'store')";
     case Kind::kRealList: return "a list of numbers";
     case Kind::kIntegerList: return "a list of integers";
   }
   return "?";
 }
 
+// A name becomes a folder of the results root (<root>/<preset>/dag.mk) and part of make rules:
+// a letter, then letters, digits, '_' and '-'; never the store's own folder.
 bool is_name(const std::string& s) {
-  if (s.empty()) return false;
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0])) || s == "store") return false;
   for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return false;
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
   return true;
 }
 
@@ -176,7 +195,12 @@ Params Params::parse(const std::string& text, const std::string& source,
   // dotted path, so `generate.N: 64` and `generate: {N: 128}` are one key given twice.
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // One document: a second (after `---`) would be ignored by Load, silently.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ParamError(source + ":" + std::to_string(second_document_line(text)) +
+                       ": a second YAML document (after ---): a params file is one document");
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     throw ParamError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
@@ -206,12 +230,16 @@ Params Params::parse(const std::string& text, const std::string& source,
   };
   if (root.IsMap()) walk(root, "");
 
+  std::map<std::string, std::string> set_first;  // key -> its first --set
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     const std::string key = o.substr(0, eq);
     const Rule* rule = schema.find(key);
     if (eq == std::string::npos || key.empty()) {
       problems.add("--set " + o, "expected key=value");
+    } else if (const auto [first, fresh] = set_first.emplace(key, o); !fresh) {
+      problems.add("--set " + o, "'" + key + "' is already set by --set " + first->second +
+                                     "; give each key once");
     } else if (!rule) {
       problems.add("--set " + o, "unknown key '" + key + "'; did you mean '" + schema.closest(key) + "'?");
     } else {

@@ -14,8 +14,13 @@ Range above(double lo) { return {lo, kInf, false, false}; }
 Range at_least(double lo) { return {lo, kInf, true, false}; }
 Range left_open(double lo, double hi) { return {lo, hi, false, true}; }
 // A strain amplitude: the moduli are asked of small strains (the paper's largest is 1e-2), and
-// gamma(t) reaches 2 gamma0: more than 1 would shear the box by more than two sides.
-Range strain_amplitude() { return left_open(0, 1); }
+// gamma(t) reaches 2 gamma0: more than 1 would shear the box by more than two sides. Below
+// 1e-12 the stress response is at the rounding of the contact forces (a strain of 1e-12 moves
+// a disk by 1e-12 d0 L; the paper's smallest is 1e-8).
+Range strain_amplitude() { return closed(1e-12, 1); }
+// An angular frequency of the shear, 1/tau: below 1e-8 one period is 6e8 tau (1e10 steps),
+// above 10 one period is shorter than a contact time (~1.6 tau). The paper's are 1e-5 to 1e-1.
+Range shear_frequency() { return closed(1e-8, 10); }
 }  // namespace
 
 const Schema& pipeline_schema() {
@@ -80,7 +85,7 @@ const Schema& pipeline_schema() {
       {"compress.fine_above", Kind::kReal, left_open(0, 0.2), {}, "0.01",
        "with coarse_delta_phi: fine steps up to this far past the first balanced state"},
       // shear (SPEC §4).
-      {"shear.omega", Kind::kReal, left_open(0, 1.0), {}, "1.0e-4",
+      {"shear.omega", Kind::kReal, shear_frequency(), {}, "1.0e-4",
        "angular frequency of gamma(t) = gamma0 (1 - cos omega t), 1/tau"},
       {"shear.cycles", Kind::kInteger, closed(1, 1000), {}, "2", "periods of shear; G from the last"},
       {"shear.samples_per_cycle", Kind::kInteger, closed(16, 1e8), {}, "1000",
@@ -132,7 +137,7 @@ const Schema& pipeline_schema() {
       {"figures.S1.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Figs S1, S2: amplitude"},
       {"figures.S1.dphi", Kind::kRealList, open(0, 0.2), {}, "[0.03, 0.003, 0.0003]",
        "Figs S1, S2: phi - phi_c values"},
-      {"figures.S1.omega", Kind::kRealList, left_open(0, 1.0), {}, "[1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]",
+      {"figures.S1.omega", Kind::kRealList, shear_frequency(), {}, "[1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]",
        "Figs S1, S2: angular frequencies"},
       {"figures.S3.mu", Kind::kReal, above(0), {}, "1.0e-6", "Fig S3: friction"},
       {"figures.S3.phi", Kind::kReal, open(0, 0.95), {}, "0.87", "Fig S3: packing fraction"},

@@ -9,7 +9,8 @@
 
 namespace fj::params {
 
-// kName: a word of [A-Za-z0-9_.-] only (it may end up in file names and make rules).
+// kName: [A-Za-z][A-Za-z0-9_-]*, not "store" (it names a folder of the results root and
+// appears in make rules).
 enum class Kind { kInteger, kReal, kChoice, kName, kRealList, kIntegerList };
 
 struct Range {

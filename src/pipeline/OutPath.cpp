@@ -6,6 +6,7 @@
 
 #include "pipeline/StageCli.h"
 #include "store/Artifact.h"
+#include "store/StorePaths.h"
 
 namespace fj::pipeline {
 
@@ -32,9 +33,22 @@ std::string kind_of(fs::file_type t) {
   }
 }
 
+// Whether the folder `dir` is `folder` or below it (links resolved; `folder` need not exist).
+bool inside(const fs::path& dir, const fs::path& folder) {
+  std::error_code ec;
+  const fs::path d = fs::weakly_canonical(dir, ec), f = fs::weakly_canonical(folder, ec);
+  if (d.empty() || f.empty()) return false;
+  auto di = d.begin();
+  for (auto fi = f.begin(); fi != f.end(); ++fi, ++di) {
+    if (fi->empty()) continue;  // a trailing separator
+    if (di == d.end() || *di != *fi) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-void check_out_path(const std::string& out, const std::string& key) {
+void check_out_path(const std::string& out, const std::string& key, const fs::path& root) {
   if (out.empty()) return;
   const fs::path p(out);
   const std::string at = "--out " + out + ": ";
@@ -42,6 +56,10 @@ void check_out_path(const std::string& out, const std::string& key) {
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(at + "no folder " + dir.string());
+  if (inside(dir, store::store_dir(root)))
+    throw InputError(at + "is inside the store " + store::store_dir(root).string() +
+                     ", which holds only what the stages write under their keys; --out is a "
+                     "copy elsewhere");
   const fs::file_status link = fs::symlink_status(p, ec);
   if (link.type() == fs::file_type::not_found) return;  // a new file
   const fs::file_status target = fs::status(p, ec);
@@ -60,8 +78,9 @@ void check_out_path(const std::string& out, const std::string& key) {
                      "): remove it or choose another path");
 }
 
-void copy_to_out(const fs::path& artifact, const std::string& out, const std::string& key) {
-  check_out_path(out, key);
+void copy_to_out(const fs::path& artifact, const std::string& out, const std::string& key,
+                 const fs::path& root) {
+  check_out_path(out, key, root);
   const fs::path p(out);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::random_device rd;

@@ -107,7 +107,7 @@ int finish_stage(store::StageRun& run, const StageOptions& o,
     std::cout << run.output_path().string() << "\n";
     if (!o.out.empty()) {
       try {
-        copy_to_out(run.output_path(), o.out, run.key());
+        copy_to_out(run.output_path(), o.out, run.key(), o.root);
       } catch (const std::exception& e) {
         std::cerr << "the artifact is stored, but not copied: " << e.what() << "\n";
         return 1;

@@ -159,6 +159,24 @@ class Auditor {
     }
   }
 
+  // Temporaries outside the store's stage folders (the index, manifests, dag.mk, tables and
+  // reports are written through a temporary): a crash or a full disk can leave one.
+  void check_temporaries() {
+    std::error_code ec;
+    const fs::path store = store_dir(opt_.root);
+    for (auto it = fs::recursive_directory_iterator(opt_.root, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it->path() == store) {
+        it.disable_recursion_pending();  // check_store looks there
+        continue;
+      }
+      if (it->path().filename().string().find(".tmp-") != std::string::npos)
+        add(warning("temporary_file", it->path().string(),
+                    "a temporary left by an interrupted or failed write (not by this audit); "
+                    "nothing reads it: remove it"));
+    }
+  }
+
   void check_finished_events() {
     for (const auto& [key, entry] : index_.entries()) {
       const fs::path p = opt_.root / entry.path;
@@ -574,6 +592,7 @@ AuditReport audit_all(const AuditOptions& options) {
   a.check_chain();
   a.check_runs();
   a.check_store();
+  a.check_temporaries();
   a.check_finished_events();
   a.check_figures();
   a.check_index_file();

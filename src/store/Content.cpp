@@ -1,6 +1,8 @@
 #include "store/Content.h"
 
 #include <bit>
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "store/Sha256.h"
@@ -151,6 +153,23 @@ std::string content_hash(const Content& content) {
       hash_field(h, attribute_text(value));
     }
   return h.hex_digest();
+}
+
+void require_finite(const Content& content) {
+  const auto refuse = [](const std::string& where, std::size_t k, double v) {
+    std::ostringstream msg;
+    msg << where << "[" << k << "] = " << v << ": an infinite number is not stored (every stored "
+        << "number is finite, or NaN where not measured); nothing was published";
+    throw std::invalid_argument(msg.str());
+  };
+  for (const auto& [path, d] : content.datasets())
+    if (const auto* v = std::get_if<std::vector<double>>(&d.data))
+      for (std::size_t k = 0; k < v->size(); ++k)
+        if (std::isinf((*v)[k])) refuse(path, k, (*v)[k]);
+  for (const auto& [path, attrs] : content.attributes())
+    for (const auto& [name, value] : attrs)
+      if (const auto* v = std::get_if<double>(&value))
+        if (std::isinf(*v)) refuse(path + " attribute " + name, 0, *v);
 }
 
 }  // namespace fj::store

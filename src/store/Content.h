@@ -75,4 +75,9 @@ class Content {
 // count, raw little-endian bytes), then every attribute by (path, name). See docs/store.md.
 std::string content_hash(const Content& content);
 
+// Every stored number is finite or NaN (a stated "not measured"): throws std::invalid_argument
+// naming the first dataset or attribute holding an infinity, its element and value. Stages call
+// it (StageRun::finish) before anything is published.
+void require_finite(const Content& content);
+
 }  // namespace fj::store

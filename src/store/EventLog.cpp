@@ -24,12 +24,30 @@ namespace {
   throw std::runtime_error(file.string() + ": " + what + ": " + std::strerror(errno));
 }
 
+// "" for a regular file, else what the open file is ("a fifo", "a folder", ...).
+std::string not_regular(int fd) {
+  struct stat st;
+  if (fstat(fd, &st) != 0) return "unreadable";
+  if (S_ISREG(st.st_mode)) return "";
+  if (S_ISFIFO(st.st_mode)) return "a fifo";
+  if (S_ISDIR(st.st_mode)) return "a folder";
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) return "a device";
+  if (S_ISSOCK(st.st_mode)) return "a socket";
+  return "not a regular file";
+}
+
 // Holds the exclusive lock for the lifetime of the object; the fd is the log itself.
 class LockedFile {
  public:
   explicit LockedFile(const fs::path& file) : file_(file) {
-    fd_ = open(file.c_str(), O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    // O_NONBLOCK: a fifo in the log's place must not hang the open; it is refused below.
+    fd_ = open(file.c_str(), O_RDWR | O_APPEND | O_CREAT | O_CLOEXEC | O_NONBLOCK, 0644);
     if (fd_ < 0) sys_fail(file, "cannot open the event log");
+    if (const std::string kind = not_regular(fd_); !kind.empty()) {
+      close(fd_);
+      throw std::runtime_error(file.string() + ": the event log is " + kind +
+                               ", not a regular file; refusing to use it");
+    }
     while (flock(fd_, LOCK_EX) != 0)
       if (errno != EINTR) sys_fail(file, "cannot lock the event log");
   }
@@ -171,14 +189,31 @@ std::optional<nlohmann::json> EventLog::repair_torn_tail() const {
 std::vector<EventLog::Line> EventLog::read(bool* torn_tail) const {
   std::vector<Line> lines;
   if (torn_tail) *torn_tail = false;
-  std::ifstream in(file_, std::ios::binary);
-  if (!in) {
-    if (!fs::exists(file_)) return lines;
-    throw std::runtime_error("cannot read " + file_.string());
+  // Opened without blocking and checked before reading: a fifo in the log's place would hang
+  // a plain open (and the audit with it).
+  const int fd = open(file_.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    if (errno == ENOENT) return lines;
+    sys_fail(file_, "cannot read the event log");
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string all = ss.str();
+  std::string all;
+  try {
+    if (const std::string kind = not_regular(fd); !kind.empty())
+      throw std::runtime_error(file_.string() + ": the event log is " + kind +
+                               ", not a regular file; refusing to read it");
+    char buf[65536];
+    for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) != 0;) {
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        sys_fail(file_, "cannot read the event log");
+      }
+      all.append(buf, static_cast<std::size_t>(n));
+    }
+  } catch (...) {
+    close(fd);
+    throw;
+  }
+  close(fd);
   std::size_t pos = 0;
   while (pos < all.size()) {
     const auto nl = all.find('\n', pos);

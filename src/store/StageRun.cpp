@@ -98,6 +98,7 @@ std::string StageRun::finish(const Content& content, const WriteOptions& options
   p.wall_seconds = now_seconds() - start_seconds_;
   p.executable = executable_path().string();
   p.executable_sha256 = executable_sha256();
+  require_finite(content);  // before anything is published
   const std::string hash = write_artifact(output_, content, p, options);
   const std::string rel = output_.lexically_relative(root_).string();
   ended_ = true;  // the artifact exists; a failure to log it is reported by the audit

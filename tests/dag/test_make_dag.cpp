@@ -525,6 +525,21 @@ TEST_F(MakeDag, PresetNameThatIsShellIsRefused) {
   EXPECT_EQ(fs::exists(fs::path(FJ_PROJECT_DIR) / "results"), had_results);
 }
 
+TEST_F(MakeDag, APresetWithoutAParamsFileListsThePresets) {
+  TempDir tmp;
+  const Root r = fresh_root(tmp);
+  std::string c = make_command(r, "figures", "", "nope");
+  const auto at = c.find(" PARAMS=");  // the default: params/nope.yaml, which does not exist
+  c.erase(at, c.find(" RESULTS=") - at);
+  const Cmd out = shell(c);
+  EXPECT_NE(out.rc, 0) << out.out;
+  EXPECT_NE(out.out.find("PRESET=nope: there is no params file params/nope.yaml; the presets are:"),
+            std::string::npos) << out.out;
+  EXPECT_NE(out.out.find(" quick "), std::string::npos) << out.out;
+  EXPECT_EQ(out.out.find("No rule to make target"), std::string::npos) << out.out;
+  expect_nothing_ran(r);
+}
+
 // Promise 10: make cost prints a line per stage and a total in CPU hours.
 TEST_F(MakeDag, CostHasALinePerStageAndATotal) {
   const Cmd c = make(*base_, "cost");

@@ -129,13 +129,60 @@ TEST(Params, NanAndInfinityAreNotNumbers) {
   }
 }
 
-TEST(Params, AStrainAmplitudeIsAtMostOne) {
+TEST(Params, AStrainAmplitudeIsBetween1e12AndOne) {
   for (const char* key : {"find_phic.gamma0", "fit.gamma0_min", "figures.fig2.gamma0"})
-    EXPECT_NE(error_of(kBase, {std::string(key) + "=1e300"}).find("is out of range: allowed (0, 1]"),
-              std::string::npos) << key;
-  EXPECT_NE(error_of(kBase, {"figures.fig1.gamma0=[1e-6, 2]"}).find("has 2 out of range: allowed (0, 1]"),
+    for (const char* bad : {"1e300", "4.9e-324", "1e-13", "0"})
+      EXPECT_NE(error_of(kBase, {std::string(key) + "=" + bad})
+                    .find("is out of range: allowed [1e-12, 1]"),
+                std::string::npos) << key << " = " << bad;
+  EXPECT_NE(error_of(kBase, {"figures.fig1.gamma0=[1e-6, 2]"}).find("has 2 out of range: allowed [1e-12, 1]"),
             std::string::npos);
   EXPECT_EQ(error_of(kBase, {"find_phic.gamma0=1"}), "");
+  EXPECT_EQ(error_of(kBase, {"find_phic.gamma0=1e-12"}), "");
+}
+
+TEST(Params, AShearFrequencyIsBetween1e8And10) {
+  for (const char* bad : {"1e-300", "1e-9", "11", "0"}) {
+    EXPECT_NE(error_of(kBase, {std::string("shear.omega=") + bad})
+                  .find("is out of range: allowed [1e-08, 10]"),
+              std::string::npos) << bad;
+    EXPECT_NE(error_of(kBase, {std::string("figures.S1.omega=[1e-3, ") + bad + "]"})
+                  .find("out of range: allowed [1e-08, 10]"),
+              std::string::npos) << bad;
+  }
+  EXPECT_EQ(error_of(kBase, {"shear.omega=1e-8"}), "");
+  EXPECT_EQ(error_of(kBase, {"shear.omega=10"}), "");
+}
+
+TEST(Params, APresetNameIsAPlainIdentifierAndNotTheStore) {
+  // It names <root>/<preset>/: "store" or "." would put dag.mk into the store or the root.
+  for (const char* bad : {"store", ".", "..", "1x", "a.b", "-x"}) {
+    std::string text = kBase;
+    text.replace(0, std::string("preset: t").size(), std::string("preset: ") + bad);
+    EXPECT_NE(error_of(text).find("is not a name: a letter, then letters, digits, '_' and '-'"),
+              std::string::npos) << bad << ": " << error_of(text);
+  }
+  std::string ok = kBase;
+  ok.replace(0, std::string("preset: t").size(), "preset: rest_n4000-b");
+  EXPECT_EQ(error_of(ok), "");
+}
+
+TEST(Params, ASecondYamlDocumentIsRefusedNamingItsLine) {
+  // yaml-cpp's Load reads the first document and drops the rest without a word.
+  const std::string two = kBase + "---\ngenerate:\n  N: 128\n";
+  EXPECT_NE(error_of(two).find("test.yaml:10: a second YAML document (after ---)"),
+            std::string::npos) << error_of(two);
+  EXPECT_NE(error_of(kBase + "---\n").find("a second YAML document"), std::string::npos);
+  EXPECT_EQ(error_of("---\n" + kBase), "") << "one document, marked as such";
+}
+
+TEST(Params, AKeySetTwiceOnTheCommandLineIsRefused) {
+  const std::string e = error_of(kBase, {"relax.T_th=1e-9", "relax.T_th=1e-7"});
+  EXPECT_NE(e.find("--set relax.T_th=1e-7: 'relax.T_th' is already set by --set relax.T_th=1e-9"),
+            std::string::npos) << e;
+  EXPECT_NE(error_of(kBase, {"relax.T_th=1e-9", "relax.T_th=1e-9"}).find("already set"),
+            std::string::npos) << "even to the same value: one place per key";
+  EXPECT_EQ(error_of(kBase, {"relax.T_th=1e-9", "generate.N=128"}), "");
 }
 
 TEST(Params, ADuplicatedKeyIsRefusedNamingBothLines) {

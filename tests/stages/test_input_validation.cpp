@@ -104,8 +104,15 @@ TEST(InputValidation, OptionsOutsideTheirStatedRangeAreRefused) {
   const auto shear_at = [&](const std::string& phi, const std::string& gamma0) {
     return std::vector<std::string>{"--in", in.compressed, "--phi", phi, "--gamma0", gamma0};
   };
-  expect_refused({FJ_SHEAR_EXE, shear_at("0.86", "1e300"), "--gamma0", "out of range: allowed (0, 1]"});
-  expect_refused({FJ_SHEAR_EXE, shear_at("0.86", "0"), "--gamma0", "out of range: allowed (0, 1]"});
+  for (const char* g : {"1e300", "0", "4.9e-324", "1e-13"})  // 4.9e-324 once stored G = -inf
+    expect_refused({FJ_SHEAR_EXE, shear_at("0.86", g), "--gamma0", "out of range: allowed [1e-12, 1]"});
+  // A params range is checked before anything is logged (shear.omega = 1e-300 once logged a
+  // start and then failed with "need omega > 0").
+  for (const char* w : {"shear.omega=1e-300", "shear.omega=100"}) {
+    std::vector<std::string> args = shear_at("0.86", "1e-4");
+    args.insert(args.end(), {"--set", w});
+    expect_refused({FJ_SHEAR_EXE, args, w, "out of range: allowed [1e-08, 10]"});
+  }
   expect_refused({FJ_SHEAR_EXE, shear_at("1.5", "1e-4"), "--phi", "out of range: allowed (0, 0.95)"});
   expect_refused({FJ_SHEAR_EXE, shear_at("-0.86", "1e-4"), "--phi", "out of range: allowed (0, 0.95)"});
   expect_refused({FJ_SHEAR_EXE, {"--in", in.compressed, "--phic", in.compressed, "--dphi", "0.5", "--gamma0", "1e-4"},
@@ -178,6 +185,8 @@ TEST(InputValidation, StrictParamsFilesAreRefusedBeforeAnyEvent) {
       {"n.yaml", n_quoted, "@:" + line_of(n_quoted, "N: \"64\"") + ": generate.N = \"64\" is a quoted string"},
       {"dt.yaml", dt_quoted, "@:" + line_of(dt_quoted, "dt: \"0.05\"") + ": integrator.dt = \"0.05\" is a quoted string"},
       {"big.yaml", smoke + "# " + std::string(1 << 20, 'x') + "\n", "the params file is larger than 1 MiB"},
+      {"two.yaml", smoke + "---\ngenerate:\n  N: 4000\n",
+       "@:" + line_of(smoke + "---\n", "---\n") + ": a second YAML document (after ---)"},
   };
   for (const Case& c : cases) {
     const fs::path file = in.dir / c.name;

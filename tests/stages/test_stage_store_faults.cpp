@@ -92,6 +92,23 @@ TEST(StageStoreFaults, OutRefusesWhatIsNotAnArtifactOfTheSameKey) {
   EXPECT_EQ(log_lines(root), lines);
   EXPECT_EQ(store::stored_key(copy), store::read_artifact(first.path()).provenance.key);
   EXPECT_TRUE(temporaries(dir.path()).empty());
+
+  // Into the store, under another key's name, a new name, or its own (through a link to the
+  // store's folder): refused; the store is written only under each run's own key.
+  const fs::path seed1 = first.path();
+  const fs::path store_link = dir / "store-link";
+  fs::create_directory_symlink(seed1.parent_path(), store_link);
+  for (const fs::path& into : {seed1, seed1.parent_path() / "new.h5", store_link / "x.h5"}) {
+    SCOPED_TRACE(into.string());
+    const RunResult r = generate(root, "2", into.string());
+    EXPECT_EQ(r.rc, 2) << r.err;
+    EXPECT_NE(r.err.find("is inside the store"), std::string::npos) << r.err;
+    EXPECT_EQ(log_lines(root), lines);
+  }
+  EXPECT_EQ(store::stored_key(seed1), store::read_artifact(first.path()).provenance.key);
+  EXPECT_FALSE(fs::exists(seed1.parent_path() / "new.h5"));
+  const RunResult audit = run(FJ_AUDIT_EXE, {"--root", root.string(), "--all"}, dir.path());
+  EXPECT_EQ(audit.rc, 0) << "the store is as the runs left it\n" << audit.out;
 }
 
 TEST(StageStoreFaults, AnInputFromOutsideTheStoreIsRefusedUnlessTheStoreHoldsItsKey) {

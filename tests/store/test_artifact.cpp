@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "TestUtil.h"
 #include "store/Artifact.h"
 #include "store/StorePaths.h"
@@ -19,6 +21,29 @@ fs::path make_state_artifact(const fs::path& root) {
   StageRun run(root, "compress", 1, YAML::Load("{mu: 0.01, phi: 0.84}"), {});
   run.finish(test::state_content(64, 40, 9));
   return run.output_path();
+}
+
+TEST(Artifact, AnInfiniteNumberIsNeverPublishedAndTheRunFails) {
+  for (const bool in_attribute : {false, true}) {
+    TempDir root;
+    Content c = test::state_content(64, 40, 9);
+    c.put("fit/scalars/G", std::vector<double>{0.5, std::nan(""), 2.0});  // NaN: not measured
+    EXPECT_NO_THROW(require_finite(c));
+    if (in_attribute) c.set_attribute("fit/scalars/G", "error", -HUGE_VAL);
+    else c.put("fit/scalars/G", std::vector<double>{0.5, std::nan(""), HUGE_VAL});
+    StageRun run(root.path(), "shear", 1, YAML::Load("{gamma0: 4.9e-324}"), {});
+    const fs::path out = run.output_path();
+    try {
+      run.finish(c);
+      FAIL() << "an infinity was published";
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(in_attribute ? "fit/scalars/G attribute error[0] = -inf"
+                                       : "fit/scalars/G[2] = inf"), std::string::npos)
+          << what;
+    }
+    EXPECT_FALSE(fs::exists(out)) << "nothing under the artifact's name";
+  }
 }
 
 TEST(Artifact, ReadVerifiesAnUntouchedFile) {

@@ -3,11 +3,13 @@
 // three warnings; the index as a projection of the log; exit codes.
 
 #include <gtest/gtest.h>
+#include <set>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "TestUtil.h"
 #include "store/Artifact.h"
+#include "store/AtomicFile.h"
 #include "store/Audit.h"
 #include "store/BuildInfo.h"
 #include "store/EventLog.h"
@@ -95,6 +97,35 @@ TEST(Audit, AnArtifactCopiedInByHandIsReported) {
   EXPECT_EQ(report["errors"], 1) << report.dump(2);  // and nothing else is wrong
   const auto text = test::audit(a.path(), "--all");
   EXPECT_NE(text.out.find(copied.string()), std::string::npos) << text.out;
+}
+
+TEST(Audit, TemporariesLeftOutsideTheStoreAreReported) {
+  TempDir a;
+  test::make_artifact(a.path(), "generate", "{seed: 1}");
+  const fs::path index_tmp = a.path() / "index.json.tmp-4242";
+  const fs::path manifest_tmp = a.path() / "quick" / "manifests" / "fig1.txt.tmp-17";
+  fs::create_directories(manifest_tmp.parent_path());
+  test::write_file(index_tmp, "{");
+  test::write_file(manifest_tmp, "half");
+  int rc = 0;
+  const auto report = test::audit_json(a.path(), "--all", &rc);
+  EXPECT_EQ(rc, 0) << "a stray temporary is a warning: nothing reads it";
+  std::set<std::string> subjects;
+  for (const auto& f : test::findings(report, "temporary_file")) subjects.insert(f["subject"]);
+  EXPECT_EQ(subjects, (std::set<std::string>{index_tmp.string(), manifest_tmp.string()}))
+      << report.dump(2);
+}
+
+TEST(Audit, AFailedSmallFileWriteLeavesNoTemporary) {
+  // The index, manifests, dag.mk and the report go through write_file_atomically; a target it
+  // cannot replace (here a folder, as a full disk would fail it) leaves nothing behind.
+  TempDir a;
+  const fs::path target = a.path() / "index.json";
+  fs::create_directory(target);
+  EXPECT_THROW(write_file_atomically(target, "{}"), std::runtime_error);
+  for (const auto& e : fs::directory_iterator(a.path()))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  EXPECT_TRUE(fs::is_directory(target));
 }
 
 // Test 7b: a finished event whose artifact was deleted is reported, and the lineage still shows

@@ -2,6 +2,7 @@
 // reports the first broken link), and test 5 (4 processes appending 500 events each at once).
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <map>
 #include <regex>
@@ -135,6 +136,28 @@ TEST(EventLog, ATornLastLineIsReportedAndBlocksAppends) {
   EXPECT_EQ(b.rc, 1);
   EXPECT_EQ(b.line, 4u);
   EXPECT_THROW(EventLog(file).append({{"type", "rendered"}}), std::runtime_error);
+}
+
+TEST(EventLog, ALogThatIsNotARegularFileIsRefusedWithoutHanging) {
+  // A fifo used to hang the audit (a plain open waits for a writer); a folder is refused too.
+  for (const bool fifo : {true, false}) {
+    TempDir root;
+    const fs::path file = log_path(root.path());
+    fs::create_directories(file.parent_path());
+    if (fifo) ASSERT_EQ(mkfifo(file.c_str(), 0644), 0);
+    else fs::create_directory(file);
+    const std::string kind = fifo ? "the event log is a fifo" : "the event log is a folder";
+    try {
+      EventLog(file).read();
+      ADD_FAILURE() << "read " << kind;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(kind + ", not a regular file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(EventLog(file).append({{"type", "rendered"}}), std::runtime_error);
+    const auto r = test::audit(root.path(), "--all");
+    EXPECT_NE(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find(kind), std::string::npos) << r.out;
+  }
 }
 
 TEST(EventLog, UntouchedLogAudits) {
