@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     const params::Params p = params::Params::load(options.params_file, options.sets);
     const store::Artifact in = pipeline::read_input(options.root, input, false);
     const pipeline::CompressInput index = pipeline::compress_input(in);
-    const dem::ContactLaw law = pipeline::contact_law_of(in);
+    const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
     const dem::IntegratorSettings integrator = pipeline::integrator(p, options);
     linear::StaticOptions solve;
     solve.max_residual = p.real("linear.max_residual");

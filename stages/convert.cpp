@@ -60,7 +60,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::ifstream f(input);
-    const dem::SystemState s = interchange::read_lammps_data(f);
+    const dem::SystemState s = [&] {
+      try {
+        return interchange::read_lammps_data(f);
+      } catch (const std::runtime_error& e) {  // a bad file is bad input: exit 2, named
+        throw pipeline::InputError(input + ": " + e.what());
+      }
+    }();
     // The artifact is named by the file's content: the same data file gives the same key.
     YAML::Node key(YAML::NodeType::Map);
     key["lammps_data_sha256"] = store::Sha256::of_file(input);

@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +
                                  " (" + in.file.string() + ")");
     const pipeline::CompressInput compress = pipeline::compress_input(in);
+    pipeline::law_of_compress_input(in, p);  // the params' model.* must be the compression's
     const std::vector<double> grid = compress.phis();
     const double mu = compress.mu;
     const bool by_static = pipeline::static_phi_c(p);

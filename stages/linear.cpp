@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
       return single_state_response(in, p, options, solve, in_options);
     pipeline::require_compress(in, in_options.mu_given().has_value(),
                                "its own compress.mu (with model.*)");
-    const dem::ContactLaw law = pipeline::contact_law_of(in);
+    const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
     // The saved states to solve: all of them, or the one --state names (the key says which).
     std::optional<std::size_t> chosen;
     if (in_options.state_given()) {

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
     } else {
       pipeline::require_compress(in, in_options.mu_given().has_value(), "its own compress.mu");
       const pipeline::CompressInput compress = pipeline::compress_input(in);
+      pipeline::law_of_compress_input(in, p);  // the params' model.* must be the compression's
       std::optional<std::size_t> index;
       if (state_opt->count()) {
         const pipeline::StateChoice choice = pipeline::parse_state_choice(in_options.state_text);

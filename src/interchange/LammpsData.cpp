@@ -60,10 +60,12 @@ dem::SystemState read_lammps_data(std::istream& in) {
   struct Atom {
     double d = 0, density = 0, x = 0, y = 0, vx = 0, vy = 0, wz = 0;
     bool has_velocity = false;
+    std::size_t atom_line = 0, velocity_line = 0;  // 0: no such line
   };
   std::map<long, Atom> atoms;
   long n_atoms = -1;
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0, tilt = 0;
+  std::size_t tilt_line = 0;
   bool have_x = false, have_y = false;
   std::string section, line;
   std::size_t number = 0;
@@ -91,10 +93,13 @@ dem::SystemState read_lammps_data(std::istream& in) {
       continue;
     }
     if (section.empty()) {
-      if (w.size() == 2 && w[1] == "atoms") n_atoms = whole(0, "the number of atoms");
+      if (w.size() == 2 && w[1] == "atoms") {
+        n_atoms = whole(0, "the number of atoms");
+        if (n_atoms < 1) fail(number, "the header says " + w[0] + " atoms; a packing has at least one");
+      }
       else if (w.size() == 4 && w[2] == "xlo") xlo = num(0), xhi = num(1), have_x = true;
       else if (w.size() == 4 && w[2] == "ylo") ylo = num(0), yhi = num(1), have_y = true;
-      else if (w.size() == 6 && w[3] == "xy") tilt = num(0);
+      else if (w.size() == 6 && w[3] == "xy") tilt = num(0), tilt_line = number;
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(w[0][0]))) fail(number, "unsupported section " + w[0]);
@@ -102,13 +107,26 @@ dem::SystemState read_lammps_data(std::istream& in) {
     if (section == "Atoms") {
       if (w.size() < 7) fail(number, "an atom_style sphere line needs 7 columns");
       Atom& a = atoms[id];
+      if (a.atom_line)
+        fail(number, "atom " + w[0] + " is given twice in Atoms (first at line " +
+                         std::to_string(a.atom_line) + ")");
+      a.atom_line = number;
       a.d = num(2);
       a.density = num(3);
       a.x = num(4);
       a.y = num(5);
+      if (!(a.d > 0.0)) fail(number, "atom " + w[0] + " has diameter " + w[2] + "; it must be > 0");
+      if (!(a.density > 0.0))
+        fail(number, "atom " + w[0] + " has density " + w[3] + "; it must be > 0");
+      if (num(6) != 0.0)
+        fail(number, "atom " + w[0] + " has z = " + w[6] + "; a 2D packing lies in z = 0");
     } else {
       if (w.size() < 7) fail(number, "a sphere velocity line needs 7 columns");
       Atom& a = atoms[id];
+      if (a.velocity_line)
+        fail(number, "atom " + w[0] + " is given twice in Velocities (first at line " +
+                         std::to_string(a.velocity_line) + ")");
+      a.velocity_line = number;
       a.vx = num(1);
       a.vy = num(2);
       a.wz = num(6);
@@ -118,6 +136,12 @@ dem::SystemState read_lammps_data(std::istream& in) {
   if (!have_x || !have_y) fail(number, "no xlo xhi / ylo yhi box lines");
   const double L = xhi - xlo;
   if (!(L > 0.0) || std::fabs((yhi - ylo) - L) > 1e-12 * L) fail(number, "the box is not square");
+  if (tilt_line && !(std::fabs(tilt) <= 0.5 * L))
+    fail(tilt_line, "the tilt xy = " + g17(tilt) + " is outside [-L/2, L/2] for the box side L = " +
+                        g17(L) + " (LAMMPS writes a tilt within half the box)");
+  for (const auto& [id, a] : atoms)
+    if (!a.atom_line)
+      fail(a.velocity_line, "atom " + std::to_string(id) + " has a Velocities line but no Atoms line");
   if (n_atoms >= 0 && static_cast<long>(atoms.size()) != n_atoms)
     fail(number, "header says " + std::to_string(n_atoms) + " atoms, found " +
                      std::to_string(atoms.size()));
@@ -127,7 +151,6 @@ dem::SystemState read_lammps_data(std::istream& in) {
   s.box.strain = tilt / L;
   const double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
   for (const auto& [id, a] : atoms) {
-    if (!(a.d > 0.0)) fail(number, "atom " + std::to_string(id) + " has no diameter");
     double x = a.x - cx, y = a.y - cy;
     s.box.wrap(x, y);
     s.particles.add(x, y, a.d);
@@ -142,6 +165,19 @@ dem::SystemState read_lammps_data(std::istream& in) {
     p.py[i] = a.vy * p.mass[i];
     p.spin[i] = a.wz;
   }
+  // Two disks at one position have no contact normal (linear used to fail on it much later).
+  std::vector<std::pair<std::pair<double, double>, long>> at;
+  std::vector<long> ids;
+  for (const auto& [id, a] : atoms) ids.push_back(id);
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    at.push_back({{s.particles.x[i], s.particles.y[i]}, ids[i]});
+  std::sort(at.begin(), at.end());
+  for (std::size_t k = 1; k < at.size(); ++k)
+    if (at[k].first == at[k - 1].first)
+      fail(atoms.at(std::max(at[k].second, at[k - 1].second)).atom_line,
+           "atoms " + std::to_string(std::min(at[k].second, at[k - 1].second)) + " and " +
+               std::to_string(std::max(at[k].second, at[k - 1].second)) +
+               " are at the same position");
   return s;
 }
 

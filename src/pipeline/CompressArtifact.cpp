@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "pipeline/RecordedParams.h"
@@ -118,6 +119,33 @@ dem::ContactLaw contact_law_of(const store::Artifact& a) {
   law.mu = *mu;
   law.rule = *rule == "rescale" ? dem::TangentialRule::kRescale : dem::TangentialRule::kFrozen;
   return law;
+}
+
+dem::ContactLaw law_of_compress_input(const store::Artifact& a, const params::Params& p) {
+  const dem::ContactLaw own = contact_law_of(a), asked = contact_law(p, own.mu);
+  const auto refuse = [&](const std::string& key, const std::string& given,
+                          const std::string& recorded) {
+    throw InputError(key + " = " + given + ", but the compress input " + a.file.string() +
+                     " was made with " + key + " = " + recorded + ": a compression's states are "
+                     "sheared and solved with the law they were made with; drop the --set or "
+                     "compress again");
+  };
+  const auto text = [](double v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.17g", v);
+    return std::string(s);
+  };
+  const std::pair<const char*, double dem::ContactLaw::*> reals[] = {
+      {"model.kn", &dem::ContactLaw::kn}, {"model.kt", &dem::ContactLaw::kt},
+      {"model.eta_n", &dem::ContactLaw::eta_n}, {"model.eta_t", &dem::ContactLaw::eta_t}};
+  for (const auto& [key, field] : reals)
+    if (asked.*field != own.*field) refuse(key, text(asked.*field), text(own.*field));
+  const auto rule_name = [](dem::TangentialRule r) {
+    return std::string(r == dem::TangentialRule::kRescale ? "rescale" : "frozen");
+  };
+  if (asked.rule != own.rule)
+    refuse("model.tangential_rule", rule_name(asked.rule), rule_name(own.rule));
+  return own;
 }
 
 }  // namespace fj::pipeline

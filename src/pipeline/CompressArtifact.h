@@ -21,6 +21,7 @@
 
 #include "dem/ContactLaw.h"
 #include "dem/SystemState.h"
+#include "params/Params.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
@@ -66,5 +67,9 @@ dem::SystemState compress_state(const store::Artifact& a, std::size_t k);
 // The contact law the compression ran with: its recorded model.* and compress.mu. InputError
 // when they are not recorded.
 dem::ContactLaw contact_law_of(const store::Artifact& compress);
+// The law of a compress input, for a stage that shears or solves its states: the compression's
+// own. The params' model.* must say the same (a --set model.kn=2 on such an input would ask for
+// a law the history was not made with): otherwise InputError naming the key and both values.
+dem::ContactLaw law_of_compress_input(const store::Artifact& compress, const params::Params& p);
 
 }  // namespace fj::pipeline

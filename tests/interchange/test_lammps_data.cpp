@@ -88,5 +88,41 @@ TEST(LammpsData, FieldsAreReadWholeAndFailuresNameLineAndColumn) {
   }
 }
 
+// Faults convert used to pass on (issue 24): each refused at its own line, saying what is wrong.
+TEST(LammpsData, ImpossibleFilesAreRefusedAtTheLineThatIsWrong) {
+  const auto file = [](const std::string& n, const std::string& tilt, const std::string& atoms,
+                       const std::string& velocities = "") {
+    return "t\n\n" + n + " atoms\n0 4 xlo xhi\n0 4 ylo yhi\n" + tilt + " 0 0 xy xz yz\n\nAtoms\n\n" +
+           atoms + (velocities.empty() ? "" : "\nVelocities\n\n" + velocities);
+  };
+  const std::string a1 = "1 1 1 1.9 1 1 0\n", a2 = "2 1 1 1.9 3 1 0\n";
+  struct Case {
+    std::string text, why;
+  };
+  const std::vector<Case> cases = {
+      {file("-5", "0", a1 + a2), "line 3: the header says -5 atoms; a packing has at least one"},
+      {file("2", "1e300", a1 + a2), "line 6: the tilt xy = 1.0000000000000001e+300 is outside [-L/2, L/2]"},
+      {file("2", "0", a1 + "2 1 1 1.9 3 1 0.5\n"), "line 11: atom 2 has z = 0.5; a 2D packing lies in z = 0"},
+      {file("2", "0", a1 + "2 1 1 1.9 1 1 0\n"), "line 11: atoms 1 and 2 are at the same position"},
+      {file("2", "0", a1 + "2 1 1 1.9 5 1 0\n"), "line 11: atoms 1 and 2 are at the same position"},
+      {file("2", "0", a1 + "1 1 1 1.9 3 1 0\n"), "line 11: atom 1 is given twice in Atoms (first at line 10)"},
+      {file("2", "0", a1 + "2 1 -1 1.9 3 1 0\n"), "line 11: atom 2 has diameter -1; it must be > 0"},
+      {file("2", "0", a1 + "2 1 1 0 3 1 0\n"), "line 11: atom 2 has density 0; it must be > 0"},
+      {file("2", "0", a1 + a2, "1 0 0 0 0 0 0\n3 0 0 0 0 0 0\n"),
+       "line 16: atom 3 has a Velocities line but no Atoms line"},
+  };
+  for (const Case& c : cases) {
+    std::stringstream in(c.text);
+    try {
+      read_lammps_data(in);
+      ADD_FAILURE() << "accepted:\n" << c.text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.why), std::string::npos) << e.what();
+    }
+  }
+  std::stringstream fine(file("2", "-2", a1 + a2));  // a tilt of exactly -L/2 is LAMMPS' own
+  EXPECT_EQ(read_lammps_data(fine).particles.size(), 2u);
+}
+
 }  // namespace
 }  // namespace fj::interchange

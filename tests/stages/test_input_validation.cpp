@@ -118,6 +118,23 @@ TEST(InputValidation, OptionsOutsideTheirStatedRangeAreRefused) {
   expect_refused({FJ_SHEAR_EXE, {"--in", in.compressed, "--phic", in.compressed, "--dphi", "0.5", "--gamma0", "1e-4"},
                   "--dphi", "out of range: allowed (0, 0.2)"});
   expect_refused({FJ_COMPRESS_EXE, {"--in", in.generated, "--mu", "-0.01"}, "--mu", "out of range: allowed [0, inf)"});
+  // A compress input's law is its own: shear used to take --set model.kn=2 under a new key while
+  // linear ignored it under the same key. Now every stage reading a compression refuses it.
+  const std::vector<std::vector<std::string>> on_compression = {
+      shear_at("0.86", "1e-4"), {"--in", in.compressed}, {"--in", in.compressed, "--time", "1"}};
+  const std::vector<std::string> exes = {FJ_SHEAR_EXE, FJ_LINEAR_EXE, FJ_CHECK_REST_EXE};
+  for (std::size_t k = 0; k < exes.size(); ++k)
+    for (const auto& [set, why] : {std::pair{"model.kn=2", "model.kn = 2, but the compress input"},
+                                   std::pair{"model.tangential_rule=rescale",
+                                             "was made with model.tangential_rule = frozen"}}) {
+      std::vector<std::string> args = on_compression[k];
+      args.insert(args.end(), {"--set", set});
+      expect_refused({exes[k], args, std::string(set).substr(0, std::string(set).find('=')), why});
+    }
+  {
+    std::vector<std::string> args = {"--in", in.compressed, "--set", "model.eta_t=0.5"};
+    expect_refused({FJ_FIND_PHIC_EXE, args, "model.eta_t", "was made with model.eta_t = 1"});
+  }
   expect_refused({FJ_GENERATE_EXE, {"--seed", "-1"}, "--seed", "out of range: allowed [0, 1e+18]"});
   // CLI11 alone reads 010 as octal 8 and 0x10 as 16: a seed is written in decimal.
   expect_refused({FJ_GENERATE_EXE, {"--seed", "010"}, "--seed", "is not a decimal integer"});

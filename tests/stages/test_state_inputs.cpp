@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "StageTestUtil.h"
 #include "common/Lammps.h"
@@ -155,6 +156,22 @@ TEST_F(StateInputs, LammpsPackingConvertedThenShearedGivesFiniteG) {
 }
 
 // What does not fit is refused before any work: exit 2, the reason, nothing stored or logged.
+TEST_F(StateInputs, AnImpossibleDataFileIsRefusedAtConvertNamingFileAndLine) {
+  // Two atoms at one position used to pass convert and fail in linear ("contact (0, 2) whose
+  // disks do not overlap"); now convert refuses it as bad input, before any event.
+  const fs::path data = dir_->path() / "same-place.data";
+  std::ofstream(data) << "t\n\n2 atoms\n0 4 xlo xhi\n0 4 ylo yhi\n\nAtoms\n\n"
+                         "1 1 1 1.9 1 1 0\n2 1 1 1.9 1 1 0\n";
+  const std::size_t events = read_lines(root() / "events.jsonl").size();
+  const RunResult c =
+      run(FJ_CONVERT_EXE, {"from-lammps", "--in", data.string(), "--root", root().string()},
+          dir_->path());
+  EXPECT_EQ(c.rc, 2) << c.err;
+  EXPECT_NE(c.err.find(data.string() + ": LAMMPS data file, line 10: atoms 1 and 2 are at the "
+                       "same position"), std::string::npos) << c.err;
+  EXPECT_EQ(read_lines(root() / "events.jsonl").size(), events);
+}
+
 TEST_F(StateInputs, MismatchedChoicesAreRefusedAndNothingIsStored) {
   const pipeline::CompressInput c = pipeline::compress_input(store::read_artifact(compress_));
   const fs::path data = dir_->path() / "refused.data";
