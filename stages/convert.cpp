@@ -4,11 +4,13 @@
 //   build/bin/convert from-lammps --in pack.data --root results     (a `convert` artifact)
 
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
 #include "interchange/LammpsData.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/ShearArtifact.h"
+#include "pipeline/ProductFiles.h"
 #include "pipeline/StageCli.h"
 #include "store/Sha256.h"
 #include "store/StateIO.h"
@@ -48,14 +50,12 @@ int main(int argc, char** argv) {
                                    pipeline::compress_state_prefix(1) + ", ...; a shear "
                                    "artifact " + pipeline::shear_final_prefix() + "): " + e.what());
       }
-      const std::string tmp = output + ".tmp";
-      {
-        std::ofstream f(tmp);
-        if (!f) throw pipeline::InputError("cannot write " + output);
-        interchange::write_lammps_data(s, f);
-        if (!f) throw std::runtime_error("write failed: " + output);
-      }
-      std::filesystem::rename(tmp, output);
+      // Never over a file convert did not write (the event log, a params file, a device).
+      pipeline::ProductFiles products = pipeline::ProductFiles::beside(output);
+      products.check_writable(output, "--out");
+      std::ostringstream text;
+      interchange::write_lammps_data(s, text);
+      products.write(output, text.str(), "--out");
       std::cout << output << "\n";
       return 0;
     }

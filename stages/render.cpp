@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir;
     options.root = root;
     const figures::RenderResult r = figures::render(options);
-    if (!r.warnings.empty()) std::cerr << "[render] gnuplot said:\n" << r.warnings;
+    if (!r.warnings.empty()) std::cerr << "[render] warnings (gnuplot's, and files left alone):\n" << r.warnings;
     for (const auto& f : r.figures) std::cout << f.string() << "\n";
     return 0;
   });

@@ -17,6 +17,7 @@
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
+#include "pipeline/ProductFiles.h"
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
@@ -131,6 +132,10 @@ int main(int argc, char** argv) {
   app.add_option("--root", root, "results folder holding the store and the event log")->capture_default_str();
 
   return pipeline::stage_main(app, argc, argv, [&] {
+    // Never over a file report did not write (a params file, an artifact, a device): checked
+    // first, before the work, and again when written.
+    pipeline::ProductFiles products = pipeline::ProductFiles::beside(out);
+    products.check_writable(out, "--out");
     pipeline::Manifest m;
     try {
       m = pipeline::Manifest::read(manifest_file);
@@ -264,7 +269,7 @@ int main(int argc, char** argv) {
         report::render(h, claims, protocol, statics, sizes,
                        report::attribute(claims, d, protocol, statics, sizes),
                        report::onset_rows(d.statics, every_phic(d), d.methods.t_relax_min));
-    store::write_file_atomically(out, text);
+    products.write(out, text, "--out");
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";
     return 0;

@@ -50,6 +50,7 @@ add_executable(store_tests
   store/test_full_disk.cpp
   store/test_store_faults.cpp
   store/test_provenance_hash.cpp
+  store/test_utf8.cpp
 )
 target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(store_tests PRIVATE

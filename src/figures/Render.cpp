@@ -9,6 +9,7 @@
 #include "figures/FigureTables.h"
 #include "figures/Gnuplot.h"
 #include "pipeline/Manifest.h"
+#include "pipeline/ProductFiles.h"
 #include "pipeline/StageCli.h"
 #include "store/AtomicFile.h"
 #include "store/StageRun.h"
@@ -51,19 +52,30 @@ RenderResult render(const RenderOptions& o) {
   const std::vector<DataTable> tables = figure_tables(inputs);
 
   RenderResult result;
-  // Stale tables of an earlier render (a series no longer there) would mislead a reader.
+  // Only files this render wrote before are replaced or removed (pipeline/ProductFiles.h):
+  // everything is checked before anything is written.
   const fs::path datadir = o.out_dir / "data" / manifest.product;
   fs::create_directories(datadir);
+  pipeline::ProductFiles products(datadir / ".sha256");
+  for (const char* terminal : {"pdf", "png"})
+    products.check_writable(o.out_dir / (manifest.product + "." + terminal), "--out-dir");
+  for (const DataTable& t : tables) products.check_writable(datadir / (t.name() + ".dat"), "--out-dir");
   std::set<fs::path> written;
   for (const DataTable& t : tables) {
     const fs::path file = datadir / (t.name() + ".dat");
-    store::write_file_atomically(file, t.text());
+    products.write(file, t.text(), "--out-dir");
     written.insert(file);
     result.tables.push_back(file);
   }
+  // Stale tables of an earlier render (a series no longer there) would mislead a reader; a file
+  // this render did not write is left alone.
+  std::vector<fs::path> stale;
   for (const auto& entry : fs::directory_iterator(datadir))
     if (entry.path().extension() == ".dat" && !written.count(entry.path()))
-      fs::remove(entry.path());
+      stale.push_back(entry.path());
+  for (const auto& f : stale)
+    if (!products.remove_if_owned(f))
+      result.warnings += "left alone: " + f.string() + " (not a table this render wrote)\n";
 
   Temporaries tmp;
   const std::string stem = manifest.product + ".tmp-" + std::to_string(getpid());
@@ -77,10 +89,9 @@ RenderResult render(const RenderOptions& o) {
                          " (does the script set output to outfile?)");
   }
   for (const auto& t : tmp.files) {
-    const fs::path final_name = o.out_dir / (manifest.product + t.extension().string());
-    store::fsync_path(t);
-    fs::rename(t, final_name);
-    result.figures.push_back(final_name);
+    const fs::path figure = o.out_dir / (manifest.product + t.extension().string());
+    products.install(t, figure, "--out-dir");
+    result.figures.push_back(figure);
   }
   tmp.files.clear();
   // The audit walks from a figure to its inputs through these events.

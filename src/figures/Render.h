@@ -19,7 +19,7 @@ struct RenderOptions {
 struct RenderResult {
   std::vector<std::filesystem::path> figures;  // the pdf, then the png
   std::vector<std::filesystem::path> tables;
-  std::string warnings;  // gnuplot's stderr of runs that succeeded
+  std::string warnings;  // gnuplot's stderr of runs that succeeded; stale files left alone
 };
 
 // InputError (exit 2) for bad input (the manifest, its artifacts, a path that is not plain, a

@@ -11,6 +11,7 @@
 
 #include "store/BuildConfig.h"  // generated at configure time
 #include "store/Sha256.h"
+#include "store/Utf8.h"
 
 namespace fj::store {
 
@@ -28,7 +29,7 @@ const BuildInfo& build_info() {
 std::string host_name() {
   std::array<char, 256> buf{};
   if (gethostname(buf.data(), buf.size() - 1) != 0) return "unknown";
-  return buf.data();
+  return utf8_escaped(buf.data());
 }
 
 std::filesystem::path executable_path() {
@@ -41,6 +42,8 @@ std::filesystem::path executable_path() {
   }();
   return path;
 }
+
+std::string executable_text() { return utf8_escaped(executable_path().string()); }
 
 bool same_executable(const std::string& logged, const std::string& recorded) {
   static const std::string kDeleted = " (deleted)";

@@ -24,6 +24,7 @@ const BuildInfo& build_info();
 
 std::string host_name();
 std::filesystem::path executable_path();  // resolved /proc/self/exe, read once per process
+std::string executable_text();            // the same as the log and the artifacts record it (Utf8.h)
 // An artifact's recorded executable against its `started` event's: equal, or the event's path
 // with the kernel's " (deleted)" (artifacts of builds before executable_path was read once,
 // whose binary was rebuilt while they ran).

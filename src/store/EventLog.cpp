@@ -283,7 +283,7 @@ nlohmann::json started(const std::string& run, const std::string& stage, const s
                          {"execution", execution_yaml},
                          {"git_commit", b.git_commit},
                          {"git_dirty", b.git_dirty},
-                         {"executable", executable_path().string()},
+                         {"executable", executable_text()},
                          {"executable_sha256", executable_sha256()},
                          {"host", host_name()},
                          {"pid", static_cast<std::int64_t>(getpid())}});

@@ -13,6 +13,7 @@
 #include "store/ProvenanceHash.h"
 #include "store/Sha256.h"
 #include "store/StorePaths.h"
+#include "store/Utf8.h"
 
 namespace fj::store {
 namespace fs = std::filesystem;
@@ -37,7 +38,7 @@ std::string ExecutionSettings::yaml() const {
   n["verbosity"] = verbosity;
   YAML::Emitter out;
   out << n;
-  return std::string(out.c_str()) + "\n";
+  return utf8_escaped(std::string(out.c_str()) + "\n");  // paths may hold any byte (Utf8.h)
 }
 
 StageRun::StageRun(fs::path root, std::string stage, int algorithm_version, YAML::Node params,
@@ -96,7 +97,7 @@ std::string StageRun::finish(const Content& content, const WriteOptions& options
   p.start_time = start_time_;
   p.end_time = utc_now_iso8601();
   p.wall_seconds = now_seconds() - start_seconds_;
-  p.executable = executable_path().string();
+  p.executable = executable_text();
   p.executable_sha256 = executable_sha256();
   require_finite(content);  // before anything is published
   const std::string hash = write_artifact(output_, content, p, options);

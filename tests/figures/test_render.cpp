@@ -374,6 +374,44 @@ TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
   EXPECT_NE(audit.out.find(s().fixed_phi.front()), std::string::npos) << audit.out;
 }
 
+// Issue 24: render replaced a user's fig1.pdf, deleted user files under data/fig1/ and replaced
+// a device node. It replaces or removes only what it wrote (the ledger data/<product>/.sha256).
+TEST_F(Render, NeverReplacesOrRemovesAFileItDidNotWrite) {
+  const fs::path manifest = write_manifest(fig1_manifest());
+  const fs::path pdf = out_dir() / "fig1.pdf", png = out_dir() / "fig1.png";
+  fs::create_directories(out_dir() / "data" / "fig1");
+  { std::ofstream(pdf) << "a user's own figure"; }
+  const std::size_t events = rendered_events().size();
+  const RunResult mine = render(manifest, "fig1");
+  EXPECT_EQ(mine.rc, 2) << mine.err;
+  EXPECT_NE(mine.err.find(pdf.string() + ": exists and is not a file this tool wrote"),
+            std::string::npos) << mine.err;
+  EXPECT_EQ(read_bytes(pdf), "a user's own figure");
+  EXPECT_FALSE(fs::exists(png)) << "refused before anything was written";
+  EXPECT_EQ(rendered_events().size(), events);
+
+  fs::remove(pdf);
+  const fs::path notes = out_dir() / "data" / "fig1" / "notes.dat";
+  { std::ofstream(notes) << "my notes"; }
+  ASSERT_EQ(render(manifest, "fig1").rc, 0);
+  const RunResult again = render(manifest, "fig1");  // its own files: replaced
+  ASSERT_EQ(again.rc, 0) << again.err;
+  EXPECT_EQ(read_bytes(notes), "my notes") << "a file render did not write is not removed";
+  EXPECT_NE(again.err.find("left alone: " + notes.string()), std::string::npos) << again.err;
+
+  { std::ofstream(png, std::ios::app) << "edited"; }  // its own file, changed since
+  const RunResult edited = render(manifest, "fig1");
+  EXPECT_EQ(edited.rc, 2) << edited.err;
+  EXPECT_NE(edited.err.find("or it was changed since"), std::string::npos) << edited.err;
+  fs::remove(png);
+  fs::create_symlink("/dev/null", png);
+  const RunResult device = render(manifest, "fig1");
+  EXPECT_EQ(device.rc, 2) << device.err;
+  EXPECT_NE(device.err.find(png.string() + ": is a symbolic link"), std::string::npos) << device.err;
+  EXPECT_TRUE(fs::is_symlink(png));
+  fs::remove(png);
+}
+
 TEST_F(Render, MissingKeyExitsTwoAndWritesNoFigure) {
   pipeline::Manifest m = fig1_manifest();
   m.add("shear", "shear", std::string(64, 'a'));

@@ -18,10 +18,10 @@ TEST(NumberOption, ARealMustBeFiniteAndInItsRange) {
   const CLI::Validator gamma0 = real_in(range_of("find_phic.gamma0"));
   for (const char* bad : {"nan", "-nan", "NAN", "inf", "-inf", "infinity", "1e400", "0x1p-3", " 1e-4", "1e-4x", ""})
     EXPECT_NE(verdict(gamma0, bad).find("is not a finite number"), std::string::npos) << "'" << bad << "'";
-  for (const char* bad : {"1e300", "0", "-1e-6", "1.0000001"})
-    EXPECT_EQ(verdict(gamma0, bad), "'" + std::string(bad) + "' is out of range: allowed (0, 1]") << bad;
+  for (const char* bad : {"1e300", "0", "-1e-6", "1.0000001", "1e-13", "4.9e-324"})
+    EXPECT_EQ(verdict(gamma0, bad), "'" + std::string(bad) + "' is out of range: allowed [1e-12, 1]") << bad;
   for (const char* good : {"1e-7", "+1e-7", "1", "0.5"}) EXPECT_EQ(verdict(gamma0, good), "") << good;
-  EXPECT_EQ(gamma0.get_description(), "in (0, 1]");
+  EXPECT_EQ(gamma0.get_description(), "in [1e-12, 1]");
 }
 
 TEST(NumberOption, AnIntegerMustBePlainDecimalAndInItsRange) {

@@ -111,6 +111,56 @@ TEST(StageStoreFaults, OutRefusesWhatIsNotAnArtifactOfTheSameKey) {
   EXPECT_EQ(audit.rc, 0) << "the store is as the runs left it\n" << audit.out;
 }
 
+// Issue 24: `report --out` and `convert to-lammps --out` overwrote any file (a params file, the
+// event log, an artifact; as root a device node), exit 0. They replace only what they wrote.
+TEST(StageStoreFaults, ReportAndConvertReplaceOnlyWhatTheyWrote) {
+  TempDir dir;
+  const fs::path root = dir.root();
+  const RunResult gen = generate(root, "1");
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const fs::path place = dir / "place";
+  fs::create_directories(place);
+  const fs::path params = place / "x.yaml";
+  { std::ofstream(params) << "generate:\n  N: 64\n"; }
+  const fs::path log = store::log_path(root);
+  const std::string log_before = bytes_of(log);
+  const fs::path folder = place / "folder";
+  fs::create_directory(folder);
+  const fs::path device = place / "null";
+  fs::create_symlink("/dev/null", device);
+  for (const fs::path& target : {params, log, fs::path(gen.path()), folder, device}) {
+    SCOPED_TRACE(target.string());
+    const RunResult to = run(FJ_CONVERT_EXE, {"to-lammps", "--in", gen.path(), "--out", target.string()},
+                             dir.path());
+    EXPECT_EQ(to.rc, 2) << to.err;
+    EXPECT_NE(to.err.find("--out " + target.string()), std::string::npos) << to.err;
+    const RunResult rep = run(FJ_REPORT_EXE, {"--manifest", (place / "none.txt").string(), "--out",
+                                              target.string(), "--root", root.string()},
+                              dir.path());
+    EXPECT_EQ(rep.rc, 2) << rep.err;
+    EXPECT_NE(rep.err.find("--out " + target.string()), std::string::npos) << rep.err;
+  }
+  EXPECT_EQ(bytes_of(params), "generate:\n  N: 64\n");
+  EXPECT_EQ(bytes_of(log), log_before);
+  EXPECT_TRUE(fs::is_symlink(device));
+  EXPECT_TRUE(temporaries(dir.path()).empty());
+  const RunResult audit = run(FJ_AUDIT_EXE, {"--root", root.string(), "--all"}, dir.path());
+  EXPECT_EQ(audit.rc, 0) << audit.out;
+
+  // Its own file, again: replaced; the same file edited since: refused.
+  const fs::path data = place / "pack.data";
+  for (int k = 0; k < 2; ++k) {
+    const RunResult to = run(FJ_CONVERT_EXE, {"to-lammps", "--in", gen.path(), "--out", data.string()},
+                             dir.path());
+    EXPECT_EQ(to.rc, 0) << to.err;
+  }
+  { std::ofstream(data, std::ios::app) << "# mine\n"; }
+  const RunResult edited = run(FJ_CONVERT_EXE, {"to-lammps", "--in", gen.path(), "--out", data.string()},
+                               dir.path());
+  EXPECT_EQ(edited.rc, 2) << edited.err;
+  EXPECT_NE(edited.err.find("or it was changed since"), std::string::npos) << edited.err;
+}
+
 TEST(StageStoreFaults, AnInputFromOutsideTheStoreIsRefusedUnlessTheStoreHoldsItsKey) {
   TempDir dir;
   const fs::path home = dir / "home" / "results";

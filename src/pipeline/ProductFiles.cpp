@@ -1,0 +1,107 @@
+#include "pipeline/ProductFiles.h"
+
+#include <sstream>
+#include <system_error>
+
+#include "pipeline/StageCli.h"
+#include "store/Artifact.h"
+#include "store/AtomicFile.h"
+#include "store/Sha256.h"
+
+namespace fj::pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string kind_of(const fs::file_status& s) {
+  switch (s.type()) {
+    case fs::file_type::directory: return "a folder";
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a fifo";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::symlink: return "a symbolic link";
+    default: return "not a regular file";
+  }
+}
+
+}  // namespace
+
+ProductFiles::ProductFiles(fs::path ledger) : ledger_(std::move(ledger)) {
+  std::error_code ec;
+  const fs::file_status s = fs::symlink_status(ledger_, ec);
+  if (s.type() == fs::file_type::not_found) return;
+  if (s.type() != fs::file_type::regular)
+    throw InputError(ledger_.string() + ": the ledger of written files is " + kind_of(s) +
+                     ", not a regular file");
+  std::istringstream lines(store::read_file(ledger_));
+  for (std::string line; std::getline(lines, line);)  // "<64 hex>  <name>"
+    if (line.size() > 66 && store::is_sha256_hex(line.substr(0, 64)) && line.substr(64, 2) == "  ")
+      hashes_[line.substr(66)] = line.substr(0, 64);
+}
+
+ProductFiles ProductFiles::beside(const fs::path& file) {
+  return ProductFiles(file.parent_path() / ("." + file.filename().string() + ".sha256"));
+}
+
+std::string ProductFiles::name_of(const fs::path& file) const {
+  const fs::path base = ledger_.parent_path().empty() ? fs::path(".") : ledger_.parent_path();
+  return fs::absolute(file).lexically_normal().lexically_relative(
+                         fs::absolute(base).lexically_normal()).string();
+}
+
+bool ProductFiles::owns(const fs::path& file) const {
+  std::error_code ec;
+  if (fs::symlink_status(file, ec).type() != fs::file_type::regular) return false;
+  const auto it = hashes_.find(name_of(file));
+  return it != hashes_.end() && it->second == store::Sha256::of_file(file);
+}
+
+void ProductFiles::check_writable(const fs::path& file, const std::string& what) const {
+  std::error_code ec;
+  const fs::file_status s = fs::symlink_status(file, ec);
+  if (s.type() == fs::file_type::not_found || owns(file)) return;
+  const std::string at = what + " " + file.string() + ": ";
+  if (s.type() != fs::file_type::regular)
+    throw InputError(at + "is " + kind_of(s) + "; only a regular file this tool wrote is replaced");
+  throw InputError(at + "exists and is not a file this tool wrote (or it was changed since; " +
+                   ledger_.string() + " holds the hashes of what it wrote): refusing to "
+                   "overwrite it; remove it or choose another path");
+}
+
+void ProductFiles::record(const fs::path& file) {
+  hashes_[name_of(file)] = store::Sha256::of_file(file);
+  save();
+}
+
+void ProductFiles::save() const {
+  std::string text;
+  for (const auto& [name, hash] : hashes_) text += hash + "  " + name + "\n";
+  store::write_file_atomically(ledger_, text);
+}
+
+void ProductFiles::write(const fs::path& file, const std::string& bytes, const std::string& what) {
+  check_writable(file, what);
+  store::write_file_atomically(file, bytes);
+  record(file);
+}
+
+void ProductFiles::install(const fs::path& temporary, const fs::path& file,
+                           const std::string& what) {
+  check_writable(file, what);
+  store::fsync_path(temporary);
+  fs::rename(temporary, file);
+  store::fsync_path(file.parent_path().empty() ? fs::path(".") : file.parent_path());
+  record(file);
+}
+
+bool ProductFiles::remove_if_owned(const fs::path& file) {
+  if (!owns(file)) return false;
+  fs::remove(file);
+  hashes_.erase(name_of(file));
+  save();
+  return true;
+}
+
+}  // namespace fj::pipeline
