@@ -83,6 +83,7 @@ add_executable(pipeline_tests
   pipeline/test_artifact_schemas.cpp
   pipeline/test_sample_phi_c.cpp
   pipeline/test_number_option.cpp
+  pipeline/test_product_files.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

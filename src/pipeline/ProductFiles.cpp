@@ -38,7 +38,7 @@ ProductFiles::ProductFiles(fs::path ledger) : ledger_(std::move(ledger)) {
   std::istringstream lines(store::read_file(ledger_));
   for (std::string line; std::getline(lines, line);)  // "<64 hex>  <name>"
     if (line.size() > 66 && store::is_sha256_hex(line.substr(0, 64)) && line.substr(64, 2) == "  ")
-      hashes_[line.substr(66)] = line.substr(0, 64);
+      hashes_[line.substr(66)].insert(line.substr(0, 64));
 }
 
 ProductFiles ProductFiles::beside(const fs::path& file) {
@@ -55,7 +55,7 @@ bool ProductFiles::owns(const fs::path& file) const {
   std::error_code ec;
   if (fs::symlink_status(file, ec).type() != fs::file_type::regular) return false;
   const auto it = hashes_.find(name_of(file));
-  return it != hashes_.end() && it->second == store::Sha256::of_file(file);
+  return it != hashes_.end() && it->second.count(store::Sha256::of_file(file)) > 0;
 }
 
 void ProductFiles::check_writable(const fs::path& file, const std::string& what) const {
@@ -70,30 +70,36 @@ void ProductFiles::check_writable(const fs::path& file, const std::string& what)
                    "overwrite it; remove it or choose another path");
 }
 
-void ProductFiles::record(const fs::path& file) {
-  hashes_[name_of(file)] = store::Sha256::of_file(file);
+void ProductFiles::replace(const fs::path& file, const std::string& new_hash,
+                           const std::function<void()>& put) {
+  std::set<std::string>& known = hashes_[name_of(file)];
+  known.insert(new_hash);
+  save();
+  put();
+  known = {new_hash};
   save();
 }
 
 void ProductFiles::save() const {
   std::string text;
-  for (const auto& [name, hash] : hashes_) text += hash + "  " + name + "\n";
+  for (const auto& [name, hashes] : hashes_)
+    for (const auto& hash : hashes) text += hash + "  " + name + "\n";
   store::write_file_atomically(ledger_, text);
 }
 
 void ProductFiles::write(const fs::path& file, const std::string& bytes, const std::string& what) {
   check_writable(file, what);
-  store::write_file_atomically(file, bytes);
-  record(file);
+  replace(file, store::Sha256::of(bytes), [&] { store::write_file_atomically(file, bytes); });
 }
 
 void ProductFiles::install(const fs::path& temporary, const fs::path& file,
                            const std::string& what) {
   check_writable(file, what);
   store::fsync_path(temporary);
-  fs::rename(temporary, file);
-  store::fsync_path(file.parent_path().empty() ? fs::path(".") : file.parent_path());
-  record(file);
+  replace(file, store::Sha256::of_file(temporary), [&] {
+    fs::rename(temporary, file);
+    store::fsync_path(file.parent_path().empty() ? fs::path(".") : file.parent_path());
+  });
 }
 
 bool ProductFiles::remove_if_owned(const fs::path& file) {

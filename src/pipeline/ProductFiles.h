@@ -8,7 +8,9 @@
 // anything is written. Writes go through a temporary in the same folder (store/AtomicFile.h).
 
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <set>
 #include <string>
 
 namespace fj::pipeline {
@@ -37,11 +39,14 @@ class ProductFiles {
 
  private:
   std::string name_of(const std::filesystem::path& file) const;  // relative to the ledger
-  void record(const std::filesystem::path& file);
+  // Replaces `file` by `put` (which writes or renames it), its new hash recorded before and
+  // the old one dropped after: a crash in between leaves either file owned.
+  void replace(const std::filesystem::path& file, const std::string& new_hash,
+               const std::function<void()>& put);
   void save() const;
 
   std::filesystem::path ledger_;
-  std::map<std::string, std::string> hashes_;  // name -> SHA-256 hex
+  std::map<std::string, std::set<std::string>> hashes_;  // name -> SHA-256 hex (1, or 2 mid-write)
 };
 
 }  // namespace fj::pipeline
