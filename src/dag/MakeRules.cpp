@@ -40,8 +40,7 @@ std::string make_rules(const Plan& plan) {
     o << "\n\t@echo '[dag] " << j.label << "'\n";
     o << "\t$(LAUNCH) $(BIN)/" << j.stage << " --params " << params << " --root " << root
       << " --threads $(STAGE_THREADS)";
-    for (const auto& s : plan.paths.sets) o << " --set " << s;
-    for (const auto& s : j.sets) o << " --set " << s;
+    for (const auto& s : stage_sets(plan.paths.sets, j.sets)) o << " --set " << s;
     o << join(j.args) << " >/dev/null\n";
     // A stage that wrote another key than plan computed is a bug in StageKeys; say so.
     o << "\t@test -f $@ || { echo 'dag: " << j.stage << " did not write $@ (plan and stage "

@@ -50,11 +50,8 @@ class Builder {
     std::string id;
     for (const auto& s : sets) id += s + "\n";
     auto it = variants_.find(id);
-    if (it == variants_.end()) {
-      std::vector<std::string> all = paths_.sets;
-      all.insert(all.end(), sets.begin(), sets.end());
-      it = variants_.emplace(id, Params::load(paths_.params, all)).first;
-    }
+    if (it == variants_.end())
+      it = variants_.emplace(id, Params::load(paths_.params, stage_sets(paths_.sets, sets))).first;
     return it->second;
   }
 
@@ -460,6 +457,18 @@ fs::path Plan::manifest_file(const Product& p) const {
   return paths.root / preset / "manifests" / (p.name + ".txt");
 }
 fs::path Plan::dag_file() const { return paths.root / preset / "dag.mk"; }
+
+std::vector<std::string> stage_sets(const std::vector<std::string>& plan_sets,
+                                    const std::vector<std::string>& job_sets) {
+  const auto key_of = [](const std::string& s) { return s.substr(0, s.find('=')); };
+  std::set<std::string> job_keys;
+  for (const auto& s : job_sets) job_keys.insert(key_of(s));
+  std::vector<std::string> out;
+  for (const auto& s : plan_sets)
+    if (!job_keys.count(key_of(s))) out.push_back(s);
+  out.insert(out.end(), job_sets.begin(), job_sets.end());
+  return out;
+}
 
 Plan make_plan(const PlanPaths& paths) { return Builder(paths).build(); }
 

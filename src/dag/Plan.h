@@ -61,6 +61,12 @@ struct Plan {
 // on the save grid, a path outside the plain alphabet), naming the key.
 Plan make_plan(const PlanPaths& paths);
 
+// The --set list a job's stage runs with: the plan's own (the user's), then the job's, a key the
+// job sets taking the place of the plan's (a chain's variant is defined by its value; a key is
+// given once, as params::Params requires).
+std::vector<std::string> stage_sets(const std::vector<std::string>& plan_sets,
+                                    const std::vector<std::string>& job_sets);
+
 // Paths written into dag.mk must be plain: [A-Za-z0-9_./-], no "..". Throws ParamError.
 void require_plain_path(const std::filesystem::path& path, const std::string& what);
 

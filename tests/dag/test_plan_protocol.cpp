@@ -95,6 +95,14 @@ TEST(PlanProtocol, BesideARestPresetTheTRelaxMinRowsAreTheColdRule) {
   for (const Job* j : jobs) EXPECT_TRUE(has(j->sets, "relax.rule=cold"));
 }
 
+TEST(PlanProtocol, AJobsOwnSetTakesThePlaceOfTheUsersForTheSameKey) {
+  // A key is given once on a stage's command line (params refuses it twice): the chain's
+  // variant value replaces the user's --set of that key, and the rest keep their order.
+  EXPECT_EQ(stage_sets({"relax.rule=rest", "generate.N=64"}, {"relax.rule=cold", "relax.t_relax_min=20"}),
+            (std::vector<std::string>{"generate.N=64", "relax.rule=cold", "relax.t_relax_min=20"}));
+  EXPECT_EQ(stage_sets({"generate.N=64"}, {}), (std::vector<std::string>{"generate.N=64"}));
+}
+
 TEST(PlanProtocol, TheRuleOfRestCostsItsMeasuredRelaxationNotTRelaxMin) {
   const params::Params cold = params::Params::load(kSmoke);
   const params::Params rest = params::Params::load(kSmoke, {"relax.rule=rest"});
