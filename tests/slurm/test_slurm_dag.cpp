@@ -265,10 +265,10 @@ TEST_F(SlurmDag, SameKeysAndContentHashesAsWithoutSlurm) {
     EXPECT_FALSE(placement_of(*reference_, j.stage, key).under_slurm()) << j.label;
   for (const auto& e : events(*reference_)) EXPECT_FALSE(e.contains("slurm")) << e.dump();
   // So are the products, byte for byte: the PNGs, their data tables and the report (a PDF holds
-  // the time it was made).
+  // the time it was made, and the ledger of written files, .sha256, the PDF's hash).
   std::size_t compared = 0;
   for (const auto& f : files_under(reference_->figures())) {
-    if (f.extension() == ".pdf") continue;
+    if (f.extension() == ".pdf" || f.filename() == ".sha256") continue;
     const fs::path name = fs::relative(f, reference_->figures());
     EXPECT_TRUE(read_text(f) == read_text(under_slurm_->figures() / name)) << name << " differs";
     ++compared;
