@@ -4,13 +4,13 @@
 //   build/bin/convert from-lammps --in pack.data --root results     (a `convert` artifact)
 
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 #include "interchange/LammpsData.h"
 #include "pipeline/CompressArtifact.h"
-#include "pipeline/ShearArtifact.h"
 #include "pipeline/ProductFiles.h"
+#include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
 #include "store/Sha256.h"
 #include "store/StateIO.h"
@@ -51,11 +51,9 @@ int main(int argc, char** argv) {
                                    "artifact " + pipeline::shear_final_prefix() + "): " + e.what());
       }
       // Never over a file convert did not write (the event log, a params file, a device).
-      pipeline::ProductFiles products = pipeline::ProductFiles::beside(output);
-      products.check_writable(output, "--out");
       std::ostringstream text;
       interchange::write_lammps_data(s, text);
-      products.write(output, text.str(), "--out");
+      pipeline::ProductFiles::beside(output).write(output, text.str(), "--out");
       std::cout << output << "\n";
       return 0;
     }

@@ -150,9 +150,11 @@ dem::SystemState read_lammps_data(std::istream& in) {
   s.box.L = L;
   s.box.strain = tilt / L;
   const double cx = 0.5 * (xlo + xhi), cy = 0.5 * (ylo + yhi);
+  std::vector<std::pair<std::pair<double, double>, long>> at;  // (position in the box, id)
   for (const auto& [id, a] : atoms) {
     double x = a.x - cx, y = a.y - cy;
     s.box.wrap(x, y);
+    at.push_back({{x, y}, id});
     s.particles.add(x, y, a.d);
     dem::Particles& p = s.particles;
     const std::size_t i = p.size() - 1;
@@ -166,11 +168,6 @@ dem::SystemState read_lammps_data(std::istream& in) {
     p.spin[i] = a.wz;
   }
   // Two disks at one position have no contact normal (linear used to fail on it much later).
-  std::vector<std::pair<std::pair<double, double>, long>> at;
-  std::vector<long> ids;
-  for (const auto& [id, a] : atoms) ids.push_back(id);
-  for (std::size_t i = 0; i < s.particles.size(); ++i)
-    at.push_back({{s.particles.x[i], s.particles.y[i]}, ids[i]});
   std::sort(at.begin(), at.end());
   for (std::size_t k = 1; k < at.size(); ++k)
     if (at[k].first == at[k - 1].first)

@@ -12,8 +12,6 @@ namespace fj::pipeline {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 std::string kind_of(fs::file_type t) {
   switch (t) {
     case fs::file_type::directory:
@@ -26,12 +24,16 @@ std::string kind_of(fs::file_type t) {
       return "a fifo";
     case fs::file_type::socket:
       return "a socket";
+    case fs::file_type::symlink:
+      return "a symbolic link";
     case fs::file_type::not_found:
       return "nothing (a dangling link)";
     default:
       return "not a regular file";
   }
 }
+
+namespace {
 
 // Whether the folder `dir` is `folder` or below it (links resolved; `folder` need not exist).
 bool inside(const fs::path& dir, const fs::path& folder) {

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
 #include "store/Artifact.h"
 #include "store/AtomicFile.h"
@@ -12,28 +13,12 @@ namespace fj::pipeline {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string kind_of(const fs::file_status& s) {
-  switch (s.type()) {
-    case fs::file_type::directory: return "a folder";
-    case fs::file_type::character: return "a character device";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::fifo: return "a fifo";
-    case fs::file_type::socket: return "a socket";
-    case fs::file_type::symlink: return "a symbolic link";
-    default: return "not a regular file";
-  }
-}
-
-}  // namespace
-
 ProductFiles::ProductFiles(fs::path ledger) : ledger_(std::move(ledger)) {
   std::error_code ec;
   const fs::file_status s = fs::symlink_status(ledger_, ec);
   if (s.type() == fs::file_type::not_found) return;
   if (s.type() != fs::file_type::regular)
-    throw InputError(ledger_.string() + ": the ledger of written files is " + kind_of(s) +
+    throw InputError(ledger_.string() + ": the ledger of written files is " + kind_of(s.type()) +
                      ", not a regular file");
   std::istringstream lines(store::read_file(ledger_));
   for (std::string line; std::getline(lines, line);)  // "<64 hex>  <name>"
@@ -64,7 +49,7 @@ void ProductFiles::check_writable(const fs::path& file, const std::string& what)
   if (s.type() == fs::file_type::not_found || owns(file)) return;
   const std::string at = what + " " + file.string() + ": ";
   if (s.type() != fs::file_type::regular)
-    throw InputError(at + "is " + kind_of(s) + "; only a regular file this tool wrote is replaced");
+    throw InputError(at + "is " + kind_of(s.type()) + "; only a regular file this tool wrote is replaced");
   throw InputError(at + "exists and is not a file this tool wrote (or it was changed since; " +
                    ledger_.string() + " holds the hashes of what it wrote): refusing to "
                    "overwrite it; remove it or choose another path");
