@@ -6,6 +6,9 @@
 # below it, and phi_c + the dphi of Figs 4, S1 and S4. Prints CPU seconds per stage and
 # check_rest's rows; /usr/bin/time -v output in RESULTS/*.time.
 #
+# A compression keeps a checkpoint (every 10 min): the same command run again goes on from it.
+# TIME_LIMIT=<seconds> stops each compression there with a fresh checkpoint (exit 4).
+#
 #   scripts/rest-n4000.sh [BIN] [RESULTS] [MU...]    e.g. scripts/rest-n4000.sh build/bin
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,12 +28,20 @@ if [ ! -f "$(cat generate.path 2>/dev/null)" ]; then  # a stage always computes:
     > generate.path 2> generate.err
 fi
 gen=$(cat generate.path)
+pids=()
 for mu in $MUS; do
   # shellcheck disable=SC2086
   timed compress-mu$mu "$BIN"/compress --params "$PARAMS" --root . --in "$gen" --mu "$mu" \
-    --threads 1 $REST > compress-mu$mu.path 2> compress-mu$mu.err &
+    --threads 1 $REST ${TIME_LIMIT:+--time-limit "$TIME_LIMIT"} \
+    > compress-mu$mu.path 2>> compress-mu$mu.err &
+  pids+=($!)
 done
-wait
+done_all=1
+for p in "${pids[@]}"; do wait "$p" || done_all=0; done
+if [ "$done_all" = 0 ]; then
+  echo "a compression stopped (exit 4: paused at TIME_LIMIT with a checkpoint; run again)" >&2
+  exit 4
+fi
 for mu in $MUS; do
   c=$(cat compress-mu$mu.path)
   # shellcheck disable=SC2086

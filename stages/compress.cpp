@@ -3,13 +3,21 @@
 // grid in one artifact (SPEC §4).
 //
 //   build/bin/compress --params params/smoke.yaml --in <generate key or file> --mu 0.01
+//
+// A long compression keeps a checkpoint (<root>/checkpoints/compress/<key>.h5, every
+// --checkpoint-every seconds): the same command run again after any stop goes on from it, and
+// publishes the artifact an uninterrupted run would have. --time-limit stops it on purpose.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
+#include <optional>
 #include <set>
 
 #include "dem/Observables.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/CompressCheckpoint.h"
 #include "pipeline/GenerateArtifact.h"
 #include "pipeline/NumberOption.h"
 #include "pipeline/OutPath.h"
@@ -17,6 +25,7 @@
 #include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
 #include "protocol/Progress.h"
+#include "store/Checkpoint.h"
 
 using namespace fj;
 
@@ -35,6 +44,16 @@ int main(int argc, char** argv) {
   app.add_option("--mu", mu, "friction coefficient (one of compress.mu)")
       ->required()
       ->check(pipeline::real_in(pipeline::range_of("compress.mu")));
+  double checkpoint_every = 600.0, time_limit = -1.0;
+  app.add_option("--checkpoint-every", checkpoint_every,
+                 "seconds of wall time between checkpoints (0: none); a rerun goes on from the "
+                 "last one")
+      ->check(pipeline::real_in({0.0, 1e9, true, true}))
+      ->capture_default_str();
+  app.add_option("--time-limit", time_limit,
+                 "stop with a checkpoint at the first step after this many seconds (exit 4; the "
+                 "same command goes on); default: none")
+      ->check(pipeline::real_in({0.0, 1e9, true, true}));
 
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = params::Params::load(options.params_file, options.sets);
@@ -72,14 +91,78 @@ int main(int argc, char** argv) {
     }
 
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
-    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
-                        pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
-      store::Content out;
-      std::vector<pipeline::CompressRow> index;
-      const double phi0 = start.packing_fraction(), phi_end = grid.back();
+    // A checkpoint of this key, if a run of it stopped: refused (exit 2) when it does not verify.
+    const std::filesystem::path checkpoint_file =
+        store::checkpoint_path(options.root, key.stage, key.key());
+    std::optional<pipeline::CompressSoFar> so_far;
+    store::CheckpointOrigin origin;
+    if (const auto c = store::read_checkpoint(checkpoint_file, key.stage, key.key())) {
+      origin = c->origin;
+      try {
+        so_far = pipeline::read_compress_checkpoint(c->content);
+      } catch (const std::exception& e) {
+        throw store::ArtifactError(checkpoint_file, std::string("refused as a checkpoint: ") +
+                                                        e.what());
+      }
+      std::fprintf(stderr, "[compress] going on from %s: phi = %.5f, %zu states saved (written %s by %s%s)\n",
+                   checkpoint_file.string().c_str(), so_far->cursor.state.packing_fraction(),
+                   so_far->index.size(), c->origin.written_at.c_str(),
+                   c->origin.git_commit.substr(0, 12).c_str(), c->origin.git_dirty ? ", dirty" : "");
+    }
+    store::ExecutionSettings execution = pipeline::execution(options);
+    execution.extra["checkpoint_every"] = checkpoint_every;
+    if (time_limit >= 0.0) execution.extra["time_limit"] = time_limit;
+    if (so_far) {  // who did the first part: recorded, not keyed (the numbers are the same)
+      YAML::Node from;
+      from["checkpoint"] = checkpoint_file.string();
+      from["phi"] = so_far->cursor.state.packing_fraction();
+      from["states_saved"] = so_far->index.size();
+      from["git_commit"] = origin.git_commit;
+      from["git_dirty"] = origin.git_dirty;
+      from["host"] = origin.host;
+      from["written_at"] = origin.written_at;
+      execution.extra["resumed_from"] = from;
+    }
+    store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs, execution);
+    const int code = pipeline::finish_stage(run, options, [&] {
+      store::Content out = so_far ? std::move(so_far->states) : store::Content{};
+      std::vector<pipeline::CompressRow> index = so_far ? so_far->index : std::vector<pipeline::CompressRow>{};
+      std::size_t saved = index.size();
+      const double phi0 = so_far ? so_far->cursor.state.packing_fraction() : start.packing_fraction();
+      const double phi_end = grid.back();
       protocol::Progress progress("compress", phi_end - phi0);
-      std::size_t saved = 0;
+      using Clock = std::chrono::steady_clock;
+      const Clock::time_point begun = Clock::now();
+      Clock::time_point last_checkpoint = begun;
+      const auto seconds_since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+      };
+      const auto time_is_up = [&] { return time_limit >= 0.0 && seconds_since(begun) >= time_limit; };
+
+      protocol::CompressHooks hooks;
+      hooks.progress = [&](double phi) {
+        char detail[64];
+        std::snprintf(detail, sizeof detail, "phi = %.5f", phi);
+        progress.update(phi - phi0, detail);
+      };
+      hooks.checkpoint_due = [&] {
+        return time_is_up() ||
+               (checkpoint_every > 0.0 && seconds_since(last_checkpoint) >= checkpoint_every);
+      };
+      hooks.checkpoint = [&](const protocol::CompressCursor& cursor) {
+        store::write_checkpoint(checkpoint_file, key.stage, key.key(),
+                                pipeline::compress_checkpoint(out, index, cursor));
+        last_checkpoint = Clock::now();
+        if (time_is_up()) {
+          char what[512];
+          std::snprintf(what, sizeof what,
+                        "stopped at the time limit (%g s) at phi = %.5f with %zu states saved; "
+                        "%s holds them: run the same command again to go on",
+                        time_limit, cursor.state.packing_fraction(), index.size(),
+                        checkpoint_file.string().c_str());
+          throw store::StagePaused(what);
+        }
+      };
       protocol::compress(
           start, spec,
           [&](double phi, const dem::SystemState& s, const protocol::SavedRest& rest) {
@@ -97,13 +180,13 @@ int main(int argc, char** argv) {
             index.push_back(row);
             pipeline::put_compress_state(out, saved++, s);
           },
-          [&](double phi) {
-            char detail[64];
-            std::snprintf(detail, sizeof detail, "phi = %.5f", phi);
-            progress.update(phi - phi0, detail);
-          });
+          hooks, so_far ? &so_far->cursor : nullptr);
       pipeline::put_compress_index(out, index);
       return out;
     });
+    // Published: the checkpoint has done its work (kept when anything failed, or the copy to
+    // --out did: a rerun then only redoes the steps after it).
+    if (code == 0) store::remove_checkpoint(checkpoint_file);
+    return code;
   });
 }

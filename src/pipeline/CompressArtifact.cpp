@@ -42,6 +42,34 @@ void put_compress_index(store::Content& content, const std::vector<CompressRow>&
   store::put_table(content, kIndex, index);
 }
 
+std::vector<CompressRow> get_compress_index(const store::Content& content) {
+  const store::Table t = store::get_table(content, kIndex);
+  const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
+             &pressure = t.column("pressure");
+  // The rest test's columns are written since docs/rest.md; older artifacts read as NaN.
+  const bool rest_test =
+      std::find(t.names().begin(), t.names().end(), "rest_class") != t.names().end();
+  std::vector<CompressRow> rows;
+  for (std::size_t k = 0; k < t.rows(); ++k) rows.push_back({phi[k], z[k], z_raw[k], pressure[k]});
+  if (rest_test) {
+    const auto &cls = t.column("rest_class"), &ratio = t.column("force_ratio"),
+               &temperature = t.column("T"), &static_p = t.column("static_pressure"),
+               &change = t.column("pressure_change"), &time = t.column("relax_time"),
+               &windows = t.column("windows");
+    for (std::size_t k = 0; k < t.rows(); ++k) {
+      CompressRow& row = rows[k];
+      row.rest_class = cls[k];
+      row.force_ratio = ratio[k];
+      row.temperature = temperature[k];
+      row.static_pressure = static_p[k];
+      row.pressure_change = change[k];
+      row.relax_time = time[k];
+      row.windows = windows[k];
+    }
+  }
+  return rows;
+}
+
 std::vector<double> CompressInput::phis() const {
   std::vector<double> v;
   for (const CompressRow& r : index) v.push_back(r.phi);
@@ -71,29 +99,7 @@ CompressInput compress_input(const store::Artifact& a) {
   in.relax_rule = recorded_text(a, "relax.rule").value_or("cold");
   in.force_tol = recorded_real(a, "relax.force_tol").value_or(std::nan(""));
   in.p_floor = recorded_real(a, "relax.P_floor").value_or(std::nan(""));
-  const store::Table t = store::get_table(a.content, kIndex);
-  const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
-             &pressure = t.column("pressure");
-  // The rest test's columns are written since docs/rest.md; older artifacts read as NaN.
-  const bool rest_test =
-      std::find(t.names().begin(), t.names().end(), "rest_class") != t.names().end();
-  for (std::size_t k = 0; k < t.rows(); ++k) in.index.push_back({phi[k], z[k], z_raw[k], pressure[k]});
-  if (rest_test) {
-    const auto &cls = t.column("rest_class"), &ratio = t.column("force_ratio"),
-               &temperature = t.column("T"), &static_p = t.column("static_pressure"),
-               &change = t.column("pressure_change"), &time = t.column("relax_time"),
-               &windows = t.column("windows");
-    for (std::size_t k = 0; k < t.rows(); ++k) {
-      CompressRow& row = in.index[k];
-      row.rest_class = cls[k];
-      row.force_ratio = ratio[k];
-      row.temperature = temperature[k];
-      row.static_pressure = static_p[k];
-      row.pressure_change = change[k];
-      row.relax_time = time[k];
-      row.windows = windows[k];
-    }
-  }
+  in.index = get_compress_index(a.content);
   return in;
 }
 

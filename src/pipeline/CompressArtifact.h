@@ -41,6 +41,8 @@ std::string compress_state_prefix(std::size_t k);
 // The writer: each saved state as it comes, then the index of all of them.
 void put_compress_state(store::Content& content, std::size_t k, const dem::SystemState& state);
 void put_compress_index(store::Content& content, const std::vector<CompressRow>& rows);
+// The index as put_compress_index wrote it (also the reader of a checkpoint's partial index).
+std::vector<CompressRow> get_compress_index(const store::Content& content);
 
 struct CompressInput {
   std::string key, generate;  // generate: the input key

@@ -1,7 +1,8 @@
 #pragma once
 // What every stage executable shares: the common options (--params, --set, --root, --threads,
 // --out), loading the params strictly, finding input artifacts by path or key, and the exit
-// codes: 0 ok, 1 runtime failure, 2 bad input (bad params, bad command line, missing input).
+// codes: 0 ok, 1 runtime failure, 2 bad input (bad params, bad command line, missing input),
+// 4 paused with a checkpoint (store::StagePaused; the same command goes on from it).
 
 #include <CLI/CLI.hpp>
 

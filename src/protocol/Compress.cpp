@@ -79,7 +79,7 @@ SavedRest relax_here(dem::Simulation& sim, const CompressSpec& spec, bool verify
 }  // namespace
 
 void compress(const dem::SystemState& start, const CompressSpec& spec, const SavedCallback& saved,
-              const std::function<void(double)>& progress) {
+              const CompressHooks& hooks, const CompressCursor* resume) {
   const double phi_initial = start.packing_fraction();
   const std::vector<long> steps = grid_steps(phi_initial, spec.delta_phi, spec.save);
   if (steps.empty()) return;
@@ -90,45 +90,58 @@ void compress(const dem::SystemState& start, const CompressSpec& spec, const Sav
   const long fine_span = std::lround(spec.fine_above / spec.delta_phi);
   const auto phi_of = [&](long k) { return phi_initial + static_cast<double>(k) * spec.delta_phi; };
   const auto is_saved = [&](long k) { return std::binary_search(steps.begin(), steps.end(), k); };
+  if (resume && (resume->k < 1 || resume->k > steps.back() ||
+                 std::fabs(resume->state.packing_fraction() - phi_of(resume->k)) > 1e-9))
+    throw std::invalid_argument("compress: the cursor to resume from is not on this compression's "
+                                "grid (step " + std::to_string(resume->k) + ")");
 
-  dem::Simulation sim(start, spec.law, dem::ShearProtocol{}, spec.integrator);
-  // The schedule: kSearch (coarse, until a balanced state), kFine, kAbove (coarse again).
-  enum class Phase { kSearch, kFine, kAbove } phase = coarse > 1 ? Phase::kSearch : Phase::kFine;
-  std::optional<long> fine_until;  // kFine: the last fine step, once a balanced state is seen
-  std::optional<dem::SystemState> last_unjammed;  // kSearch: where to go back to
-  long last_unjammed_k = 0;
-
-  long k = 0;
-  if (is_saved(0)) {  // the start itself, relaxed once with friction on
-    const SavedRest r = relax_here(sim, spec, true);
-    saved(phi_initial, sim.state(), r);
+  CompressCursor c;  // the schedule's state; c.state is only filled to hand it over
+  c.phase = coarse > 1 ? CompressPhase::kSearch : CompressPhase::kFine;
+  if (resume) {
+    c.k = resume->k;
+    c.phase = resume->phase;
+    c.fine_until = resume->fine_until;
+    c.last_unjammed = resume->last_unjammed;
+    c.last_unjammed_k = resume->last_unjammed_k;
   }
-  last_unjammed = sim.state();
-  while (k < steps.back()) {
-    const long stride = phase == Phase::kFine ? 1 : coarse;
-    const auto next_save = std::upper_bound(steps.begin(), steps.end(), k);
-    const long k_next = std::min(k + stride, *next_save);
+  dem::Simulation sim(resume ? resume->state : start, spec.law, dem::ShearProtocol{},
+                      spec.integrator);
+  if (!resume) {
+    if (is_saved(0)) {  // the start itself, relaxed once with friction on
+      const SavedRest r = relax_here(sim, spec, true);
+      saved(phi_initial, sim.state(), r);
+    }
+    c.last_unjammed = sim.state();
+  }
+  while (c.k < steps.back()) {
+    const long stride = c.phase == CompressPhase::kFine ? 1 : coarse;
+    const auto next_save = std::upper_bound(steps.begin(), steps.end(), c.k);
+    const long k_next = std::min(c.k + stride, *next_save);
     dem::compress_to(sim, phi_of(k_next));
     const bool save = is_saved(k_next);
     const SavedRest r = relax_here(sim, spec, save);
     const bool balanced = spec.relax.mechanical_rest && r.rest_class == dem::RestClass::kBalanced;
-    if (phase == Phase::kSearch && balanced) {
+    if (c.phase == CompressPhase::kSearch && balanced) {
       // Back to the last unjammed state and through phi_c finely; this excursion never happened.
-      sim = dem::Simulation(*last_unjammed, spec.law, dem::ShearProtocol{}, spec.integrator);
-      k = last_unjammed_k;
-      phase = Phase::kFine;
-      last_unjammed.reset();
+      sim = dem::Simulation(*c.last_unjammed, spec.law, dem::ShearProtocol{}, spec.integrator);
+      c.k = c.last_unjammed_k;
+      c.phase = CompressPhase::kFine;
+      c.last_unjammed.reset();
       continue;
     }
-    k = k_next;
-    if (progress) progress(phi_of(k));
-    if (save) saved(phi_of(k), sim.state(), r);
-    if (phase == Phase::kSearch) {
-      last_unjammed = sim.state();
-      last_unjammed_k = k;
-    } else if (phase == Phase::kFine && coarse > 1) {
-      if (balanced && !fine_until) fine_until = k + fine_span;
-      if (fine_until && k >= *fine_until) phase = Phase::kAbove;
+    c.k = k_next;
+    if (hooks.progress) hooks.progress(phi_of(c.k));
+    if (save) saved(phi_of(c.k), sim.state(), r);
+    if (c.phase == CompressPhase::kSearch) {
+      c.last_unjammed = sim.state();
+      c.last_unjammed_k = c.k;
+    } else if (c.phase == CompressPhase::kFine && coarse > 1) {
+      if (balanced && !c.fine_until) c.fine_until = c.k + fine_span;
+      if (c.fine_until && c.k >= *c.fine_until) c.phase = CompressPhase::kAbove;
+    }
+    if (c.k < steps.back() && hooks.checkpoint_due && hooks.checkpoint_due()) {
+      c.state = sim.state();
+      hooks.checkpoint(c);
     }
   }
 }

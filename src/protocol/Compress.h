@@ -16,6 +16,7 @@
 //   discarded excursion is never handed over, so every saved state lies on the trajectory.
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "dem/Protocols.h"
@@ -48,11 +49,37 @@ struct SavedRest {
 using SavedCallback =
     std::function<void(double phi, const dem::SystemState& state, const SavedRest& rest)>;
 
+// The schedule's phases: coarse until a balanced state, fine through phi_c, coarse again.
+enum class CompressPhase { kSearch = 0, kFine = 1, kAbove = 2 };
+
+// Where a compression stands after a step: everything it needs to go on exactly as if it had not
+// stopped (a Simulation made from a state continues bitwise: tests/dem, NeighbourList). The
+// compress stage's checkpoint holds one (pipeline/CompressCheckpoint.h).
+struct CompressCursor {
+  long k = 0;  // grid steps done: the state is at phi_I + k Delta phi
+  CompressPhase phase = CompressPhase::kFine;
+  std::optional<long> fine_until;                 // kFine: the last fine step, once known
+  std::optional<dem::SystemState> last_unjammed;  // kSearch: where to go back to
+  long last_unjammed_k = 0;
+  dem::SystemState state;  // relaxed at step k
+};
+
+struct CompressHooks {
+  std::function<void(double phi)> progress;  // after every step
+  // After every step (and its save): checkpoint_due() is asked, and when it says yes,
+  // checkpoint() is given the cursor. checkpoint() may throw to stop the run there.
+  std::function<bool()> checkpoint_due;
+  std::function<void(const CompressCursor&)> checkpoint;
+};
+
 // Calls `saved(phi, state, rest)` for every phi of spec.save, in increasing order. The grid is
 // phi_I + k Delta phi with phi_I the packing fraction of `start`; a save phi off the grid by
-// more than 1e-9 is an error, reported before any work is done.
+// more than 1e-9 is an error, reported before any work is done. With `resume` (a cursor a
+// checkpoint of the same start and spec handed over), it goes on from there: the states saved
+// after it are bitwise those of a run that never stopped, and those before are not handed over
+// again.
 void compress(const dem::SystemState& start, const CompressSpec& spec, const SavedCallback& saved,
-              const std::function<void(double phi)>& progress = {});
+              const CompressHooks& hooks = {}, const CompressCursor* resume = nullptr);
 
 // Refuses a schedule compress cannot follow (std::invalid_argument): a coarse step without the
 // rule of rest, or one that is not a whole multiple of delta_phi. compress calls it first.

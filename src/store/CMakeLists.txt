@@ -37,6 +37,7 @@ add_library(fj_store
   StorePaths.cpp
   StoreIndex.cpp
   StageRun.cpp
+  Checkpoint.cpp
   Audit.cpp
   BuildInfo.cpp
   Placement.cpp

@@ -117,6 +117,14 @@ int run_stage(StageRun& run, const std::function<Content()>& compute) {
   try {
     run.finish(compute());
     return 0;
+  } catch (const StagePaused& e) {
+    std::cerr << "stage paused: " << e.what() << "\n";
+    try {
+      run.fail(std::string("paused: ") + e.what());
+    } catch (const std::exception& e2) {
+      std::cerr << "and could not log the pause: " << e2.what() << "\n";
+    }
+    return kPausedExitCode;
   } catch (const std::exception& e) {
     std::cerr << "stage failed: " << e.what() << "\n";
     try {

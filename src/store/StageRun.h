@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,8 +66,17 @@ class StageRun {
   bool ended_ = false;
 };
 
+// Thrown by a stage that stops on purpose before it is done, its work kept in a checkpoint
+// (store/Checkpoint.h), e.g. at its time limit: run_stage logs it as `failed` ("paused: ...")
+// and returns kPausedExitCode; the same command run again goes on from the checkpoint.
+class StagePaused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+inline constexpr int kPausedExitCode = 4;
+
 // Runs `compute`, finishes the run with its content, and returns 0; on an exception appends
-// `failed`, prints the error to stderr and returns 1.
+// `failed`, prints the error to stderr and returns 1 (kPausedExitCode for StagePaused).
 int run_stage(StageRun& run, const std::function<Content()>& compute);
 
 // Appends a `rendered` event for a figure file made from the artifacts `input_keys`.

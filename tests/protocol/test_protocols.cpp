@@ -111,9 +111,9 @@ std::vector<Saved> run(const dem::SystemState& start, const CompressSpec& spec,
   compress(
       start, spec,
       [&](double phi, const dem::SystemState& s, const SavedRest& r) { out.push_back({phi, s, r}); },
-      [&](double phi) {
+      {[&](double phi) {
         if (trajectory) trajectory->push_back(phi);
-      });
+      }});
   return out;
 }
 
