@@ -111,9 +111,10 @@ std::vector<Saved> run(const dem::SystemState& start, const CompressSpec& spec,
   compress(
       start, spec,
       [&](double phi, const dem::SystemState& s, const SavedRest& r) { out.push_back({phi, s, r}); },
-      {[&](double phi) {
-        if (trajectory) trajectory->push_back(phi);
-      }});
+      CompressHooks{[&](double phi) {
+                      if (trajectory) trajectory->push_back(phi);
+                    },
+                    {}, {}});
   return out;
 }
 
@@ -203,6 +204,84 @@ TEST(Compress, CoarseStepMustLandOnTheFineGrid) {
                  }), std::invalid_argument);
     EXPECT_EQ(calls, 0) << "refused before any state is handed over";
   }
+}
+
+void expect_bitwise_equal(const dem::SystemState& a, const dem::SystemState& b, double phi) {
+  EXPECT_EQ(a.particles.x, b.particles.x) << "phi " << phi;
+  EXPECT_EQ(a.particles.y, b.particles.y) << "phi " << phi;
+  EXPECT_EQ(a.particles.px, b.particles.px) << "phi " << phi;
+  EXPECT_EQ(a.particles.py, b.particles.py) << "phi " << phi;
+  EXPECT_EQ(a.particles.spin, b.particles.spin) << "phi " << phi;
+  EXPECT_EQ(a.step, b.step) << "phi " << phi;
+  ASSERT_EQ(a.contacts.size(), b.contacts.size()) << "phi " << phi;
+  for (std::size_t c = 0; c < a.contacts.size(); ++c) {
+    EXPECT_EQ(a.contacts[c].i, b.contacts[c].i);
+    EXPECT_EQ(a.contacts[c].j, b.contacts[c].j);
+    EXPECT_EQ(a.contacts[c].delta, b.contacts[c].delta);
+  }
+}
+
+TEST(Compress, ResumedFromAnyCursorItSavesBitwiseWhatTheWholeRunSaved) {
+  // The coarse schedule (search, back, fine, above), so that every field of the cursor matters;
+  // a cursor after every step. Going on from one must hand over, bitwise, the states the
+  // uninterrupted run handed over after it, and none before it.
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec spec = rest_spec(0.1);
+  spec.save = {0.76, 0.80, 0.82, 0.84, 0.86, 0.87};
+  spec.coarse_delta_phi = 5e-3;
+  spec.fine_above = 0.01;
+  std::vector<Saved> whole;
+  std::vector<CompressCursor> cursors;
+  CompressHooks hooks;
+  hooks.checkpoint_due = [] { return true; };
+  hooks.checkpoint = [&](const CompressCursor& c) { cursors.push_back(c); };
+  compress(
+      start, spec,
+      [&](double phi, const dem::SystemState& s, const SavedRest& r) { whole.push_back({phi, s, r}); },
+      hooks);
+  ASSERT_EQ(whole.size(), spec.save.size());
+  std::size_t searching = 0, fine = 0, above = 0;
+  for (const CompressCursor& c : cursors) {
+    searching += c.phase == CompressPhase::kSearch && c.last_unjammed.has_value();
+    fine += c.phase == CompressPhase::kFine;
+    above += c.phase == CompressPhase::kAbove;
+  }
+  ASSERT_GT(searching, 0u);
+  ASSERT_GT(fine, 0u);
+  ASSERT_GT(above, 0u) << "the run passes every phase";
+
+  const std::size_t picks[] = {0, searching - 1, searching + fine / 2, cursors.size() - 1};
+  for (const std::size_t pick : picks) {
+    const CompressCursor& from = cursors[pick];
+    std::vector<Saved> rest;
+    compress(
+        start, spec,
+        [&](double phi, const dem::SystemState& s, const SavedRest& r) { rest.push_back({phi, s, r}); },
+        {}, &from);
+    const double phi_from = from.state.packing_fraction();
+    std::size_t before = 0;
+    while (before < whole.size() && whole[before].phi <= phi_from + 1e-12) ++before;
+    ASSERT_EQ(rest.size(), whole.size() - before) << "cursor " << pick << " at phi " << phi_from;
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      EXPECT_EQ(rest[k].phi, whole[before + k].phi);
+      expect_bitwise_equal(rest[k].state, whole[before + k].state, rest[k].phi);
+      EXPECT_EQ(rest[k].rest.relax_time, whole[before + k].rest.relax_time);
+      EXPECT_EQ(rest[k].rest.windows, whole[before + k].rest.windows);
+    }
+  }
+}
+
+TEST(Compress, ACursorOffThisCompressionsGridIsRefused) {
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec spec = rest_spec(0.1);
+  spec.save = {0.80};
+  CompressCursor c;
+  c.state = start;
+  c.k = 3;  // the state is at step 0
+  const auto nothing = [](double, const dem::SystemState&, const SavedRest&) {};
+  EXPECT_THROW(compress(start, spec, nothing, {}, &c), std::invalid_argument);
+  c.k = 999;  // beyond the last save
+  EXPECT_THROW(compress(start, spec, nothing, {}, &c), std::invalid_argument);
 }
 
 TEST(Compress, AVerificationThatNeverSettlesIsAnErrorNamingItsWindows) {

@@ -7,6 +7,7 @@
 #include "StageTestUtil.h"
 #include "pipeline/CompressArtifact.h"
 #include "store/Artifact.h"
+#include "store/Checkpoint.h"
 
 namespace fj::stages::test {
 namespace {
@@ -82,6 +83,76 @@ TEST(RestStage, ACoarseStepOffTheFineGridIsRefusedBeforeAnyEvent) {
   EXPECT_NE(r.err.find("smoke.yaml"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("whole multiple"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("compress.coarse_delta_phi"), std::string::npos) << r.err;
+  EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events);
+}
+
+TEST(RestStage, ACompressionPausedAtItsTimeLimitGoesOnToTheSameArtifact) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::vector<std::string> in = with({"--in", gen.path(), "--mu", "0.01"}, kRest);
+  const RunResult whole = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  ASSERT_EQ(whole.rc, 0) << whole.err;
+  const store::Artifact uninterrupted = store::read_artifact(whole.path());
+  const std::string key = uninterrupted.provenance.key;
+  const fs::path checkpoint = store::checkpoint_path(dir.root(), "compress", key);
+  EXPECT_FALSE(fs::exists(checkpoint)) << "a finished run leaves no checkpoint";
+
+  // --time-limit 0: each run stops after one more step, with a checkpoint, exit 4.
+  for (int pause = 0; pause < 3; ++pause) {
+    const RunResult part = stage(FJ_COMPRESS_EXE, dir.root(), with(in, {"--time-limit", "0"}));
+    ASSERT_EQ(part.rc, 4) << part.err;
+    EXPECT_NE(part.err.find("run the same command again"), std::string::npos) << part.err;
+    EXPECT_TRUE(fs::exists(checkpoint));
+    if (pause > 0) {
+      EXPECT_NE(part.err.find("going on from"), std::string::npos) << part.err;
+    }
+  }
+  const std::vector<std::string> events = read_lines(dir.root() / "events.jsonl");
+  EXPECT_NE(events.back().find("paused: stopped at the time limit"), std::string::npos)
+      << events.back();
+
+  const RunResult rest = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  EXPECT_EQ(rest.path(), whole.path());
+  const store::Artifact resumed = store::read_artifact(rest.path());
+  EXPECT_EQ(resumed.provenance.content_hash, uninterrupted.provenance.content_hash)
+      << "paused three times, the compression publishes what one run did";
+  EXPECT_NE(resumed.provenance.execution.find("resumed_from"), std::string::npos)
+      << resumed.provenance.execution;
+  EXPECT_FALSE(fs::exists(checkpoint)) << "published: the checkpoint is removed";
+}
+
+TEST(RestStage, ACheckpointThatDoesNotVerifyIsRefusedNotIgnored) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::vector<std::string> in = with({"--in", gen.path(), "--mu", "0.01"}, kRest);
+  const RunResult part = stage(FJ_COMPRESS_EXE, dir.root(), with(in, {"--time-limit", "0"}));
+  ASSERT_EQ(part.rc, 4) << part.err;
+  const fs::path folder = dir.root() / "checkpoints" / "compress";
+  ASSERT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);
+  const fs::path own = fs::directory_iterator(folder)->path();
+
+  // The checkpoint of one key at the place of another's: refused, naming the file.
+  const RunResult cold = stage(FJ_COMPRESS_EXE, dir.root(), {"--in", gen.path(), "--mu", "0.01"});
+  ASSERT_EQ(cold.rc, 0) << cold.err;
+  const fs::path cold_checkpoint =
+      folder / fs::path(cold.path()).filename();  // <key>.h5, the cold rule's key
+  fs::copy_file(own, cold_checkpoint);
+  std::size_t events = read_lines(dir.root() / "events.jsonl").size();
+  const RunResult other = stage(FJ_COMPRESS_EXE, dir.root(), {"--in", gen.path(), "--mu", "0.01"});
+  EXPECT_EQ(other.rc, 2) << other.err;
+  EXPECT_NE(other.err.find(cold_checkpoint.string()), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("not of"), std::string::npos) << other.err;
+  EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events) << "refused before any event";
+
+  // Its own checkpoint with a byte appended: refused, and left where it is.
+  std::ofstream(own, std::ios::app) << "x";
+  const RunResult appended = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  EXPECT_EQ(appended.rc, 2) << appended.err;
+  EXPECT_NE(appended.err.find(own.string()), std::string::npos) << appended.err;
+  EXPECT_TRUE(fs::exists(own));
   EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events);
 }
 
