@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
       execution.extra["resumed_from"] = from;
     }
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs, execution);
-    const int code = pipeline::finish_stage(run, options, [&] {
+    const int code = pipeline::finish_stage(run, options, p, [&] {
       store::Content out = so_far ? std::move(so_far->states) : store::Content{};
       std::vector<pipeline::CompressRow> index = so_far ? so_far->index : std::vector<pipeline::CompressRow>{};
       std::size_t saved = index.size();

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     pipeline::StageOptions options;
     options.root = root;
     store::StageRun run(root, "convert", 1, key, {}, store::ExecutionSettings{});
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage_without_params(run, options, [&] {
       store::Content out;
       store::put_state(out, s);
       return out;

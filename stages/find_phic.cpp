@@ -93,12 +93,14 @@ int main(int argc, char** argv) {
 
     const pipeline::RunKey key =
         pipeline::find_phic_key(p, in.provenance.key, statics ? statics->key : "");
-    const protocol::ShearSpec spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
+    // The shear of the dynamic method (the static one reads no shear params: not in its key).
+    std::optional<protocol::ShearSpec> spec;
+    if (!by_static) spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
 
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       std::map<double, double> g_loss;  // by phi, for the trials table
       int done = 0;
       const auto g_static = [&](double phi) { return statics->at(phi)->g; };
@@ -107,14 +109,14 @@ int main(int argc, char** argv) {
         const std::size_t k = static_cast<std::size_t>(it - grid.begin());
         const dem::SystemState state = pipeline::compress_state(in, k);
         const protocol::ShearRecord r =
-            protocol::shear(state, spec, [&](std::uint64_t step, std::uint64_t total) {
+            protocol::shear(state, *spec, [&](std::uint64_t step, std::uint64_t total) {
               if (step % 1000000 == 0 && step > 0)  // the paper's shears are ~2.5e6 steps
                 std::fprintf(stderr, "[find_phic] phi = %.5f: step %llu of %llu\n", phi,
                              static_cast<unsigned long long>(step),
                              static_cast<unsigned long long>(total));
             });
         const auto cycles =
-            analysis::moduli_per_cycle(r.time, r.shear_stress, {gamma0, spec.omega, 0.0});
+            analysis::moduli_per_cycle(r.time, r.shear_stress, {gamma0, spec->omega, 0.0});
         g_loss[phi] = cycles.back().loss;
         std::fprintf(stderr, "[find_phic] mu = %s, shear %d: phi = %.5f, G = %.4e (G_th %.1e)\n",
                      fmt_g(mu).c_str(), ++done, phi, cycles.back().storage, g_th);

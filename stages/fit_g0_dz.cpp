@@ -156,7 +156,7 @@ int main(int argc, char** argv) {
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       // Errors of G0, A, a include phi_c's (its part also alone, *_phi_c); Z0_error is the
       // standard error over samples.
       std::vector<pipeline::G0MuRow> per_mu;

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       analysis::ScalingFitResult fit = analysis::fit_scaling(points, fit_options);
       for (const auto& e : fit.excluded) rows[point_row[e.index]].reason = Reason::kSecondPlateau;
       // phi_c's error: the fit again with every phi - phi_c moved by -/+ its state's phi_c error;

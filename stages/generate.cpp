@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       store::Content out;
       pipeline::put_generated(out, protocol::generate(spec));
       return out;

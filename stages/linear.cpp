@@ -63,7 +63,7 @@ int single_state_response(const store::Artifact& in, const params::Params& p,
   const dem::SystemState given = pipeline::single_state(in);
   store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                       pipeline::execution(options));
-  return pipeline::finish_stage(run, options, [&] {
+  return pipeline::finish_stage(run, options, p, [&] {
     // A LAMMPS data file carries no contacts: the engine finds the overlapping pairs (fresh,
     // stuck, delta = 0; a generate state keeps its own). z and the pressure are measured as
     // the compress stage measures a saved state's.
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       const pipeline::CompressInput compress = pipeline::compress_input(in);
       std::vector<std::size_t> states(chosen ? 1 : compress.index.size());
       std::iota(states.begin(), states.end(), chosen.value_or(0));

@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
     pipeline::check_out_path(options.out, key->key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key->stage, key->version, key->params, key->inputs,
                         pipeline::execution(options));
-    return pipeline::finish_stage(run, options, [&] {
+    return pipeline::finish_stage(run, options, p, [&] {
       const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
         if (done % 1000000 == 0)
           std::fprintf(stderr, "[shear] step %llu of %llu\n", static_cast<unsigned long long>(done),

@@ -269,7 +269,18 @@ const Params::Value& Params::get(const std::string& key, Kind kind) const {
   const auto it = values_.find(key);
   if (it == values_.end()) throw std::logic_error("params: no key " + key + " in the schema");
   if (it->second.kind != kind) throw std::logic_error("params: " + key + " read as the wrong kind");
+  note_read(key);
   return it->second;
+}
+
+void Params::note_read(const std::string& key) const {
+  const std::lock_guard<std::mutex> lock(reads_->mutex);
+  reads_->keys.insert(key);
+}
+
+std::set<std::string> Params::reads() const {
+  const std::lock_guard<std::mutex> lock(reads_->mutex);
+  return reads_->keys;
 }
 
 double Params::real(const std::string& key) const { return get(key, Kind::kReal).real; }
@@ -280,6 +291,7 @@ const std::string& Params::text(const std::string& key) const {
   const auto it = values_.find(key);
   if (it == values_.end() || (it->second.kind != Kind::kChoice && it->second.kind != Kind::kName))
     throw std::logic_error("params: " + key + " is not a choice or a name");
+  note_read(key);
   return it->second.text;
 }
 const std::vector<double>& Params::reals(const std::string& key) const {

@@ -11,6 +11,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -54,6 +57,10 @@ class Params {
   YAML::Node resolved(const std::vector<std::string>& keys) const;
   // Where a value came from: "file:line", "--set", or "default".
   const std::string& origin(const std::string& key) const;
+  // Every key read so far by real(), integer(), text(), reals() or integers(), by this object or
+  // any copy of it (resolved() is not a read): what a stage must have in its key
+  // (pipeline::unkeyed_reads).
+  std::set<std::string> reads() const;
   const std::string& source() const { return source_; }
 
  private:
@@ -67,10 +74,17 @@ class Params {
     std::string origin;
   };
   const Value& get(const std::string& key, Kind kind) const;
+  void note_read(const std::string& key) const;
+
+  struct Reads {
+    std::mutex mutex;
+    std::set<std::string> keys;
+  };
 
   std::string source_;
   const Schema* schema_ = nullptr;
   std::map<std::string, Value> values_;
+  std::shared_ptr<Reads> reads_ = std::make_shared<Reads>();  // shared by copies
 };
 
 }  // namespace fj::params

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "params/Number.h"
 #include "pipeline/RecordedParams.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
@@ -128,7 +129,14 @@ dem::ContactLaw contact_law_of(const store::Artifact& a) {
 }
 
 dem::ContactLaw law_of_compress_input(const store::Artifact& a, const params::Params& p) {
-  const dem::ContactLaw own = contact_law_of(a), asked = contact_law(p, own.mu);
+  // The params' model.* are compared, not used: the numbers come from the input's own law, which
+  // its key holds. So they are taken as a key takes them (resolved(), not a read: a stage
+  // reading a compress input keys the input, not model.*; StageKeys.h, unkeyed_reads).
+  const dem::ContactLaw own = contact_law_of(a);
+  const auto asked = [&](const std::string& key) {
+    return p.resolved({key})[key.substr(0, key.find('.'))][key.substr(key.find('.') + 1)]
+        .as<std::string>();
+  };
   const auto refuse = [&](const std::string& key, const std::string& given,
                           const std::string& recorded) {
     throw InputError(key + " = " + given + ", but the compress input " + a.file.string() +
@@ -144,13 +152,15 @@ dem::ContactLaw law_of_compress_input(const store::Artifact& a, const params::Pa
   const std::pair<const char*, double dem::ContactLaw::*> reals[] = {
       {"model.kn", &dem::ContactLaw::kn}, {"model.kt", &dem::ContactLaw::kt},
       {"model.eta_n", &dem::ContactLaw::eta_n}, {"model.eta_t", &dem::ContactLaw::eta_t}};
-  for (const auto& [key, field] : reals)
-    if (asked.*field != own.*field) refuse(key, text(asked.*field), text(own.*field));
+  for (const auto& [key, field] : reals) {
+    const double given = params::parse_real(asked(key)).value();
+    if (given != own.*field) refuse(key, text(given), text(own.*field));
+  }
   const auto rule_name = [](dem::TangentialRule r) {
     return std::string(r == dem::TangentialRule::kRescale ? "rescale" : "frozen");
   };
-  if (asked.rule != own.rule)
-    refuse("model.tangential_rule", rule_name(asked.rule), rule_name(own.rule));
+  if (asked("model.tangential_rule") != rule_name(own.rule))
+    refuse("model.tangential_rule", asked("model.tangential_rule"), rule_name(own.rule));
   return own;
 }
 

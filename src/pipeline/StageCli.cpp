@@ -7,6 +7,7 @@
 
 #include "pipeline/NumberOption.h"
 #include "pipeline/OutPath.h"
+#include "pipeline/StageKeys.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
@@ -100,8 +101,23 @@ int stage_main(CLI::App& app, int argc, char** argv, const std::function<int()>&
   }
 }
 
-int finish_stage(store::StageRun& run, const StageOptions& o,
+int finish_stage(store::StageRun& run, const StageOptions& o, const params::Params& p,
                  const std::function<store::Content()>& compute) {
+  return finish_stage_without_params(run, o, [&] {
+    store::Content content = compute();
+    if (const std::vector<std::string> unkeyed = unkeyed_reads(p, run.params()); !unkeyed.empty()) {
+      std::string names;
+      for (const std::string& k : unkeyed) names += (names.empty() ? "" : ", ") + k;
+      throw std::logic_error(run.stage() + " read params that are not in its key: " +
+                             names + " (add them to the stage's key in src/pipeline/StageKeys.cpp "
+                             "and bump its version); nothing was published");
+    }
+    return content;
+  });
+}
+
+int finish_stage_without_params(store::StageRun& run, const StageOptions& o,
+                                const std::function<store::Content()>& compute) {
   const int code = store::run_stage(run, compute);
   if (code == 0) {
     std::cout << run.output_path().string() << "\n";

@@ -56,8 +56,14 @@ dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& 
 // stderr. `body` returns the exit code.
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
-// Runs the stage through the store, then copies the artifact to options.out if given.
-int finish_stage(store::StageRun& run, const StageOptions& options,
+// Runs the stage through the store, then copies the artifact to options.out if given. Before the
+// artifact is published, every param the stage read from `p` must be in its key (unkeyed_reads,
+// StageKeys.h): otherwise the run fails naming them, since an artifact whose numbers depend on a
+// param its key leaves out would be found again under the same key with other numbers.
+int finish_stage(store::StageRun& run, const StageOptions& options, const params::Params& p,
                  const std::function<store::Content()>& compute);
+// The same for a stage that reads no params file (convert).
+int finish_stage_without_params(store::StageRun& run, const StageOptions& options,
+                                const std::function<store::Content()>& compute);
 
 }  // namespace fj::pipeline

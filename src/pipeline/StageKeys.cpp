@@ -122,8 +122,10 @@ RunKey linear_key_of_saved_state(const params::Params& p, const std::string& com
 
 RunKey linear_key_of_state(const params::Params& p, const std::string& state, double mu) {
   // Unlike a compression, the state records no law: model.* and mu join the key.
+  // integrator.dt: the force of a moving contact is the spring after this step (ContactLaw.h),
+  // so the pressure measured of a state with velocities depends on it.
   YAML::Node key = p.resolved({"linear.max_residual", "model.kn", "model.kt", "model.eta_n",
-                               "model.eta_t", "model.tangential_rule"});
+                               "model.eta_t", "model.tangential_rule", "integrator.dt"});
   key["linear"]["mu"] = params::real_value(mu);
   return {"linear", 1, key, {state}};
 }
@@ -168,6 +170,36 @@ RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
                      std::vector<std::string> find_phic, std::vector<std::string> linear) {
   return fit_key(p, "fit_g0_dz", {}, {"figures.fig5.dphi"}, std::move(shears),
                  std::move(find_phic), std::move(linear));
+}
+
+std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node& key_params) {
+  const auto keyed = [&](const std::string& dotted) {
+    YAML::Node node = YAML::Clone(key_params);
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = dotted.find('.', start);
+      const std::string part = dotted.substr(start, dot - start);
+      if (!node.IsMap() || !node[part]) return false;
+      node = node[part];
+      if (dot == std::string::npos) return true;
+      start = dot + 1;
+    }
+  };
+  // A choice at the value the keys were made under before the choice existed: the key says it
+  // by leaving the choice out (and holds that method's own params).
+  static const std::pair<const char*, const char*> kFirstChoices[] = {
+      {"relax.rule", "cold"}, {"find_phic.method", "dynamic"}, {"fit.g_lin_method", "extrapolated"}};
+  const auto first_choice = [&](const std::string& k) {
+    for (const auto& [key, value] : kFirstChoices)
+      if (k == key) return p.resolved({k})[k.substr(0, k.find('.'))][k.substr(k.find('.') + 1)]
+                               .as<std::string>() == value;
+    return false;
+  };
+  std::vector<std::string> out;
+  for (const std::string& k : p.reads()) {
+    if (k == "integrator.skin" || k == "relax.max_steps" || first_choice(k)) continue;
+    if (!keyed(k)) out.push_back(k);
+  }
+  return out;
 }
 
 std::vector<double> save_grid(double phi_i, const params::Params& p) {

@@ -62,6 +62,14 @@ RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
                      std::vector<std::string> find_phic, std::vector<std::string> linear = {});
 
+// The params a stage read (params::Params::reads) that its key does not hold: empty for a stage
+// whose key says everything its numbers depend on. Exempt, because they never change a result:
+// integrator.skin (the neighbour list's reach: tests/dem), relax.max_steps (a cap: reaching it
+// is an error, below it the run is the same), and a choice at the value keys were made under
+// before the choice existed (relax.rule = cold, find_phic.method = dynamic, fit.g_lin_method =
+// extrapolated): those keys leave the choice out and stay as they were.
+std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node& key_params);
+
 // The preset's choices of method (SPEC §7): phi_c and G_lin from the stiffness matrix.
 bool static_phi_c(const params::Params& p);
 bool static_g_lin(const params::Params& p);

@@ -53,6 +53,7 @@ StageRun::StageRun(fs::path root, std::string stage, int algorithm_version, YAML
     throw std::invalid_argument("stage name must be one plain word: '" + stage_ + "'");
   for (const auto& k : input_keys_)
     if (!is_sha256_hex(k)) throw std::invalid_argument("input key is not a key: '" + k + "'");
+  params_ = YAML::Clone(params);
   params_yaml_ = params_yaml(params);
   key_text_ = key_text(stage_, algorithm_version_, params, input_keys_);
   key_ = Sha256::of(key_text_);

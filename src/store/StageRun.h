@@ -41,9 +41,11 @@ class StageRun {
   StageRun& operator=(const StageRun&) = delete;
 
   const std::string& key() const { return key_; }
+  const std::string& stage() const { return stage_; }
   const std::string& run_id() const { return run_; }
   const std::filesystem::path& output_path() const { return output_; }
   const std::filesystem::path& root() const { return root_; }
+  const YAML::Node& params() const { return params_; }  // the resolved params in the key
 
   // Writes the artifact atomically, then appends `finished`; returns the content hash.
   std::string finish(const Content& content, const WriteOptions& options = {});
@@ -54,6 +56,7 @@ class StageRun {
   std::filesystem::path root_;
   std::string stage_;
   int algorithm_version_;
+  YAML::Node params_;
   std::string params_yaml_;
   std::string key_text_;
   std::vector<std::string> input_keys_;
