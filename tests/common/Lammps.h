@@ -2,6 +2,7 @@
 // Running Debian's LAMMPS from a test: finding the executable (the tests that need it skip
 // without it, naming the package) and running one input script in a folder.
 
+#include "common/Skip.h"
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -28,9 +29,9 @@ inline std::optional<std::string> lammps_executable() {
 #define FJ_REQUIRE_LAMMPS(lmp)                                                                 \
   const std::optional<std::string> lmp = ::fj::test_support::lammps_executable();              \
   if (!lmp)                                                                                    \
-    GTEST_SKIP() << "no LAMMPS executable (lmp, lmp_serial, lmp_stable) on the PATH: install "  \
-                    "Debian's lammps (scripts/setup-debian.sh, `make setup`, does) to test the " \
-                    "interchange against it"
+    FJ_SKIP_UNLESS_CI("no LAMMPS executable (lmp, lmp_serial, lmp_stable) on the PATH: "       \
+                      "install Debian's lammps (scripts/setup-debian.sh, `make setup`, does) to " \
+                      "test the interchange against it")
 
 // Runs LAMMPS on `script` in `dir`; the text of its log. A failed run fails the test, with the
 // log.

@@ -40,9 +40,32 @@ double measured_restitution(double dt, double v) {
   return (p.px[1] / p.mass[1] - p.px[0] / p.mass[0]) / v;
 }
 
-TEST(Restitution, AnalyticValueForTheParametersOfThePaper) {
-  const double e = analytic_restitution(0.5, 1.0, 1.0);
-  EXPECT_NEAR(e, 0.043, 0.0005);  // the value the paper quotes
+// The formula the engine is held to, checked on its own: the relative coordinate of the pair,
+// m* x'' = -k_n x - eta_n x' while x < 0 (overlap), integrated by classical RK4 with tiny steps
+// from x = 0, x' = -1 until x = 0 again; e = x'(end) / 1. For the paper's parameters and for a
+// lighter, more damped pair.
+double integrated_restitution(double m_reduced, double kn, double eta_n) {
+  const auto accel = [&](double x, double v) { return (-kn * x - eta_n * v) / m_reduced; };
+  double x = 0.0, v = -1.0;
+  const double h = 1e-5;
+  for (int k = 0; k < 100'000'000; ++k) {
+    const double k1x = v, k1v = accel(x, v);
+    const double k2x = v + 0.5 * h * k1v, k2v = accel(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+    const double k3x = v + 0.5 * h * k2v, k3v = accel(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+    const double k4x = v + h * k3v, k4v = accel(x + h * k3x, v + h * k3v);
+    const double x_new = x + h / 6.0 * (k1x + 2 * k2x + 2 * k3x + k4x);
+    const double v_new = v + h / 6.0 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    if (k > 0 && x_new >= 0.0) return v + (v_new - v) * (-x / (x_new - x));  // x = 0 between
+    x = x_new;
+    v = v_new;
+  }
+  return NAN;
+}
+
+TEST(Restitution, TheAnalyticFormulaAgreesWithAnIndependentIntegration) {
+  EXPECT_NEAR(analytic_restitution(0.5, 1.0, 1.0), integrated_restitution(0.5, 1.0, 1.0), 1e-6);
+  EXPECT_NEAR(analytic_restitution(0.25, 2.0, 0.5), integrated_restitution(0.25, 2.0, 0.5), 1e-6);
+  EXPECT_NEAR(analytic_restitution(0.5, 1.0, 1.0), 0.043, 0.0005);  // the value the paper quotes
 }
 
 TEST(Restitution, HeadOnCollisionOfTwoLargeDisksWithinOnePercent) {

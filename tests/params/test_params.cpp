@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "common/TempDir.h"
@@ -251,11 +253,18 @@ TEST(Params, AParamsFileMustBeASmallRegularFile) {
   EXPECT_NE(load_error_of(dir.path()).find("is not a regular file"), std::string::npos);
 }
 
-TEST(Params, ThePresetsLoad) {
-  for (const char* preset : {"smoke", "quick", "paper"}) {
-    const Params p = Params::load(std::string(FJ_SOURCE_DIR) + "/params/" + preset + ".yaml");
-    EXPECT_EQ(p.text("preset"), preset);
+TEST(Params, EveryPresetLoadsAndNamesItself) {
+  // Every file of params/, not a list that a new preset can be left out of.
+  std::vector<std::string> loaded;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(FJ_SOURCE_DIR) + "/params")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    const Params p = Params::load(entry.path());
+    EXPECT_EQ(p.text("preset"), name) << entry.path();
+    loaded.push_back(name);
   }
+  for (const char* preset : {"smoke", "quick", "n4000", "paper"})
+    EXPECT_NE(std::find(loaded.begin(), loaded.end(), preset), loaded.end()) << preset;
 }
 
 }  // namespace

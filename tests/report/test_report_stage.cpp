@@ -3,6 +3,8 @@
 // shears for Fig 1, 2, 3 -> fit_scaling; then a report manifest by hand, the report, its
 // `rendered` event and its audit; and a manifest with a missing key (exit 2, nothing written).
 
+#include <regex>
+#include <sstream>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +26,55 @@ std::string text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// The columns of a claims-table row: claim, paper, ours, verdict, differences.
+std::vector<std::string> columns_of(const std::string& row) {
+  std::vector<std::string> cols;
+  std::size_t start = row.find('|') + 1;
+  for (std::size_t bar; (bar = row.find(" | ", start)) != std::string::npos; start = bar + 3)
+    cols.push_back(row.substr(start, bar - start));
+  cols.push_back(row.substr(start, row.rfind(" |") - start));
+  for (std::string& c : cols)
+    while (!c.empty() && c.front() == ' ') c.erase(c.begin());
+  return cols;
+}
+
+std::string verdict_of(const std::string& md, const std::string& row_start) {
+  const std::size_t at = md.find(row_start);
+  if (at == std::string::npos) return "(no row " + row_start + ")";
+  const std::vector<std::string> cols = columns_of(md.substr(at, md.find('\n', at) - at));
+  return cols.size() >= 4 ? cols[3] : "(short row)";
+}
+
+// Every "reproduced" and "deviates" of the claims table, checked against its own row by a rule
+// written here: reproduced needs ours +- 2 sigma inside the paper's band, deviates needs it
+// outside (the report's Student-t interval is at least that wide, so both must hold).
+void expect_verdicts_follow_from_the_numbers(const std::string& md) {
+  const std::regex pm(R"((-?[0-9][0-9.eE+-]*) ± ([0-9][0-9.eE+-]*))");
+  const std::regex read_as(R"(read as (-?[0-9][0-9.eE+-]*) ± ([0-9][0-9.eE+-]*))");
+  std::istringstream lines(md);
+  std::size_t judged = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("| [", 0) != 0) continue;
+    const std::vector<std::string> c = columns_of(line);
+    if (c.size() < 4) continue;
+    const bool reproduced = c[3].rfind("reproduced", 0) == 0, deviates = c[3].rfind("deviates", 0) == 0;
+    if (!reproduced && !deviates) continue;
+    std::smatch ours, paper;
+    ASSERT_TRUE(std::regex_search(c[2], ours, pm)) << line;
+    ASSERT_TRUE(std::regex_search(c[1], paper, read_as) || std::regex_search(c[1], paper, pm))
+        << line;
+    const double v = std::stod(ours[1]), e = std::stod(ours[2]);
+    const double lo = std::stod(paper[1]) - std::stod(paper[2]), hi = std::stod(paper[1]) + std::stod(paper[2]);
+    if (reproduced) {
+      EXPECT_TRUE(v - 2 * e >= lo && v + 2 * e <= hi) << line;
+    } else {
+      EXPECT_TRUE(v + 2 * e < lo || v - 2 * e > hi) << line;
+    }
+    ++judged;
+  }
+  EXPECT_GE(judged, 2u) << "the smoke report decides at least two claims";
 }
 
 TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
@@ -91,6 +142,12 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
                             "| [4] scaling exponent c", "| [4] scaling exponent A0", "| [5] ", "| [6] ", "| [7] ",
                             "| [3,5] phi_c(mu = 0.01)", "preset: smoke", "N: 64", "t_relax_min"})
     EXPECT_NE(md.find(claim), std::string::npos) << claim << "\n" << md;
+  expect_verdicts_follow_from_the_numbers(md);
+  // On these smoke data, verdicts of each kind: phi_c(0.01) = 0.842 +- 0.0006 inside
+  // 0.84 +- 0.005; the large-amplitude ratio 3.55 +- 0.61 far from 1 +- 0.1; an unconverged fit.
+  EXPECT_EQ(verdict_of(md, "| [3,5] phi_c(mu = 0.01)").rfind("reproduced", 0), 0u) << md;
+  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0").rfind("deviates", 0), 0u);
+  EXPECT_EQ(verdict_of(md, "| [4] scaling exponent b1"), "not resolved (fit not converged)");
   EXPECT_NE(md.find("not run in this preset: no fig5.g0"), std::string::npos);
   EXPECT_NE(md.find("not run in this preset: no S1.shear"), std::string::npos);
   EXPECT_NE(md.find("`" + key_of(fs_run.path()).substr(0, 12) + "`"), std::string::npos);

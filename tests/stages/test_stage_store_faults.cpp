@@ -2,6 +2,7 @@
 // not an artifact of the same key (point 3), a full disk (point 4), and an --in artifact from
 // outside the store (point 7). Refusals exit 2 and write nothing: no log line, no temporary.
 
+#include "common/Skip.h"
 #include <sys/stat.h>
 
 #include "StageTestUtil.h"
@@ -195,7 +196,7 @@ TEST(StageStoreFaults, AnInputFromOutsideTheStoreIsRefusedUnlessTheStoreHoldsIts
 
 TEST(StageStoreFaults, AFullDiskFailsTheStageCleanlyAndARerunHeals) {
   test_support::TinyDisk disk(1024 * 1024);
-  if (!disk.mounted()) GTEST_SKIP() << "needs root to mount a tmpfs";
+  if (!disk.mounted()) FJ_SKIP_UNLESS_CI("needs root to mount a tmpfs");
   TempDir scratch;  // stderr and the audit's output stay off the full disk
   const fs::path root = disk.path() / "results";
   auto generate_on_disk = [&](const std::string& seed) {

@@ -5,6 +5,7 @@
 // Without root a file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) makes write() fail or come up
 // short exactly as a full disk does; as root a tmpfs of a few pages is really full.
 
+#include "common/Skip.h"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
@@ -127,7 +128,7 @@ TEST(FullDisk, AnArtifactWriteThatRunsOutOfSpaceThrowsAndLeavesNothing) {
 
 TEST(FullDisk, OnARealFullDiskTheWriteAndTheAppendFailCleanly) {
   test_support::TinyDisk disk(256 * 1024);
-  if (!disk.mounted()) GTEST_SKIP() << "needs root to mount a tmpfs";
+  if (!disk.mounted()) FJ_SKIP_UNLESS_CI("needs root to mount a tmpfs");
   const fs::path root = disk.path() / "results";
   const EventLog log(log_path(root));
   log.append({{"type", "rendered"}, {"k", 0}});

@@ -1,6 +1,7 @@
 // Test 2: a state with contacts round-trips bitwise through an artifact, as do tables and fit
 // results; h5dump and h5ls read the files; every provenance attribute is recorded.
 
+#include "common/Skip.h"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,7 +120,7 @@ TEST(StateIO, TablesAndFitsRoundTrip) {
 }
 
 TEST(StateIO, H5dumpAndH5lsReadTheFile) {
-  if (test::run("command -v h5dump && command -v h5ls").rc != 0) GTEST_SKIP() << "no hdf5-tools";
+  if (test::run("command -v h5dump && command -v h5ls").rc != 0) FJ_SKIP_UNLESS_CI("no hdf5-tools (h5dump, h5ls): install Debian's hdf5-tools");
   test::TempDir root;
   Content c;
   put_state(c, test::random_state(10, 5, 1));
