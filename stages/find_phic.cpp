@@ -22,6 +22,7 @@
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearMeasurement.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
@@ -108,19 +109,17 @@ int main(int argc, char** argv) {
         const auto it = std::lower_bound(grid.begin(), grid.end(), phi);
         const std::size_t k = static_cast<std::size_t>(it - grid.begin());
         const dem::SystemState state = pipeline::compress_state(in, k);
-        const protocol::ShearRecord r =
-            protocol::shear(state, *spec, [&](std::uint64_t step, std::uint64_t total) {
+        const pipeline::ShearMeasurement m =
+            pipeline::shear_and_measure(state, *spec, [&](std::uint64_t step, std::uint64_t total) {
               if (step % 1000000 == 0 && step > 0)  // the paper's shears are ~2.5e6 steps
                 std::fprintf(stderr, "[find_phic] phi = %.5f: step %llu of %llu\n", phi,
                              static_cast<unsigned long long>(step),
                              static_cast<unsigned long long>(total));
             });
-        const auto cycles =
-            analysis::moduli_per_cycle(r.time, r.shear_stress, {gamma0, spec->omega, 0.0});
-        g_loss[phi] = cycles.back().loss;
+        g_loss[phi] = m.reported().loss;
         std::fprintf(stderr, "[find_phic] mu = %s, shear %d: phi = %.5f, G = %.4e (G_th %.1e)\n",
-                     fmt_g(mu).c_str(), ++done, phi, cycles.back().storage, g_th);
-        return cycles.back().storage;
+                     fmt_g(mu).c_str(), ++done, phi, m.reported().storage, g_th);
+        return m.reported().storage;
       };
       // Static: every state is known, so the scan is every state in order (stride 1).
       const analysis::JammingPointResult jp =
@@ -141,11 +140,7 @@ int main(int argc, char** argv) {
       pipeline::PhicResult result;
       const pipeline::CompressRow& at = compress.index[jp.index];
       result.phi_c = jp.phi_c;
-      // phi_c is known only to the save grid's step there: its error is step / sqrt 12 (a
-      // uniform distribution over the step below it).
-      const std::size_t j = jp.index;
-      const double step = j > 0 ? grid[j] - grid[j - 1] : (grid.size() > 1 ? grid[1] - grid[0] : NAN);
-      result.phi_c_error = step / std::sqrt(12.0);
+      result.phi_c_error = analysis::phi_c_grid_error(grid, jp.index);
       result.z0 = at.z;
       result.z0_raw = at.z_raw;
       result.pressure = at.pressure;

@@ -37,12 +37,10 @@ struct MuGroup {
 };
 
 // G_lin = G0 + A dphi^a, weighted by the G_lin errors when every one is known (the static G_lin
-// has none: unweighted, errors from the residuals), with phi_c's error propagated: the fit again
-// with every phi - phi_c moved by -/+ its sweep's phi_c error, half the change of each parameter
-// added in quadrature (the whole change when only one side stays above phi_c).
+// has none: unweighted, errors from the residuals), with phi_c's error propagated
+// (analysis::fit_g0_with_phi_c).
 struct G0FitWithPhiC {
-  analysis::G0FitResult fit;
-  double g0_phi_c = 0.0, a_phi_c = 0.0, amplitude_phi_c = 0.0;  // the phi_c parts of the errors
+  analysis::G0FitWithPhiC result;
   bool weighted = false;
 };
 
@@ -58,32 +56,7 @@ G0FitWithPhiC fit_with_phi_c(const std::vector<pipeline::Sweep>& sweeps,
     weighted = weighted && std::isfinite(errors.back()) && errors.back() > 0.0;
   }
   if (!weighted) errors.clear();
-  G0FitWithPhiC out;
-  out.weighted = weighted;
-  out.fit = analysis::fit_g0(dphi, g_lin, errors);
-  if (!out.fit.converged) return out;
-  std::vector<analysis::G0FitResult> moved;
-  for (double sign : {-1.0, 1.0}) {
-    std::vector<double> d = dphi;
-    bool positive = true;
-    for (std::size_t k = 0; k < d.size(); ++k) {
-      d[k] += sign * shift[k];
-      positive = positive && d[k] > 0.0;
-    }
-    if (!positive) continue;
-    const analysis::G0FitResult f = analysis::fit_g0(d, g_lin, errors);
-    if (f.converged) moved.push_back(f);
-  }
-  const double share = moved.size() == 2 ? 0.5 : 1.0;
-  auto part = [&](double analysis::G0FitResult::*member) {
-    if (moved.empty()) return 0.0;
-    const double lo = moved.front().*member, hi = moved.back().*member;
-    return moved.size() == 2 ? share * std::fabs(hi - lo) : std::fabs(lo - out.fit.*member);
-  };
-  out.g0_phi_c = part(&analysis::G0FitResult::g0);
-  out.a_phi_c = part(&analysis::G0FitResult::exponent);
-  out.amplitude_phi_c = part(&analysis::G0FitResult::amplitude);
-  return out;
+  return {analysis::fit_g0_with_phi_c(dphi, g_lin, errors, shift), weighted};
 }
 
 }  // namespace
@@ -170,13 +143,13 @@ int main(int argc, char** argv) {
         // The frictionless Z_iso = 4 is recorded, but the line is over mu > 0 (SPEC §4).
         const double z_iso = mu > 0.0 ? kZIsoFrictional : 4.0;
         G0FitWithPhiC with;
-        analysis::G0FitResult& fit = with.fit;
+        analysis::G0FitResult& fit = with.result.fit;
         bool fitted = false;
         if (g.sweeps.size() >= kMinPoints) {
           with = fit_with_phi_c(sweeps, g.sweeps);
-          fit.g0_error = std::hypot(fit.g0_error, with.g0_phi_c);
-          fit.exponent_error = std::hypot(fit.exponent_error, with.a_phi_c);
-          fit.amplitude_error = std::hypot(fit.amplitude_error, with.amplitude_phi_c);
+          fit.g0_error = std::hypot(fit.g0_error, with.result.g0_phi_c);
+          fit.exponent_error = std::hypot(fit.exponent_error, with.result.exponent_phi_c);
+          fit.amplitude_error = std::hypot(fit.amplitude_error, with.result.amplitude_phi_c);
           fitted = true;
           std::fprintf(stderr,
                        "[fit_g0_dz] mu = %s: %zu states, G0 = %.4e +- %.1e, A = %.4e, "
@@ -201,7 +174,7 @@ int main(int argc, char** argv) {
                           fitted ? fit.exponent_error : NAN, fitted ? fit.chi2 : NAN,
                           fitted ? static_cast<double>(fit.dof) : NAN,
                           fitted && fit.converged ? 1.0 : 0.0, in_line ? 1.0 : 0.0, z0_error,
-                          fitted ? with.g0_phi_c : NAN, fitted ? with.a_phi_c : NAN,
+                          fitted ? with.result.g0_phi_c : NAN, fitted ? with.result.exponent_phi_c : NAN,
                           fitted ? (with.weighted ? 1.0 : 0.0) : NAN});
       }
       // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so

@@ -15,6 +15,7 @@
 #include "pipeline/NumberOption.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
+#include "pipeline/ShearMeasurement.h"
 #include "pipeline/ShearSettings.h"
 #include "pipeline/OutPath.h"
 #include "pipeline/StageCli.h"
@@ -112,19 +113,17 @@ int main(int argc, char** argv) {
     store::StageRun run(options.root, key->stage, key->version, key->params, key->inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, p, [&] {
-      const protocol::ShearRecord r = protocol::shear(state, spec, [](std::uint64_t done, std::uint64_t total) {
-        if (done % 1000000 == 0)
-          std::fprintf(stderr, "[shear] step %llu of %llu\n", static_cast<unsigned long long>(done),
-                       static_cast<unsigned long long>(total));
-      });
-      const analysis::OscillatoryShear shear{gamma0, spec.omega, 0.0};
-      const auto cycles = analysis::moduli_per_cycle(r.time, r.shear_stress, shear);
-      const auto loop = analysis::stress_strain_loop(r.time, r.shear_stress, shear);
-
+      const pipeline::ShearMeasurement m =
+          pipeline::shear_and_measure(state, spec, [](std::uint64_t done, std::uint64_t total) {
+            if (done % 1000000 == 0)
+              std::fprintf(stderr, "[shear] step %llu of %llu\n",
+                           static_cast<unsigned long long>(done),
+                           static_cast<unsigned long long>(total));
+          });
       store::Content out;
-      pipeline::put_shear(out, r, cycles, loop, mu, state_phi, gamma0);
-      std::fprintf(stderr, "[shear] G = %.6e, G'' = %.6e (last cycle)\n", cycles.back().storage,
-                   cycles.back().loss);
+      pipeline::put_shear(out, m.record, m.cycles, m.loop, mu, state_phi, gamma0);
+      std::fprintf(stderr, "[shear] G = %.6e, G'' = %.6e (last cycle)\n", m.reported().storage,
+                   m.reported().loss);
       return out;
     });
   });

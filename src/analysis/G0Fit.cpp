@@ -133,4 +133,36 @@ G0FitResult fit_g0(std::span<const double> dphi, std::span<const double> g_lin,
   return out;
 }
 
+G0FitWithPhiC fit_g0_with_phi_c(std::span<const double> dphi, std::span<const double> g_lin,
+                                std::span<const double> errors,
+                                std::span<const double> phi_c_errors,
+                                const G0FitOptions& options) {
+  if (phi_c_errors.size() != dphi.size())
+    throw std::invalid_argument("fit_g0_with_phi_c: one phi_c error per point");
+  G0FitWithPhiC out;
+  out.fit = fit_g0(dphi, g_lin, errors, options);
+  if (!out.fit.converged) return out;
+  std::vector<G0FitResult> moved;
+  for (double sign : {-1.0, 1.0}) {
+    std::vector<double> d(dphi.begin(), dphi.end());
+    bool positive = true;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      d[k] += sign * phi_c_errors[k];
+      positive = positive && d[k] > 0.0;
+    }
+    if (!positive) continue;
+    const G0FitResult f = fit_g0(d, g_lin, errors, options);
+    if (f.converged) moved.push_back(f);
+  }
+  const auto part = [&](double G0FitResult::*member) {
+    if (moved.empty()) return 0.0;
+    return moved.size() == 2 ? 0.5 * std::fabs(moved.back().*member - moved.front().*member)
+                             : std::fabs(moved.front().*member - out.fit.*member);
+  };
+  out.g0_phi_c = part(&G0FitResult::g0);
+  out.exponent_phi_c = part(&G0FitResult::exponent);
+  out.amplitude_phi_c = part(&G0FitResult::amplitude);
+  return out;
+}
+
 }  // namespace fj::analysis

@@ -40,4 +40,17 @@ struct G0FitResult {
                                  std::span<const double> errors = {},
                                  const G0FitOptions& options = {});
 
+// fit_g0 with phi_c's error propagated: fitted again with every dphi moved by -/+ its
+// phi_c error, half the change of each parameter is its phi_c part (the whole change when only
+// one side keeps every dphi > 0, none when neither does). `phi_c_errors` one per point, >= 0.
+struct G0FitWithPhiC {
+  G0FitResult fit;
+  double g0_phi_c = 0.0, exponent_phi_c = 0.0, amplitude_phi_c = 0.0;  // the phi_c parts
+};
+[[nodiscard]] G0FitWithPhiC fit_g0_with_phi_c(std::span<const double> dphi,
+                                              std::span<const double> g_lin,
+                                              std::span<const double> errors,
+                                              std::span<const double> phi_c_errors,
+                                              const G0FitOptions& options = {});
+
 }  // namespace fj::analysis

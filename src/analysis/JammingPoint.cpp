@@ -100,4 +100,11 @@ JammingPointResult find_jamming_point(std::span<const double> grid,
   return result;
 }
 
+double phi_c_grid_error(std::span<const double> grid, std::size_t index) {
+  if (index >= grid.size()) throw std::invalid_argument("phi_c_grid_error: index past the grid");
+  if (grid.size() < 2) return std::nan("");
+  const double step = index > 0 ? grid[index] - grid[index - 1] : grid[1] - grid[0];
+  return step / std::sqrt(12.0);
+}
+
 }  // namespace fj::analysis

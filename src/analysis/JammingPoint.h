@@ -57,4 +57,9 @@ struct JammingPointResult {
                                                     const std::function<double(double)>& g_of_phi,
                                                     const JammingScanOptions& options = {});
 
+// The error of a phi_c located on a save grid: phi_c = grid[index] is known only to the step
+// below it, over which the jamming point is taken as uniform: step / sqrt(12). (index 0: the
+// step above; a one-point grid: NaN.)
+double phi_c_grid_error(std::span<const double> grid, std::size_t index);
+
 }  // namespace fj::analysis

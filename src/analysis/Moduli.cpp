@@ -213,9 +213,14 @@ std::vector<CycleModuli> moduli_per_cycle(std::span<const double> t, std::span<c
   return out;
 }
 
+const CycleModuli& reported_cycle(const std::vector<CycleModuli>& cycles) {
+  if (cycles.empty()) throw std::invalid_argument("reported_cycle: no complete cycle");
+  return cycles.back();
+}
+
 CycleModuli last_cycle_moduli(std::span<const double> t, std::span<const double> sigma,
                               const OscillatoryShear& shear) {
-  return moduli_per_cycle(t, sigma, shear).back();  // throws when no cycle is complete
+  return reported_cycle(moduli_per_cycle(t, sigma, shear));  // throws when no cycle is complete
 }
 
 StressStrainLoop stress_strain_loop(std::span<const double> t, std::span<const double> sigma,

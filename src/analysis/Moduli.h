@@ -49,7 +49,12 @@ struct CycleModuli {
 std::vector<CycleModuli> moduli_per_cycle(std::span<const double> t, std::span<const double> sigma,
                                           const OscillatoryShear& shear);
 
-// The last complete cycle (same checks).
+// The cycle whose G and G'' a shear reports (the shear stage's G, find_phic's test, the fits'
+// G): the last complete one, since the first holds the start-up from rest. The one place of
+// that rule. std::invalid_argument when `cycles` is empty.
+const CycleModuli& reported_cycle(const std::vector<CycleModuli>& cycles);
+
+// The reported cycle of the samples (moduli_per_cycle's checks).
 CycleModuli last_cycle_moduli(std::span<const double> t, std::span<const double> sigma,
                               const OscillatoryShear& shear);
 

@@ -56,7 +56,8 @@ void put_shear(store::Content& out, const protocol::ShearRecord& r,
   store::Table loop_table({"strain", "stress_change"});
   for (std::size_t k = 0; k < loop.gamma.size(); ++k) loop_table.add_row({loop.gamma[k], loop.dsigma[k]});
   store::put_table(out, kLoop, loop_table);
-  put_shear_moduli(out, {cycles.back().storage, cycles.back().loss, mu, phi, gamma0});
+  const analysis::CycleModuli& reported = analysis::reported_cycle(cycles);
+  put_shear_moduli(out, {reported.storage, reported.loss, mu, phi, gamma0});
   store::put_state(out, r.final_state, shear_final_prefix());
 }
 

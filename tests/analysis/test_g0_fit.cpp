@@ -99,5 +99,35 @@ TEST(G0Fit, RejectsBadInput) {
   EXPECT_THROW((void)fit_g0(kPaperDphi, g, zero_error), std::invalid_argument);
 }
 
+TEST(G0Fit, PhiCErrorIsPropagatedAsHalfTheChangeOverPlusMinusOneError) {
+  // Exact data of G0 = 0.1, A = 1, a = 0.5 on the paper's dphi. Without a phi_c error the phi_c
+  // parts are 0; with sigma = 2e-5 each is half the change of the fit over dphi -/+ sigma,
+  // computed here by fitting the moved data directly (and clearly not 0: the 1e-4 point moves
+  // by 20%).
+  const auto g = model(kPaperDphi, 0.1, 1.0, 0.5);
+  const std::vector<double> none(kPaperDphi.size(), 0.0), sigma(kPaperDphi.size(), 2e-5);
+  const G0FitWithPhiC exact = fit_g0_with_phi_c(kPaperDphi, g, {}, none);
+  ASSERT_TRUE(exact.fit.converged) << exact.fit.message;
+  EXPECT_EQ(exact.g0_phi_c, 0.0);
+  EXPECT_EQ(exact.exponent_phi_c, 0.0);
+  const G0FitWithPhiC with = fit_g0_with_phi_c(kPaperDphi, g, {}, sigma);
+  ASSERT_TRUE(with.fit.converged);
+  EXPECT_NEAR(with.fit.g0, exact.fit.g0, 1e-12) << "the central fit is the plain one";
+  std::vector<double> lo = kPaperDphi, hi = kPaperDphi;
+  for (std::size_t k = 0; k < lo.size(); ++k) lo[k] -= 2e-5, hi[k] += 2e-5;
+  const G0FitResult down = fit_g0(lo, g), up = fit_g0(hi, g);
+  ASSERT_TRUE(down.converged && up.converged);
+  EXPECT_NEAR(with.g0_phi_c, 0.5 * std::abs(up.g0 - down.g0), 1e-12);
+  EXPECT_NEAR(with.exponent_phi_c, 0.5 * std::abs(up.exponent - down.exponent), 1e-12);
+  EXPECT_NEAR(with.amplitude_phi_c, 0.5 * std::abs(up.amplitude - down.amplitude), 1e-12);
+  EXPECT_GT(with.g0_phi_c, 1e-3);
+  // An error larger than the smallest dphi: only the + side stays above phi_c, its whole change.
+  const std::vector<double> big(kPaperDphi.size(), 2e-4);
+  std::vector<double> far = kPaperDphi;
+  for (double& d : far) d += 2e-4;
+  const G0FitWithPhiC one_side = fit_g0_with_phi_c(kPaperDphi, g, {}, big);
+  EXPECT_NEAR(one_side.g0_phi_c, std::abs(fit_g0(far, g).g0 - exact.fit.g0), 1e-12);
+}
+
 }  // namespace
 }  // namespace fj::analysis

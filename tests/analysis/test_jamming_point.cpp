@@ -118,5 +118,16 @@ TEST(JammingPoint, OptionsAndBadInput) {
   EXPECT_THROW((void)find_jamming_point(phi, nan), std::runtime_error);
 }
 
+TEST(JammingPoint, PhiCErrorIsTheStepBelowOverRootTwelve) {
+  // A uniform distribution over the step below phi_c: sd = step / sqrt(12).
+  const std::vector<double> grid = {0.80, 0.81, 0.8101, 0.8103, 0.8106};
+  EXPECT_DOUBLE_EQ(phi_c_grid_error(grid, 2), (0.8101 - 0.81) / std::sqrt(12.0));
+  EXPECT_DOUBLE_EQ(phi_c_grid_error(grid, 4), (0.8106 - 0.8103) / std::sqrt(12.0));
+  EXPECT_DOUBLE_EQ(phi_c_grid_error(grid, 0), (0.81 - 0.80) / std::sqrt(12.0))
+      << "the first: the step above";
+  EXPECT_TRUE(std::isnan(phi_c_grid_error(std::vector<double>{0.8}, 0)));
+  EXPECT_THROW((void)phi_c_grid_error(grid, 5), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fj::analysis

@@ -202,5 +202,13 @@ TEST(Moduli, RejectsBadInputNamingTheValue) {
   EXPECT_THROW((void)moduli_per_cycle(bad.t, bad.sigma, s), std::invalid_argument);
 }
 
+TEST(Moduli, TheReportedCycleIsTheLastNotTheStartUp) {
+  std::vector<CycleModuli> cycles(3);
+  for (std::size_t c = 0; c < 3; ++c) cycles[c].cycle = c, cycles[c].storage = 10.0 - c;
+  EXPECT_EQ(reported_cycle(cycles).cycle, 2u);
+  EXPECT_EQ(reported_cycle(cycles).storage, 8.0);
+  EXPECT_THROW((void)reported_cycle({}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fj::analysis
