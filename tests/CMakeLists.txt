@@ -110,7 +110,8 @@ gtest_discover_tests(state_stage_tests DISCOVERY_TIMEOUT 60)
 set(fj_stage_executables generate compress check_rest linear shear find_phic fit_scaling fit_g0_dz convert audit
     plan render report)
 function(fj_uses_stages target)
-  set(defs FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
+  set(defs FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+           FJ_SMOKE_PARAMS="${PROJECT_SOURCE_DIR}/params/smoke.yaml"
            FJ_QUICK_PARAMS="${PROJECT_SOURCE_DIR}/params/quick.yaml"
            FJ_FIGURES_DIR="${PROJECT_SOURCE_DIR}/figures")
   foreach(exe ${fj_stage_executables})

@@ -1,5 +1,7 @@
 #include "pipeline/FitInputs.h"
 
+#include "pipeline/StageKeys.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -251,6 +253,7 @@ void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
 
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p) {
   analysis::LinearLimitOptions lin;
+  if (static_g_lin(p)) return lin;  // G_static extrapolates nothing: not read, not in the key
   lin.gamma0_min = p.real("fit.gamma0_min");
   lin.n_points = static_cast<std::size_t>(p.integer("fit.lin_points"));
   return lin;

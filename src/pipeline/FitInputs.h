@@ -68,7 +68,8 @@ struct Sweep {
   double dphi() const { return phi - phi_c; }
 };
 
-// G_lin's extrapolation settings from fit.gamma0_min and fit.lin_points.
+// G_lin's extrapolation settings from fit.gamma0_min and fit.lin_points (the defaults, unread,
+// under fit.g_lin_method = static, which extrapolates nothing).
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p);
 
 // The sweeps, sorted by (mu, sample, phi), with phi_c where a find_phic of that mu is given and

@@ -2,10 +2,17 @@
 // (mu = 0.01, 0.1) -> find_phic -> shear at phi_c + dphi for several gamma0 -> fit_scaling and
 // fit_g0_dz. 64 disks give no physics worth fitting; this checks that real artifacts flow
 // through every stage, that the fits read them correctly, and that the store stays consistent.
+// And it pins the numbers: every artifact's content hash, by key, is in smoke-chain.pinned, so a
+// change of any stage's numbers under an unchanged key fails here (issue 23: a change of numbers
+// needs a version bump). The hashes are bitwise the same on any CPU (-ffp-contract=off, results
+// independent of threads and of -march).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "StageTestUtil.h"
 #include "pipeline/CompressArtifact.h"
@@ -16,6 +23,43 @@
 
 namespace fj::stages::test {
 namespace {
+
+// Every artifact of the store against the pinned table ("stage key content_hash" per line).
+// FJ_PIN_WRITE=<file> writes the table this run made, to pin a change that was meant.
+void expect_pinned_numbers(const fs::path& root) {
+  std::map<std::string, std::pair<std::string, std::string>> made;  // key -> stage, hash
+  for (const auto& folder : fs::directory_iterator(root / "store"))
+    for (const auto& file : fs::directory_iterator(folder.path())) {
+      const store::Artifact a = store::read_artifact(file.path());
+      made[a.provenance.key] = {a.provenance.stage, a.provenance.content_hash};
+    }
+  std::ostringstream table;
+  for (const auto& [key, sh] : made) table << sh.first << " " << key << " " << sh.second << "\n";
+  if (const char* out = std::getenv("FJ_PIN_WRITE")) std::ofstream(out) << table.str();
+  std::map<std::string, std::pair<std::string, std::string>> pinned;
+  std::ifstream in(std::string(FJ_SOURCE_DIR) + "/tests/stages/smoke-chain.pinned");
+  ASSERT_TRUE(in) << "tests/stages/smoke-chain.pinned is missing";
+  for (std::string stage, key, hash; in >> stage >> key >> hash;) pinned[key] = {stage, hash};
+  for (const auto& [key, sh] : made) {
+    const auto it = pinned.find(key);
+    if (it == pinned.end()) {
+      ADD_FAILURE() << sh.first << " made key " << key << ", which is not pinned: a key changes "
+                    << "with a stage's params, inputs or algorithm version; if that was meant, "
+                    << "pin it (FJ_PIN_WRITE=<file>, then copy the file over "
+                    << "tests/stages/smoke-chain.pinned)";
+    } else if (it->second.second != sh.second) {
+      ADD_FAILURE() << "stage " << sh.first << "'s numbers changed under key " << key
+                    << " (content hash " << sh.second << ", pinned " << it->second.second
+                    << "): bump its algorithm version in src/pipeline/StageKeys.cpp (and say why "
+                    << "in the commit), then pin the new key";
+    }
+  }
+  for (const auto& [key, sh] : pinned)
+    if (!made.count(key))
+      ADD_FAILURE() << "pinned " << sh.first << " key " << key << " was not made: its key "
+                    << "changed; pin the new one and drop this line";
+  EXPECT_EQ(made.size(), pinned.size());
+}
 
 TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   TempDir dir;
@@ -86,8 +130,18 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
     EXPECT_NE(g0_run.err.find("needs 2: stored as NaN"), std::string::npos) << g0_run.err;
   }
 
+  // The static path too: every state's stiffness matrix, and phi_c from it.
+  const std::string compress01 = store::read_artifact(phic[0]).provenance.input_keys[0];
+  const RunResult lin = stage(FJ_LINEAR_EXE, root, {"--in", compress01});
+  ASSERT_EQ(lin.rc, 0) << lin.err;
+  const RunResult fp_static = stage(FJ_FIND_PHIC_EXE, root,
+                                    {"--in", compress01, "--linear", lin.path(), "--set",
+                                     "find_phic.method=static"});
+  ASSERT_EQ(fp_static.rc, 0) << fp_static.err;
+
   const RunResult audit = run(FJ_AUDIT_EXE, {"--all", "--root", root.string()}, dir.path());
   EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
+  expect_pinned_numbers(root);
 }
 
 }  // namespace
