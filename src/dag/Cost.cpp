@@ -35,12 +35,13 @@ constexpr double kCompressExtraSteps = 100.0;
 // per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
 // force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at mu = 1,
 // over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c), log-linear
-// in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent. The exponent is
-// not measured (the N = 4000 compression did not finish; it crept longer per step than N =
-// 1000), so at N > 1000 this is a lower bound.
+// in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent, measured at
+// mu = 0.01 from the N = 4000 compression (n4000's seed 1, 0.75 -> 0.87: 537011 tau over 1200
+// steps, 447.5 a step: ln(447.5 / 128) / ln 4 = 0.90); assumed the same at mu = 1, whose N = 4000
+// compression has not finished.
 constexpr double kRestTauMu[] = {0.01, 1.0};
 constexpr double kRestTauPerStep[] = {128.0, 216.0};
-constexpr double kRestTauExponent = 0.0;
+constexpr double kRestTauExponent = 0.90;
 
 // The static solves of one saved state, one thread, at N = 4000, by friction: the mean over
 // the linear jobs of that run at each mu (its two seeds, and both t_relax_min at mu = 0.01 and

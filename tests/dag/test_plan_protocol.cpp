@@ -115,6 +115,14 @@ TEST(PlanProtocol, TheRuleOfRestCostsItsMeasuredRelaxationNotTRelaxMin) {
             compress_steps(params::Params::load(kSmoke, {"relax.t_relax_min=50"}), 0.01));
 }
 
+TEST(PlanProtocol, TheRuleOfRestsCostAtN4000IsTheMeasuredCompression) {
+  // The model's constants are the measurements: n4000's mu = 0.01 compression under the rule
+  // (docs/rest.md, "Cost") relaxed 537011 tau over 1200 steps of 4000 disks at dt = 0.05.
+  const params::Params n4000 = params::Params::load(
+      std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest"});
+  EXPECT_NEAR(compress_steps(n4000, 0.01) / (4000.0 * 537011.0 / 0.05), 1.0, 0.01);
+}
+
 TEST(PlanProtocol, AMuOutsideFig5IsRefusedNamingTheKey) {
   try {
     plan_with({"report.t_relax_mu=[0.0]"});
