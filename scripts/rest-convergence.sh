@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The rate-convergence table of docs/rest.md: phi_c and Z0 (static, SPEC §7) of N = 1000
-# compressions at mu = 0.01 and 1, seeds 1-3, under the cold rule (t_relax_min = 20, 100 tau)
-# and the rule of rest at two tolerances ten times apart. Runs the stages by hand into
+# compressions at mu = 0.01 and 1, seeds 1-3, under the cold rule (t_relax_min = 20, 100 tau;
+# RULE_ORDER=cold-1000 for 1000 tau, ~0.5 CPU h a compression) and the rule of rest at two
+# tolerances ten times apart. Runs the stages by hand into
 # RESULTS (default results/rest-convergence); prints one tab-separated row per compression.
 #
 #   scripts/rest-convergence.sh [BIN] [RESULTS]      e.g. scripts/rest-convergence.sh build/bin
@@ -19,6 +20,7 @@ scalar() { h5dump -y -d "/fit/scalars/$2/value" "$1" | awk '/^ *[-0-9.]/{print $
 declare -A RULES=(
   [cold-20]="--set relax.t_relax_min=20"
   [cold-100]="--set relax.t_relax_min=100"
+  [cold-1000]="--set relax.t_relax_min=1000"
   [rest-1e-2]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-2 --set relax.P_floor=1e-7"
   [rest-1e-3]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-8"
 )
