@@ -86,6 +86,7 @@ add_executable(pipeline_tests
   pipeline/test_product_files.cpp
   pipeline/test_keyed_reads.cpp
   pipeline/test_shear_measurement.cpp
+  pipeline/test_plain_path.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@
 
 #include "analysis/Format.h"
 #include "dag/Cost.h"
+#include "pipeline/PlainPath.h"
 #include "pipeline/StageKeys.h"
 #include "store/CanonicalParams.h"
 #include "store/StorePaths.h"
@@ -439,15 +440,8 @@ Plan Builder::build() {
 }  // namespace
 
 void require_plain_path(const fs::path& path, const std::string& what) {
-  const std::string s = path.string();
-  bool ok = !s.empty();
-  for (char c : s)
-    ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                c == '_' || c == '.' || c == '/' || c == '-');
-  for (const auto& part : path)
-    if (part == "..") ok = false;
-  if (!ok)
-    throw ParamError(what + " '" + s +
+  if (!pipeline::is_plain_canonical_path(path))
+    throw ParamError(what + " '" + path.string() +
                      "' must be a plain path: only [A-Za-z0-9_./-] and no '..', because it is "
                      "written into make rules");
 }

@@ -1,5 +1,7 @@
 #include "figures/Gnuplot.h"
 
+#include "pipeline/PlainPath.h"
+
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -13,21 +15,11 @@ extern char** environ;
 
 namespace fj::figures {
 
-bool is_plain_path(const std::string& path) {
-  if (path.empty()) return false;
-  for (char c : path) {
-    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '.' || c == '/' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
-
 namespace {
 
 std::string plain(const std::filesystem::path& p, const char* what) {
   const std::string s = p.string();
-  if (!is_plain_path(s))
+  if (!pipeline::is_plain_path(s))
     throw std::invalid_argument(std::string(what) + " '" + s +
                                 "' is not a plain path [A-Za-z0-9_./-]");
   return s;

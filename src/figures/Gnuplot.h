@@ -22,11 +22,8 @@ class GnuplotError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// True when `path` is non-empty and only [A-Za-z0-9_./-].
-bool is_plain_path(const std::string& path);
-
 // Runs gnuplot and waits; returns its stderr (warnings) when it exits 0; throws GnuplotError
-// otherwise, std::invalid_argument for a path that is not plain.
+// otherwise, std::invalid_argument for a path that is not plain (pipeline/PlainPath.h).
 std::string run_gnuplot(const GnuplotJob& job);
 
 }  // namespace fj::figures

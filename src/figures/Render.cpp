@@ -9,6 +9,7 @@
 #include "figures/FigureTables.h"
 #include "figures/Gnuplot.h"
 #include "pipeline/Manifest.h"
+#include "pipeline/PlainPath.h"
 #include "pipeline/ProductFiles.h"
 #include "pipeline/StageCli.h"
 #include "store/AtomicFile.h"
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 void require_plain(const fs::path& p, const char* what) {
-  if (!is_plain_path(p.string()))
+  if (!pipeline::is_plain_path(p))
     throw pipeline::InputError(std::string(what) + " '" + p.string() +
                                "' is not a plain path [A-Za-z0-9_./-]");
 }
