@@ -15,7 +15,7 @@
 #include "pipeline/SamplePhiC.h"
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 
 namespace fj::figures {
 

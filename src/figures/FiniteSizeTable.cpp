@@ -9,7 +9,7 @@
 #include "pipeline/G0Artifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 
 namespace fj::figures {
 

@@ -11,7 +11,7 @@
 #include "pipeline/Manifest.h"
 #include "pipeline/PlainPath.h"
 #include "pipeline/ProductFiles.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/AtomicFile.h"
 #include "store/StageRun.h"
 

@@ -7,7 +7,7 @@
 
 #include "params/Number.h"
 #include "pipeline/RecordedParams.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "pipeline/StageKeys.h"
 #include "store/StateIO.h"
 #include "store/Table.h"

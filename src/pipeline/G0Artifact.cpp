@@ -5,7 +5,7 @@
 
 #include "pipeline/GLinTable.h"
 #include "pipeline/RecordedParams.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 

@@ -1,7 +1,7 @@
 #include "pipeline/GenerateArtifact.h"
 
 #include "pipeline/RecordedParams.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/StateIO.h"
 
 namespace fj::pipeline {

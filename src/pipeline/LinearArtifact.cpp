@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/StorePaths.h"
 

@@ -4,7 +4,7 @@
 #include <system_error>
 
 #include "pipeline/OutPath.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/AtomicFile.h"
 #include "store/Sha256.h"

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "params/Number.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/CanonicalParams.h"
 
 namespace fj::pipeline {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "pipeline/GLinTable.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "pipeline/RecordedParams.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/FitResult.h"
 #include "store/StateIO.h"
 #include "store/Table.h"

@@ -14,6 +14,7 @@
 #include "dem/ContactLaw.h"
 #include "dem/Simulation.h"
 #include "params/Params.h"
+#include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/StageRun.h"
 
@@ -29,11 +30,7 @@ struct StageOptions {
 
 void add_common_options(CLI::App& app, StageOptions& options);
 
-// Bad input that is not a params error (a missing or unreadable input artifact): exit code 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// InputError (pipeline/InputError.h): bad input that is not a params error, exit code 2.
 
 // An input artifact named by its file or by its key (looked up in the store); verified. A file
 // outside <root>/store is refused (InputError) unless the store holds its key, whose artifact is

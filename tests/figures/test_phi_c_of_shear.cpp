@@ -14,7 +14,7 @@
 #include "params/Params.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/Sha256.h"
 #include "store/StageRun.h"
 

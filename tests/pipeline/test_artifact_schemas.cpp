@@ -18,7 +18,7 @@
 #include "pipeline/RecordedParams.h"
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/CanonicalParams.h"
 

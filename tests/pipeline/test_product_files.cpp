@@ -7,7 +7,7 @@
 
 #include "common/TempDir.h"
 #include "pipeline/ProductFiles.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/AtomicFile.h"
 #include "store/Sha256.h"
 

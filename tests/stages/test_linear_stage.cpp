@@ -11,7 +11,7 @@
 #include "pipeline/GLinTable.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/PhicArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputError.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {
