@@ -131,13 +131,20 @@ add_executable(stage_tests
   stages/test_fit_stages.cpp
   stages/test_smoke_chain.cpp
   stages/test_linear_stage.cpp
-  stages/test_static_vs_dynamic.cpp
   stages/test_stage_store_faults.cpp
   stages/test_rest_stage.cpp
 )
 target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
 fj_uses_stages(stage_tests)
 gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
+
+# The static response against dynamic shears of the quick preset's states (~220 s): its own
+# executable, so that its COST starts it first. ctest runs the dearest tests first when it has
+# no timings yet (a clean clone, CI), so that the long ones do not end up last and alone.
+add_executable(static_vs_dynamic_tests stages/test_static_vs_dynamic.cpp)
+target_link_libraries(static_vs_dynamic_tests PRIVATE fj_pipeline GTest::gtest_main)
+fj_uses_stages(static_vs_dynamic_tests)
+gtest_discover_tests(static_vs_dynamic_tests DISCOVERY_TIMEOUT 60 PROPERTIES COST 250)
 
 # render on smoke artifacts made by the stages (tests/figures). One ctest entry for the whole
 # suite: the smoke artifacts are made once per process (~15 s), which per-test discovery would
@@ -146,7 +153,7 @@ add_executable(figure_tests figures/test_render.cpp figures/test_phi_c_of_shear.
 target_link_libraries(figure_tests PRIVATE fj_figures GTest::gtest_main)
 fj_uses_stages(figure_tests)
 add_test(NAME figure_tests COMMAND figure_tests)
-set_tests_properties(figure_tests PROPERTIES TIMEOUT 300)
+set_tests_properties(figure_tests PROPERTIES TIMEOUT 300 COST 100)
 
 # The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
 # smoke artifacts made by running the stages by hand.
@@ -172,7 +179,7 @@ target_compile_definitions(dag_tests PRIVATE
   FJ_BUILD_DIR="${CMAKE_BINARY_DIR}")
 fj_uses_stages(dag_tests)
 add_test(NAME dag_tests COMMAND dag_tests)
-set_tests_properties(dag_tests PROPERTIES TIMEOUT 600)
+set_tests_properties(dag_tests PROPERTIES TIMEOUT 600 COST 300)
 
 # The wall-clock bounds of `make cost CORES=n` on plans made by hand, and the finite-size chains.
 add_executable(critical_path_tests dag/test_critical_path.cpp dag/test_plan_finite_size.cpp
@@ -191,7 +198,7 @@ target_compile_definitions(slurm_tests PRIVATE
   FJ_BUILD_DIR="${CMAKE_BINARY_DIR}")
 fj_uses_stages(slurm_tests)
 add_test(NAME slurm_tests COMMAND slurm_tests)
-set_tests_properties(slurm_tests PROPERTIES TIMEOUT 600)
+set_tests_properties(slurm_tests PROPERTIES TIMEOUT 600 COST 150)
 
 # The linear response (SPEC §7): against the engine, the energy, crystals by hand.
 add_executable(linear_tests
