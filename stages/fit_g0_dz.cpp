@@ -39,12 +39,12 @@ struct MuGroup {
 // G_lin = G0 + A dphi^a, weighted by the G_lin errors when every one is known (the static G_lin
 // has none: unweighted, errors from the residuals), with phi_c's error propagated
 // (analysis::fit_g0_with_phi_c).
-struct G0FitWithPhiC {
+struct MuG0Fit {
   analysis::G0FitWithPhiC result;
   bool weighted = false;
 };
 
-G0FitWithPhiC fit_with_phi_c(const std::vector<pipeline::Sweep>& sweeps,
+MuG0Fit fit_with_phi_c(const std::vector<pipeline::Sweep>& sweeps,
                              const std::vector<std::size_t>& used) {
   std::vector<double> dphi, g_lin, errors, shift;
   bool weighted = true;
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
         const double z0_error = g.samples > 1 ? std::sqrt(ss / (n - 1.0) / n) : NAN;
         // The frictionless Z_iso = 4 is recorded, but the line is over mu > 0 (SPEC §4).
         const double z_iso = mu > 0.0 ? kZIsoFrictional : 4.0;
-        G0FitWithPhiC with;
+        MuG0Fit with;
         analysis::G0FitResult& fit = with.result.fit;
         bool fitted = false;
         if (g.sweeps.size() >= kMinPoints) {

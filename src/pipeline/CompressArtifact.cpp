@@ -16,7 +16,6 @@ namespace fj::pipeline {
 
 namespace {
 
-const char* const kIndex = "states/index";
 const std::vector<std::string> kIndexColumns = {
     "phi",         "z",         "z_raw",           "pressure",   "rest_class", "force_ratio", "T",
     "static_pressure", "pressure_change", "relax_time", "windows"};
@@ -40,11 +39,11 @@ void put_compress_index(store::Content& content, const std::vector<CompressRow>&
   for (const CompressRow& r : rows)
     index.add_row({r.phi, r.z, r.z_raw, r.pressure, r.rest_class, r.force_ratio, r.temperature,
                    r.static_pressure, r.pressure_change, r.relax_time, r.windows});
-  store::put_table(content, kIndex, index);
+  store::put_table(content, kCompressIndex, index);
 }
 
 std::vector<CompressRow> get_compress_index(const store::Content& content) {
-  const store::Table t = store::get_table(content, kIndex);
+  const store::Table t = store::get_table(content, kCompressIndex);
   const auto &phi = t.column("phi"), &z = t.column("z"), &z_raw = t.column("z_raw"),
              &pressure = t.column("pressure");
   // The rest test's columns are written since docs/rest.md; older artifacts read as NaN.

@@ -35,6 +35,9 @@ struct CompressRow {
   double windows = std::nan("");
 };
 
+// The group of the index table (the checkpoint's layout names it too).
+inline constexpr const char* kCompressIndex = "states/index";
+
 // The prefix of the k-th saved state ("states/<k>/").
 std::string compress_state_prefix(std::size_t k);
 

@@ -9,7 +9,7 @@ namespace fj::pipeline {
 
 namespace {
 const std::string kCursor = "cursor/";
-const std::string kIndex = "states/index";
+const std::string kIndex = kCompressIndex;
 }  // namespace
 
 store::Content compress_checkpoint(const store::Content& states,

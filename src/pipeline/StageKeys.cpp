@@ -190,8 +190,7 @@ std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node
       {"relax.rule", "cold"}, {"find_phic.method", "dynamic"}, {"fit.g_lin_method", "extrapolated"}};
   const auto first_choice = [&](const std::string& k) {
     for (const auto& [key, value] : kFirstChoices)
-      if (k == key) return p.resolved({k})[k.substr(0, k.find('.'))][k.substr(k.find('.') + 1)]
-                               .as<std::string>() == value;
+      if (k == key) return p.text(k) == value;  // k was read already
     return false;
   };
   std::vector<std::string> out;

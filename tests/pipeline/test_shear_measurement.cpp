@@ -7,28 +7,21 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/Protocols.h"
+#include "dem/Packings.h"
 #include "pipeline/ShearMeasurement.h"
 
 namespace fj::pipeline {
 namespace {
 
 TEST(ShearMeasurement, ReportsTheInPhaseModulusOfTheLastCycle) {
-  dem::ContactLaw law;
-  law.mu = 0.1;
-  const dem::IntegratorSettings integrator{0.05, 0.3, 1};
-  dem::Simulation prep(dem::random_placement(200, 0.88, 2), law, dem::ShearProtocol{}, integrator);
-  dem::RelaxSettings relax;
-  relax.max_steps = 2'000'000;
-  dem::relax(prep, relax);
   protocol::ShearSpec spec;
-  spec.law = law;
+  spec.law = dem::testing::friction(0.1);
   spec.gamma0 = 1e-4;
   spec.omega = 2.0 * std::numbers::pi / (12000 * 0.05);  // 12000 steps a cycle: samples align
   spec.cycles = 2;
   spec.sample_every = 10;
-  spec.integrator = integrator;
-  const ShearMeasurement m = shear_and_measure(prep.state(), spec);
+  spec.integrator = {0.05, 0.3, 1};
+  const ShearMeasurement m = shear_and_measure(dem::testing::packed(200, 0.88, 2, 20000), spec);
   ASSERT_EQ(m.cycles.size(), 2u);
   EXPECT_EQ(m.reported().cycle, 1u) << "the last cycle, not the start-up";
   EXPECT_EQ(m.loop.cycle, 1u);
