@@ -20,6 +20,7 @@
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/JammingScan.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearMeasurement.h"
@@ -57,7 +58,9 @@ int main(int argc, char** argv) {
       "bracket, then 2 states above to confirm the step), running the shear of the shear stage "
       "in process for each (model.*, shear.omega, shear.cycles, shear.samples_per_cycle, "
       "integrator.*; G of the last cycle). Stores fit/scalars (phi_c, Z0, Z0_raw, mu, flags) "
-      "and the table trials (every phi tried with its G); prints the artifact path. Exit 1 "
+      "and the table trials (every phi tried with its G); prints the artifact path. On a "
+      "compression made under relax.rule = rest, a state the rule classed unjammed (P below "
+      "relax.P_floor) is below phi_c whatever its G, and is not sheared (docs/rest.md). Exit 1 "
       "when no saved phi jams.",
       "find_phic"};
   pipeline::StageOptions options;
@@ -93,7 +96,8 @@ int main(int argc, char** argv) {
     }
 
     const pipeline::RunKey key =
-        pipeline::find_phic_key(p, in.provenance.key, statics ? statics->key : "");
+        pipeline::find_phic_key(p, in.provenance.key, statics ? statics->key : "",
+                                compress.relax_rule);
     // The shear of the dynamic method (the static one reads no shear params: not in its key).
     std::optional<protocol::ShearSpec> spec;
     if (!by_static) spec = pipeline::shear_spec(p, mu, gamma0, options.threads);
@@ -104,10 +108,9 @@ int main(int argc, char** argv) {
     return pipeline::finish_stage(run, options, p, [&] {
       std::map<double, double> g_loss;  // by phi, for the trials table
       int done = 0;
-      const auto g_static = [&](double phi) { return statics->at(phi)->g; };
-      const auto g_dynamic = [&](double phi) {
-        const auto it = std::lower_bound(grid.begin(), grid.end(), phi);
-        const std::size_t k = static_cast<std::size_t>(it - grid.begin());
+      const auto g_static = [&](std::size_t k) { return statics->states[k].g; };
+      const auto g_dynamic = [&](std::size_t k) {
+        const double phi = grid[k];
         const dem::SystemState state = pipeline::compress_state(in, k);
         const pipeline::ShearMeasurement m =
             pipeline::shear_and_measure(state, *spec, [&](std::uint64_t step, std::uint64_t total) {
@@ -123,9 +126,11 @@ int main(int argc, char** argv) {
       };
       // Static: every state is known, so the scan is every state in order (stride 1).
       const analysis::JammingPointResult jp =
-          by_static ? analysis::find_jamming_point(grid, g_static,
+          by_static ? pipeline::scan_jamming_point(compress, g_static,
                                                    {.g_threshold = g_th, .coarse_stride = 1})
-                    : analysis::find_jamming_point(grid, g_dynamic, {.g_threshold = g_th});
+                          .point
+                    : pipeline::scan_jamming_point(compress, g_dynamic, {.g_threshold = g_th})
+                          .point;
       if (!jp.found) {
         const auto best = std::max_element(jp.trials.begin(), jp.trials.end(),
                                            [](const auto& a, const auto& b) { return a.g < b.g; });
@@ -163,7 +168,9 @@ int main(int argc, char** argv) {
                                    compress.index[k].z_raw});
       } else {
         for (const auto& t : jp.trials)
-          result.trials.push_back({t.index, t.phi, t.g, g_loss.at(t.phi), phase_of(t.phase),
+          result.trials.push_back({t.index, t.phi, t.g,
+                                   g_loss.count(t.phi) ? g_loss.at(t.phi) : NAN,  // NaN: not sheared
+                                   phase_of(t.phase),
                                    compress.index[t.index].z, compress.index[t.index].z_raw});
       }
       store::Content out;

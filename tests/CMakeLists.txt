@@ -87,6 +87,7 @@ add_executable(pipeline_tests
   pipeline/test_keyed_reads.cpp
   pipeline/test_shear_measurement.cpp
   pipeline/test_plain_path.cpp
+  pipeline/test_jamming_scan.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

@@ -166,10 +166,10 @@ class Builder {
     if (pipeline::static_phi_c(q)) {  // from the linear artifact: no shear to run
       const std::string l = linear(mu, sample, v);
       Job j{"find_phic", "", {"--in", c, "--linear", l}, sets, {c, l}, label, 0.0, ""};
-      return add(j, pipeline::find_phic_key(q, c, l));
+      return add(j, pipeline::find_phic_key(q, c, l, q.text("relax.rule")));
     }
     Job j{"find_phic", "", {"--in", c}, sets, {c}, label, find_phic_steps(q), ""};
-    return add(j, pipeline::find_phic_key(q, c));
+    return add(j, pipeline::find_phic_key(q, c, "", q.text("relax.rule")));
   }
 
   std::string shear_at_phi(double mu, std::size_t sample, double phi, double gamma0) {

@@ -68,16 +68,21 @@ RunKey linear_key(const params::Params& p, const std::string& compress) {
 }
 
 RunKey find_phic_key(const params::Params& p, const std::string& compress,
-                     const std::string& linear) {
+                     const std::string& linear, const std::string& compress_rule) {
+  // Version 2 on a compression under the rule of rest: the states it classed unjammed are below
+  // phi_c (pipeline/JammingScan.h). A cold compression's scan did not change: version 1 still,
+  // so its artifacts and the galleries made of them keep their keys.
+  const int version = compress_rule == "rest" ? 2 : 1;
   if (static_phi_c(p)) {
     if (linear.empty())
       throw params::ParamError("find_phic.method = static needs the linear artifact of the "
                                "compression");
-    return {"find_phic", 1, p.resolved({"find_phic.method", "find_phic.G_th"}), {compress, linear}};
+    return {"find_phic", version, p.resolved({"find_phic.method", "find_phic.G_th"}),
+            {compress, linear}};
   }
   std::vector<std::string> keys = shear_param_keys();
   keys.insert(keys.end(), {"find_phic.gamma0", "find_phic.G_th"});
-  return {"find_phic", 1, p.resolved(keys), {compress}};
+  return {"find_phic", version, p.resolved(keys), {compress}};
 }
 
 RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,

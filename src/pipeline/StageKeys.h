@@ -35,8 +35,9 @@ RunKey compress_key(const params::Params& p, double mu, const std::string& gener
 RunKey linear_key(const params::Params& p, const std::string& compress);
 // find_phic.method = dynamic: from shears at find_phic.gamma0 (the shear params in the key);
 // static: from the linear artifact of the same compression (`linear`, required then).
+// `compress_rule`: the relax.rule the compression was made under (its version depends on it).
 RunKey find_phic_key(const params::Params& p, const std::string& compress,
-                     const std::string& linear = {});
+                     const std::string& linear = {}, const std::string& compress_rule = "cold");
 // A shear at a saved phi, or at phi_c + dphi of a find_phic artifact of the same compression.
 RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,
                         double gamma0);

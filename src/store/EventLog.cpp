@@ -199,6 +199,10 @@ std::vector<EventLog::Line> EventLog::read(bool* torn_tail) const {
     if (const std::string kind = not_regular(fd); !kind.empty())
       throw std::runtime_error(file_.string() + ": the event log is " + kind +
                                ", not a regular file; refusing to read it");
+    // A shared lock: an append holds the exclusive one for its single write(), and a read
+    // without the lock can see that write half done (a line the audit would call torn).
+    while (flock(fd, LOCK_SH) != 0)
+      if (errno != EINTR) sys_fail(file_, "cannot lock the event log");
     char buf[65536];
     for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) != 0;) {
       if (n < 0) {
@@ -208,7 +212,7 @@ std::vector<EventLog::Line> EventLog::read(bool* torn_tail) const {
       all.append(buf, static_cast<std::size_t>(n));
     }
   } catch (...) {
-    close(fd);
+    close(fd);  // closing releases the lock
     throw;
   }
   close(fd);

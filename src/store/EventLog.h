@@ -40,7 +40,8 @@ class EventLog {
     std::string text;                     // without the newline
     std::optional<nlohmann::json> event;  // nullopt when the line is not a JSON object
   };
-  // Every line; `torn_tail` is set when the file does not end with a newline.
+  // Every line; `torn_tail` is set when the file does not end with a newline. Holds a shared
+  // flock while reading, so an append in progress is never seen half written.
   std::vector<Line> read(bool* torn_tail = nullptr) const;
 
  private:

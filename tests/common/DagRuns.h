@@ -19,6 +19,7 @@
 #include "common/RunExecutable.h"
 #include "common/TempDir.h"
 #include "store/Artifact.h"
+#include "store/EventLog.h"
 
 namespace fj::test_support {
 
@@ -99,12 +100,17 @@ inline Cmd make(const Root& r, const std::string& goal, const std::string& extra
   return shell(make_command(r, goal, extra));
 }
 
+// The log's events, read as the audit reads it (under its shared lock, so a poll while stages
+// append never sees a line half written).
 inline std::vector<json> events(const Root& r) {
   std::vector<json> out;
-  std::ifstream in(r.log());
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) out.push_back(json::parse(line));
+  bool torn = false;
+  for (const auto& line : fj::store::EventLog(r.log()).read(&torn)) {
+    if (!line.event) throw std::runtime_error(r.log().string() + ": line " +
+                                              std::to_string(line.number) + " is not an event");
+    out.push_back(*line.event);
+  }
+  if (torn) throw std::runtime_error(r.log().string() + ": torn last line");
   return out;
 }
 

@@ -5,7 +5,11 @@
 #include <sstream>
 
 #include "StageTestUtil.h"
+#include "params/Params.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/JammingScan.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/StageKeys.h"
 #include "store/Artifact.h"
 #include "store/Checkpoint.h"
 
@@ -68,6 +72,42 @@ TEST(RestStage, TheIndexCarriesTheRestTestAndTheKeyTheRule) {
   const RunResult empty = stage(FJ_CHECK_REST_EXE, dir.root(),
                                 {"--in", rest.path(), "--phi-min", "0.99"});
   EXPECT_EQ(empty.rc, 2) << "no state in the window: bad input";
+}
+
+// find_phic on a compression under the rule: version 2 (the key plan predicts), and phi_c never a
+// state the rule classed unjammed; on the cold compression of the same gas, version 1 as before.
+TEST(RestStage, FindPhicOfARestCompressionIsVersionTwoAndNeverARuleUnjammedState) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::vector<std::string> in = {"--in", gen.path(), "--mu", "0.01"};
+  const RunResult rest = stage(FJ_COMPRESS_EXE, dir.root(), with(in, kRest));
+  const RunResult cold = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  ASSERT_EQ(rest.rc, 0) << rest.err;
+  ASSERT_EQ(cold.rc, 0) << cold.err;
+  for (const bool under_rest : {true, false}) {
+    const RunResult& c = under_rest ? rest : cold;
+    const RunResult f = stage(FJ_FIND_PHIC_EXE, dir.root(),
+                              under_rest ? with({"--in", c.path()}, kRest)
+                                         : std::vector<std::string>{"--in", c.path()});
+    ASSERT_EQ(f.rc, 0) << f.err;
+    const store::Artifact a = store::read_artifact(f.path());
+    const store::Artifact compress = store::read_artifact(c.path());
+    EXPECT_EQ(a.provenance.algorithm_version, under_rest ? 2 : 1);
+    const params::Params p = params::Params::load(
+        FJ_SMOKE_PARAMS, under_rest ? std::vector<std::string>{"relax.rule=rest", "relax.t_verify=20"}
+                                    : std::vector<std::string>{});
+    EXPECT_EQ(a.provenance.key,
+              pipeline::find_phic_key(p, compress.provenance.key, "", under_rest ? "rest" : "cold")
+                  .key())
+        << "the key plan predicts";
+    const pipeline::PhicResult phic = pipeline::phic_result(a);
+    const pipeline::CompressInput ci = pipeline::compress_input(compress);
+    ASSERT_LT(phic.index, ci.index.size());
+    EXPECT_FALSE(pipeline::unjammed_by_rule(ci, phic.index)) << "phi_c " << phic.phi_c;
+    if (under_rest)
+      EXPECT_EQ(ci.index[phic.index].rest_class, 1.0) << "phi_c is a balanced state";
+  }
 }
 
 TEST(RestStage, ACoarseStepOffTheFineGridIsRefusedBeforeAnyEvent) {

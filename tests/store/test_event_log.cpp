@@ -2,10 +2,15 @@
 // reports the first broken link), and test 5 (4 processes appending 500 events each at once).
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <map>
 #include <regex>
+#include <thread>
 
 #include "TestUtil.h"
 #include "store/EventLog.h"
@@ -136,6 +141,37 @@ TEST(EventLog, ATornLastLineIsReportedAndBlocksAppends) {
   EXPECT_EQ(b.rc, 1);
   EXPECT_EQ(b.line, 4u);
   EXPECT_THROW(EventLog(file).append({{"type", "rendered"}}), std::runtime_error);
+}
+
+// A reader polling the log while a stage appends (the Slurm test's wait for a find_phic to
+// start) read a line half written, once, on a clean-clone CI run: read() must wait for the
+// writer's lock rather than return the half line as a torn tail.
+TEST(EventLog, AReadDuringAnAppendWaitsForTheWholeLine) {
+  TempDir root;
+  make_log(root.path(), 1);
+  const fs::path file = log_path(root.path());
+  const std::size_t lines_before = EventLog(file).read().size();
+
+  const int fd = open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX), 0);  // as append() holds it
+  const std::string line = R"({"type":"rendered","half":"one","other":"half"})";
+  const std::size_t half = line.size() / 2;
+  ASSERT_EQ(write(fd, line.data(), half), static_cast<ssize_t>(half));
+
+  bool torn = true;
+  std::vector<EventLog::Line> seen;
+  std::thread reader([&] { seen = EventLog(file).read(&torn); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the reader is at the lock
+  const std::string rest = line.substr(half) + "\n";
+  ASSERT_EQ(write(fd, rest.data(), rest.size()), static_cast<ssize_t>(rest.size()));
+  flock(fd, LOCK_UN);
+  close(fd);
+  reader.join();
+
+  EXPECT_FALSE(torn) << "the reader saw the line half written";
+  ASSERT_EQ(seen.size(), lines_before + 1);
+  EXPECT_EQ(seen.back().text, line);
 }
 
 TEST(EventLog, ALogThatIsNotARegularFileIsRefusedWithoutHanging) {
