@@ -16,7 +16,8 @@
 #include <cstdio>
 
 #include "dem/Observables.h"
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 #include "dem/SpatialOrder.h"
 #include "dem/ThreadPinning.h"

@@ -23,7 +23,8 @@
 #include <vector>
 
 #include "dag/Cost.h"
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 #include "dem/SpatialOrder.h"
 #include "linear/StaticResponse.h"

@@ -5,6 +5,9 @@
 # tolerances ten times apart. Runs the stages by hand into
 # RESULTS (default results/rest-convergence); prints one tab-separated row per compression.
 #
+# MUS and SEEDS choose a part of the table (default "0.01 1.0" and "1 2 3"), e.g. to run the two
+# mu side by side: MUS=1.0 RULE_ORDER=cold-1000 SEEDS=1 scripts/rest-convergence.sh &
+#
 #   scripts/rest-convergence.sh [BIN] [RESULTS]      e.g. scripts/rest-convergence.sh build/bin
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,8 +29,8 @@ declare -A RULES=(
 )
 printf "rule\tmu\tseed\tphi_c\tZ0\tcompress_wall_s\n"
 for rule in ${RULE_ORDER:-rest-1e-3 rest-1e-2 cold-20 cold-100}; do
-  for mu in 0.01 1.0; do
-    for seed in 1 2 3; do
+  for mu in ${MUS:-0.01 1.0}; do
+    for seed in ${SEEDS:-1 2 3}; do
       gen=$(cat "$ROOT/generate-seed$seed.path" 2>/dev/null || true)
       if [ ! -f "$gen" ]; then  # a stage always computes: generate each seed once
         gen=$("$BIN"/generate --params "$PARAMS" --root "$ROOT" --seed $seed --threads 1 2>/dev/null)

@@ -8,6 +8,7 @@
 #
 # A compression keeps a checkpoint (every 10 min): the same command run again goes on from it.
 # TIME_LIMIT=<seconds> stops each compression there with a fresh checkpoint (exit 4).
+# COMPRESS_THREADS=<n> (default 1) threads per compression: the artifact is the same bit for bit.
 #
 #   scripts/rest-n4000.sh [BIN] [RESULTS] [MU...]    e.g. scripts/rest-n4000.sh build/bin
 set -euo pipefail
@@ -32,7 +33,7 @@ pids=()
 for mu in $MUS; do
   # shellcheck disable=SC2086
   timed compress-mu$mu "$BIN"/compress --params "$PARAMS" --root . --in "$gen" --mu "$mu" \
-    --threads 1 $REST ${TIME_LIMIT:+--time-limit "$TIME_LIMIT"} \
+    --threads "${COMPRESS_THREADS:-1}" $REST ${TIME_LIMIT:+--time-limit "$TIME_LIMIT"} \
     > compress-mu$mu.path 2>> compress-mu$mu.err &
   pids+=($!)
 done

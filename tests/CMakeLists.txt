@@ -1,6 +1,13 @@
 include(GoogleTest)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})  # tests/common/
 
+# The test files themselves at -O1: they set up and assert, and the physics they call is the
+# libraries' (-O3). It takes a third off each test file's compile time, which is most of CI's
+# build; the numbers do not change with -O, since no -O contracts or reassociates (CMakeLists.txt).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O1)
+endif()
+
 add_executable(dem_tests
   dem/test_restitution.cpp
   dem/test_single_contact.cpp

@@ -8,7 +8,8 @@
 #include <sstream>
 
 #include "dag/Plan.h"
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 #include "pipeline/StageKeys.h"
 

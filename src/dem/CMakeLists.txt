@@ -3,7 +3,8 @@ add_library(fj_dem
   NeighbourList.cpp
   Simulation.cpp
   Observables.cpp
-  Protocols.cpp
+  Relaxation.cpp
+  RandomPlacement.cpp
   Rest.cpp
   SpatialOrder.cpp
   ThreadPinning.cpp

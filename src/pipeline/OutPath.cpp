@@ -1,11 +1,10 @@
 #include "pipeline/OutPath.h"
 
-#include <unistd.h>
 
-#include <random>
 
 #include "pipeline/InputError.h"
 #include "store/Artifact.h"
+#include "store/AtomicFile.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
@@ -83,19 +82,11 @@ void check_out_path(const std::string& out, const std::string& key, const fs::pa
 void copy_to_out(const fs::path& artifact, const std::string& out, const std::string& key,
                  const fs::path& root) {
   check_out_path(out, key, root);
-  const fs::path p(out);
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::random_device rd;
-  const fs::path tmp = dir / ("." + p.filename().string() + ".tmp-" + std::to_string(getpid()) +
-                              "-" + std::to_string(rd()));
   try {
-    fs::copy_file(artifact, tmp, fs::copy_options::none);  // fails if tmp exists
-    store::fsync_path(tmp);
-    fs::rename(tmp, p);
-    store::fsync_path(dir);
+    store::publish_atomically(out, [&](const fs::path& tmp) {
+      fs::copy_file(artifact, tmp, fs::copy_options::none);  // fails if tmp exists
+    });
   } catch (const std::exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     throw std::runtime_error("--out " + out + ": cannot copy " + artifact.string() + ": " +
                              e.what());
   }

@@ -80,11 +80,8 @@ void ProductFiles::write(const fs::path& file, const std::string& bytes, const s
 void ProductFiles::install(const fs::path& temporary, const fs::path& file,
                            const std::string& what) {
   check_writable(file, what);
-  store::fsync_path(temporary);
-  replace(file, store::Sha256::of_file(temporary), [&] {
-    fs::rename(temporary, file);
-    store::fsync_path(file.parent_path().empty() ? fs::path(".") : file.parent_path());
-  });
+  replace(file, store::Sha256::of_file(temporary),
+          [&] { store::install_atomically(temporary, file); });
 }
 
 bool ProductFiles::remove_if_owned(const fs::path& file) {

@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-#include "dem/Protocols.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 
 namespace fj::protocol {

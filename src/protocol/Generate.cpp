@@ -1,5 +1,7 @@
 #include "protocol/Generate.h"
 
+#include "dem/RandomPlacement.h"
+
 #include "dem/SpatialOrder.h"
 
 namespace fj::protocol {

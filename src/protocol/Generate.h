@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "dem/Protocols.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 
 namespace fj::protocol {

@@ -8,10 +8,10 @@
 
 #include <cerrno>
 #include <cstring>
-#include <random>
 #include <set>
 #include <type_traits>
 
+#include "store/AtomicFile.h"
 #include "store/CanonicalParams.h"
 #include "store/Sha256.h"
 
@@ -244,18 +244,6 @@ TypePair types_of(const Dataset& ds) {
   }
 }
 
-std::string random_hex(std::size_t bytes) {
-  std::random_device rd;
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string s;
-  for (std::size_t k = 0; k < bytes; ++k) {
-    const unsigned v = rd() & 0xffu;
-    s += kHex[v >> 4];
-    s += kHex[v & 0xf];
-  }
-  return s;
-}
-
 void write_provenance(hid_t root, const Provenance& p) {
   write_attribute(root, "schema", std::string(kArtifactSchema));
   for_each_field(p, [&](const std::string& name, const auto& field) {
@@ -374,16 +362,10 @@ std::string write_artifact(const fs::path& file, const Content& content, Provena
   fs::create_directories(dir);
   remove_stale_temporaries(file);
   provenance.content_hash = content_hash(content);
-  const fs::path tmp =
-      dir / (file.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" + random_hex(4));
   try {
-    write_hdf5(tmp, content, provenance, options);
-    fsync_path(tmp);
-    fs::rename(tmp, file);
-    fsync_path(dir);
+    publish_atomically(file,
+                       [&](const fs::path& tmp) { write_hdf5(tmp, content, provenance, options); });
   } catch (const std::exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     throw ArtifactError(file, std::string("write failed: ") + e.what());
   }
   return provenance.content_hash;
@@ -504,14 +486,6 @@ std::vector<fs::path> remove_stale_temporaries(const fs::path& file) {
     }
   }
   return removed;
-}
-
-void fsync_path(const fs::path& path) {
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error("cannot open " + path.string() + " to fsync");
-  const int rc = fsync(fd);
-  close(fd);
-  if (rc != 0) throw std::runtime_error("fsync failed on " + path.string());
 }
 
 }  // namespace fj::store

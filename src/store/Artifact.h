@@ -129,7 +129,5 @@ Artifact read_artifact(const std::filesystem::path& file, bool check_file_name =
 bool is_temporary_name(const std::filesystem::path& file);
 std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesystem::path& file);
 
-// fsync a file or a folder by path; throws on failure.
-void fsync_path(const std::filesystem::path& path);
 
 }  // namespace fj::store

@@ -47,5 +47,5 @@ add_library(fj_store
 add_dependencies(fj_store fj_git_info)
 target_include_directories(fj_store PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${fj_gen_dir})
 target_link_libraries(fj_store
-  PUBLIC fj_dem yaml-cpp nlohmann_json::nlohmann_json
+  PUBLIC fj_dem fj_params yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE HDF5::HDF5 OpenSSL::Crypto)

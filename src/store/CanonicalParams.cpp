@@ -4,14 +4,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 #include <stdexcept>
-#include <string_view>
 #include <utility>
 
+#include "params/Number.h"
 #include "store/Sha256.h"
 
 namespace fj::store {
@@ -33,49 +32,17 @@ const std::string kTagPrefix = "tag:yaml.org,2002:";
   throw std::invalid_argument("canonical params: " + what);
 }
 
+// The value of a scalar spelled as a number, by the project's one rule (params/Number.h). The
+// kind (integer or real) is the YAML spelling's; 0x2a, 0o52, .inf and .nan are YAML numbers
+// that no params file, --set or recorded param can hold, so no key holds one either.
 std::int64_t parse_int(const std::string& text) {
-  std::string_view t = text;
-  bool negative = false;
-  if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
-    negative = t[0] == '-';
-    t.remove_prefix(1);
-  }
-  int base = 10;
-  if (t.size() > 2 && t[0] == '0' && (t[1] == 'x' || t[1] == 'o')) {
-    base = t[1] == 'x' ? 16 : 8;
-    t.remove_prefix(2);
-  }
-  // Parse the magnitude unsigned so that INT64_MIN is representable.
-  std::uint64_t mag = 0;
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), mag, base);
-  if (ec != std::errc() || p != t.data() + t.size()) fail("integer out of range: " + text);
-  const auto max = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
-  if (negative) {
-    if (mag > max + 1) fail("integer out of range: " + text);
-    return mag == max + 1 ? std::numeric_limits<std::int64_t>::min()
-                          : -static_cast<std::int64_t>(mag);
-  }
-  if (mag > max) fail("integer out of range: " + text);
-  return static_cast<std::int64_t>(mag);
+  if (const auto v = params::parse_integer(text)) return *v;
+  fail("not an integer the params can read (params/Number.h): " + text);
 }
 
 double parse_double(const std::string& text) {
-  std::string_view t = text;
-  bool negative = false;
-  if (!t.empty() && (t[0] == '+' || t[0] == '-')) {
-    negative = t[0] == '-';
-    t.remove_prefix(1);
-  }
-  if (t == ".inf" || t == ".Inf" || t == ".INF")
-    return negative ? -std::numeric_limits<double>::infinity()
-                    : std::numeric_limits<double>::infinity();
-  if (t == ".nan" || t == ".NaN" || t == ".NAN") return std::numeric_limits<double>::quiet_NaN();
-  // from_chars wants a leading digit.
-  const std::string digits = (!t.empty() && t[0] == '.') ? "0" + std::string(t) : std::string(t);
-  double v = 0.0;
-  auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-  if (ec != std::errc() || p != digits.data() + digits.size()) fail("not a number: " + text);
-  return negative ? -v : v;
+  if (const auto v = params::parse_real(text)) return *v;
+  fail("not a number the params can read (params/Number.h): " + text);
 }
 
 bool is_null_text(const std::string& s) {
@@ -123,8 +90,7 @@ Scalar classify(const YAML::Node& node) {
 
 // Shortest round-trip, always scientific, so a double never reads like an integer.
 std::string double_text(double v) {
-  if (std::isnan(v)) return ".nan";
-  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  if (!std::isfinite(v)) fail("a number that is not finite");  // parse_double reads none
   char buf[64];
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
   if (ec != std::errc()) fail("cannot format a double");

@@ -1,6 +1,7 @@
 #include "store/Checkpoint.h"
 
 #include "store/Artifact.h"
+#include "store/AtomicFile.h"
 #include "store/BuildInfo.h"
 
 namespace fj::store {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "store/Artifact.h"
+#include "store/AtomicFile.h"
 #include "store/BuildInfo.h"
 #include "store/Placement.h"
 #include "store/Sha256.h"

@@ -1,7 +1,8 @@
 #pragma once
 // Small packings shared by the engine tests.
 
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 
 namespace fj::dem::testing {

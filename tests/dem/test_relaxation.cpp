@@ -6,7 +6,8 @@
 #include <cmath>
 
 #include "dem/Observables.h"
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 
 namespace fj::dem {
 namespace {

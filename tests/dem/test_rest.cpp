@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dem/Observables.h"
-#include "dem/Protocols.h"
+#include "dem/Relaxation.h"
 #include "dem/Random.h"
 #include "dem/Rest.h"
 #include "Packings.h"

@@ -4,7 +4,8 @@
 
 #include <sstream>
 
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "interchange/LammpsData.h"
 
 namespace fj::interchange {

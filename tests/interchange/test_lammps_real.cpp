@@ -25,7 +25,8 @@
 
 #include "common/Lammps.h"
 #include "dem/Observables.h"
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 #include "interchange/LammpsData.h"
 

@@ -6,7 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "dem/Protocols.h"
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
 #include "dem/Simulation.h"
 
 namespace fj::linear::testing {

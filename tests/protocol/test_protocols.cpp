@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dem/Observables.h"
+#include "dem/RandomPlacement.h"
 #include "protocol/Compress.h"
 #include "protocol/Generate.h"
 #include "protocol/RestCheck.h"

@@ -68,7 +68,7 @@ mu: 1.0e-2
 n: 04000
 stage_label: 'shear'
 )",
-      R"({"n": 4000, "mu": 0.010, "phi": 0.840, "gamma0": 100e-9, "omega": 10e-5, "seed": 0x7,
+      R"({"n": 4000, "mu": 0.010, "phi": 0.840, "gamma0": 100e-9, "omega": 10e-5, "seed": 7,
 "frictionless": FALSE, "note": null, "stage_label": "shear",
 "protocol": {"t_relax_min": 1000., "t_threshold": 1E-8, "steps": [+100, 200, 0.50]},
 "gammas": [1e-8, 1e-7, 1e-6], "samples": [{"seed": 1, "label": "a"}, {"seed": 2, "label": "b"}]})",
@@ -156,10 +156,26 @@ TEST(CanonicalParams, TypesFollowTheYamlSpelling) {
   EXPECT_NE(key_of("x: null"), key_of("x: 'null'"));
   EXPECT_NE(key_of("x: 0.0"), key_of("x: -0.0"));
   EXPECT_EQ(key_of("x: !!float 1"), key_of("x: 1.0"));
-  EXPECT_EQ(key_of("x: .inf"), key_of("x: +.INF"));
   EXPECT_THROW(key_of("{1: a, '1': b}"), std::invalid_argument);
   EXPECT_THROW(key_of("n: 99999999999999999999"), std::invalid_argument);
   EXPECT_THROW(key_of("x: !custom 1"), std::invalid_argument);
+}
+
+// A number reads as params/Number.h reads it, the one rule: the YAML numbers that no params file
+// or --set can hold (hexadecimal, octal, infinite, not a number) are refused, not keyed as
+// something else (a string "0x1f", or 31 beside a params file that refuses it).
+TEST(CanonicalParams, ANumberThatTheParamsCannotReadIsRefused) {
+  for (const char* text : {"x: 0x1f", "x: 0o17", "x: .inf", "x: -.inf", "x: +.INF", "x: .nan",
+                           "x: !!int 0x1f", "x: !!float .nan", "x: 1e999"}) {
+    try {
+      key_of(text);
+      ADD_FAILURE() << text << " was keyed";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("params/Number.h"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(key_of("x: 1e8"), key_of("x: 100000000.0")) << "a whole real stays a real";
+  EXPECT_NE(key_of("x: 1e8"), key_of("x: 100000000"));
 }
 
 TEST(CanonicalParams, CanonicalTextIsExactAndVersioned) {
@@ -182,7 +198,7 @@ TEST(CanonicalParams, CanonicalTextAndReadableYamlAreFixedPoints) {
       "x: {}",
       "x: []",
       R"({s: "with \"quotes\", a colon: and\na newline", u: "ünïcode", t: "true", n: "1e5",
-          e: "", z: [~, .nan, -.inf, 0x1f, 0o17, -9223372036854775808]})"};
+          e: "", z: [~, .5, -1., 31, 15, -9223372036854775808]})"};
   for (const auto& in : inputs) {
     const YAML::Node p = YAML::Load(in);
     const std::string c = canonical_params(p);

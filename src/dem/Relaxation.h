@@ -1,5 +1,6 @@
 #pragma once
-// The protocol building blocks of SPEC §4: random placement, relaxation, one compression step.
+// The relaxation of SPEC §4 (the cold rule, and the rule of rest of Rest.h) and one affine
+// compression step: the engine-level steps that src/protocol/ builds its protocols from.
 
 #include <cstddef>
 #include <cstdint>
@@ -11,10 +12,6 @@
 #include "dem/SystemState.h"
 
 namespace fj::dem {
-
-// N bidisperse disks placed uniformly at random (overlaps allowed) in the square box of packing
-// fraction phi, at rest, numbered in spatial order (sorted_by_cells).
-SystemState random_placement(std::size_t n, double phi, std::uint64_t seed);
 
 struct RelaxSettings {
   double temperature_threshold = 1e-8;  // T_th, in k_n d0^2
