@@ -21,40 +21,26 @@ struct Box {
     return off - L * std::nearbyint(off / L);
   }
 
-  // Minimum-image separation (dx, dy) = r_i - r_j for two positions inside the box.
-  // `offset` is reduced_offset(); |dy| < L and |offset| <= L/2, so one shift each way suffices.
+  // The one Lees-Edwards image (SPEC §3): a separation, or a position, off by less than one box
+  // length each way, brought into [-L/2, L/2)^2, x shifted by `offset` (reduced_offset()) when y
+  // crosses a face. Selects, not branches, so that the SIMD loops of PairForces.h and Leapfrog.h
+  // call it and still vectorise; `half` = L / 2, hoisted by those loops.
+  static void image(double& x, double& y, double L, double half, double offset) {
+    const double sy = y >= half ? 1.0 : (y < -half ? -1.0 : 0.0);
+    y -= sy * L;
+    x -= sy * offset;
+    const double sx = x >= half ? 1.0 : (x < -half ? -1.0 : 0.0);
+    x -= sx * L;
+  }
+
+  // Minimum-image separation (dx, dy) = r_i - r_j of two positions inside the box.
   static void minimum_image(double& dx, double& dy, double L, double offset) {
-    const double half = 0.5 * L;
-    if (dy >= half) {
-      dy -= L;
-      dx -= offset;
-    } else if (dy < -half) {
-      dy += L;
-      dx += offset;
-    }
-    if (dx >= half)
-      dx -= L;
-    else if (dx < -half)
-      dx += L;
+    image(dx, dy, L, 0.5 * L, offset);
   }
   void minimum_image(double& dx, double& dy) const { minimum_image(dx, dy, L, reduced_offset()); }
 
-  // Maps a position that left the box by less than one box length back inside, applying the
-  // Lees-Edwards shift when it crosses a y face.
-  static void wrap(double& x, double& y, double L, double offset) {
-    const double half = 0.5 * L;
-    if (y >= half) {
-      y -= L;
-      x -= offset;
-    } else if (y < -half) {
-      y += L;
-      x += offset;
-    }
-    if (x >= half)
-      x -= L;
-    else if (x < -half)
-      x += L;
-  }
+  // A position that left the box by less than one box length, mapped back inside.
+  static void wrap(double& x, double& y, double L, double offset) { image(x, y, L, 0.5 * L, offset); }
   void wrap(double& x, double& y) const { wrap(x, y, L, reduced_offset()); }
 };
 

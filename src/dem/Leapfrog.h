@@ -1,7 +1,7 @@
 #pragma once
 // The kick and drift of one block of particles (SPEC §3, leapfrog with SLLOD), given the total
 // force and tangential-force sum of each particle. Straight-line code with selects, so the
-// compiler vectorises it; the Lees-Edwards wrap is Box::wrap written as selects.
+// compiler vectorises it; the Lees-Edwards wrap is Box::image (selects).
 //
 //   p_y <- p_y + dt F_y
 //   p_x <- p_x + dt (F_x - gammadot (p_y,old + p_y,new)/2)        (time-centred SLLOD term)
@@ -10,6 +10,8 @@
 //   x   <- x + dt p_x / m + dgamma (y_old + y_new)/2              (affine part: exactly dgamma)
 
 #include <cstddef>
+
+#include "dem/Box.h"
 
 namespace fj::dem {
 
@@ -67,11 +69,7 @@ inline void leapfrog(const ParticleView& v, const LeapfrogStep& s, std::size_t b
     const double y0 = y[i];
     double y1 = y0 + dt * vy1;
     double x1 = x[i] + dt * vx1 + dgamma * 0.5 * (y0 + y1);
-    const double sy = y1 >= half ? 1.0 : (y1 < -half ? -1.0 : 0.0);  // crossed a y face
-    y1 -= sy * L;
-    x1 -= sy * off;
-    const double sx = x1 >= half ? 1.0 : (x1 < -half ? -1.0 : 0.0);
-    x1 -= sx * L;
+    Box::image(x1, y1, L, half, off);  // back into the box, Lees-Edwards across a y face
 
     x[i] = x1;
     y[i] = y1;

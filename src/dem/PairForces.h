@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dem/Box.h"
 #include "dem/ContactLaw.h"
 
 namespace fj::dem {
@@ -68,13 +69,8 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
 #pragma omp simd
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t i = owner[k], j = partner[k];
-    // Lees-Edwards minimum image (Box::minimum_image, as selects).
     double dx = x[i] - x[j], dy = y[i] - y[j];
-    const double sy = dy >= half ? 1.0 : (dy < -half ? -1.0 : 0.0);
-    dy -= sy * L;
-    dx -= sy * off;
-    const double sx = dx >= half ? 1.0 : (dx < -half ? -1.0 : 0.0);
-    dx -= sx * L;
+    Box::image(dx, dy, L, half, off);  // the Lees-Edwards minimum image
 
     const double reach = reach_of[k];
     const double r2 = dx * dx + dy * dy;

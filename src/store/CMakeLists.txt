@@ -30,6 +30,7 @@ add_library(fj_store
   CanonicalParams.cpp
   Content.cpp
   Artifact.cpp
+  Hdf5.cpp
   StateIO.cpp
   Table.cpp
   FitResult.cpp
@@ -39,6 +40,7 @@ add_library(fj_store
   StageRun.cpp
   Checkpoint.cpp
   Audit.cpp
+  AuditReport.cpp
   BuildInfo.cpp
   Placement.cpp
   ProvenanceHash.cpp
