@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dag/Cost.h"
+#include "dag/JobCost.h"
 #include "dag/Plan.h"
 
 namespace fj::dag {

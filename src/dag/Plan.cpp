@@ -6,7 +6,7 @@
 #include <set>
 
 #include "analysis/Format.h"
-#include "dag/Cost.h"
+#include "dag/JobCost.h"
 #include "pipeline/PlainPath.h"
 #include "pipeline/StageKeys.h"
 #include "store/CanonicalParams.h"

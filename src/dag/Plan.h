@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dag/Job.h"
 #include "params/Params.h"
 #include "pipeline/Manifest.h"
 
@@ -22,17 +23,6 @@ struct PlanPaths {
   std::filesystem::path figures;               // rendered figures; default figures/<preset>
   std::filesystem::path scripts = "figures";   // the gnuplot scripts
   std::vector<std::string> sets;               // --set overrides of the preset (key=value)
-};
-
-struct Job {
-  std::string stage, key;
-  std::vector<std::string> args;    // the stage's own options (validated numbers, keys, names)
-  std::vector<std::string> sets;    // extra --set overrides (key=number)
-  std::vector<std::string> inputs;  // keys of the jobs it reads
-  std::string label;                // for people: "shear mu=0.01 seed=1 phi=0.87 gamma0=1e-06"
-  double particle_steps = 0.0;      // estimated work (Cost.h)
-  std::string params_yaml;          // the params in its key, for explanations
-  double solve_seconds = 0.0;       // estimated work that is not engine steps: static solves
 };
 
 struct Product {

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "report/FiniteSizeSection.h"
-#include "report/Markdown.h"
+#include "report/MarkdownTable.h"
 #include "report/Thresholds.h"
 #include "report/Verdict.h"
 

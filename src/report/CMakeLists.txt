@@ -15,6 +15,7 @@ add_library(fj_report
   ClaimExponent.cpp
   Claims.cpp
   ProtocolTable.cpp
+  MarkdownTable.cpp
   Markdown.cpp
   StaticComparison.cpp
   FiniteSizeSection.cpp

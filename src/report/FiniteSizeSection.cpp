@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "report/Markdown.h"
+#include "report/MarkdownTable.h"
 #include "report/Thresholds.h"
 #include "report/Verdict.h"
 

@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-#include "report/Markdown.h"
+#include "report/MarkdownTable.h"
 #include "report/Verdict.h"
 
 namespace fj::report {

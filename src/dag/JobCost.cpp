@@ -1,0 +1,134 @@
+#include "dag/JobCost.h"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "dem/RandomPlacement.h"
+#include "dem/Relaxation.h"
+#include "dem/Simulation.h"
+#include "pipeline/StageKeys.h"
+
+namespace fj::dag {
+
+// The engine's throughput in the session the solve costs below were measured in
+// (measure_throughput(4000) by `make cost` before the run, quiet: 2.60e7, 2.49e7, 2.58e7).
+const double kSolveReferenceThroughput = 2.557e7;
+
+namespace {
+
+// Measured in one make -j2 run of the n4000 preset (2026-12-18, AMD EPYC, 2 vCPUs; the wall
+// seconds of each job in the event log, one job per core): generate relaxes a random placement
+// at phi_I = 0.75 to T < 1e-8 in a time worth ~0.89e6 (N / 500)^0.75 steps of the dense
+// engine that measure_throughput times (fitted to the two seeds at N = 500, 1000, 2000, 4000:
+// 0.84e6, 1.43e6, 3.2e6, 3.6e6; a dilute gas steps faster than a dense packing, so this is less
+// than its true step count); compress needs about kCompressExtraSteps beyond t_relax_min per
+// step near and above jamming.
+constexpr double kGenerateSteps = 0.89e6;  // at N = 500
+constexpr double kGenerateExponent = 0.75;
+constexpr double kCompressExtraSteps = 100.0;
+
+// The rule of rest (docs/rest.md, "Cost") relaxes each step as long as it takes: the tau relaxed
+// per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
+// force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at mu = 1,
+// over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c), log-linear
+// in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent, measured at
+// mu = 0.01 from the N = 4000 compression (n4000's seed 1, 0.75 -> 0.87: 537011 tau over 1200
+// steps, 447.5 a step: ln(447.5 / 128) / ln 4 = 0.90); assumed the same at mu = 1, whose N = 4000
+// compression has not finished.
+constexpr double kRestTauMu[] = {0.01, 1.0};
+constexpr double kRestTauPerStep[] = {128.0, 216.0};
+constexpr double kRestTauExponent = 0.90;
+
+// The static solves of one saved state, one thread, at N = 4000, by friction: the mean over
+// the linear jobs of that run at each mu (its two seeds, and both t_relax_min at mu = 0.01 and
+// 1) of the job's wall seconds / its 607 saved states (save_fine [0.80, 0.86]: the share of
+// jammed states, which cost more, grows with mu as phi_c falls, and sliding contacts make the
+// least-squares QR of flowing states dearer), growing as N^1.5 (the sparse factorisations of a
+// 2D contact network; measured 2000 -> 4000: x2.9 at mu = 0.01, x2.6 at mu = 1). Log-linear in
+// mu between the measured mu, flat beyond them; mu = 0 on its own.
+constexpr double kSolveMu[] = {1e-5, 1e-4, 1e-3, 1e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0};
+constexpr double kSolveSecondsPerState[] = {0.0873, 0.0672, 0.0890, 0.1244, 0.1947, 0.1562,
+                                            0.1813, 0.2815, 0.4059, 0.3658, 0.2665};
+constexpr double kSolveSecondsFrictionless = 0.0186;
+
+double solve_seconds_per_state(double mu) {
+  if (mu == 0.0) return kSolveSecondsFrictionless;
+  constexpr std::size_t n = std::size(kSolveMu);
+  if (mu <= kSolveMu[0]) return kSolveSecondsPerState[0];
+  if (mu >= kSolveMu[n - 1]) return kSolveSecondsPerState[n - 1];
+  std::size_t i = 0;
+  while (mu > kSolveMu[i + 1]) ++i;
+  const double t = std::log(mu / kSolveMu[i]) / std::log(kSolveMu[i + 1] / kSolveMu[i]);
+  return kSolveSecondsPerState[i] + t * (kSolveSecondsPerState[i + 1] - kSolveSecondsPerState[i]);
+}
+
+double n_disks(const params::Params& p) { return static_cast<double>(p.integer("generate.N")); }
+
+double steps_per_shear(const params::Params& p, double cycles) {
+  return cycles * 2.0 * std::numbers::pi / (p.real("shear.omega") * p.real("integrator.dt"));
+}
+
+}  // namespace
+
+double generate_steps(const params::Params& p) {
+  return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, kGenerateExponent);
+}
+
+double rest_tau_per_step(double mu) {
+  if (mu <= kRestTauMu[0]) return kRestTauPerStep[0];
+  if (mu >= kRestTauMu[1]) return kRestTauPerStep[1];
+  const double t = std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
+  return kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
+}
+
+double compress_steps(const params::Params& p, double mu) {
+  const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
+                                  p.real("compress.delta_phi"));
+  if (p.text("relax.rule") == "rest")
+    return n_disks(p) * steps * rest_tau_per_step(mu) *
+           std::pow(n_disks(p) / 1000.0, kRestTauExponent) / p.real("integrator.dt");
+  return n_disks(p) * steps *
+         (p.real("relax.t_relax_min") / p.real("integrator.dt") + kCompressExtraSteps);
+}
+
+double shear_steps(const params::Params& p) {
+  return n_disks(p) * steps_per_shear(p, static_cast<double>(p.integer("shear.cycles")));
+}
+
+double find_phic_steps(const params::Params& p) {
+  const double grid =
+      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
+  return 1.5 * std::ceil(std::sqrt(grid)) * shear_steps(p);  // 8-17 trials measured at 171
+}
+
+double linear_seconds(const params::Params& p, double mu) {
+  const double states =
+      static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
+  return states * solve_seconds_per_state(mu) * std::pow(n_disks(p) / 4000.0, 1.5);
+}
+
+double solve_seconds_at(double reference_seconds, double particle_steps_per_second) {
+  return reference_seconds * kSolveReferenceThroughput / particle_steps_per_second;
+}
+
+double job_seconds(const Job& job, double particle_steps_per_second) {
+  return job.particle_steps / particle_steps_per_second +
+         solve_seconds_at(job.solve_seconds, particle_steps_per_second);
+}
+
+double measure_throughput(std::size_t n) {
+  using namespace dem;
+  n = std::max<std::size_t>(64, std::min<std::size_t>(n, 4000)) & ~std::size_t{1};
+  ContactLaw law;
+  law.mu = 0.1;
+  Simulation sim(random_placement(n, 0.86, 1), law, ShearProtocol{1e-4, 1e-3}, {0.05, 0.3, 1});
+  sim.run(200, 0);  // first touch, the first list
+  const std::uint64_t steps = std::max<std::uint64_t>(200, 4000000 / n);
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run(steps, 100);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(n) * static_cast<double>(steps) / s;
+}
+
+}  // namespace fj::dag
