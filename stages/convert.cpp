@@ -11,6 +11,7 @@
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/ProductFiles.h"
 #include "pipeline/ShearArtifact.h"
+#include "pipeline/GenerateArtifact.h"
 #include "pipeline/StageCli.h"
 #include "store/Sha256.h"
 #include "store/StateIO.h"
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
     store::StageRun run(root, "convert", 1, key, {}, store::ExecutionSettings{});
     return pipeline::finish_stage_without_params(run, options, [&] {
       store::Content out;
-      store::put_state(out, s);
+      pipeline::put_converted(out, s);
       return out;
     });
   });

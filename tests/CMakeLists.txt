@@ -58,6 +58,7 @@ add_executable(store_tests
   store/test_store_faults.cpp
   store/test_provenance_hash.cpp
   store/test_utf8.cpp
+  store/test_units.cpp
 )
 target_link_libraries(store_tests PRIVATE fj_store HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(store_tests PRIVATE
@@ -95,6 +96,7 @@ add_executable(pipeline_tests
   pipeline/test_shear_measurement.cpp
   pipeline/test_plain_path.cpp
   pipeline/test_jamming_scan.cpp
+  pipeline/test_layout.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
@@ -217,3 +219,16 @@ add_executable(linear_tests
 )
 target_link_libraries(linear_tests PRIVATE fj_linear GTest::gtest_main)
 gtest_discover_tests(linear_tests DISCOVERY_TIMEOUT 60)
+
+# One precompiled header for every test target: GoogleTest, yaml-cpp, json and the standard
+# library, parsed once instead of in each of ~80 test files (most of their compile time, and so
+# of CI's build). The test targets share their flags (-O1 above), so one PCH serves them all; a
+# target whose flags made it unusable would parse the headers as before (GCC checks), not fail.
+# analysis_tests compiles without OpenMP (-fopenmp defines _REENTRANT), so it has its own.
+target_precompile_headers(dem_tests PRIVATE common/Precompiled.h)
+target_precompile_headers(analysis_tests PRIVATE common/Precompiled.h)
+foreach(t protocol_tests interchange_tests store_tests params_tests pipeline_tests
+          state_stage_tests stage_tests static_vs_dynamic_tests figure_tests report_tests dag_tests
+          critical_path_tests slurm_tests linear_tests)
+  target_precompile_headers(${t} REUSE_FROM dem_tests)
+endforeach()

@@ -1,5 +1,6 @@
 #include "analysis/G0Fit.h"
 #include "analysis/Format.h"
+#include "analysis/LineFit.h"
 
 #include <cmath>
 #include <limits>
@@ -7,32 +8,6 @@
 #include <stdexcept>
 
 namespace fj::analysis {
-namespace {
-
-// Weighted linear least squares of y = G0 + A t for fixed t = dphi^a; returns chi^2.
-double linear_subproblem(std::span<const double> t, std::span<const double> y,
-                         std::span<const double> w, double& g0, double& amp) {
-  double s = 0, st = 0, stt = 0, sy = 0, sty = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    s += w[i];
-    st += w[i] * t[i];
-    stt += w[i] * t[i] * t[i];
-    sy += w[i] * y[i];
-    sty += w[i] * t[i] * y[i];
-  }
-  const double det = s * stt - st * st;
-  if (!(det > 0.0)) return std::numeric_limits<double>::infinity();
-  amp = (s * sty - st * sy) / det;
-  g0 = (sy - amp * st) / s;
-  double chi2 = 0.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double e = y[i] - g0 - amp * t[i];
-    chi2 += w[i] * e * e;
-  }
-  return chi2;
-}
-
-}  // namespace
 
 G0FitResult fit_g0(std::span<const double> dphi, std::span<const double> g_lin,
                    std::span<const double> errors, const G0FitOptions& options) {
@@ -64,10 +39,9 @@ G0FitResult fit_g0(std::span<const double> dphi, std::span<const double> g_lin,
                                   std::to_string(i) + "; need > 0");
     }
   }
-  std::vector<double> inv_err(n, 1.0), weight(n, 1.0), ln_dphi(n);
+  std::vector<double> inv_err(n, 1.0), ln_dphi(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!errors.empty()) inv_err[i] = 1.0 / errors[i];
-    weight[i] = inv_err[i] * inv_err[i];
     ln_dphi[i] = std::log(dphi[i]);
   }
 
@@ -78,12 +52,17 @@ G0FitResult fit_g0(std::span<const double> dphi, std::span<const double> g_lin,
   for (int k = 1; k <= 60; ++k) {
     const double a = 0.05 * k;
     for (std::size_t i = 0; i < n; ++i) t[i] = std::exp(a * ln_dphi[i]);
-    double g0 = 0.0, amp = 0.0;
-    const double chi2 = linear_subproblem(t, g_lin, weight, g0, amp);
-    if (chi2 < best_chi2) {
-      best_chi2 = chi2;
-      start[0] = g0;
-      start[1] = amp;
+    // At fixed a the model G0 + A t is a straight line in t: the project's one line fit.
+    LineFit line;
+    try {
+      line = fit_line(t, g_lin, errors);
+    } catch (const std::invalid_argument&) {
+      continue;  // every t equal: no line at this a
+    }
+    if (line.chi2 < best_chi2) {
+      best_chi2 = line.chi2;
+      start[0] = line.intercept;
+      start[1] = line.slope;
       start[2] = a;
     }
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/Format.h"
+#include "analysis/LineFit.h"
 
 namespace fj::analysis {
 
@@ -14,37 +15,20 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Weighted least squares of y = c0 + c1 t (or y = c1 t when !with_constant); returns chi^2 and
-// the variance of c0 (unscaled).
+// The weighted line y = c0 + c1 t (or y = c1 t when !with_constant) by the project's one line
+// fit (LineFit.h); returns chi^2 (infinite when t has no spread) and the unscaled variance of c0.
 double linear_fit(const std::vector<double>& t, std::span<const double> y,
-                  const std::vector<double>& w, bool with_constant, double& c0, double& c1,
+                  const std::vector<double>& sigma, bool with_constant, double& c0, double& c1,
                   double& var_c0) {
-  double s = 0, st = 0, stt = 0, sy = 0, sty = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    s += w[i];
-    st += w[i] * t[i];
-    stt += w[i] * t[i] * t[i];
-    sy += w[i] * y[i];
-    sty += w[i] * t[i] * y[i];
+  try {
+    const LineFit f = with_constant ? fit_line(t, y, sigma) : fit_line_through_origin(t, y, sigma);
+    c0 = f.intercept;
+    c1 = f.slope;
+    var_c0 = f.intercept_variance_unscaled;
+    return f.chi2;
+  } catch (const std::invalid_argument&) {
+    return kInf;
   }
-  if (with_constant) {
-    const double det = s * stt - st * st;
-    if (!(det > 0.0)) return kInf;
-    c1 = (s * sty - st * sy) / det;
-    c0 = (sy - c1 * st) / s;
-    var_c0 = stt / det;
-  } else {
-    if (!(stt > 0.0)) return kInf;
-    c0 = 0.0;
-    c1 = sty / stt;
-    var_c0 = 0.0;
-  }
-  double chi2 = 0.0;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const double e = y[i] - c0 - c1 * t[i];
-    chi2 += w[i] * e * e;
-  }
-  return chi2;
 }
 
 }  // namespace
@@ -58,7 +42,7 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
   if (n < 4) throw std::invalid_argument(what + std::to_string(n) + " points; need at least 4");
   if (!(gap > 0.0) || !std::isfinite(gap))
     throw std::invalid_argument(what + "gap " + fmt(gap) + "; need > 0");
-  std::vector<double> w(n, 1.0);
+  std::vector<double> sigma(n, 1.0);  // unit errors when none are given: chi^2 is the RSS
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(dphi[i]) || dphi[i] < 0.0 || !std::isfinite(g[i]))
       throw std::invalid_argument(what + "point " + std::to_string(i) + ": dphi = " +
@@ -67,7 +51,7 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
       if (!(errors[i] > 0.0) || !std::isfinite(errors[i]))
         throw std::invalid_argument(what + "error " + fmt(errors[i]) + " at point " +
                                     std::to_string(i));
-      w[i] = 1.0 / (errors[i] * errors[i]);
+      sigma[i] = errors[i];
     }
   }
   JumpTestResult r;
@@ -80,10 +64,10 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
     const double a = 0.05 * k;
     for (std::size_t i = 0; i < n; ++i) t[i] = std::pow(dphi[i], a);
     double c0 = 0, c1 = 0, var = 0;
-    double chi2 = linear_fit(t, g, w, true, c0, c1, var);
+    double chi2 = linear_fit(t, g, sigma, true, c0, c1, var);
     if (c0 < 0.0) {  // J >= 0: the least squares on the bound J = 0 (var from the free fit)
       double unused = 0;
-      chi2 = linear_fit(t, g, w, false, c0, c1, unused);
+      chi2 = linear_fit(t, g, sigma, false, c0, c1, unused);
     }
     if (chi2 < r.chi2_jump) {
       r.chi2_jump = chi2;
@@ -95,7 +79,7 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
       const double eps = gap * (e + 0.5) / 40.0;
       for (std::size_t i = 0; i < n; ++i) t[i] = std::pow(dphi[i] + eps, a);
       double d0 = 0, d1 = 0, dv = 0;
-      const double chi2c = linear_fit(t, g, w, false, d0, d1, dv);
+      const double chi2c = linear_fit(t, g, sigma, false, d0, d1, dv);
       if (chi2c < r.chi2_continuous) {
         r.chi2_continuous = chi2c;
         r.beta = a;

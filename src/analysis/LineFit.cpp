@@ -73,6 +73,7 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y,
   else
     gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &f.intercept, &f.slope, &c00, &c01, &c11,
                    &f.chi2);
+  f.intercept_variance_unscaled = f.weighted ? c00 : kNaN;
   if (f.dof == 0) {
     f.intercept_error = f.slope_error = f.covariance = kNaN;
     return f;

@@ -18,6 +18,9 @@ struct LineFit {
   double intercept = 0.0, slope = 0.0;
   double intercept_error = 0.0, slope_error = 0.0;
   double covariance = 0.0;  // cov(intercept, slope)
+  // A weighted fit's variance of the intercept before any scaling by chi2 / dof, (X^T W X)^-1_00
+  // (0 through the origin; NaN unweighted, whose variances only the residuals give).
+  double intercept_variance_unscaled = 0.0;
   double chi2 = 0.0;        // weighted sum of squared residuals (the RSS when unweighted)
   std::size_t n = 0, dof = 0;
   bool weighted = false;

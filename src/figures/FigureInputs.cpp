@@ -1,6 +1,7 @@
 #include "figures/FigureInputs.h"
 
-#include "pipeline/StageCli.h"
+#include "pipeline/InputArtifact.h"
+#include "pipeline/InputError.h"
 
 namespace fj::figures {
 

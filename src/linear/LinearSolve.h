@@ -15,16 +15,9 @@
 
 #include <string>
 
+#include "linear/Solver.h"
+
 namespace fj::linear {
-
-enum class Solver {
-  kNone = 0,      // nothing solved
-  kIterative = 1, // preconditioned BiCGSTAB
-  kLU = 2,        // sparse LU
-  kQR = 3,        // least squares by rank-revealing QR
-};
-
-std::string to_string(Solver solver);
 
 struct Solution {
   Eigen::VectorXd q;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "linear/LinearSolve.h"
 #include "linear/StiffnessMatrix.h"
 
 namespace fj::linear {

@@ -22,7 +22,7 @@
 #include "dem/SystemState.h"
 #include "linear/ContactNetwork.h"
 #include "linear/FloppyModes.h"
-#include "linear/LinearSolve.h"
+#include "linear/Solver.h"
 
 namespace fj::linear {
 

@@ -19,11 +19,17 @@ namespace {
 const std::vector<std::string> kIndexColumns = {
     "phi",         "z",         "z_raw",           "pressure",   "rest_class", "force_ratio", "T",
     "static_pressure", "pressure_change", "relax_time", "windows"};
+const store::Units kIndexUnits = {
+    {"phi", "1"},         {"z", "1"},          {"z_raw", "1"},
+    {"pressure", "k_n"},  {"rest_class", "1"}, {"force_ratio", "1"},
+    {"T", "k_n d0^2"},    {"static_pressure", "k_n"}, {"pressure_change", "1"},
+    {"relax_time", "tau"}, {"windows", "1"}};
 
 void require_compress(const store::Artifact& a) {
   if (a.provenance.stage != "compress")
     throw InputError(a.file.string() + " is not a compress artifact but a " + a.provenance.stage +
                      " artifact");
+  require_layout(a, kCompressLayout);
 }
 
 }  // namespace
@@ -39,7 +45,8 @@ void put_compress_index(store::Content& content, const std::vector<CompressRow>&
   for (const CompressRow& r : rows)
     index.add_row({r.phi, r.z, r.z_raw, r.pressure, r.rest_class, r.force_ratio, r.temperature,
                    r.static_pressure, r.pressure_change, r.relax_time, r.windows});
-  store::put_table(content, kCompressIndex, index);
+  store::put_table(content, kCompressIndex, index, kIndexUnits);
+  set_layout(content, kCompressLayout);  // the index comes last; a checkpoint has the same layout
 }
 
 std::vector<CompressRow> get_compress_index(const store::Content& content) {

@@ -22,6 +22,7 @@
 #include "dem/ContactLaw.h"
 #include "dem/SystemState.h"
 #include "params/Params.h"
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
@@ -34,6 +35,8 @@ struct CompressRow {
   double static_pressure = std::nan(""), pressure_change = std::nan(""), relax_time = std::nan("");
   double windows = std::nan("");
 };
+
+inline constexpr Layout kCompressLayout{"compress", 1};
 
 // The group of the index table (the checkpoint's layout names it too).
 inline constexpr const char* kCompressIndex = "states/index";

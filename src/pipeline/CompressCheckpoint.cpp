@@ -10,6 +10,7 @@ namespace fj::pipeline {
 namespace {
 const std::string kCursor = "cursor/";
 const std::string kIndex = kCompressIndex;
+const std::string kCheckpointLayout = "compress-checkpoint 1";  // the artifact's plus a cursor
 }  // namespace
 
 store::Content compress_checkpoint(const store::Content& states,
@@ -23,10 +24,14 @@ store::Content compress_checkpoint(const store::Content& states,
   out.put_scalar(kCursor + "last_unjammed_k", static_cast<std::int64_t>(c.last_unjammed_k));
   store::put_state(out, c.state, kCursor + "state/");
   if (c.last_unjammed) store::put_state(out, *c.last_unjammed, kCursor + "last_unjammed/");
+  out.set_layout(kCheckpointLayout);
   return out;
 }
 
 CompressSoFar read_compress_checkpoint(const store::Content& checkpoint) {
+  if (!checkpoint.layout().empty() && checkpoint.layout() != kCheckpointLayout)
+    throw std::runtime_error("checkpoint: layout '" + checkpoint.layout() + "', but this build reads '" +
+                             kCheckpointLayout + "'");
   const auto integer = [&](const std::string& name) {
     const auto& v = checkpoint.get<std::int64_t>(kCursor + name);
     if (v.size() != 1) throw std::runtime_error("checkpoint: " + kCursor + name + " is not a scalar");

@@ -11,7 +11,8 @@
 #include "analysis/Format.h"
 #include "pipeline/RecordedParams.h"
 #include "pipeline/SamplePhiC.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/InputArtifact.h"
+#include "pipeline/InputError.h"
 
 namespace fj::pipeline {
 
@@ -240,15 +241,6 @@ double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {
       ++n;
     }
   return n > 0 ? sum / static_cast<double>(n) : NAN;
-}
-
-void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
-                           std::vector<std::string>& phic, std::vector<std::string>& linear) {
-  app.add_option("--in", shears, "shear artifacts: files or keys");
-  app.add_option("--phic", phic, "find_phic artifacts: files or keys")->required();
-  app.add_option("--linear", linear,
-                 "linear artifacts (files or keys), with fit.g_lin_method = static: G_lin is "
-                 "then G_static of the state");
 }
 
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p) {

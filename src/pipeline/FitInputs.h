@@ -17,8 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "analysis/LinearExtrapolation.h"
 #include "params/Params.h"
 #include "pipeline/LinearArtifact.h"
@@ -47,11 +45,6 @@ struct FitInputs {
 FitInputs read_fit_inputs(const std::filesystem::path& root, const std::vector<std::string>& shears,
                           const std::vector<std::string>& phic,
                           const std::vector<std::string>& linear = {}, bool shears_required = true);
-
-// The fit stages' input options: --in (shear artifacts), --phic (find_phic artifacts) and
-// --linear (linear artifacts, with fit.g_lin_method = static).
-void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
-                           std::vector<std::string>& phic, std::vector<std::string>& linear);
 
 struct Sweep {
   std::string sample;

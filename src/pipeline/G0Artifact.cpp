@@ -16,6 +16,14 @@ namespace {
 const char* const kPerMu = "per_mu";
 const char* const kLine = "fit/line";
 
+// G0, A and their errors in k_n (G_lin = G0 + A dphi^a); everything else a pure number.
+store::Units per_mu_units(const std::vector<std::string>& columns) {
+  store::Units u;
+  for (const std::string& c : columns) u[c] = "1";
+  for (const char* c : {"G0", "G0_error", "A", "A_error", "G0_error_phi_c"}) u[c] = "k_n";
+  return u;
+}
+
 }  // namespace
 
 void put_g0(store::Content& out, const std::vector<G0MuRow>& rows,
@@ -29,22 +37,27 @@ void put_g0(store::Content& out, const std::vector<G0MuRow>& rows,
                     r.g0_error, r.amplitude, r.amplitude_error, r.a, r.a_error, r.chi2, r.dof,
                     r.converged, r.in_line, r.z0_error, r.g0_error_phi_c, r.a_error_phi_c,
                     r.weighted});
-  store::put_table(out, kPerMu, per_mu);
+  store::put_table(out, kPerMu, per_mu, per_mu_units(per_mu.names()));
   store::FitResult f;
   f.add("slope", line.slope, line.slope_error);
   f.add("r_squared", line.r_squared, NAN);
   f.add("r_squared_centered", line.r_squared_centered, NAN);
   f.add("rss", line.chi2, NAN);
   f.add("n", static_cast<double>(line.n), NAN);
-  store::put_fit(out, kLine, f);
+  // chi2 ("rss") is weighted by the G0 errors when the line was (per_mu/weighted), so a number.
+  store::put_fit(out, kLine, f,
+                 {{"slope", "k_n"}, {"r_squared", "1"}, {"r_squared_centered", "1"}, {"rss", "1"},
+                  {"n", "1"}});
   out.set_attribute(kLine, "model", std::string("G0 = slope (Z0 - Z_iso), mu > 0"));
   put_g_lin(out, inputs, sweeps, used);
+  set_layout(out, kG0Layout);
 }
 
 G0Output g0_output(const store::Artifact& a) {
   if (a.provenance.stage != "fit_g0_dz")
     throw InputError(a.file.string() + " is not a fit_g0_dz artifact but a " + a.provenance.stage +
                      " artifact");
+  require_layout(a, kG0Layout);
   G0Output out;
   out.key = a.provenance.key;
   out.g_lin_method = recorded_text(a, "fit.g_lin_method").value_or("extrapolated");

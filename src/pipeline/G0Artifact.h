@@ -19,10 +19,13 @@
 
 #include "analysis/LineFit.h"
 #include "pipeline/FitInputs.h"
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
 namespace fj::pipeline {
+
+inline constexpr Layout kG0Layout{"fit_g0_dz", 1};
 
 struct G0MuRow {
   double mu = 0, states = 0, samples = 0, phi_c = 0, z0 = 0, z0_raw = 0, z_iso = 0, dz = 0,

@@ -27,7 +27,10 @@ void put(store::Content& content, const FitInputs& inputs, const std::vector<Swe
          g && w.g_lin.method == analysis::LinearLimitMethod::kStatic ? 1.0 : 0.0});
   }
   if (used) t.add_column("used", *used);
-  store::put_table(content, kGLin, t);
+  store::Units units;
+  for (const std::string& c : t.names()) units[c] = "1";
+  for (const char* c : {"G_lin", "G_lin_error", "slope"}) units[c] = "k_n";  // slope: dG/dgamma0
+  store::put_table(content, kGLin, t, units);
   content.set_attribute(kGLin, "samples", inputs.samples);
 }
 

@@ -16,6 +16,14 @@ const std::vector<std::string> kColumns = {
     "solver_stuck", "residual_stuck", "floppy_modes_stuck", "disks", "rattlers", "contacts",
     "stuck", "sliding", "restuck"};
 
+// G's in k_n (a 2D modulus); residuals relative; codes and counts pure numbers.
+store::Units units_of_states() {
+  store::Units u;
+  for (const std::string& c : kColumns) u[c] = "1";
+  for (const char* c : {"pressure", "G", "G_affine", "G_nonaffine", "G_stuck"}) u[c] = "k_n";
+  return u;
+}
+
 double code(linear::ResponseStatus s) { return static_cast<double>(static_cast<int>(s)); }
 double code(linear::Solver s) { return static_cast<double>(static_cast<int>(s)); }
 double count(std::size_t n) { return static_cast<double>(n); }
@@ -38,7 +46,7 @@ void put_linear(store::Content& content, double mu, const std::vector<LinearRow>
     unjammed += a.status == linear::ResponseStatus::kUnjammed ? 1 : 0;
     flowing += a.status == linear::ResponseStatus::kFlowing ? 1 : 0;
   }
-  store::put_table(content, "linear/states", t);
+  store::put_table(content, "linear/states", t, units_of_states());
   content.set_attribute("linear/states", "status_codes",
                         std::vector<std::string>{"0 rigid", "1 unjammed", "2 failed", "3 flowing"});
   content.set_attribute("linear/states", "solver_codes",
@@ -51,7 +59,9 @@ void put_linear(store::Content& content, double mu, const std::vector<LinearRow>
   summary.add("rigid", count(rigid), nan);
   summary.add("unjammed", count(unjammed), nan);
   summary.add("flowing", count(flowing), nan);
-  store::put_fit(content, "results/summary", summary);
+  store::put_fit(content, "results/summary", summary,
+                 {{"mu", "1"}, {"states", "1"}, {"rigid", "1"}, {"unjammed", "1"}, {"flowing", "1"}});
+  set_layout(content, kLinearLayout);
 }
 
 const LinearState* LinearInput::at(double phi) const {
@@ -63,6 +73,7 @@ const LinearState* LinearInput::at(double phi) const {
 LinearInput linear_input(const store::Artifact& a) {
   if (a.provenance.stage != "linear" || a.provenance.input_keys.size() != 1)
     throw InputError(a.file.string() + " is not a linear artifact");
+  require_layout(a, kLinearLayout);
   LinearInput in;
   in.key = a.provenance.key;
   in.sample = a.provenance.input_keys[0];

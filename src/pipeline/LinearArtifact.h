@@ -15,10 +15,13 @@
 #include <vector>
 
 #include "linear/StaticResponse.h"
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
 namespace fj::pipeline {
+
+inline constexpr Layout kLinearLayout{"linear", 1};
 
 struct LinearRow {
   std::size_t state = 0;

@@ -4,22 +4,27 @@
 //
 //   fit/scalars   fit scalars, in this order: phi_c (error: the save grid's step at phi_c /
 //                 sqrt 12, a uniform distribution over the step below it), Z0, Z0_raw, pressure (of the state at
-//                 phi_c, from the compress index), mu, gamma0 (0 with the static method), G_th,
+//                 phi_c, from the compress index), mu, gamma0 (0 with the static method),
 //                 errors 0 (exact); index, found, at_grid_start, step_confirmed, grid_size, shears, and
 //                 static = 1 with the static method only, errors NaN; attribute message (the
 //                 scan's)
 //   trials        table, every phi tried in the order tried: index, phi, G, G_loss (NaN with the
 //                 static method), phase, z, z_raw; attribute phase_codes (the codes used)
 //   inputs        [compress] (dynamic) or [compress, linear] (static)
+// G_th is the recorded param find_phic.G_th (layout 1 also stored it in fit/scalars: read still).
+// Units: Z0, mu, gamma0, phi 1; pressure, G, G_loss k_n.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
 namespace fj::pipeline {
+
+inline constexpr Layout kPhicLayout{"find_phic", 2, 1};
 
 // How a phi was tried: coarse scan, fine scan of the bracket, confirmation above it (dynamic);
 // every saved state from the linear artifact (static).

@@ -21,6 +21,18 @@ const std::vector<std::string> kReasonNames = {"0 used", "1 second plateau (G at
 
 double count(std::size_t n) { return static_cast<double>(n); }
 
+// Exponents, amplitudes of G/G_lin, counts: pure numbers; the G's of the points in k_n.
+store::Units units_of(const store::FitResult& f) {
+  store::Units u;
+  for (const store::FitValue& v : f.values) u[v.name] = "1";
+  return u;
+}
+const store::Units kPointUnits = {
+    {"sample", "1"}, {"mu", "1"},         {"phi", "1"},  {"phi_c", "1"},
+    {"dphi", "1"},   {"gamma0", "1"},     {"G", "k_n"},  {"G_lin", "k_n"},
+    {"x", "1"},      {"G_over_G_lin", "1"}, {"F", "1"},  {"G_frictionless", "k_n"},
+    {"used", "1"},   {"reason", "1"}};
+
 }  // namespace
 
 void put_scaling(store::Content& out, const analysis::ScalingFitResult& fit,
@@ -45,11 +57,12 @@ void put_scaling(store::Content& out, const analysis::ScalingFitResult& fit,
   r.add("used", count(fit.used.size()), NAN);
   r.add("second_plateau", count(fit.excluded.size()), NAN);
   r.add("phi_c_averaged_mu", count(phi_c_averaged_mu), NAN);
-  store::put_fit(out, kScaling, r);
+  store::put_fit(out, kScaling, r, units_of(r));
   out.set_attribute(kScaling, "message", fit.message);
   out.set_attribute(kScaling, "residual", std::string("log: ln(G/G_lin) - ln F(x)"));
   out.put(kCovariance, std::vector<double>(fit.covariance), {4, 4});
   out.set_attribute(kCovariance, "order", std::vector<std::string>{"b1", "b2", "A0", "A1"});
+  out.set_unit(kCovariance, "1");
 
   store::Table t({"sample", "mu", "phi", "phi_c", "dphi", "gamma0", "G", "G_lin", "x",
                   "G_over_G_lin", "F", "G_frictionless", "used", "reason"});
@@ -57,16 +70,18 @@ void put_scaling(store::Content& out, const analysis::ScalingFitResult& fit,
     t.add_row({p.sample, p.mu, p.phi, p.phi_c, p.dphi, p.gamma0, p.g, p.g_lin, p.x,
                p.g_over_g_lin, p.f, p.g_frictionless, p.used,
                static_cast<double>(static_cast<int>(p.reason))});
-  store::put_table(out, kPoints, t);
+  store::put_table(out, kPoints, t, kPointUnits);
   out.set_attribute(kPoints, "reason_codes", kReasonNames);
   out.set_attribute(kPoints, "samples", inputs.samples);
   put_g_lin(out, inputs, sweeps);
+  set_layout(out, kScalingLayout);
 }
 
 ScalingOutput scaling_output(const store::Artifact& a) {
   if (a.provenance.stage != "fit_scaling")
     throw InputError(a.file.string() + " is not a fit_scaling artifact but a " +
                      a.provenance.stage + " artifact");
+  require_layout(a, kScalingLayout);
   const store::FitResult f = store::get_fit(a.content, kScaling);
   auto estimate = [&](const char* name) { return Estimate{f.at(name).value, f.at(name).error}; };
   auto value = [&](const char* name) { return f.at(name).value; };

@@ -19,10 +19,13 @@
 
 #include "analysis/ScalingFit.h"
 #include "pipeline/FitInputs.h"
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
 namespace fj::pipeline {
+
+inline constexpr Layout kScalingLayout{"fit_scaling", 1};
 
 // Why a point is not in the fit (the `reason` column).
 enum class ScalingReason {

@@ -24,6 +24,7 @@ void require_shear(const store::Artifact& a) {
     throw InputError(a.file.string() + " is not a shear artifact with its compress artifact as "
                      "first input (stage " + a.provenance.stage + ", " +
                      std::to_string(a.provenance.input_keys.size()) + " inputs)");
+  require_layout(a, kShearLayout);
 }
 
 }  // namespace
@@ -37,7 +38,8 @@ void put_shear_moduli(store::Content& content, const ShearModuli& m) {
   moduli.add("mu", m.mu, 0.0);
   moduli.add("phi", m.phi, 0.0);
   moduli.add("gamma0", m.gamma0, 0.0);
-  store::put_fit(content, kModuli, moduli);
+  store::put_fit(content, kModuli, moduli,
+                 {{"G", "k_n"}, {"G_loss", "k_n"}, {"mu", "1"}, {"phi", "1"}, {"gamma0", "1"}});
 }
 
 void put_shear(store::Content& out, const protocol::ShearRecord& r,
@@ -47,18 +49,22 @@ void put_shear(store::Content& out, const protocol::ShearRecord& r,
   store::Table series({"time", "strain", "shear_stress", "pressure", "sliding_fraction"});
   for (std::size_t k = 0; k < r.time.size(); ++k)
     series.add_row({r.time[k], r.strain[k], r.shear_stress[k], r.pressure[k], r.sliding_fraction[k]});
-  store::put_table(out, kSeries, series);
+  store::put_table(out, kSeries, series,
+                   {{"time", "tau"}, {"strain", "1"}, {"shear_stress", "k_n"}, {"pressure", "k_n"},
+                    {"sliding_fraction", "1"}});
   store::Table per_cycle({"cycle", "G", "G_loss", "Z", "Z_raw"});
   for (std::size_t c = 0; c < cycles.size(); ++c)
     per_cycle.add_row({static_cast<double>(cycles[c].cycle), cycles[c].storage, cycles[c].loss,
                        c < r.z.size() ? r.z[c] : NAN, c < r.z_raw.size() ? r.z_raw[c] : NAN});
-  store::put_table(out, kCycles, per_cycle);
+  store::put_table(out, kCycles, per_cycle,
+                   {{"cycle", "1"}, {"G", "k_n"}, {"G_loss", "k_n"}, {"Z", "1"}, {"Z_raw", "1"}});
   store::Table loop_table({"strain", "stress_change"});
   for (std::size_t k = 0; k < loop.gamma.size(); ++k) loop_table.add_row({loop.gamma[k], loop.dsigma[k]});
-  store::put_table(out, kLoop, loop_table);
+  store::put_table(out, kLoop, loop_table, {{"strain", "1"}, {"stress_change", "k_n"}});
   const analysis::CycleModuli& reported = analysis::reported_cycle(cycles);
   put_shear_moduli(out, {reported.storage, reported.loss, mu, phi, gamma0});
   store::put_state(out, r.final_state, shear_final_prefix());
+  set_layout(out, kShearLayout);
 }
 
 ShearInput shear_input(const store::Artifact& a) {

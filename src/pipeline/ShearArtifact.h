@@ -20,10 +20,13 @@
 
 #include "analysis/Moduli.h"
 #include "protocol/ShearRun.h"
+#include "pipeline/Layout.h"
 #include "store/Artifact.h"
 #include "store/Content.h"
 
 namespace fj::pipeline {
+
+inline constexpr Layout kShearLayout{"shear", 1};
 
 // The prefix of the final state ("final/").
 std::string shear_final_prefix();

@@ -28,27 +28,6 @@ void add_common_options(CLI::App& app, StageOptions& o) {
                  "also copy the artifact to this path: a new file, or an artifact of the same key");
 }
 
-store::Artifact read_input(const fs::path& root, const std::string& path_or_key,
-                           bool to_the_store) {
-  fs::path file = path_or_key;
-  if (!fs::exists(file)) {
-    const auto found = store::find_artifact(root, path_or_key);
-    if (!found) throw InputError("no input artifact '" + path_or_key + "' (neither a file nor a key in " + (root / "store").string() + ")");
-    file = *found;
-  }
-  store::Artifact art = store::read_artifact(file);
-  if (!to_the_store || store::is_in_store(root, file)) return art;
-  // A file from elsewhere: what the output's lineage names must be in this store, or its audit
-  // fails (input_missing). The store's own artifact of that key is used when there is one.
-  const auto stored = store::find_artifact(root, art.provenance.key);
-  if (!stored)
-    throw InputError("input " + file.string() + " is outside the store " +
-                     store::store_dir(root).string() + ", which holds no artifact of its key " +
-                     art.provenance.key + ": an output made from it could not be audited. Make " +
-                     "it with --root " + root.string() + " (or give its key once it is there)");
-  return store::read_artifact(*stored);
-}
-
 int threads_used(const StageOptions& o) { return o.threads > 0 ? o.threads : omp_get_max_threads(); }
 
 store::ExecutionSettings execution(const StageOptions& o) {
@@ -131,6 +110,15 @@ int finish_stage_without_params(store::StageRun& run, const StageOptions& o,
     }
   }
   return code;
+}
+
+void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
+                           std::vector<std::string>& phic, std::vector<std::string>& linear) {
+  app.add_option("--in", shears, "shear artifacts: files or keys");
+  app.add_option("--phic", phic, "find_phic artifacts: files or keys")->required();
+  app.add_option("--linear", linear,
+                 "linear artifacts (files or keys), with fit.g_lin_method = static: G_lin is "
+                 "then G_static of the state");
 }
 
 }  // namespace fj::pipeline

@@ -14,6 +14,7 @@
 #include "dem/ContactLaw.h"
 #include "dem/Simulation.h"
 #include "params/Params.h"
+#include "pipeline/InputArtifact.h"
 #include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/StageRun.h"
@@ -32,12 +33,6 @@ void add_common_options(CLI::App& app, StageOptions& options);
 
 // InputError (pipeline/InputError.h): bad input that is not a params error, exit code 2.
 
-// An input artifact named by its file or by its key (looked up in the store); verified. A file
-// outside <root>/store is refused (InputError) unless the store holds its key, whose artifact is
-// then used: an artifact made from it must be auditable. `to_the_store` = false (convert
-// to-lammps, which writes nothing into the store) reads any file.
-store::Artifact read_input(const std::filesystem::path& root, const std::string& path_or_key,
-                           bool to_the_store = true);
 
 // The threads a run uses (--threads, or every core), and the execution settings of this run
 // (recorded, never in the key).
@@ -62,5 +57,10 @@ int finish_stage(store::StageRun& run, const StageOptions& options, const params
 // The same for a stage that reads no params file (convert).
 int finish_stage_without_params(store::StageRun& run, const StageOptions& options,
                                 const std::function<store::Content()>& compute);
+
+// The fit stages' input options: --in (shear artifacts), --phic (find_phic artifacts) and
+// --linear (linear artifacts, with fit.g_lin_method = static).
+void add_fit_input_options(CLI::App& app, std::vector<std::string>& shears,
+                           std::vector<std::string>& phic, std::vector<std::string>& linear);
 
 }  // namespace fj::pipeline

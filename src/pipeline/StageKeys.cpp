@@ -137,11 +137,19 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
 
 namespace {
 
-constexpr int kFitVersion = 2;
+// Version 2: the fits' numbers changed with phi_c per sample (SamplePhiC) and the schema
+// readers (2026-12-16) while their keys stayed; a store made before then held fits that a
+// fresh run no longer gives (the quick gallery's did), and version 2 makes it refit.
+constexpr int kScalingVersion = 2;
+// Version 3: the G0 fit's start (its grid over a) is the project's one line fit, analysis/LineFit
+// (GSL's weighted line), instead of a line fit of its own: the fitted numbers moved in their last
+// bits (issue 23).
+constexpr int kG0Version = 3;
 
 // A fit's key: `keys`, then fit.gamma0_min and fit.lin_points for the extrapolated G_lin, or
 // fit.g_lin_method and `static_keys` for the static one, whose linear artifacts join the inputs.
-RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<std::string> keys,
+RunKey fit_key(const params::Params& p, const std::string& stage, int version,
+               std::vector<std::string> keys,
                const std::vector<std::string>& static_keys, std::vector<std::string> shears,
                std::vector<std::string> find_phic, std::vector<std::string> linear) {
   const bool by_static = static_g_lin(p);
@@ -155,10 +163,7 @@ RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<st
     method.insert(method.end(), static_keys.begin(), static_keys.end());
   }
   keys.insert(keys.begin(), method.begin(), method.end());
-  // Version 2: the fits' numbers changed with phi_c per sample (SamplePhiC) and the schema
-  // readers (2026-12-16) while their keys stayed; a store made before then held fits that a
-  // fresh run no longer gives (the quick gallery's did), and version 2 makes it refit.
-  return {stage, kFitVersion, p.resolved(keys),
+  return {stage, version, p.resolved(keys),
           concat(concat(sorted_unique(std::move(shears)), sorted_unique(std::move(find_phic))),
                  sorted_unique(std::move(linear)))};
 }
@@ -167,13 +172,14 @@ RunKey fit_key(const params::Params& p, const std::string& stage, std::vector<st
 
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
                        std::vector<std::string> find_phic, std::vector<std::string> linear) {
-  return fit_key(p, "fit_scaling", {"fit.plateau_rtol", "fit.max_frictionless_ratio"}, {},
+  return fit_key(p, "fit_scaling", kScalingVersion,
+                 {"fit.plateau_rtol", "fit.max_frictionless_ratio"}, {},
                  std::move(shears), std::move(find_phic), std::move(linear));
 }
 
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
                      std::vector<std::string> find_phic, std::vector<std::string> linear) {
-  return fit_key(p, "fit_g0_dz", {}, {"figures.fig5.dphi"}, std::move(shears),
+  return fit_key(p, "fit_g0_dz", kG0Version, {}, {"figures.fig5.dphi"}, std::move(shears),
                  std::move(find_phic), std::move(linear));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "params/Number.h"
+#include "pipeline/GenerateArtifact.h"
 #include "pipeline/NumberOption.h"
 #include "pipeline/StageCli.h"
 #include "store/StateIO.h"
@@ -54,6 +55,7 @@ dem::SystemState single_state(const store::Artifact& a) {
     throw InputError(a.file.string() + " is a " + a.provenance.stage +
                      " artifact: give a compress artifact or a single-state artifact (convert, "
                      "generate)");
+  require_layout(a, a.provenance.stage == "convert" ? kConvertLayout : kGenerateLayout);
   return store::get_state(a.content);
 }
 

@@ -87,6 +87,7 @@ void write_hdf5(const fs::path& file, const Content& content, const Provenance& 
   }
   {
     Hid root(check(H5Gopen2(f, "/", H5P_DEFAULT), "root group"), H5Gclose);
+    if (!content.layout().empty()) write_attribute(root, "layout", content.layout());
     write_provenance(root, provenance);
   }
   check_status(H5Fflush(f, H5F_SCOPE_GLOBAL), "flush");
@@ -144,6 +145,11 @@ Artifact load_artifact(const fs::path& file) {
     Hid root(check(H5Gopen2(f, "/", H5P_DEFAULT), "root group"), H5Gclose);
     std::map<std::string, AttributeValue> attrs;
     for (const auto& name : attribute_names(root)) attrs[name] = read_attribute(root, name);
+    if (const auto it = attrs.find("layout"); it != attrs.end()) {
+      const auto* layout = std::get_if<std::string>(&it->second);
+      if (layout == nullptr) throw H5Failure("root attribute 'layout' is not a string");
+      art.content.set_layout(*layout);
+    }
     art.provenance = parse_provenance(attrs);
   } catch (const ArtifactError&) {
     throw;

@@ -1,5 +1,6 @@
 #include "store/Content.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <sstream>
@@ -62,6 +63,20 @@ void Content::set_attribute(const std::string& path, const std::string& name,
   check_path(path);
   if (name.empty()) throw std::invalid_argument("empty attribute name on " + path);
   attributes_[path][name] = std::move(value);
+}
+
+void require_units_of(const std::string& what, const std::vector<std::string>& names,
+                      const Units& units) {
+  for (const auto& name : names)
+    if (!units.count(name)) throw std::logic_error(what + ": " + name + " has no unit declared");
+  for (const auto& [name, unit] : units)
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw std::logic_error(what + ": a unit is declared for " + name + ", which it does not hold");
+}
+
+void Content::set_unit(const std::string& path, const std::string& unit) {
+  if (unit.empty()) throw std::invalid_argument("empty unit on " + path);
+  set_attribute(path, "unit", unit);
 }
 
 const Dataset& Content::at(const std::string& path) const {
@@ -136,6 +151,7 @@ std::string attribute_text(const AttributeValue& v) {
 std::string content_hash(const Content& content) {
   Sha256 h;
   h.update("fricjam-content-hash 1\n");
+  if (!content.layout().empty()) hash_field(h, "layout " + content.layout());
   for (const auto& [path, ds] : content.datasets()) {
     hash_field(h, "dataset " + path);
     std::string shape = ds.dtype();

@@ -24,6 +24,15 @@ struct Dataset {
   const void* bytes() const;
 };
 
+// The unit of each named number of a table or fit (column or value name -> unit), declared by
+// the writer beside its layout; see Content::set_unit.
+using Units = std::map<std::string, std::string>;
+
+// A table's or fit's names against its declared units (put_table, put_fit): std::logic_error
+// naming `what` and the first name without a unit or unit without a name.
+void require_units_of(const std::string& what, const std::vector<std::string>& names,
+                      const Units& units);
+
 using AttributeValue = std::variant<std::string, std::int64_t, double, std::vector<std::string>,
                                     std::vector<std::int64_t>>;
 
@@ -44,8 +53,17 @@ class Content {
   }
 
   // Descriptive attribute on a group or dataset at `path` (groups are created as needed).
-  // The root group's attributes are reserved for provenance.
+  // The root group's attributes are reserved for provenance and the layout.
   void set_attribute(const std::string& path, const std::string& name, AttributeValue value);
+  // The physical unit of the number at `path` (a dataset, or a fit value's group), in the units
+  // of SPEC §1 ("d0", "tau", "k_n", "m0 d0/tau", "1" for a pure number): its attribute `unit`.
+  void set_unit(const std::string& path, const std::string& unit);
+
+  // The layout of the data, "<kind> <version>" (pipeline/Layout.h): which writer wrote them and
+  // so how they are read. Stored as the root attribute `layout`; empty in files written before
+  // layouts were recorded.
+  void set_layout(std::string layout) { layout_ = std::move(layout); }
+  const std::string& layout() const { return layout_; }
 
   bool has(const std::string& path) const { return datasets_.count(path) > 0; }
   const Dataset& at(const std::string& path) const;  // throws naming the path
@@ -69,10 +87,12 @@ class Content {
 
   std::map<std::string, Dataset> datasets_;
   std::map<std::string, std::map<std::string, AttributeValue>> attributes_;
+  std::string layout_;
 };
 
-// SHA-256 over the content in a fixed order: every dataset by path (its path, dtype, shape, byte
-// count, raw little-endian bytes), then every attribute by (path, name). See docs/store.md.
+// SHA-256 over the content in a fixed order: the layout (when there is one), every dataset by
+// path (its path, dtype, shape, byte count, raw little-endian bytes), then every attribute by
+// (path, name). See docs/store.md. A file without a layout hashes as it did before layouts.
 std::string content_hash(const Content& content);
 
 // Every stored number is finite or NaN (a stated "not measured"): throws std::invalid_argument

@@ -10,14 +10,18 @@ const FitValue& FitResult::at(const std::string& name) const {
   throw std::out_of_range("fit: no value " + name);
 }
 
-void put_fit(Content& c, const std::string& group, const FitResult& fit) {
+void put_fit(Content& c, const std::string& group, const FitResult& fit, const Units& units) {
   std::vector<std::string> names;
   for (const auto& v : fit.values) {
     if (v.name.empty() || v.name.find('/') != std::string::npos)
       throw std::invalid_argument("fit: bad name '" + v.name + "'");
     names.push_back(v.name);
+  }
+  require_units_of("fit " + group, names, units);
+  for (const auto& v : fit.values) {
     c.put_scalar(group + "/" + v.name + "/value", v.value);
     c.put_scalar(group + "/" + v.name + "/error", v.error);
+    c.set_unit(group + "/" + v.name, units.at(v.name));
   }
   c.set_attribute(group, "names", names);
 }

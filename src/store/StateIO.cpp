@@ -57,6 +57,12 @@ void put_state(Content& c, const dem::SystemState& s, const std::string& prefix)
   c.put(all + "diameter", p.diameter);
   c.put(all + "mass", p.mass);
   c.put(all + "inertia", p.inertia);
+  c.set_unit(all + "position", "d0");
+  c.set_unit(all + "momentum", "m0 d0/tau");  // peculiar: the streaming velocity left out
+  c.set_unit(all + "spin", "1/tau");          // angular velocity
+  c.set_unit(all + "diameter", "d0");
+  c.set_unit(all + "mass", "m0");
+  c.set_unit(all + "inertia", "m0 d0^2");
 
   const std::string box = all + "box";
   c.set_attribute(box, "dimension", std::int64_t{2});
@@ -67,6 +73,8 @@ void put_state(Content& c, const dem::SystemState& s, const std::string& prefix)
   c.put_scalar(box + "/length", s.box.L);
   c.put_scalar(box + "/strain", s.box.strain);
   c.put_scalar(box + "/offset", offset);
+  for (const char* length : {"/edges", "/length", "/offset"}) c.set_unit(box + length, "d0");
+  c.set_unit(box + "/strain", "1");
 
   const std::string contacts = prefix + "connectivity/contacts/";
   std::vector<std::uint32_t> ci, cj;
@@ -79,6 +87,7 @@ void put_state(Content& c, const dem::SystemState& s, const std::string& prefix)
   c.put(contacts + "i", std::move(ci));
   c.put(contacts + "j", std::move(cj));
   c.put(contacts + "delta", std::move(delta));
+  c.set_unit(contacts + "delta", "d0");  // the tangential spring's stretch
 
   const std::string clock = prefix + "clock/";
   c.put_scalar(clock + "dt", s.dt);
@@ -86,6 +95,8 @@ void put_state(Content& c, const dem::SystemState& s, const std::string& prefix)
   c.put_scalar(clock + "step", std::uint64_t{s.step});
   c.put_scalar(clock + "time", s.time());
   c.put_scalar(prefix + "observables/phi", s.packing_fraction());
+  for (const char* time : {"dt", "time_origin", "time"}) c.set_unit(clock + time, "tau");
+  c.set_unit(prefix + "observables/phi", "1");
 }
 
 dem::SystemState get_state(const Content& c, const std::string& prefix) {

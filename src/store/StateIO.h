@@ -11,8 +11,11 @@
 //   <prefix>connectivity/contacts/{i, j} (M) u32, delta (M) f64
 //   <prefix>clock/{dt, time_origin} f64, step u64, time f64 (derived, for readers)
 //   <prefix>observables/phi          scalar f64 (derived, for readers)
+// Every dataset of a number with a unit carries it (attribute `unit`, H5MD's name; SPEC §1):
+// position, diameter, box lengths, delta in d0; momentum in m0 d0/tau; spin (an angular
+// velocity) in 1/tau; mass m0; inertia m0 d0^2; times tau; strain and phi 1.
 //
-// Adding a field to the state: one line in put_state, one in get_state.
+// Adding a field to the state: one line in put_state (and its unit), one in get_state.
 
 #include <string>
 

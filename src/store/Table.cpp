@@ -31,10 +31,14 @@ const std::vector<double>& Table::column(const std::string& name) const {
   return columns_[static_cast<std::size_t>(it - names_.begin())];
 }
 
-void put_table(Content& c, const std::string& group, const Table& t) {
+void put_table(Content& c, const std::string& group, const Table& t, const Units& units) {
+  require_units_of("table " + group, t.names(), units);
   c.set_attribute(group, "columns", t.names());
   c.set_attribute(group, "rows", static_cast<std::int64_t>(t.rows()));
-  for (const auto& name : t.names()) c.put(group + "/" + name, t.column(name));
+  for (const auto& name : t.names()) {
+    c.put(group + "/" + name, t.column(name));
+    c.set_unit(group + "/" + name, units.at(name));
+  }
 }
 
 Table get_table(const Content& c, const std::string& group) {

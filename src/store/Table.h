@@ -1,7 +1,8 @@
 #pragma once
 // A table of named double columns of equal length: time series (time, strain, shear_stress,
 // pressure, Z, sliding_fraction, ...) or any other table. Stored as one 1-D dataset per column
-// under a group, whose attribute `columns` keeps the column order and `rows` the length.
+// under a group, whose attribute `columns` keeps the column order and `rows` the length; each
+// column's dataset carries its `unit`.
 
 #include <string>
 #include <vector>
@@ -27,7 +28,9 @@ class Table {
   std::vector<std::vector<double>> columns_;
 };
 
-void put_table(Content& content, const std::string& group, const Table& table);
+// `units` names the unit of every column, and only of columns (std::logic_error otherwise: a
+// writer cannot add a column and forget its unit).
+void put_table(Content& content, const std::string& group, const Table& table, const Units& units);
 Table get_table(const Content& content, const std::string& group);
 
 }  // namespace fj::store

@@ -57,7 +57,8 @@ TEST(CompressArtifact, AnIndexWrittenBeforeTheRestTestReadsAsNotMeasured) {
   put_compress_state(c, 0, two_disks());
   store::Table old({"phi", "z", "z_raw", "pressure"});
   old.add_row({0.80, 3.1, 3.3, 1e-4});
-  store::put_table(c, "states/index", old);
+  store::put_table(c, "states/index", old,
+                   {{"phi", "1"}, {"z", "1"}, {"z_raw", "1"}, {"pressure", "k_n"}});
   const store::Artifact a = artifact(
       "compress", c, "compress:\n  mu: 1e-02\nrelax:\n  t_relax_min: 2e+01\n", {"generate-key"});
   const CompressInput in = compress_input(a);
@@ -212,7 +213,7 @@ TEST(PhicArtifact, ScalarsInTheirOrderTrialsAndRoundTrip) {
     store::Content c;
     put_phic(c, a_scan(by_static));
     std::vector<std::string> names = {"phi_c", "Z0", "Z0_raw", "pressure", "mu",
-                                      "gamma0", "G_th", "index", "found", "at_grid_start",
+                                      "gamma0", "index", "found", "at_grid_start",
                                       "step_confirmed", "grid_size", "shears"};
     if (by_static) names.push_back("static");
     EXPECT_EQ(strings(c, "fit/scalars", "names"), names);
@@ -224,8 +225,12 @@ TEST(PhicArtifact, ScalarsInTheirOrderTrialsAndRoundTrip) {
     EXPECT_EQ(strings(c, "trials", "phase_codes").size(), by_static ? 1u : 3u);
     EXPECT_EQ(c.get<double>("trials/phase")[1], by_static ? 3.0 : 1.0);
 
-    const store::Artifact a = artifact("find_phic", c, "{}", {"compress-key"});
+    const store::Artifact a =
+        artifact("find_phic", c, "{find_phic: {G_th: 1e-03}}", {"compress-key"});
     const PhicInput in = phic_input(a);
+    EXPECT_EQ(in.g_th, 1e-3) << "G_th is the key's";
+    EXPECT_TRUE(std::isnan(phic_input(artifact("find_phic", c, "{}", {"compress-key"})).g_th))
+        << "layout 2 stores no G_th of its own: not recorded, not measured";
     EXPECT_EQ(in.sample, "compress-key");
     EXPECT_EQ(in.phi_c, 0.842);
     EXPECT_EQ(in.phi_c_error, 0.002 / std::sqrt(12.0));
@@ -233,7 +238,8 @@ TEST(PhicArtifact, ScalarsInTheirOrderTrialsAndRoundTrip) {
     EXPECT_EQ(in.method, "dynamic") << "not recorded";
     EXPECT_TRUE(std::isnan(in.method_gamma0)) << "not recorded";
     const PhicInput recorded = phic_input(artifact(
-        "find_phic", c, "{find_phic: {method: static, gamma0: 1e-07}}", {"compress-key"}));
+        "find_phic", c, "{find_phic: {method: static, gamma0: 1e-07, G_th: 1e-03}}",
+        {"compress-key"}));
     EXPECT_EQ(recorded.method, "static");
     EXPECT_EQ(recorded.method_gamma0, 1e-7);
     const PhicResult back = phic_result(a);

@@ -61,6 +61,29 @@ void expect_pinned_numbers(const fs::path& root) {
   EXPECT_EQ(made.size(), pinned.size());
 }
 
+// Every artifact the stages wrote says its layout, and every real number in it its unit (on its
+// dataset, or a fit value's on its group): docs/store.md, "Layout of an artifact".
+void expect_layouts_and_units(const fs::path& root) {
+  std::size_t artifacts = 0;
+  for (const auto& folder : fs::directory_iterator(root / "store"))
+    for (const auto& file : fs::directory_iterator(folder.path())) {
+      const store::Artifact a = store::read_artifact(file.path());
+      ++artifacts;
+      EXPECT_EQ(a.content.layout().rfind(a.provenance.stage + " ", 0), 0u)
+          << file.path() << ": layout '" << a.content.layout() << "'";
+      const auto unit = [&](const std::string& path) { return a.content.attribute(path, "unit"); };
+      for (const auto& [path, ds] : a.content.datasets()) {
+        if (!std::holds_alternative<std::vector<double>>(ds.data)) continue;
+        const std::string parent = path.substr(0, path.rfind('/'));
+        const bool fit_value = path.ends_with("/value") || path.ends_with("/error");
+        EXPECT_TRUE(unit(path) || (fit_value && unit(parent)))
+            << a.provenance.stage << " artifact " << file.path().filename() << ": " << path
+            << " has no unit";
+      }
+    }
+  EXPECT_GT(artifacts, 10u);
+}
+
 TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   TempDir dir;
   const fs::path root = dir.root();
@@ -141,6 +164,7 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
 
   const RunResult audit = run(FJ_AUDIT_EXE, {"--all", "--root", root.string()}, dir.path());
   EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
+  expect_layouts_and_units(root);
   expect_pinned_numbers(root);
 }
 

@@ -103,8 +103,10 @@ TEST(StateIO, TablesAndFitsRoundTrip) {
   fit.add("b2", 0.9, 0.02);
   fit.add("chi2", 12.5, std::nan(""));
   Content c;
-  put_table(c, "observables/shear", series);
-  put_fit(c, "fits/scaling", fit);
+  put_table(c, "observables/shear", series,
+            {{"time", "tau"}, {"strain", "1"}, {"shear_stress", "k_n"}, {"pressure", "k_n"},
+             {"Z", "1"}, {"sliding_fraction", "1"}});
+  put_fit(c, "fits/scaling", fit, {{"b1", "1"}, {"b2", "1"}, {"chi2", "1"}});
   StageRun run(root.path(), "fit_scaling", 1, YAML::Load("{x: 1}"), {});
   run.finish(c);
   const Artifact art = read_artifact(run.output_path());
@@ -124,7 +126,7 @@ TEST(StateIO, H5dumpAndH5lsReadTheFile) {
   test::TempDir root;
   Content c;
   put_state(c, test::random_state(10, 5, 1));
-  put_table(c, "observables/shear", Table({"time", "strain"}));
+  put_table(c, "observables/shear", Table({"time", "strain"}), {{"time", "tau"}, {"strain", "1"}});
   StageRun run(root.path(), "compress", 1, YAML::Load("{mu: 0.1}"), {});
   run.finish(c);
   const std::string f = test::quote(run.output_path().string());

@@ -1,0 +1,115 @@
+// Every artifact says its layout (pipeline/Layout.h, docs/store.md "Layouts"): each writer stamps
+// its kind and version, each reader refuses another naming the file and both layouts, and a file
+// written before layouts were recorded reads as version 1 of its kind.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "pipeline/CompressArtifact.h"
+#include "pipeline/GenerateArtifact.h"
+#include "pipeline/InputError.h"
+#include "pipeline/Layout.h"
+#include "pipeline/PhicArtifact.h"
+#include "pipeline/ShearArtifact.h"
+#include "store/FitResult.h"
+#include "store/Table.h"
+
+namespace fj::pipeline {
+namespace {
+
+dem::SystemState one_disk() {
+  dem::SystemState s;
+  s.particles.add(0.5, 0.5, 1.0);
+  s.box.L = 4.0;
+  return s;
+}
+
+store::Artifact artifact(const std::string& stage, store::Content content,
+                         const std::string& params = "{}") {
+  store::Artifact a;
+  a.file = "store/" + stage + "/k.h5";
+  a.provenance.stage = stage;
+  a.provenance.key = "k";
+  a.provenance.parameters = params;
+  a.provenance.input_keys = {"input-key"};
+  a.content = std::move(content);
+  return a;
+}
+
+std::string refusal(const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(not refused)";
+}
+
+TEST(Layout, EachWriterStampsItsKindAndVersion) {
+  store::Content generated, compressed;
+  put_generated(generated, one_disk());
+  EXPECT_EQ(generated.layout(), "generate 1");
+  put_compress_state(compressed, 0, one_disk());
+  put_compress_index(compressed, {{0.8, 3.0, 3.2, 1e-4}});
+  EXPECT_EQ(compressed.layout(), "compress 1");
+  store::Content converted;
+  put_converted(converted, one_disk());
+  EXPECT_EQ(converted.layout(), "convert 1");
+  PhicResult r;
+  r.trials = {{0, 0.84, 1e-2, 0.0, PhicPhase::kStatic, 4.0, 4.1}};
+  store::Content phic;
+  put_phic(phic, r);
+  EXPECT_EQ(phic.layout(), "find_phic 2");
+}
+
+TEST(Layout, AReaderRefusesAnotherVersionOrKindNamingTheFileAndBothLayouts) {
+  store::Content c;
+  put_compress_state(c, 0, one_disk());
+  put_compress_index(c, {{0.8, 3.0, 3.2, 1e-4}});
+  c.set_layout("compress 2");  // a newer writer's
+  const std::string newer = refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); });
+  EXPECT_NE(newer.find("store/compress/k.h5"), std::string::npos) << newer;
+  EXPECT_NE(newer.find("'compress 2'"), std::string::npos) << newer;
+  EXPECT_NE(newer.find("'compress 1'"), std::string::npos) << newer;
+  c.set_layout("shear 1");  // the stage says compress, the data another kind
+  EXPECT_NE(refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); })
+                .find("'shear 1'"),
+            std::string::npos);
+  c.set_layout("compress one");
+  EXPECT_NE(refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); })
+                .find("'compress one'"),
+            std::string::npos);
+}
+
+TEST(Layout, AFileWithoutALayoutReadsAsVersionOneOfItsKind) {
+  // find_phic 1: before layouts, with G_th among its scalars (now the key's find_phic.G_th).
+  PhicResult r;
+  r.phi_c = 0.84;
+  r.trials = {{0, 0.84, 1e-2, 0.0, PhicPhase::kStatic, 4.0, 4.1}};
+  store::Content c;
+  put_phic(c, r);
+  c.set_layout("");
+  store::FitResult scalars = store::get_fit(c, "fit/scalars");
+  scalars.add("G_th", 2e-3, 0.0);
+  store::Units units;
+  for (const auto& v : scalars.values) units[v.name] = "1";
+  store::put_fit(c, "fit/scalars", scalars, units);
+  const store::Artifact old = artifact("find_phic", c);
+  EXPECT_EQ(phic_input(old).g_th, 2e-3) << "layout 1's own G_th";
+  EXPECT_EQ(phic_result(old).g_th, 2e-3);
+  EXPECT_EQ(require_layout(old, kPhicLayout), 1);
+
+  // A kind whose reader no longer reads version 1 refuses a file without a layout.
+  const Layout only_three{"find_phic", 3, 3};
+  EXPECT_NE(refusal([&] { require_layout(old, only_three); }).find("not recorded"),
+            std::string::npos);
+  store::Content two = c;
+  two.set_layout("find_phic 2");
+  EXPECT_EQ(require_layout(artifact("find_phic", two), kPhicLayout), 2);
+}
+
+}  // namespace
+}  // namespace fj::pipeline
