@@ -7,8 +7,10 @@
 #   interchange/  states to and from other codes' formats (LAMMPS data files)
 #   params/       strict params files: the schema of every key, loading, --set overrides
 #   pipeline/     what the stage executables share: options, inputs, keys, manifests, exit codes
+#   figures/      the figures' machinery: a manifest's artifacts by group, data tables, gnuplot
+#   products/     what each product is: its manifest's groups and params, its table builder;
+#                 the registry that lists them (above figures/, below dag/ and the stages)
 #   dag/          a preset as make rules: the plan, its cost, staleness, garbage collection
-#   figures/      data tables of a product from its manifest, and running gnuplot on them
 #   report/       the report's claim rules and its Markdown (docs/report.md)
 add_subdirectory(dem)
 add_subdirectory(linear)
@@ -18,6 +20,7 @@ add_subdirectory(analysis)
 add_subdirectory(interchange)
 add_subdirectory(params)
 add_subdirectory(pipeline)
-add_subdirectory(dag)
 add_subdirectory(figures)
+add_subdirectory(products)
+add_subdirectory(dag)
 add_subdirectory(report)

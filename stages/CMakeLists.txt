@@ -14,4 +14,4 @@ add_executable(plan plan.cpp)
 target_link_libraries(plan PRIVATE fj_dag)
 # Figures from manifests (docs/figures.md).
 add_executable(render render.cpp)
-target_link_libraries(render PRIVATE fj_figures)
+target_link_libraries(render PRIVATE fj_products)

@@ -10,22 +10,23 @@
 
 #include <iostream>
 
-#include "figures/FigureTables.h"
 #include "figures/Render.h"
 #include "pipeline/StageCli.h"
+#include "products/ManifestCheck.h"
+#include "products/Registry.h"
 
 using namespace fj;
 
 int main(int argc, char** argv) {
-  std::string products;
-  for (const auto& p : figures::known_products()) products += (products.empty() ? "" : " ") + p;
+  const std::string products = products::figure_names();
   CLI::App app{
       "render: reads a product's manifest (groups of artifact keys and params, written by plan), "
       "reads every input artifact verified, writes the figure's data tables as text to "
       "<out-dir>/data/<product>/, runs gnuplot on --script for <out-dir>/<product>.pdf and "
       ".png (temporary names, renamed when both exist) and records a `rendered` event per "
       "file. Products: " + products + ". Exit 0 ok, 1 gnuplot failed (no figure written), 2 bad "
-      "input (manifest, missing artifact, wrong stage in a group, unknown product).",
+      "input (manifest, missing artifact, a group or param its product does not declare "
+      "(src/products/), wrong stage in a group, unknown product).",
       "render"};
   figures::RenderOptions options;
   std::string manifest, script, out_dir, root = "results";
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
     options.script = script;
     options.out_dir = out_dir;
     options.root = root;
-    const figures::RenderResult r = figures::render(options);
+    const figures::RenderResult r = figures::render(options, products::tables_for);
     if (!r.warnings.empty()) std::cerr << "[render] warnings (gnuplot's, and files left alone):\n" << r.warnings;
     for (const auto& f : r.figures) std::cout << f.string() << "\n";
     return 0;

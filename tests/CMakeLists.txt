@@ -158,10 +158,16 @@ gtest_discover_tests(static_vs_dynamic_tests DISCOVERY_TIMEOUT 60 PROPERTIES COS
 # suite: the smoke artifacts are made once per process (~15 s), which per-test discovery would
 # repeat for each test.
 add_executable(figure_tests figures/test_render.cpp figures/test_phi_c_of_shear.cpp)
-target_link_libraries(figure_tests PRIVATE fj_figures GTest::gtest_main)
+target_link_libraries(figure_tests PRIVATE fj_products GTest::gtest_main)
 fj_uses_stages(figure_tests)
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES TIMEOUT 300 COST 100)
+
+# The product registry (src/products/): scripts, table builders, declared groups, manifest checks.
+add_executable(product_tests products/test_registry.cpp)
+target_link_libraries(product_tests PRIVATE fj_products GTest::gtest_main)
+target_compile_definitions(product_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(product_tests DISCOVERY_TIMEOUT 60)
 
 # The report: its claim rules and Markdown on synthetic rows, and the stage end to end on
 # smoke artifacts made by running the stages by hand.

@@ -6,7 +6,6 @@
 #include <system_error>
 
 #include "figures/FigureInputs.h"
-#include "figures/FigureTables.h"
 #include "figures/Gnuplot.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PlainPath.h"
@@ -38,7 +37,7 @@ struct Temporaries {
 
 }  // namespace
 
-RenderResult render(const RenderOptions& o) {
+RenderResult render(const RenderOptions& o, const TablesFor& tables_for) {
   require_plain(o.script, "--script");
   require_plain(o.out_dir, "--out-dir");
   if (!fs::is_regular_file(o.script))
@@ -49,8 +48,10 @@ RenderResult render(const RenderOptions& o) {
   } catch (const std::exception& e) {
     throw pipeline::InputError(std::string("unreadable manifest: ") + e.what());
   }
+  // What the product declares is checked before its artifacts are read.
+  const TableBuilder tables_of = tables_for(manifest, o.manifest.string());
   const FigureInputs inputs(o.root, manifest, o.manifest.string());
-  const std::vector<DataTable> tables = figure_tables(inputs);
+  const std::vector<DataTable> tables = tables_of(inputs);
 
   RenderResult result;
   // Only files this render wrote before are replaced or removed (pipeline/ProductFiles.h):

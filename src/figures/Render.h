@@ -4,8 +4,12 @@
 // temporary name and renamed only when both exist -> one `rendered` event per figure file.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
+
+#include "figures/TableBuilder.h"
+#include "pipeline/Manifest.h"
 
 namespace fj::figures {
 
@@ -22,9 +26,15 @@ struct RenderResult {
   std::string warnings;  // gnuplot's stderr of runs that succeeded; stale files left alone
 };
 
+// The table builder of a manifest's product, the manifest checked against the product's
+// declaration first (InputError for an unknown product or an undeclared group). The stage
+// passes products::tables_for (src/products/ManifestCheck.h): the registry sits above figures/.
+using TablesFor =
+    std::function<TableBuilder(const pipeline::Manifest& manifest, const std::string& manifest_name)>;
+
 // InputError (exit 2) for bad input (the manifest, its artifacts, a path that is not plain, a
 // missing script); GnuplotError / std::runtime_error (exit 1) when gnuplot fails, which leaves
 // no figure file of this render behind.
-RenderResult render(const RenderOptions& options);
+RenderResult render(const RenderOptions& options, const TablesFor& tables_for);
 
 }  // namespace fj::figures

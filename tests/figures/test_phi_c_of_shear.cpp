@@ -10,11 +10,11 @@
 
 #include "common/TempDir.h"
 #include "figures/FigureInputs.h"
-#include "figures/FigureTables.h"
 #include "params/Params.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/InputError.h"
+#include "products/ManifestCheck.h"
 #include "store/Sha256.h"
 #include "store/StageRun.h"
 
@@ -66,7 +66,7 @@ TEST(PhiCOfShear, S1TakesTheOwnPhiCElseTheMeanOfItsMu) {
   m.add("phic", "find_phic", write_phic(root, sample("c"), 0.01, 0.842));
   m.add("phic", "find_phic", write_phic(root, sample("d"), 0.1, 0.830));  // another mu
 
-  const std::vector<DataTable> tables = figure_tables(FigureInputs(root, m, "S1.txt"));
+  const std::vector<DataTable> tables = products::figure_tables(FigureInputs(root, m, "S1.txt"));
   const DataTable& g = tables.at(0);
   ASSERT_EQ(g.columns().at(5), "phi_c");
   ASSERT_EQ(g.series().size(), 2u);  // phi - phi_c = 0.012 (b) and 0.010 (a), descending
@@ -83,7 +83,7 @@ TEST(PhiCOfShear, S1TakesTheOwnPhiCElseTheMeanOfItsMu) {
   const std::string lone = write_shear(root, sample("e"), 1.0, 0.83);
   none.add("shear", "shear", lone);
   try {
-    figure_tables(FigureInputs(root, none, "S1.txt"));
+    products::figure_tables(FigureInputs(root, none, "S1.txt"));
     FAIL();
   } catch (const pipeline::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(lone), std::string::npos) << e.what();

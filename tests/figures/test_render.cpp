@@ -456,6 +456,23 @@ TEST_F(Render, UnknownProductAndUnreadableManifestExitTwo) {
   expect_no_figure("fig1");
 }
 
+// A manifest holds only what its product declares (src/products/): another group, or a group's
+// artifacts of another stage than declared, is bad input naming the product and the group.
+TEST_F(Render, AGroupTheProductDoesNotDeclareExitsTwoNamingBoth) {
+  pipeline::Manifest m = fig1_manifest();
+  m.add("frictionless", "shear", s().fixed_phi[3]);  // S3's group, not fig1's
+  const RunResult r = render(write_manifest(m), "fig1");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("product fig1 declares no group 'frictionless'"), std::string::npos) << r.err;
+  expect_no_figure("fig1");
+  pipeline::Manifest p = fig1_manifest();
+  p.param("gamma0", 1e-6);
+  const RunResult rp = render(write_manifest(p), "fig1");
+  EXPECT_EQ(rp.rc, 2) << rp.err;
+  EXPECT_NE(rp.err.find("product fig1 declares no param 'gamma0'"), std::string::npos) << rp.err;
+  expect_no_figure("fig1");
+}
+
 TEST_F(Render, FailingGnuplotExitsOneAndLeavesNoFigure) {
   const fs::path manifest = write_manifest(fig1_manifest());
   const fs::path syntax = s().dir / "syntax_error.gp";

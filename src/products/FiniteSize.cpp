@@ -1,22 +1,25 @@
-#include "figures/FiniteSizeTable.h"
-
+// finite_size (issue 14): phi_c, Z0, G0 and a against 1/sqrt(N), a series per mu that every N
+// has samples for, from the groups N<n>.g0 (one fit_g0_dz per N) and N<n>.phic (its samples'
+// find_phic).
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
-#include <string>
 
 #include "analysis/FiniteSize.h"
-#include "pipeline/G0Artifact.h"
-#include "pipeline/Manifest.h"
-#include "pipeline/PhicArtifact.h"
+#include "figures/TableRows.h"
 #include "pipeline/InputError.h"
+#include "pipeline/Manifest.h"
+#include "products/ProductSpec.h"
 
-namespace fj::figures {
+namespace fj::products {
 
 namespace {
 
+using figures::DataTable;
+
 // "N4000.g0" -> 4000; InputError for a group that does not name N.
-std::int64_t n_of_group(const FigureInputs& in, const std::string& group) {
+std::int64_t n_of_group(const figures::FigureInputs& in, const std::string& group) {
   const auto n = pipeline::finite_size_of_group(group);
   if (!n)
     throw pipeline::InputError(in.manifest_name() + ": group '" + group +
@@ -30,9 +33,7 @@ std::string mu_series(double mu) {
   return b;
 }
 
-}  // namespace
-
-std::vector<DataTable> finite_size_tables(const FigureInputs& in) {
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
   std::set<std::string> groups;
   for (const auto& i : in.manifest().inputs) groups.insert(i.group);
   std::vector<analysis::SizeSample> samples;
@@ -77,4 +78,17 @@ std::vector<DataTable> finite_size_tables(const FigureInputs& in) {
   return {t};
 }
 
-}  // namespace fj::figures
+}  // namespace
+
+const ProductSpec& finite_size_product() {
+  static const ProductSpec spec{
+      .name = "finite_size",
+      .description = "phi_c, Z0, G0 and a against 1/sqrt(N), per mu",
+      .groups = {{"N<n>.g0", "fit_g0_dz", "the fit_g0_dz of the chains at N = <n>"},
+                 {"N<n>.phic", "find_phic", "the find_phic of the chains at N = <n>"}},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products

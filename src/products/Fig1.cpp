@@ -1,0 +1,40 @@
+// fig1: G and G'' against gamma0 at one phi, a series per mu (descending, the frictionless last).
+#include "figures/TableRows.h"
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+namespace {
+
+using figures::DataTable;
+using pipeline::ShearInput;
+
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
+  in.param("phi");
+  const auto s = figures::shears(in, "shear");
+  DataTable t("G", {"gamma0", "G", "G_loss", "mu", "phi", "key"}, true);
+  std::vector<double> mus;
+  for (const auto& r : s) mus.push_back(r.mu);
+  for (double mu : figures::distinct(mus, true)) {
+    t.add_series(figures::mu_title(mu));
+    const auto rows = figures::rows_where(
+        s, [&](const auto& r) { return figures::same(r.mu, mu); }, &ShearInput::gamma0);
+    for (const auto& r : rows) t.add_row({r.gamma0, r.g, r.g_loss, r.mu, r.phi, r.key});
+  }
+  return {t};
+}
+
+}  // namespace
+
+const ProductSpec& fig1_product() {
+  static const ProductSpec spec{
+      .name = "fig1",
+      .description = "G and G'' against gamma0 at one phi, per mu",
+      .groups = {{"shear", "shear", "shears at a saved phi of the first sample, per mu and gamma0"}},
+      .params = {"phi"},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products

@@ -1,0 +1,59 @@
+// fig4: G/G_lin against the scaling variable x, a series per (gamma0, mu), and the fit.
+#include <algorithm>
+
+#include "figures/TableRows.h"
+#include "pipeline/ScalingArtifact.h"
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+namespace {
+
+using figures::DataTable;
+using figures::same;
+
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
+  const pipeline::ScalingOutput f =
+      pipeline::scaling_output(figures::single(in, "scaling", "fit_scaling"));
+  DataTable t("points", {"x", "G_over_G_lin", "used", "reason", "mu", "gamma0", "dphi", "phi", "sample"},
+              true);
+  std::vector<std::pair<double, double>> pairs;  // (gamma0, mu), first appearance order
+  for (const auto& p : f.rows) {
+    const std::pair<double, double> key{p.gamma0, p.mu};
+    if (std::none_of(pairs.begin(), pairs.end(), [&](const auto& q) {
+          return same(q.first, key.first) && same(q.second, key.second);
+        }))
+      pairs.push_back(key);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [g0, mu] : pairs) {
+    // the key title says (gamma0, mu)
+    t.add_series(figures::legend_number(g0) + ", " + figures::legend_number(mu));
+    for (const auto& p : f.rows)
+      if (same(p.gamma0, g0) && same(p.mu, mu))
+        t.add_row({p.x, p.g_over_g_lin, p.used, static_cast<double>(static_cast<int>(p.reason)), mu,
+                   g0, p.dphi, p.phi, p.sample});
+  }
+  return {t, figures::one_row("fit", {{"b1", f.b1.value}, {"b1_error", f.b1.error},
+                                      {"b2", f.b2.value}, {"b2_error", f.b2.error},
+                                      {"A0", f.a0.value}, {"A0_error", f.a0.error},
+                                      {"A1", f.a1.value}, {"A1_error", f.a1.error},
+                                      {"c", f.c.value},   {"c_error", f.c.error},
+                                      {"converged", f.converged ? 1.0 : 0.0},
+                                      {"used", f.used},   {"points", f.points}})};
+}
+
+}  // namespace
+
+const ProductSpec& fig4_product() {
+  static const ProductSpec spec{
+      .name = "fig4",
+      .description = "G/G_lin against the scaling variable, and the scaling fit",
+      .groups = {{"scaling", "fit_scaling",
+                  "one fit_scaling over shears at phi_c + dphi of every sample"}},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products

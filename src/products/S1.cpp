@@ -1,0 +1,70 @@
+// S1: G and G'' against omega at one (mu, gamma0), a series per phi - phi_c (descending); and
+// G_static of each series' state (the omega -> 0 limit) at the ends of its omega range. S2 plots
+// the same tables (S2.cpp).
+#include <algorithm>
+#include <cmath>
+
+#include "figures/TableRows.h"
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+namespace {
+
+using figures::DataTable;
+using figures::legend_number;
+
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
+  in.param("mu");
+  in.param("gamma0");
+  const auto s = figures::shears(in, "shear");
+  const auto phic = figures::phics(in, "phic", true);
+  const auto statics = figures::linears(in, "linear");
+  DataTable st("static", {"omega", "G_static", "G_stuck", "dphi", "phi", "key"}, true);
+  std::vector<double> dphi_of;
+  for (const auto& r : s) dphi_of.push_back(r.phi - figures::phi_c_of_shear(in, phic, r));
+  // phi - phi_c carries the rounding of both; offsets that differ by < 1e-9 are one series.
+  std::vector<double> levels;
+  for (double d : dphi_of) {
+    if (std::none_of(levels.begin(), levels.end(), [&](double l) { return std::fabs(l - d) < 1e-9; }))
+      levels.push_back(d);
+  }
+  std::sort(levels.rbegin(), levels.rend());
+  DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key"}, true);
+  for (double level : levels) {
+    t.add_series("φ − φc = " + legend_number(level));
+    std::vector<std::size_t> rows;
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (std::fabs(dphi_of[k] - level) < 1e-9) rows.push_back(k);
+    std::stable_sort(rows.begin(), rows.end(),
+                     [&](std::size_t a, std::size_t b) { return s[a].omega < s[b].omega; });
+    for (std::size_t k : rows)
+      t.add_row({s[k].omega, s[k].g, s[k].g_loss, dphi_of[k], s[k].phi, s[k].phi - dphi_of[k],
+                 s[k].mu, s[k].gamma0, s[k].key});
+    st.add_series("G_static, φ − φc = " + legend_number(level));
+    const pipeline::LinearInput* l =
+        rows.empty() ? nullptr : figures::linear_of(statics, s[rows[0]].sample);
+    const pipeline::LinearState* state = l ? l->at(s[rows[0]].phi) : nullptr;
+    if (state)
+      for (std::size_t k : {rows.front(), rows.back()})
+        st.add_row({s[k].omega, state->g, state->g_stuck, level, s[k].phi, l->key});
+  }
+  return {t, st};
+}
+
+}  // namespace
+
+const ProductSpec& s1_product() {
+  static const ProductSpec spec{
+      .name = "S1",
+      .description = "G against omega at one mu and gamma0, per phi - phi_c",
+      .groups = {{"shear", "shear", "shears at phi_c + dphi of the first sample, per omega"},
+                 {"phic", "find_phic", "the first sample's find_phic"},
+                 {"linear", "linear", "the first sample's static response: the omega -> 0 line"}},
+      .params = {"mu", "gamma0"},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products

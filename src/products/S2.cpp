@@ -1,0 +1,18 @@
+// S2: G'' against omega, from the inputs and tables of S1 (figures/S2.gp plots the loss).
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+const ProductSpec& s1_product();
+
+const ProductSpec& s2_product() {
+  static const ProductSpec spec = [] {
+    ProductSpec s = s1_product();
+    s.name = "S2";
+    s.description = "G'' against omega at one mu and gamma0, per phi - phi_c (S1's tables)";
+    return s;
+  }();
+  return spec;
+}
+
+}  // namespace fj::products

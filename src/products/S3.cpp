@@ -1,0 +1,49 @@
+// S3: loops at one (mu, phi), a series per gamma0 (descending), and the frictionless loop(s).
+#include "figures/TableRows.h"
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+namespace {
+
+using figures::DataTable;
+using pipeline::ShearInput;
+
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
+  in.param("mu");
+  in.param("phi");
+  const auto arts = in.group("shear", "shear");
+  const auto fl = in.group("frictionless", "shear", false);
+  auto loops = [&](const std::string& name, const std::vector<const store::Artifact*>& g,
+                   const std::string& prefix) {
+    DataTable t(name, {"strain", "stress_change", "gamma0", "mu"}, true);
+    std::vector<ShearInput> s;
+    for (const auto* a : g) s.push_back(pipeline::shear_input(*a));
+    std::vector<double> g0s;
+    for (const auto& r : s) g0s.push_back(r.gamma0);
+    for (double g0 : figures::distinct(g0s, true)) {
+      t.add_series(prefix + "γ₀ = " + figures::legend_number(g0));
+      for (std::size_t k = 0; k < s.size(); ++k)
+        if (figures::same(s[k].gamma0, g0)) figures::add_loop_rows(t, *g[k], s[k]);
+    }
+    if (t.series().empty()) t.add_series(prefix + "none");
+    return t;
+  };
+  return {loops("loop", arts, ""), loops("frictionless", fl, "μ = 0, ")};
+}
+
+}  // namespace
+
+const ProductSpec& s3_product() {
+  static const ProductSpec spec{
+      .name = "S3",
+      .description = "loops at small mu per gamma0, and a frictionless loop",
+      .groups = {{"shear", "shear", "shears at a saved phi of the first sample, per gamma0"},
+                 {"frictionless", "shear", "the mu = 0 shear at the same phi (may be empty)"}},
+      .params = {"mu", "phi"},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products

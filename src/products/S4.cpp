@@ -1,0 +1,67 @@
+// S4: G against phi of two (or more) samples, in order of first appearance, with each phi_c; and
+// G_static of every saved state of each sample over the phi range of its shears.
+#include <algorithm>
+
+#include "figures/TableRows.h"
+#include "products/ProductSpec.h"
+
+namespace fj::products {
+
+namespace {
+
+using figures::DataTable;
+using figures::kNaN;
+using pipeline::ShearInput;
+
+std::vector<DataTable> tables(const figures::FigureInputs& in) {
+  in.param("mu");
+  in.param("gamma0");
+  const auto s = figures::shears(in, "shear");
+  const auto phic = figures::phics(in, "phic", true);
+  const auto statics = figures::linears(in, "linear");
+  DataTable st("static", {"phi", "G_static", "G_stuck", "status", "sample", "key"}, true);
+  std::vector<std::string> samples;
+  for (const auto& r : s)
+    if (std::find(samples.begin(), samples.end(), r.sample) == samples.end())
+      samples.push_back(r.sample);
+  DataTable t("G", {"phi", "G", "G_loss", "sample", "mu", "gamma0", "key"}, true);
+  DataTable pc("phic", {"sample", "phi_c", "Z0", "key"}, false);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    t.add_series("sample " + std::to_string(i + 1));
+    const auto rows = figures::rows_where(
+        s, [&](const auto& r) { return r.sample == samples[i]; }, &ShearInput::phi);
+    for (const auto& r : rows)
+      t.add_row({r.phi, r.g, r.g_loss, static_cast<double>(i + 1), r.mu, r.gamma0, r.key});
+    st.add_series("sample " + std::to_string(i + 1) + ", static");
+    if (const pipeline::LinearInput* l = figures::linear_of(statics, samples[i]); l && !rows.empty())
+      for (const auto& state : l->states)
+        if (state.phi >= rows.front().phi - 1e-9 && state.phi <= rows.back().phi + 1e-9)
+          st.add_row({state.phi, state.g, state.g_stuck,
+                      static_cast<double>(static_cast<int>(state.status)),
+                      static_cast<double>(i + 1), l->key});
+    const auto it = std::find_if(phic.begin(), phic.end(),
+                                 [&](const auto& p) { return p.sample == samples[i]; });
+    if (it == phic.end())
+      pc.add_row({static_cast<double>(i + 1), kNaN, kNaN, std::string("none")});
+    else
+      pc.add_row({static_cast<double>(i + 1), it->phi_c, it->z0, it->key});
+  }
+  return {t, pc, st};
+}
+
+}  // namespace
+
+const ProductSpec& s4_product() {
+  static const ProductSpec spec{
+      .name = "S4",
+      .description = "G against phi of two samples, with their phi_c and G_static",
+      .groups = {{"shear", "shear", "shears over figures.S4.phi of two samples"},
+                 {"phic", "find_phic", "each sample's find_phic"},
+                 {"linear", "linear", "each sample's static response"}},
+      .params = {"mu", "gamma0"},
+      .tables = tables,
+  };
+  return spec;
+}
+
+}  // namespace fj::products
