@@ -197,7 +197,7 @@ set_tests_properties(dag_tests PROPERTIES TIMEOUT 600 COST 300)
 
 # The wall-clock bounds of `make cost CORES=n` on plans made by hand, and the finite-size chains.
 add_executable(critical_path_tests dag/test_critical_path.cpp dag/test_plan_finite_size.cpp
-  dag/test_plan_protocol.cpp)
+  dag/test_plan_protocol.cpp dag/test_plan_products.cpp)
 target_link_libraries(critical_path_tests PRIVATE fj_dag GTest::gtest_main)
 target_compile_definitions(critical_path_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(critical_path_tests DISCOVERY_TIMEOUT 60)

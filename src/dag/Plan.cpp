@@ -9,6 +9,8 @@
 #include "dag/JobCost.h"
 #include "pipeline/PlainPath.h"
 #include "pipeline/StageKeys.h"
+#include "products/ManifestWriter.h"
+#include "products/Registry.h"
 #include "store/CanonicalParams.h"
 #include "store/StorePaths.h"
 
@@ -198,19 +200,22 @@ class Builder {
     return add(j, pipeline::shear_key_at_dphi(q, c, f, dphi, gamma0));
   }
 
-  Product& product(const std::string& name, bool figure = true) {
+  // A product of the registry (src/products/): its manifest is filled only through its
+  // declaration, so it holds no group or param the product does not declare. The writer points
+  // into plan_.products: use it before the next product is added.
+  products::ManifestWriter product(const std::string& name) {
+    const products::ProductSpec& spec = products::product(name);
     Product pr;
     pr.name = name;
-    pr.manifest.product = name;
     pr.manifest.preset = plan_.preset;
-    if (figure) {
+    if (spec.figure()) {
       pr.output = plan_.paths.figures / (name + ".png");
       pr.script = plan_.paths.scripts / (name + ".gp");
     } else {
       pr.output = plan_.paths.root / plan_.preset / (name + ".md");
     }
     plan_.products.push_back(std::move(pr));
-    return plan_.products.back();
+    return products::ManifestWriter(spec, plan_.products.back().manifest);
   }
 
   const PlanPaths& paths_;
@@ -237,29 +242,27 @@ Plan Builder::build() {
   {  // Fig 1: G vs gamma0 at one phi.
     const double phi = p_.real("figures.fig1.phi");
     require_saved_phi(phi, "figures.fig1.phi");
-    Product& f = product("fig1");
-    f.manifest.param("phi", phi);
+    auto f = product("fig1");
+    f.param("phi", phi);
     for (double mu : mus("figures.fig1.mu"))
-      for (double g0 : p_.reals("figures.fig1.gamma0"))
-        f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+      for (double g0 : p_.reals("figures.fig1.gamma0")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
   }
   {  // Fig 2: stress-strain loops at one gamma0.
     const double phi = p_.real("figures.fig2.phi"), g0 = p_.real("figures.fig2.gamma0");
     require_saved_phi(phi, "figures.fig2.phi");
-    Product& f = product("fig2");
-    f.manifest.param("phi", phi);
-    f.manifest.param("gamma0", g0);
-    for (double mu : mus("figures.fig2.mu")) f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
+    auto f = product("fig2");
+    f.param("phi", phi);
+    f.param("gamma0", g0);
+    for (double mu : mus("figures.fig2.mu")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
   }
   {  // Fig 3: G vs phi at one mu.
     const double mu = p_.real("figures.fig3.mu");
     require_mu(mu, "figures.fig3.mu");
-    Product& f = product("fig3");
-    f.manifest.param("mu", mu);
+    auto f = product("fig3");
+    f.param("mu", mu);
     for (double g0 : p_.reals("figures.fig3.gamma0"))
-      for (double phi : phis("figures.fig3.phi"))
-        f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
-    f.manifest.add("phic", "find_phic", find_phic(mu, 0));
+      for (double phi : phis("figures.fig3.phi")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
+    f.add("phic", find_phic(mu, 0));
   }
   // Fig 4: the scaling fit over every sample (G_lin static: the samples' linear artifacts too).
   const bool static_g_lin = pipeline::static_g_lin(p_);
@@ -280,7 +283,7 @@ Plan Builder::build() {
     const auto key = pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic, scaling_linear);
     j.inputs = key.inputs;
     const std::string fit = add(j, key);
-    product("fig4").manifest.add("scaling", "fit_scaling", fit);
+    product("fig4").add("scaling", fit);
   }
   // Figs 5, S6, S8: G_lin = G0 + A dphi^a per mu, then G0 vs Z0 - 3.
   std::vector<double> g0_mus = mus("figures.fig5.mu");
@@ -309,59 +312,59 @@ Plan Builder::build() {
     j.inputs = key.inputs;
     g0_fit = add(j, key);
   }
-  product("fig5").manifest.add("g0", "fit_g0_dz", g0_fit);
+  product("fig5").add("g0", g0_fit);
   for (const char* name : {"S1", "S2"}) {  // G and G'' vs omega
     const double mu = p_.real("figures.S1.mu"), g0 = p_.real("figures.S1.gamma0");
     require_mu(mu, "figures.S1.mu");
-    Product& f = product(name);
-    f.manifest.param("mu", mu);
-    f.manifest.param("gamma0", g0);
+    auto f = product(name);
+    f.param("mu", mu);
+    f.param("gamma0", g0);
     for (double dphi : p_.reals("figures.S1.dphi"))
       for (double omega : p_.reals("figures.S1.omega"))
-        f.manifest.add("shear", "shear", shear_at_dphi(mu, 0, dphi, g0, omega));
-    f.manifest.add("phic", "find_phic", find_phic(mu, 0));
-    f.manifest.add("linear", "linear", linear(mu, 0));  // G_static: the omega -> 0 line
+        f.add("shear", shear_at_dphi(mu, 0, dphi, g0, omega));
+    f.add("phic", find_phic(mu, 0));
+    f.add("linear", linear(mu, 0));  // G_static: the omega -> 0 line
   }
   {  // S3: loops at small mu, and one frictionless loop.
     const double mu = p_.real("figures.S3.mu"), phi = p_.real("figures.S3.phi");
     require_mu(mu, "figures.S3.mu");
     require_mu(0.0, "figures.S3.frictionless_gamma0");
     require_saved_phi(phi, "figures.S3.phi");
-    Product& f = product("S3");
-    f.manifest.param("mu", mu);
-    f.manifest.param("phi", phi);
-    for (double g0 : p_.reals("figures.S3.gamma0")) f.manifest.add("shear", "shear", shear_at_phi(mu, 0, phi, g0));
-    f.manifest.add("frictionless", "shear",
-                   shear_at_phi(0.0, 0, phi, p_.real("figures.S3.frictionless_gamma0")));
+    auto f = product("S3");
+    f.param("mu", mu);
+    f.param("phi", phi);
+    for (double g0 : p_.reals("figures.S3.gamma0")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
+    f.add("frictionless", shear_at_phi(0.0, 0, phi, p_.real("figures.S3.frictionless_gamma0")));
   }
   {  // S4: G vs phi for two samples.
     const double mu = p_.real("figures.S4.mu"), g0 = p_.real("figures.S4.gamma0");
     require_mu(mu, "figures.S4.mu");
-    Product& f = product("S4");
-    f.manifest.param("mu", mu);
-    f.manifest.param("gamma0", g0);
+    auto f = product("S4");
+    f.param("mu", mu);
+    f.param("gamma0", g0);
     for (std::size_t s = 0; s < require_samples(2, "figures.S4"); ++s) {
-      for (double phi : phis("figures.S4.phi")) f.manifest.add("shear", "shear", shear_at_phi(mu, s, phi, g0));
-      f.manifest.add("phic", "find_phic", find_phic(mu, s));
-      f.manifest.add("linear", "linear", linear(mu, s));  // G_static of every saved state
+      for (double phi : phis("figures.S4.phi")) f.add("shear", shear_at_phi(mu, s, phi, g0));
+      f.add("phic", find_phic(mu, s));
+      f.add("linear", linear(mu, s));  // G_static of every saved state
     }
   }
   for (const char* name : {"S5", "S7"}) {  // phi_c and Z0 vs mu
-    Product& f = product(name);
+    auto f = product(name);
     for (double mu : mus("figures.fig5.mu"))
-      for (std::size_t s = 0; s < all; ++s) f.manifest.add("phic", "find_phic", find_phic(mu, s));
+      for (std::size_t s = 0; s < all; ++s) f.add("phic", find_phic(mu, s));
   }
-  product("S6").manifest.add("g0", "fit_g0_dz", g0_fit);
+  product("S6").add("g0", g0_fit);
   {
-    Product& f = product("S8");
-    for (double mu : p_.reals("figures.S8.mu")) f.manifest.param("mu", mu);
-    f.manifest.add("g0", "fit_g0_dz", g0_fit);
+    auto f = product("S8");
+    for (double mu : p_.reals("figures.S8.mu")) f.param("mu", mu);
+    f.add("g0", g0_fit);
   }
   // The report: every figure's inputs, and the phi_c of other relaxation times.
-  pipeline::Manifest report;
+  pipeline::Manifest report_manifest;
+  products::ManifestWriter report(products::product("report"), report_manifest);
   for (const Product& f : plan_.products) {
     for (const auto& [name, value] : f.manifest.params) report.param(f.name + "." + name, value);
-    for (const auto& in : f.manifest.inputs) report.add(f.name + "." + in.group, in.stage, in.key);
+    for (const auto& in : f.manifest.inputs) report.add(f.name + "." + in.group, in.key);
   }
   std::vector<double> trelax_mus = mus("report.t_relax_mu");
   for (double mu : trelax_mus)
@@ -385,7 +388,7 @@ Plan Builder::build() {
     protocols.push_back({{}, {}, Rule{true, tols[k], floors[k]}});
   for (const Variant& v : protocols)
     for (double mu : trelax_mus)
-      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", "find_phic", find_phic(mu, s, v));
+      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", find_phic(mu, s, v));
   // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
   // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.
   if (!p_.integers("finite_size.N").empty()) {
@@ -397,11 +400,11 @@ Plan Builder::build() {
       if (n == static_cast<std::int64_t>(plan_.disks))
         throw ParamError(where("finite_size.N") + ": N = " + std::to_string(n) +
                          " is the preset's generate.N, whose chains the figures have already");
-    Product& f = product("finite_size");
+    auto f = product("finite_size");
     const std::string own = "N" + std::to_string(plan_.disks);
-    f.manifest.add(own + ".g0", "fit_g0_dz", g0_fit);
+    f.add(own + ".g0", g0_fit);
     for (double mu : mus("finite_size.mu"))
-      for (std::size_t s = 0; s < all; ++s) f.manifest.add(own + ".phic", "find_phic", find_phic(mu, s));
+      for (std::size_t s = 0; s < all; ++s) f.add(own + ".phic", find_phic(mu, s));
     for (std::int64_t n : p_.integers("finite_size.N")) {
       const Variant v{{}, n, {}};
       std::vector<std::string> phic, lin;
@@ -421,19 +424,19 @@ Plan Builder::build() {
       const auto key = pipeline::fit_g0_dz_key(with(sets), {}, phic, lin);
       j.inputs = key.inputs;
       const std::string size = "N" + std::to_string(n);
-      f.manifest.add(size + ".g0", "fit_g0_dz", add(j, key));
-      for (const auto& k : phic) f.manifest.add(size + ".phic", "find_phic", k);
+      f.add(size + ".g0", add(j, key));
+      for (const auto& k : phic) f.add(size + ".phic", k);
     }
-    for (const auto& in : f.manifest.inputs) report.add("finite_size." + in.group, in.stage, in.key);
+    for (const auto& in : plan_.products.back().manifest.inputs)
+      report.add("finite_size." + in.group, in.key);
   }
   // The static response of every compression the figures use: the report sets G_static beside
   // the dynamic G of each sheared state (SPEC §7).
   const auto compressions = compressed_;
-  for (const auto& [mu, s] : compressions) report.add("static.linear", "linear", linear(mu, s));
-  Product& r = product("report", false);
-  report.product = r.manifest.product;
-  report.preset = r.manifest.preset;
-  r.manifest = report;
+  for (const auto& [mu, s] : compressions) report.add("static.linear", linear(mu, s));
+  report_manifest.preset = plan_.preset;
+  product("report");
+  plan_.products.back().manifest = report_manifest;
   return std::move(plan_);
 }
 

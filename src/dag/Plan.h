@@ -26,7 +26,7 @@ struct PlanPaths {
 };
 
 struct Product {
-  std::string name;                 // fig1 ... S8, report
+  std::string name;                 // a product of the registry (src/products/): fig1 ... S8, report
   std::filesystem::path output;     // the file make builds (the PNG, or report.md)
   std::filesystem::path script;     // the gnuplot script; empty for the report
   pipeline::Manifest manifest;

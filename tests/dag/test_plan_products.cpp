@@ -1,0 +1,61 @@
+// plan builds the registry's products (src/products/), no more and no fewer, and every manifest
+// it writes is one its product declares, on every preset of params/ (finite_size included).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "dag/Plan.h"
+#include "products/ManifestCheck.h"
+#include "products/Registry.h"
+
+namespace fj::dag {
+namespace {
+
+namespace fs = std::filesystem;
+
+Plan plan_of(const std::string& preset, std::vector<std::string> sets = {}) {
+  PlanPaths paths;
+  paths.params = fs::path(FJ_SOURCE_DIR) / "params" / (preset + ".yaml");
+  paths.root = "results-not-written";
+  paths.sets = std::move(sets);
+  return make_plan(paths);
+}
+
+std::set<std::string> registered() {
+  std::set<std::string> names;
+  for (const products::ProductSpec* p : products::all_products()) names.insert(p->name);
+  return names;
+}
+
+TEST(PlanProducts, ThePlanBuildsEveryRegisteredProduct) {
+  // finite_size only when the preset asks for other N.
+  const Plan plan = plan_of("smoke", {"find_phic.method=static", "fit.g_lin_method=static",
+                                      "finite_size.N=[16]", "finite_size.mu=[0.01]"});
+  std::set<std::string> built;
+  for (const Product& p : plan.products) EXPECT_TRUE(built.insert(p.name).second) << p.name;
+  EXPECT_EQ(built, registered());
+  for (const Product& p : plan.products) {
+    const products::ProductSpec& spec = products::product(p.name);
+    EXPECT_EQ(spec.figure(), !p.script.empty()) << p.name;
+    if (spec.figure()) {
+      EXPECT_EQ(p.script.filename(), p.name + ".gp");
+    }
+  }
+}
+
+TEST(PlanProducts, EveryManifestOfEveryPresetIsWhatItsProductDeclares) {
+  for (const auto& entry : fs::directory_iterator(fs::path(FJ_SOURCE_DIR) / "params")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Plan plan = plan_of(entry.path().stem().string());
+    for (const Product& p : plan.products) {
+      EXPECT_NO_THROW(products::check_manifest(products::product(p.name), p.manifest, p.name))
+          << entry.path() << " " << p.name;
+      EXPECT_FALSE(p.manifest.inputs.empty()) << entry.path() << " " << p.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fj::dag
