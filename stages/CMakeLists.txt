@@ -8,6 +8,7 @@ foreach(stage generate compress linear shear find_phic fit_scaling fit_g0_dz con
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange fj_report)
 endforeach()
+target_link_libraries(report PRIVATE fj_products)  # the report's declaration (src/products/)
 
 # The DAG of a preset (docs/dag.md).
 add_executable(plan plan.cpp)

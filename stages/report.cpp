@@ -21,6 +21,8 @@
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
+#include "products/ManifestCheck.h"
+#include "products/Registry.h"
 #include "report/Claims.h"
 #include "report/Markdown.h"
 #include "store/AtomicFile.h"
@@ -30,20 +32,12 @@ using namespace fj;
 
 namespace {
 
-// The stage a group holds, by the group's last name part ("fig1.shear" -> shear).
-std::string expected_stage(const std::string& group) {
-  const std::string kind = group.substr(group.rfind('.') + 1);
-  if (kind == "shear") return "shear";
-  if (kind == "phic") return "find_phic";
-  if (kind == "scaling") return "fit_scaling";
-  if (kind == "g0") return "fit_g0_dz";
-  if (kind == "linear") return "linear";
-  return "";
+// Whether a report section reads the group (products/Report.cpp declares which).
+bool read_by_sections(const std::string& group) {
+  for (const std::string& g : products::product("report").read_by_sections)
+    if (products::matches(g, group)) return true;
+  return false;
 }
-
-const std::set<std::string> kKnownGroups = {"fig1.shear", "fig2.shear", "fig3.shear", "fig3.phic",
-                                            "fig4.scaling", "fig5.g0", "S1.shear", "S1.phic",
-                                            "S5.phic", "trelax.phic", "static.linear"};
 
 class Reader {
  public:
@@ -117,13 +111,17 @@ std::string joined(const std::set<std::string>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::string read_groups;
+  for (const std::string& g : products::product("report").read_by_sections)
+    read_groups += (read_groups.empty() ? "" : ", ") + g;
   CLI::App app{
       "report: the paper's claims (SPEC §6) and numbers beside ours, with verdicts (reproduced, "
       "deviates, not resolved at this size; rules in docs/report.md). Reads a report manifest "
-      "(groups fig1.shear, fig2.shear, fig3.shear, fig3.phic, fig4.scaling, fig5.g0, S1.shear, "
-      "S5.phic, trelax.phic, finite_size.N<n>.phic and .g0; params fig1.phi, fig3.mu, S1.mu, S1.gamma0), verifies every input "
-      "artifact, writes the Markdown to --out atomically and records a `rendered` event. Exit 0 "
-      "ok, 1 runtime failure, 2 bad manifest, missing artifact or a group holding the wrong stage.",
+      "(its sections read the groups " + read_groups + "; params fig1.phi, fig3.mu, S1.mu, "
+      "S1.gamma0; every other group its product declares, src/products/Report.cpp, is verified), "
+      "verifies every input artifact, writes the Markdown to --out atomically and records a "
+      "`rendered` event. Exit 0 ok, 1 runtime failure, 2 bad manifest, missing artifact, a group "
+      "or param the report does not declare or a group holding the wrong stage.",
       "report"};
   std::string manifest_file, out;
   std::string root = "results";
@@ -159,18 +157,16 @@ int main(int argc, char** argv) {
     d.s1_mu = opt("S1.mu");
     d.s1_gamma0 = opt("S1.gamma0");
 
-    // Every input verified before anything is written: a bad input writes nothing.
+    // Every input verified before anything is written: a bad input writes nothing. The manifest
+    // holds only what the report declares (src/products/Report.cpp), each group its one stage.
+    products::check_manifest(products::product("report"), m, manifest_file);
     std::set<std::string> unused_groups;
     for (const auto& in : m.inputs) {
-      const std::string want = expected_stage(in.group);
-      if (!want.empty() && in.stage != want)
-        throw pipeline::InputError("manifest " + manifest_file + ": group " + in.group + " holds " +
-                                   want + " artifacts, not " + in.stage + " (" + in.key + ")");
       const store::Artifact& a = reader.get(in.key);
       if (a.provenance.stage != in.stage)
         throw pipeline::InputError("manifest " + manifest_file + ": " + in.key + " in group " + in.group +
                                    " is a " + a.provenance.stage + " artifact, not " + in.stage);
-      if (!kKnownGroups.count(in.group) && !finite_size_n(in.group)) unused_groups.insert(in.group);
+      if (!read_by_sections(in.group)) unused_groups.insert(in.group);
       dates.insert(a.provenance.end_time.substr(0, 10));
       commits.insert(a.provenance.git_commit.substr(0, 12) + (a.provenance.git_dirty ? " (dirty)" : ""));
 

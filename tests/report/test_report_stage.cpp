@@ -181,6 +181,17 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
                                            bad_out.string(), "--root", root.string()}, dir.path());
   EXPECT_EQ(rw.rc, 2) << rw.err;
   EXPECT_FALSE(fs::exists(bad_out));
+  // A group the report does not declare (src/products/Report.cpp), of a real artifact: exit 2,
+  // naming the product and the group, before any input is read.
+  pipeline::Manifest undeclared = m;
+  undeclared.add("fig3.scaling", "fit_scaling", key_of(fs_run.path()));
+  undeclared.write_if_changed(dir / "undeclared.txt");
+  const RunResult ru = run(FJ_REPORT_EXE, {"--manifest", (dir / "undeclared.txt").string(), "--out",
+                                           bad_out.string(), "--root", root.string()}, dir.path());
+  EXPECT_EQ(ru.rc, 2) << ru.err;
+  EXPECT_NE(ru.err.find("product report declares no group 'fig3.scaling'"), std::string::npos)
+      << ru.err;
+  EXPECT_FALSE(fs::exists(bad_out));
   // Not a manifest: exit 2.
   { std::ofstream(dir / "junk.txt") << "hello\n"; }
   const RunResult rj = run(FJ_REPORT_EXE, {"--manifest", (dir / "junk.txt").string(), "--out",
