@@ -8,10 +8,11 @@ foreach(stage generate compress linear shear find_phic fit_scaling fit_g0_dz con
   add_executable(${stage} ${stage}.cpp)
   target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange fj_report)
 endforeach()
+target_link_libraries(report PRIVATE fj_products)  # the report's declaration (src/products/)
 
 # The DAG of a preset (docs/dag.md).
 add_executable(plan plan.cpp)
 target_link_libraries(plan PRIVATE fj_dag)
 # Figures from manifests (docs/figures.md).
 add_executable(render render.cpp)
-target_link_libraries(render PRIVATE fj_figures)
+target_link_libraries(render PRIVATE fj_products)
