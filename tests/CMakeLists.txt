@@ -235,6 +235,6 @@ target_precompile_headers(dem_tests PRIVATE common/Precompiled.h)
 target_precompile_headers(analysis_tests PRIVATE common/Precompiled.h)
 foreach(t protocol_tests interchange_tests store_tests params_tests pipeline_tests
           state_stage_tests stage_tests static_vs_dynamic_tests figure_tests report_tests dag_tests
-          critical_path_tests slurm_tests linear_tests)
+          critical_path_tests slurm_tests linear_tests product_tests)
   target_precompile_headers(${t} REUSE_FROM dem_tests)
 endforeach()
