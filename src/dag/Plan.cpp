@@ -202,7 +202,7 @@ class Builder {
 
   // A product of the registry (src/products/): its manifest is filled only through its
   // declaration, so it holds no group or param the product does not declare. The writer points
-  // into plan_.products: use it before the next product is added.
+  // into plan_.products, a deque: adding the next product does not move it.
   products::ManifestWriter product(const std::string& name) {
     const products::ProductSpec& spec = products::product(name);
     Product pr;

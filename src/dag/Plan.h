@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <deque>
 #include <vector>
 
 #include "dag/Job.h"
@@ -37,7 +38,9 @@ struct Plan {
   std::size_t disks = 0;            // generate.N
   PlanPaths paths;
   std::vector<Job> jobs;            // in dependency order (inputs first), each key once
-  std::vector<Product> products;
+  // A deque: adding a product keeps the others where they are, so the manifest writer plan
+  // hands out for one stays valid while the next is added.
+  std::deque<Product> products;
   std::map<std::string, std::size_t> job_of_key;
 
   const Job& job(const std::string& key) const { return jobs.at(job_of_key.at(key)); }

@@ -11,6 +11,8 @@
 
 namespace fj::products {
 
+// It holds the manifest by pointer: the manifest must outlive it (plan's products are a deque,
+// whose elements stay put).
 class ManifestWriter {
  public:
   ManifestWriter(const ProductSpec& spec, pipeline::Manifest& manifest);
