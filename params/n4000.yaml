@@ -7,7 +7,8 @@
 #   G_static > G_th) and G_lin from the stiffness matrix (SPEC §7, docs/linear.md), the paper's
 #   gamma0 -> 0, omega -> 0 limits without the ~1e10 particle-steps per point. The report's
 #   static-vs-dynamic table compares G_static with the shears' G state by state.
-# - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (Fig S1 on these packings, omega from
+# - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error; the first is the
+#   start-up): claim 6 (Fig S1 on these packings, omega from
 #   1e-3 to 1e-1 against the static omega -> 0 line) and the static-vs-dynamic table.
 # - compress.delta_phi = 1e-4 as in the paper; save_fine [0.80, 0.86] covers phi_c(mu) to
 #   phi_c + 0.02 for every mu (phi_c from 0.80 to 0.84 at N = 4000).
@@ -50,7 +51,7 @@ compress:
   phi_max: 0.87           # the last state any stage asks for (Figs 1, 2, S3, S4 at 0.87)
 shear:
   omega: 2.0e-3
-  cycles: 2
+  cycles: 3
   samples_per_cycle: 500
 find_phic:
   method: static

@@ -26,7 +26,7 @@ compress:
   phi_max: 0.9
 shear:
   omega: 1.0e-4
-  cycles: 2
+  cycles: 3
   samples_per_cycle: 1000
 find_phic:
   gamma0: 1.0e-7

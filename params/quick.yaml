@@ -10,7 +10,8 @@
 #   in phi - phi_c (measured at mu = 0.01).
 # - relax.t_relax_min = 100 tau (the peer code's 1000 tau gave phi_c(mu = 1) = 0.8395; 50 tau a
 #   transient 0.814); the report compares it with 20 tau (report.t_relax_min).
-# - shear.omega = 2e-3 (paper 1e-4), 2 cycles: claim 6 (G independent of omega below 1e-2) is
+# - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error; the first is the
+#   start-up): claim 6 (G independent of omega below 1e-2) is
 #   what makes this legitimate, and Figs S1/S2 check it on these very packings.
 # - find_phic.method = static (paper: shears at gamma0 = 1e-7): phi_c is the smallest saved phi
 #   with G_static > G_th (SPEC §7), the paper's criterion at gamma0 -> 0. At N = 500 the shears
@@ -41,7 +42,7 @@ compress:
   phi_max: 0.88
 shear:
   omega: 2.0e-3
-  cycles: 2
+  cycles: 3
   samples_per_cycle: 500
 find_phic:
   method: static

@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
         } else if (in.stage == "fit_g0_dz") {
           for (const report::G0Row& r : g0_rows(pipeline::g0_output(a)))
             d.finite_size.fits.push_back({*n, r.mu, r.z0, r.z0_error, r.g0, r.g0_error, r.a,
-                                          r.a_error, r.converged});
+                                          r.a_error, r.converged, r.samples, r.dof});
         }
         continue;
       }

@@ -20,6 +20,7 @@ std::vector<SizePoint> finite_size_points(const std::vector<SizeSample>& samples
     SizePoint p;
     p.n = f.n, p.mu = f.mu, p.z0 = f.z0, p.z0_error = f.z0_error, p.g0 = f.g0;
     p.g0_error = f.g0_error, p.a = f.a, p.a_error = f.a_error, p.converged = f.converged;
+    p.fit_samples = f.fit_samples, p.fit_dof = f.fit_dof;
     double sum = 0.0;
     std::vector<double> v;
     for (const SizeSample& s : samples)

@@ -4,6 +4,7 @@
 // errors: Z0's over samples, G0's and a's from the fit, phi_c's included). One rule for the
 // report's finite-size table and the finite_size figure alike.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,6 +20,8 @@ struct SizeFit {  // one row of the per_mu table of the fit_g0_dz at one N
   std::int64_t n = 0;
   double mu = 0.0, z0 = 0.0, z0_error = 0.0, g0 = 0.0, g0_error = 0.0, a = 0.0, a_error = 0.0;
   bool converged = false;
+  double fit_samples = 0.0;  // the samples Z0 is averaged over
+  double fit_dof = NAN;      // the dof of the G0 and a errors
 };
 
 struct SizePoint {
@@ -28,6 +31,7 @@ struct SizePoint {
   double phi_c = 0.0, phi_c_error = 0.0;  // mean, standard error (NaN with one sample)
   double z0 = 0.0, z0_error = 0.0, g0 = 0.0, g0_error = 0.0, a = 0.0, a_error = 0.0;
   bool converged = false;  // the G_lin = G0 + A dphi^a fit at that (N, mu)
+  double fit_samples = 0.0, fit_dof = NAN;  // SizeFit's
 };
 
 // One point per fit row, ascending in N then mu; the samples are those of the same N and mu

@@ -60,22 +60,15 @@ Evidence size_evidence(const RestsOn& b, const std::vector<analysis::SizePoint>&
 Evidence protocol_evidence(const RestsOn& b, const std::vector<ProtocolRow>& protocol) {
   if (b.mus.empty()) return {"not tested (the protocol table compares phi_c and Z0, not G at a fixed phi)", false};
   Evidence e;
-  for (double mu : b.mus) {
-    double lo = INFINITY, hi = -INFINITY, spread = 0.0;
-    std::set<double> ts;
-    for (const auto& r : protocol)
-      if (same(r.mu, mu)) {
-        lo = std::min(lo, r.phi_c);
-        hi = std::max(hi, r.phi_c);
-        spread = std::max(spread, r.phi_c_spread);
-        ts.insert(r.t_relax_min);
-      }
-    if (ts.size() < 2) continue;
-    const bool moves = hi - lo > 2.0 * spread;
-    append(e.text, std::string("phi_c(mu = ") + fmt(mu) + ") moves " + fmt(hi - lo) + " over t_relax_min " +
-                       fmt(*ts.begin()) + "-" + fmt(*ts.rbegin()) + " (spread " + fmt(spread) +
-                       (moves ? "): depends" : "): within the spread"));
-    e.points = e.points || moves;
+  for (const ProtocolShift& p : protocol_shifts(protocol)) {
+    if (std::none_of(b.mus.begin(), b.mus.end(), [&](double mu) { return same(p.mu, mu); })) continue;
+    append(e.text, std::string("phi_c(mu = ") + fmt(p.mu) + ") moves " + fmt(p.shift) + " over t_relax_min " +
+                       fmt(p.t_short) + "-" + fmt(p.t_long) +
+                       (!std::isfinite(p.k) ? " (one sample: no error)"
+                                            : " (" + fmt(std::fabs(p.shift) / p.error) + "σ, 2σ at dof " +
+                                                  fmt(p.dof) + ": " + fmt(p.k) + "σ)" +
+                                                  (p.resolved ? ": depends" : ": not resolved")));
+    e.points = e.points || p.resolved;
   }
   if (e.text.empty()) return {"not run at this mu (one t_relax_min)", false};
   return e;
@@ -136,8 +129,8 @@ std::string attribution_section(const std::vector<Attribution>& rows) {
               "method (static vs dynamic table)", "points to"},
              t);
   s << "\nFinite size: the change between the two largest N of what the claim rests on, above "
-       "finite_size_sigma; protocol: phi_c's shift between t_relax_min values above twice the "
-       "sample spread; method: the median |G/G_static - 1| over the rigid states of the static "
+       "its 2σ interval (Student-t at its dof); protocol: phi_c's shift between the shortest and longest t_relax_min "
+       "beyond its 2σ interval (the protocol table's rule); method: the median |G/G_static - 1| over the rigid states of the static "
        "table above ratio_band (omega and gamma0 against the static limit). \"None of the three\": "
        "these tables rule them out or cannot test them at this size; the deviation is then "
        "unexplained here.\n";

@@ -2,9 +2,9 @@
 // Where each deviation points (issue 14): for every claim row that deviates, what the report's
 // three other tables say about what it rests on, and which of them the data point to:
 //  - finite size: the finite-size table's change between the two largest N of the quantities
-//    the claim rests on (phi_c, Z0, G0, a at its mu), above finite_size_sigma;
-//  - protocol: phi_c's shift between t_relax_min values at its mu, above twice the sample
-//    spread (the protocol table's own rule);
+//    the claim rests on (phi_c, Z0, G0, a at its mu), beyond its 2σ interval (Student-t at its dof);
+//  - protocol: phi_c's shift between t_relax_min values at its mu, beyond its 2σ interval
+//    (the protocol table's own rule, report/Claims.h protocol_shifts);
 //  - method: where our method differs from the paper's (the row's last column), how far the
 //    dynamic G of the same saved states is from G_static (median |G/G_static - 1| over the
 //    rigid states the claim uses, at its mu or at Fig 1's phi, above ratio_band).

@@ -50,6 +50,57 @@ std::vector<MuMeans> means_by_mu(const std::vector<Phic>& src) {
   return out;
 }
 
+// "Z0(mu) continuously decreases with increasing mu from the isostatic value, 4": judged as what
+// it says, not as a slope in ln mu (which reads "falls" across a peak). Two rows over the
+// frictional mu in ascending order: Z0 at the smallest mu, when it is at most small_mu_z0,
+// against 4 ± z0_reading; and every step Z0(mu_i+1) - Z0(mu_i) below 0 (errors in quadrature).
+std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::string& group,
+                                   const std::string& method) {
+  const std::string qa = "[5] Z0 as mu -> 0", qb = "[5] Z0 falls monotonically with mu";
+  const std::string pa = "4, the frictionless isostatic value (Fig S7)";
+  const std::string pb = "continuously decreases with mu (Fig S7)";
+  std::vector<std::string> keys;
+  for (const MuMeans& x : m) keys.insert(keys.end(), x.keys.begin(), x.keys.end());
+  std::vector<ClaimRow> rows;
+  const double small = threshold("small_mu_z0");
+  const Band b = band_pm(4.0, threshold("z0_reading"));
+  if (m.empty())
+    rows.push_back(make_row(qa, pa, "—", not_resolved("no frictional find_phic"), group, keys, method));
+  else if (m.front().mu > small * (1 + 1e-9))
+    rows.push_back(make_row(qa, pa, "smallest mu = " + fmt(m.front().mu),
+                            not_resolved("not tested at this preset: no mu <= " + fmt(small)),
+                            group + ": Z0 at the smallest frictional mu", keys, method));
+  else
+    rows.push_back(make_row(qa + " (" + mu_text(m.front().mu) + ")", pa + ", read as " + b.text,
+                            fmt_pm(m.front().z0), judge(m.front().z0, b),
+                            group + ": Z0 at the smallest frictional mu (mean over samples, its "
+                                    "standard error); rule: value",
+                            m.front().keys, method));
+  rows.back().rests_on = {{"Z0"}, {m.empty() ? 0.0 : m.front().mu}};
+  if (m.size() < 2) {
+    rows.push_back(make_row(qb, pb, "—", not_resolved("fewer than 2 frictional mu"), group, keys, method));
+  } else {
+    std::vector<Verdict> parts;
+    std::vector<std::string> names;
+    std::string list;
+    for (std::size_t i = 0; i + 1 < m.size(); ++i) {
+      const Estimate& a = m[i].z0;
+      const Estimate& c = m[i + 1].z0;
+      const Estimate step{c.value - a.value, std::hypot(a.error, c.error), std::min(a.dof, c.dof)};
+      parts.push_back(judge(step, band_below(0.0)));
+      names.push_back(fmt(m[i].mu) + " -> " + fmt(m[i + 1].mu));
+      list += (list.empty() ? "" : ", ") + names.back() + ": " + fmt_pm(step);
+    }
+    rows.push_back(make_row(qb, pb, "steps of Z0: " + list, all_of(parts, names),
+                            group + ": Z0(mu_i+1) - Z0(mu_i) over consecutive frictional mu, errors "
+                                    "in quadrature; rule: every step's 2σ interval below 0 "
+                                    "(deviates when a step rises beyond its interval)",
+                            keys, method));
+  }
+  rows.back().rests_on = {{"Z0"}, {}, true};
+  return rows;
+}
+
 }  // namespace
 
 std::vector<ClaimRow> phic_rows(const ReportData& d) {
@@ -92,33 +143,32 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
                             how + (frictionless ? "; rule: value" : ""), m.keys, method));
     rows.back().rests_on = {{"Z0"}, {m.mu}};
   }
-  // Trends in ln mu of the per-mu means, weighted by their errors.
+  std::vector<MuMeans> frictional;
+  for (const MuMeans& m : means)
+    if (m.mu > 0.0) frictional.push_back(m);
+  for (ClaimRow& r : z0_fall_rows(frictional, group, method)) rows.push_back(std::move(r));
+  // phi_c's trend in ln mu of the per-mu means, weighted by their errors.
   const auto min_mu = static_cast<std::size_t>(threshold("min_trend_mu"));
-  for (int which = 0; which < 2; ++which) {
-    const std::string q = which == 0 ? "[5] Z0 falls with mu" : "[5] phi_c falls with mu";
-    std::vector<double> mu, y, e;
-    std::vector<std::string> keys;
-    for (const MuMeans& m : means)
-      if (m.mu > 0.0) {
-        const Estimate& v = which == 0 ? m.z0 : m.phi_c;
-        mu.push_back(m.mu);
-        y.push_back(v.value);
-        e.push_back(v.error);
-        keys.insert(keys.end(), m.keys.begin(), m.keys.end());
-      }
-    const Estimate slope = trend_in_ln_mu(mu, y, e);
-    rows.push_back(make_row(
-        q, which == 0 ? "falls from ~4 (Fig S7)" : "falls (Fig S5)",
-        mu.size() < min_mu ? "—"
-                           : "d/d ln mu = " + fmt_pm(slope) + " over " + std::to_string(mu.size()) + " mu",
-        mu.size() < min_mu ? not_resolved(std::to_string(mu.size()) + " values of mu (< " +
-                                          std::to_string(min_mu) + ")")
-                           : judge(slope, band_below(0.0)),
-        group + ": weighted least squares of the per-mu means on ln mu over mu > 0; rule: the "
-                "slope's 2σ interval below 0",
-        keys, method));
-    rows.back().rests_on = {{which == 0 ? "Z0" : "phi_c"}, {}, true};
+  std::vector<double> mu, y, e;
+  std::vector<std::string> keys;
+  for (const MuMeans& m : frictional) {
+    mu.push_back(m.mu);
+    y.push_back(m.phi_c.value);
+    e.push_back(m.phi_c.error);
+    keys.insert(keys.end(), m.keys.begin(), m.keys.end());
   }
+  const Estimate slope = trend_in_ln_mu(mu, y, e);
+  rows.push_back(make_row(
+      "[5] phi_c falls with mu", "falls (Fig S5)",
+      mu.size() < min_mu ? "—"
+                         : "d/d ln mu = " + fmt_pm(slope) + " over " + std::to_string(mu.size()) + " mu",
+      mu.size() < min_mu ? not_resolved(std::to_string(mu.size()) + " values of mu (< " +
+                                        std::to_string(min_mu) + ")")
+                         : judge(slope, band_below(0.0)),
+      group + ": weighted least squares of the per-mu means on ln mu over mu > 0; rule: the "
+              "slope's 2σ interval below 0",
+      keys, method));
+  rows.back().rests_on = {{"phi_c"}, {}, true};
   return rows;
 }
 

@@ -159,7 +159,7 @@ Jump jump_of(const Sweep& w) {
 std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const std::string qa = "[3] jump of G at phi_c, smallest gamma0";
   const std::string qb = "[3] the jump shrinks at larger gamma0";
-  const std::string qc = "[3] exponent of G ~ (phi - phi_c) at the largest gamma0";
+  const std::string qc = "[3] exponent of G ~ (phi - phi_c) at the paper's gamma0";
   const std::string how =
       "fig3.shear at fig3.mu with each sample's own phi_c (fig3.phic); J from G = J + A dphi^a "
       "over the states at and above phi_c, relative to G at the largest phi";
@@ -238,9 +238,20 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
     }
   }
 
-  // The exponent of G against phi - phi_c at the largest gamma0: weighted least squares of
-  // ln G on ln dphi (dphi > 0), with phi_c's error added by refitting at phi_c -/+ its error.
-  const auto& largest = sweeps.rbegin()->second;
+  // The exponent of G against phi - phi_c at the paper's gamma0 (jump_exponent_gamma0): weighted
+  // least squares of ln G on ln dphi (dphi > 0), with phi_c's error added by refitting at
+  // phi_c -/+ its error. A preset without that gamma0 does not test it.
+  const double paper_gamma0 = threshold("jump_exponent_gamma0");
+  const auto at_paper = std::find_if(sweeps.begin(), sweeps.end(),
+                                     [&](const auto& s) { return same_value(s.first, paper_gamma0); });
+  if (at_paper == sweeps.end()) {
+    rows.push_back(make_row(qc + " = " + fmt(paper_gamma0), "~1", "—",
+                            not_resolved("not tested at this preset: no fig3 shears at gamma0 = " +
+                                         fmt(paper_gamma0) + " (largest " + fmt(sweeps.rbegin()->first) + ")"),
+                            how, keys, method));
+    return rows;
+  }
+  const auto& largest = at_paper->second;
   auto slope_at = [&](double shift, double& error, std::size_t& n) -> double {
     std::vector<double> x, y, e;
     bool errors = true;
@@ -266,7 +277,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const double systematic = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * std::fabs(hi - lo) : 0.0;
   const Estimate exponent{slope, std::hypot(err, systematic), n >= 3 ? static_cast<double>(n - 2) : NAN};
   const double reading = threshold("exponent_reading");
-  rows.push_back(make_row(qc + " = " + fmt(sweeps.rbegin()->first), "~1 (read as 1 ± " + fmt(reading) + ")",
+  rows.push_back(make_row(qc + " = " + fmt(at_paper->first), "~1 (read as 1 ± " + fmt(reading) + ")",
                           fmt_pm(exponent) + " (" + std::to_string(n) + " states" + window_note + ")",
                           n < 3 ? not_resolved("fewer than 3 states above phi_c")
                                 : on_branch(largest, judge(exponent, band_pm(1.0, reading))),

@@ -82,10 +82,16 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
                             keys, method));
   }
 
+  // At the paper's largest gamma0 only: below it (1e-3 at mu = 0.01 is gamma0/gamma_c ~ 10) the
+  // ratio is mid-crossover, and a verdict there would not be the paper's.
   const auto [vc, lc] = per_mu(g_large, band_pm(1.0, band), nullptr);
-  rows.push_back(make_row(qc + " = " + fmt(g_large), "~1 (read as 1 ± " + fmt(band) + ")",
+  const double paper_large = threshold("large_gamma0");
+  const bool tested = g_large >= paper_large * (1 - 1e-9);
+  rows.push_back(make_row(qc + " = " + fmt(g_large), "~1 (read as 1 ± " + fmt(band) + ") at gamma0 = " + fmt(paper_large),
                           lc.empty() ? "—" : lc,
-                          lc.empty() ? not_resolved("no mu > 0 at gamma0 = " + fmt(g_large)) : vc,
+                          !tested ? not_resolved("not tested at this preset: largest gamma0 " + fmt(g_large) +
+                                                 " < the paper's " + fmt(paper_large))
+                          : lc.empty() ? not_resolved("no mu > 0 at gamma0 = " + fmt(g_large)) : vc,
                           how0 + "; rule: every ratio's 2σ interval within 1 ± ratio_band", keys,
                           method));
   return rows;

@@ -202,8 +202,8 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
     // The paper shows the two-branch loop at mu = 1e-6; a larger mu is not expected to slip
     // at gamma0 = 1e-6.
     rows.push_back(make_row(ql, "1 (and the first branch steeper), at mu <= " + fmt(small_loop), "—",
-                            not_resolved("smallest fig2 mu = " + fmt(smallest->mu) + " > " +
-                                         fmt(small_loop)),
+                            not_resolved("not tested at this preset: smallest fig2 mu = " +
+                                         fmt(smallest->mu) + " > " + fmt(small_loop)),
                             howl, keys_of(d.fig2), method));
   } else {
     const Estimate s_fl = branch_slope(*fl, second_lo, 1.0);

@@ -61,6 +61,19 @@ struct ProtocolRow {
   std::vector<std::string> keys;
 };
 std::vector<ProtocolRow> protocol_rows(const ReportData& d);
+
+// Per (mu, rule) run at two t_relax_min or more: phi_c's change from the shortest to the longest,
+// its error the two standard errors (spread / sqrt samples) in quadrature, resolved by the
+// report's value rule (beyond k sigma, Student-t at the smaller samples - 1; one sample: never).
+struct ProtocolShift {
+  double mu = 0;
+  std::string rule;
+  double t_short = 0, t_long = 0;
+  double shift = 0, error = NAN, dof = NAN, k = NAN;
+  bool resolved = false;
+};
+std::vector<ProtocolShift> protocol_shifts(const std::vector<ProtocolRow>& rows);
+// What the shifts show: in which direction phi_c moved at how many mu, and how many are resolved.
 std::string protocol_sentence(const std::vector<ProtocolRow>& rows);
 
 }  // namespace fj::report

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "analysis/LineFit.h"
 #include "report/MarkdownTable.h"
 #include "report/Thresholds.h"
 #include "report/Verdict.h"
@@ -17,8 +18,10 @@ namespace {
 struct Quantity {
   std::string name;
   std::function<std::string(double)> paper;  // the paper's reading at this mu
-  std::function<double(const analysis::SizePoint&)> value, error;
+  std::function<double(const analysis::SizePoint&)> value, error, dof;
 };
+
+double sample_dof(double samples) { return samples >= 2 ? samples - 1 : NAN; }
 
 SizeChange change_of(const analysis::SizePoint& small, const analysis::SizePoint& large,
                      const Quantity& q) {
@@ -26,7 +29,11 @@ SizeChange change_of(const analysis::SizePoint& small, const analysis::SizePoint
   c.change = q.value(large) - q.value(small);
   const double s = std::hypot(q.error(large), q.error(small));
   if (s > 0.0 && std::isfinite(s)) c.sigmas = std::fabs(c.change) / s;
-  c.moves = std::isfinite(c.sigmas) && c.sigmas > threshold("finite_size_sigma");
+  // The report's own rule: the change is resolved beyond its 2σ interval, Student-t at the
+  // smaller dof of the two (two samples: dof 1, k = 13.97).
+  c.dof = std::min(q.dof(large), q.dof(small));
+  c.k = std::isfinite(c.dof) ? analysis::coverage_factor(c.dof) : NAN;
+  c.moves = std::isfinite(c.sigmas) && std::isfinite(c.k) && c.sigmas > c.k;
   return c;
 }
 
@@ -36,21 +43,24 @@ std::string shift(const analysis::SizePoint& small, const analysis::SizePoint& l
   const SizeChange c = change_of(small, large, q);
   if (!std::isfinite(c.change)) return "-";
   if (!std::isfinite(c.sigmas)) return fmt(c.change) + " (no error)";
-  return fmt(c.change) + " (" + fmt(c.sigmas) + "σ): " + (c.moves ? "still moves with N" : "within errors");
+  if (!std::isfinite(c.k)) return fmt(c.change) + " (" + fmt(c.sigmas) + "σ, dof not known): not resolved";
+  return fmt(c.change) + " (" + fmt(c.sigmas) + "σ; 2σ at dof " + fmt(c.dof) + ": " + fmt(c.k) + "σ): " +
+         (c.moves ? "still moves with N" : "within errors");
 }
 
 const std::vector<Quantity>& quantities() {
   static const std::vector<Quantity> q = {
       {"phi_c",
        [](double mu) { return std::string(mu == 0.01 ? "≃ 0.84" : "falls with μ (Fig S5)"); },
-       [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; }},
+       [](const auto& p) { return p.phi_c; }, [](const auto& p) { return p.phi_c_error; },
+       [](const auto& p) { return sample_dof(static_cast<double>(p.samples)); }},
       {"Z0", [](double) { return std::string("falls with μ, > Z_iso = 3 (Fig S7)"); }, [](const auto& p) { return p.z0; },
-       [](const auto& p) { return p.z0_error; }},
+       [](const auto& p) { return p.z0_error; }, [](const auto& p) { return sample_dof(p.fit_samples); }},
       {"G0", [](double) { return std::string("> 0, falls with μ (Fig 5)"); }, [](const auto& p) { return p.converged ? p.g0 : NAN; },
-       [](const auto& p) { return p.g0_error; }},
+       [](const auto& p) { return p.g0_error; }, [](const auto& p) { return p.fit_dof; }},
       {"a", [](double) { return std::string("0.52 ± 0.01 (text), ± 0.1 (supplement)"); },
        [](const auto& p) { return p.converged ? p.a : NAN; },
-       [](const auto& p) { return p.a_error; }},
+       [](const auto& p) { return p.a_error; }, [](const auto& p) { return p.fit_dof; }},
   };
   return q;
 }
@@ -113,8 +123,11 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
        "the static method, SPEC §7); samples = generate.seeds at each N. phi_c: mean ± standard "
        "error over the samples; Z0: the fit_g0_dz's mean ± standard error over samples; G0 and a: "
        "the fit G_lin = G0 + A (phi - phi_c)^a at that N, errors including phi_c's. The last "
-       "column: the change from the second largest to the largest N, in units of its sigma; a "
-       "row that is *within errors* there is not limited by the system size at that precision. "
+       "column: the change from the second largest to the largest N, in units of its sigma (the "
+       "two errors in quadrature), judged by the report's rule: it still moves with N when it "
+       "exceeds the 2σ interval, Student-t at the smaller dof of the two (samples - 1 for phi_c "
+       "and Z0, the fit's for G0 and a; two samples: dof 1, 13.97σ); a row that is *within "
+       "errors* there is not limited by the system size at that precision. "
        "b1, b2 and c are at the preset's own N only: the finite-size chains end in fit_g0_dz, "
        "and fit_scaling at another N would need Fig 4's shears at that N.\n";
   return s.str();

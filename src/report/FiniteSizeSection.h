@@ -21,7 +21,8 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points);
 // not in every N, the quantity not finite at both).
 struct SizeChange {
   double change = NAN, sigmas = NAN;
-  bool moves = false;
+  double dof = NAN, k = NAN;  // the change's dof and its 2σ factor (Student-t)
+  bool moves = false;         // sigmas > k
 };
 std::optional<SizeChange> size_change(const std::vector<analysis::SizePoint>& points, double mu,
                                       const std::string& quantity);

@@ -16,6 +16,14 @@ std::string cycles_text(const std::vector<double>& g) {
   return s;
 }
 
+// Whether the dynamic G converged over its cycles (threshold cycle_converged; the start-up
+// cycle is never compared, so two cycles cannot tell).
+std::string converged_text(const std::vector<double>& g) {
+  if (g.size() < 3) return "not known (" + std::to_string(g.size()) + " cycles)";
+  const double change = std::fabs(g.back() - g[g.size() - 2]);
+  return change <= threshold("cycle_converged") * std::fabs(g.back()) ? "yes" : "no";
+}
+
 const char* status_name(int status) {
   switch (status) {
     case 0: return "rigid";
@@ -33,18 +41,19 @@ void static_section(std::ostringstream& s, const std::vector<StaticComparison>& 
   }
   s << "G_static is the stiffness-matrix modulus of the saved state (gamma0, omega -> 0; sliding "
        "contacts as sliding, in brackets all stuck). The dynamic G is that of the shear at the "
-       "state's smallest gamma0, per cycle; the last cycle is the shear's G. Where they differ, "
+       "state's smallest gamma0, per cycle; the last cycle is the shear's G, and it converged when the last two cycles differ by at "
+       "most cycle_converged of it (the first, the start-up, is never compared). Where they differ, "
        "the per-cycle values show whether the dynamic G is still converging; omega not small "
        "against the state's slowest relaxation (near phi_c) and gamma0 outside the linear range "
        "are the other two causes (docs/linear.md).\n\n";
   std::vector<std::vector<std::string>> t;
   for (const auto& r : rows)
     t.push_back({fmt(r.mu), short_key(r.sample), fmt(r.phi), fmt(r.gamma0), fmt(r.omega),
-                 cycles_text(r.cycle_g), fmt(r.g_static) + " (" + fmt(r.g_stuck) + ")",
+                 cycles_text(r.cycle_g), converged_text(r.cycle_g), fmt(r.g_static) + " (" + fmt(r.g_stuck) + ")",
                  std::isfinite(r.relative) ? fmt(r.relative) : "-", status_name(r.status),
                  fmt(r.sliding)});
   s << table({"mu", "sample", "phi", "gamma0", "omega", "G dynamic, per cycle",
-              "G_static (all stuck)", "G/G_static - 1", "static state", "sliding contacts"},
+              "converged (last two cycles)", "G_static (all stuck)", "G/G_static - 1", "static state", "sliding contacts"},
              t);
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <tuple>
 
+#include "analysis/LineFit.h"
 #include "report/Claims.h"
 #include "report/Stats.h"
 
@@ -41,46 +42,75 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
   return rows;
 }
 
+std::vector<ProtocolShift> protocol_shifts(const std::vector<ProtocolRow>& rows) {
+  std::map<std::pair<double, std::string>, std::vector<const ProtocolRow*>> groups;
+  for (const auto& r : rows) groups[{r.mu, r.rule}].push_back(&r);
+  std::vector<ProtocolShift> out;
+  for (const auto& [k, rs] : groups) {
+    if (rs.size() < 2) continue;
+    const auto [lo, hi] = std::minmax_element(rs.begin(), rs.end(), [](const auto* a, const auto* b) {
+      return a->t_relax_min < b->t_relax_min;
+    });
+    const ProtocolRow& a = **lo;
+    const ProtocolRow& b = **hi;
+    ProtocolShift p;
+    p.mu = k.first;
+    p.rule = k.second;
+    p.t_short = a.t_relax_min;
+    p.t_long = b.t_relax_min;
+    p.shift = b.phi_c - a.phi_c;
+    if (a.samples >= 2 && b.samples >= 2) {
+      const double se_a = a.phi_c_spread / std::sqrt(static_cast<double>(a.samples));
+      const double se_b = b.phi_c_spread / std::sqrt(static_cast<double>(b.samples));
+      p.error = std::hypot(se_a, se_b);
+      p.dof = static_cast<double>(std::min(a.samples, b.samples) - 1);
+      p.k = analysis::coverage_factor(p.dof);
+      p.resolved = p.error > 0.0 && std::fabs(p.shift) > p.k * p.error;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
 std::string protocol_sentence(const std::vector<ProtocolRow>& rows) {
   std::set<std::pair<std::string, double>> ts;
   for (const auto& r : rows) ts.insert({r.rule, r.t_relax_min});
   if (ts.size() < 2)
     return "Only one relaxation protocol was run in this preset, so the protocol dependence is "
            "not shown here (not run in this preset).";
-  // Per mu: the largest change of phi_c and Z0 between protocols, against the spread.
-  std::map<double, std::vector<const ProtocolRow*>> by_mu;
-  for (const auto& r : rows) by_mu[r.mu].push_back(&r);
-  std::string worst_mu;
-  double worst = -1.0, worst_z = 0.0, worst_sp = 0.0;
-  bool single = false;  // a group of one sample: no spread to compare with
-  for (const auto& [mu, rs] : by_mu) {
-    if (rs.size() < 2) continue;
-    for (const auto* r : rs) single = single || r->samples < 2;
-    double lo = INFINITY, hi = -INFINITY, zlo = INFINITY, zhi = -INFINITY, sp = 0.0;
-    for (const auto* r : rs) {
-      lo = std::min(lo, r->phi_c);
-      hi = std::max(hi, r->phi_c);
-      zlo = std::min(zlo, r->z0);
-      zhi = std::max(zhi, r->z0);
-      sp = std::max(sp, r->phi_c_spread);
-    }
-    if (hi - lo > worst) {
-      worst = hi - lo;
-      worst_mu = fmt(mu);
-      worst_z = zhi - zlo;
-      worst_sp = sp;
+  const std::vector<ProtocolShift> shifts = protocol_shifts(rows);
+  if (shifts.empty()) return "No value of mu was run under more than one t_relax_min of one rule.";
+  std::size_t rose = 0, resolved = 0, unknown = 0;
+  double lo = INFINITY, hi = -INFINITY, k_max = 0.0;
+  std::string resolved_list;
+  for (const auto& p : shifts) {
+    rose += p.shift > 0.0;
+    lo = std::min(lo, p.shift);
+    hi = std::max(hi, p.shift);
+    unknown += !std::isfinite(p.k);
+    if (std::isfinite(p.k)) k_max = std::max(k_max, p.k);
+    if (p.resolved) {
+      ++resolved;
+      resolved_list += (resolved_list.empty() ? "" : ", ") + std::string("mu = ") + fmt(p.mu) + " (" +
+                       fmt(p.shift / p.error) + "σ)";
     }
   }
-  if (worst < 0.0) return "No value of mu was run under more than one protocol.";
-  if (single)
-    return "Across protocols the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
-           ", with Z0 moving by " + fmt(worst_z) +
-           "), but some (mu, protocol) have a single sample, so the sample spread is unknown "
-           "and the protocol dependence is not resolved at this size.";
-  return "Across protocols the largest shift of phi_c is " + fmt(worst) + " (at mu = " + worst_mu +
-         ", with Z0 moving by " + fmt(worst_z) + "), against a sample spread of up to " + fmt(worst_sp) +
-         (worst > 2.0 * worst_sp ? ": the packings depend on the relaxation protocol."
-                                 : ": within the sample spread, no protocol dependence resolved.");
+  const std::size_t n = shifts.size();
+  std::string s = "From the shortest to the longest t_relax_min, phi_c ";
+  if (rose == n) s += "rose at every one of the " + std::to_string(n) + " (mu, rule)";
+  else if (rose == 0) s += "fell at every one of the " + std::to_string(n) + " (mu, rule)";
+  else s += "rose at " + std::to_string(rose) + " and fell at " + std::to_string(n - rose) + " of the " +
+            std::to_string(n) + " (mu, rule)";
+  s += ", by " + fmt(lo) + " to " + fmt(hi) + ". ";
+  if (resolved > 0)
+    s += "Resolved beyond its 2σ interval (Student-t at the samples' dof) at " + std::to_string(resolved) +
+         " of them: " + resolved_list + ": the packings depend on the relaxation protocol.";
+  else if (unknown == n)
+    s += "Every protocol has a single sample, so no shift has an error: not resolved at this size.";
+  else
+    s += "No single shift is resolved beyond its 2σ interval (Student-t at the samples' dof, up to " +
+         fmt(k_max) + "σ)" + (rose == n || rose == 0 ? ", though every one points the same way." : ".");
+  return s;
 }
 
 }  // namespace fj::report

@@ -20,10 +20,11 @@ struct Shear {
   std::vector<double> loop_strain, loop_stress;
   std::vector<double> cycle_g;  // G of every cycle (observables/cycles), the last is g
 
-  // The error of G: how much it still moved over the last cycle, |G_n - G_n-1| (NaN with one
-  // cycle). A bound on the convergence of the dynamic G, taken as its standard error.
+  // The error of G: how much it still moved over the last cycle, |G_n - G_n-1|, a bound on the
+  // convergence of the dynamic G taken as its standard error. The first cycle holds the start-up
+  // from rest and is never counted against the last: NaN (not known) with fewer than 3 cycles.
   double g_error() const {
-    return cycle_g.size() >= 2 ? std::fabs(cycle_g.back() - cycle_g[cycle_g.size() - 2]) : NAN;
+    return cycle_g.size() >= 3 ? std::fabs(cycle_g.back() - cycle_g[cycle_g.size() - 2]) : NAN;
   }
 };
 

@@ -27,13 +27,24 @@ inline constexpr Threshold kThresholds[] = {
      "linear range: G at least this fraction of G at the smallest gamma0 (gamma_c: the first "
      "gamma0 below it; mu = 0 still linear on a second plateau)"},
     {"small_mu_plateau", 1e-4, "the paper's second plateau is at mu = 1e-5 and 1e-4: every fig1 mu <= this"},
-    {"small_mu_loop", 1e-5, "the paper's two-branch loop is at mu = 1e-6: judged at mu <= this"},
+    {"small_mu_loop", 1e-6,
+     "the paper's two-branch loop is at mu = 1e-6: judged at mu <= this, not tested otherwise "
+     "(at 1e-5 the loop is mid-crossover)"},
+    {"large_gamma0", 1e-2,
+     "claim 1's 'G(mu > 0) ~ G(mu = 0) at large gamma0' is at the paper's largest gamma0: judged "
+     "when the fig1 grid reaches this, not tested otherwise"},
     {"loop_first_branch", 0.2, "loop: first branch over gamma <= this times gamma_max"},
     {"loop_second_branch", 0.6, "loop: second branch over gamma >= this times gamma_max"},
     {"min_loop_points", 5, "loop: fewest points on a branch"},
     {"phi_c_reading", 0.005, "'phi_c ~ 0.84' read as 0.84 ± 0.005 (its last digit)"},
     {"z0_reading", 0.2, "'Z0 from ~4' and the frictionless Z_iso = 4 read as 4 ± 0.2"},
+    {"small_mu_z0", 0.01,
+     "'Z0 from 4 as mu -> 0' is judged at the smallest frictional mu when it is at most this "
+     "(the smallest mu of the paper's Figs S6-S7)"},
     {"exponent_reading", 0.1, "'G ~ dphi', 'G'' ~ omega', 'a ~ 1/2' read as exponents ± 0.1"},
+    {"jump_exponent_gamma0", 1e-3,
+     "claim 3: the exponent of G ~ (phi - phi_c) is the paper's at gamma0 = 1e-3: judged there, "
+     "not tested when fig3 has no shears at it"},
     {"jump_delta_chi2", 4.0,
      "claim 3: the continuous G = A (phi - phi_0)^beta is rejected when its chi2 exceeds the "
      "jump model's by more than this (and the jump model when the reverse holds), in units of "
@@ -43,10 +54,10 @@ inline constexpr Threshold kThresholds[] = {
     {"proportionality_resolution", 0.10,
      "G0 = s (Z0 - 3): the intercept c of the weighted G0 = c + s (Z0 - 3) must lie within "
      "0 ± this fraction of the largest G0"},
+    {"cycle_converged", 0.05,
+     "a shear's G converged: its last two cycles differ by at most this fraction of the last "
+     "(the first cycle, the start-up, is never compared)"},
     {"omega_linear", 1e-2, "claim 6: G independent of omega for omega tau below this"},
-    {"finite_size_sigma", 2.0,
-     "finite-size table: a quantity still moves with N when its change between the two "
-     "largest N exceeds this many of the change's sigma (the two errors in quadrature)"},
 };
 
 // The table as Markdown rows "| name | value | rule |".

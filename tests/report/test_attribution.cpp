@@ -24,11 +24,11 @@ analysis::SizePoint at(std::int64_t n, double phi_c) {
   return p;
 }
 
-ProtocolRow trelax(double t, double phi_c, double mu = 0.01) {
+ProtocolRow trelax(double t, double phi_c, double mu = 0.01, std::size_t samples = 4) {
   ProtocolRow r;
   r.mu = mu;
   r.t_relax_min = t;
-  r.samples = 2;
+  r.samples = samples;
   r.phi_c = phi_c;
   r.phi_c_spread = 2e-4;
   return r;
@@ -56,9 +56,21 @@ std::string points_to(double phi_c_4000, double phi_c_slow, double relative) {
 TEST(Attribution, NamesWhatTheTablesShow) {
   EXPECT_EQ(points_to(0.834, 0.834, 0.01), "none of the three");
   EXPECT_EQ(points_to(0.838, 0.834, 0.01), "finite size");   // 4e-3 = 28σ between N = 2000, 4000
-  EXPECT_EQ(points_to(0.834, 0.836, 0.01), "protocol");      // 2e-3 > 2 spreads
+  EXPECT_EQ(points_to(0.834, 0.836, 0.01), "protocol");      // 2e-3 = 14σ, dof 3: 2σ is 3.3σ
   EXPECT_EQ(points_to(0.834, 0.834, 0.5), "method");         // dynamic 50% off the static limit
   EXPECT_EQ(points_to(0.838, 0.836, 0.5), "finite size, protocol, method");
+}
+
+// Issue 21: two samples per protocol are one degree of freedom; a 10σ shift is inside the 2σ
+// interval (Student-t, 13.97σ), where "above two spreads" read it as a dependence.
+TEST(Attribution, TwoSamplesPerProtocolAreOneDegreeOfFreedom) {
+  const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)", {{"phi_c"}, {0.01}})};
+  const auto rows = attribute(claims, ReportData{}, {trelax(5, 0.834, 0.01, 2), trelax(20, 0.836, 0.01, 2)},
+                              {}, {});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].points_to, "none of the three") << rows[0].protocol.text;
+  EXPECT_NE(rows[0].protocol.text.find("2σ at dof 1: 13.97σ): not resolved"), std::string::npos)
+      << rows[0].protocol.text;
 }
 
 TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {

@@ -24,11 +24,12 @@ std::string sample_name(int k) {
   return t;
 }
 
-// A shear whose two cycles differ by `error` (its convergence error).
+// A shear of three cycles, a start-up far off and the last two differing by `error` (its
+// convergence error).
 Shear shear(double mu, double phi, double gamma0, double g, double error,
             const std::string& sample = "s1", double omega = 1e-4, double g_loss = 0.0) {
   static int n = 0;
-  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}, {g + error, g}};
+  return {key(n++), sample, mu, phi, gamma0, omega, g, g_loss, {}, {}, {10.0 * g + 1.0, g + error, g}};
 }
 
 const ClaimRow& find(const std::vector<ClaimRow>& rows, const std::string& start) {
@@ -42,6 +43,19 @@ Outcome outcome(const std::vector<ClaimRow>& rows, const std::string& start) {
 }
 
 constexpr Outcome R = Outcome::kReproduced, D = Outcome::kDeviates, N = Outcome::kNotResolved;
+
+// ---- the error of one shear ------------------------------------------------------------------
+
+// Issue 21: the start-up cycle (frictionless G at gamma0 = 1e-7: 41.3, then 0.069) was counted
+// against the last, making an error of 41 out of a G of 0.07.
+TEST(ShearError, TheStartUpCycleIsNeverCountedAgainstTheLast) {
+  Shear s;
+  s.cycle_g = {41.3, 0.069};
+  s.g = 0.069;
+  EXPECT_TRUE(std::isnan(s.g_error())) << "two cycles: the error is not known";
+  s.cycle_g = {41.3, 0.0695, 0.069};
+  EXPECT_NEAR(s.g_error(), 0.0005, 1e-12);
+}
 
 // ---- the value rule --------------------------------------------------------------------------
 
@@ -116,6 +130,18 @@ TEST(Claim1, RatioAtLargeAmplitudeNearOne) {
   EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.1, 0.05)), "[1] G(mu>0)/G(mu=0) at the largest"), N);
 }
 
+// Issue 21: a grid that stops at 1e-3 (gamma0/gamma_c ~ 10 at mu = 0.01) is mid-crossover; the
+// ratio there was judged "deviates". Not the paper's point: not tested.
+TEST(Claim1, LargeAmplitudeNotTestedBelowThePapersLargestGamma0) {
+  ReportData d = claim1(7.0, 0.01, 0.0, 1.5, 0.01);
+  for (auto& s : d.fig1)
+    if (s.gamma0 > 1e-3) s.gamma0 = 1e-3;
+  const auto rows = claim1_rows(d);
+  const ClaimRow& r = find(rows, "[1] G(mu>0)/G(mu=0) at the largest");
+  EXPECT_EQ(r.verdict.outcome, N);
+  EXPECT_NE(r.verdict.detail.find("not tested at this preset"), std::string::npos) << r.verdict.text();
+}
+
 // ---- claim 2 -----------------------------------------------------------------------------------
 
 // fig1: mu = 0 linear (G = 0.1) over six gamma0; mu = 1e-4 starts 7x above and drops to
@@ -178,13 +204,15 @@ TEST(Claim2, LoopSecondBranchHasTheFrictionlessSlope) {
   EXPECT_EQ(verdict(0.5, 0.07, 1e-6), R);
   EXPECT_EQ(verdict(0.5, 0.3, 1e-6), D);
   EXPECT_EQ(verdict(0.5, 0.07, 1e-4), N) << "mu above the paper's two-branch loop";
+  EXPECT_EQ(verdict(0.5, 0.07, 1e-5), N) << "issue 21: mid-crossover at 1e-5, not the paper's 1e-6";
 }
 
 // ---- claim 3 -----------------------------------------------------------------------------------
 
 // fig3: one sample, phi_c = 0.84 (grid step `step`), states from 0.835 to 0.87; G above phi_c
 // from `model`; noise of relative size `noise`.
-ReportData claim3(const std::function<double(double)>& model, double noise, double step = 1e-3) {
+ReportData claim3(const std::function<double(double)>& model, double noise, double step = 1e-3,
+                  double gamma0 = 1e-3) {
   ReportData d;
   d.fig3_mu = 0.01;
   d.fig3_phic = {{key(7), "s1", 0.01, 0.84, 3.8, 100, step / std::sqrt(12.0)}};
@@ -192,7 +220,7 @@ ReportData claim3(const std::function<double(double)>& model, double noise, doub
   std::normal_distribution<double> z;
   for (double phi : {0.835, 0.838, 0.84, 0.841, 0.843, 0.846, 0.85, 0.855, 0.86, 0.87}) {
     const double g = phi < 0.84 - 1e-9 ? 0.0 : model(phi - 0.84);
-    d.fig3.push_back(shear(0.01, phi, 1e-6, g * (1.0 + noise * z(rng)), g * noise + 1e-12));
+    d.fig3.push_back(shear(0.01, phi, gamma0, g * (1.0 + noise * z(rng)), g * noise + 1e-12));
   }
   return d;
 }
@@ -248,6 +276,10 @@ TEST(Claim3, ExponentAtTheLargestAmplitude) {
   EXPECT_EQ(rowed(claim3(square, 1e-3, 1e-5)), D);
   EXPECT_EQ(rowed(claim3(linear, 1e-3, 1e-3)), N) << "phi_c's grid error";
   EXPECT_EQ(rowed(claim3(linear, 0.2, 1e-5)), N) << "noise";
+  // Issue 21: the exponent is the paper's at gamma0 = 1e-3; a preset without it does not test it.
+  const auto rows = claim3_rows(claim3(linear, 1e-3, 1e-5, 1e-4));
+  EXPECT_EQ(outcome(rows, "[3] exponent"), N);
+  EXPECT_NE(find(rows, "[3] exponent").verdict.detail.find("not tested at this preset"), std::string::npos);
 }
 
 // ---- claim 4 -----------------------------------------------------------------------------------
@@ -341,8 +373,30 @@ TEST(Claim5, PhiCAndZ0FallWithMu) {
   EXPECT_EQ(outcome(phic_rows(phic_data(falling, 1e-4, z)), "[5] phi_c falls"), R);
   EXPECT_EQ(outcome(phic_rows(phic_data(rising, 1e-4, z)), "[5] phi_c falls"), D);
   EXPECT_EQ(outcome(phic_rows(phic_data(flat, 0.003, z)), "[5] phi_c falls"), N);
-  const auto z_falling = [](double mu) { return 3.5 - 0.2 * std::log(mu); };
-  EXPECT_EQ(outcome(phic_rows(phic_data(flat, 0.001, z_falling)), "[5] Z0 falls"), R);
+}
+
+// Issue 21: a slope in ln mu read "falls" across a peak (Z0 = 3.28 at mu = 0.01, 3.42 at 0.1,
+// then falling), and never asked for the value as mu -> 0.
+TEST(Claim5, Z0FallsFromFourMonotonically) {
+  const auto flat = [](double) { return 0.83; };
+  const auto falling = [](double mu) { return 3.1 - 0.2 * std::log(mu); };  // 4.02 at 0.01
+  auto rows = phic_rows(phic_data(flat, 0.001, falling));
+  EXPECT_EQ(outcome(rows, "[5] Z0 falls monotonically"), R);
+  EXPECT_EQ(outcome(rows, "[5] Z0 as mu -> 0"), R) << find(rows, "[5] Z0 as mu -> 0").verdict.text();
+  // A peak at mu = 0.1 whose overall slope in ln mu is still negative.
+  const auto peaked = [](double mu) {
+    return mu < 0.05 ? 3.28 + 0.05 * std::log10(mu / 0.01) : mu < 0.2 ? 3.42 : 3.42 - 0.5 * std::log10(mu / 0.1);
+  };
+  rows = phic_rows(phic_data(flat, 0.001, peaked));
+  EXPECT_EQ(outcome(rows, "[5] Z0 falls monotonically"), D) << find(rows, "[5] Z0 falls monotonically").ours;
+  EXPECT_EQ(outcome(rows, "[5] Z0 as mu -> 0"), D) << "3.28 against 4 ± 0.2";
+  // No mu as small as the paper's smallest: not tested, never a verdict.
+  ReportData big = phic_data(flat, 0.001, falling);
+  std::erase_if(big.s5, [](const Phic& f) { return f.mu < 0.05; });
+  const auto big_rows = phic_rows(big);
+  const ClaimRow& r = find(big_rows, "[5] Z0 as mu -> 0");
+  EXPECT_EQ(r.verdict.outcome, N);
+  EXPECT_NE(r.verdict.detail.find("not tested at this preset"), std::string::npos) << r.verdict.detail;
 }
 
 // ---- claim 6 -----------------------------------------------------------------------------------
@@ -372,7 +426,7 @@ TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.001)), "[6] spread"), R);
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.3)), "[6] spread"), D);
   ReportData d = claim6(1.0, 0.001, 0.09);  // spread 0.09 with errors 0.02: undecided
-  for (auto& s : d.s1) s.cycle_g = {s.g + 0.004, s.g};
+  for (auto& s : d.s1) s.cycle_g = {s.g + 1.0, s.g + 0.004, s.g};
   EXPECT_EQ(outcome(claim6_rows(d), "[6] spread"), N);
 }
 
@@ -407,12 +461,32 @@ TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {
 
 TEST(Claims, ProtocolTableGroupsByMuAndTRelax) {
   ReportData d;
-  d.s5 = {{key(1), "a", 0.01, 0.840, 3.8, 100}, {key(2), "b", 0.01, 0.842, 3.9, 100}};
-  d.trelax = {{key(3), "c", 0.01, 0.830, 3.6, 20}, {key(4), "d", 0.01, 0.831, 3.7, 20}};
+  d.s5 = {{key(1), "a", 0.01, 0.840, 3.8, 100}, {key(2), "b", 0.01, 0.842, 3.9, 100},
+          {key(5), "e", 0.01, 0.841, 3.8, 100}};
+  d.trelax = {{key(3), "c", 0.01, 0.830, 3.6, 20}, {key(4), "d", 0.01, 0.831, 3.7, 20},
+              {key(6), "f", 0.01, 0.8305, 3.7, 20}};
   const auto rows = protocol_rows(d);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_NEAR(rows[1].phi_c, 0.841, 1e-12);
-  EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
+  EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos)
+      << protocol_sentence(rows);
+}
+
+// Issue 21: with two samples each, a shift in the same direction at every mu read "within the
+// sample spread, no protocol dependence resolved", hiding that phi_c rose in every pair.
+TEST(Claims, ProtocolSentenceSaysWhatTheDataShow) {
+  ReportData d;
+  int k = 0;
+  for (double mu : {0.01, 0.1, 1.0}) {
+    d.s5.push_back({key(k++), sample_name(k), mu, 0.840, 3.8, 100});
+    d.s5.push_back({key(k++), sample_name(k), mu, 0.842, 3.8, 100});
+    d.trelax.push_back({key(k++), sample_name(k), mu, 0.839, 3.8, 20});
+    d.trelax.push_back({key(k++), sample_name(k), mu, 0.8405, 3.8, 20});
+  }
+  const std::string s = protocol_sentence(protocol_rows(d));
+  EXPECT_NE(s.find("rose at every one of the 3 (mu, rule)"), std::string::npos) << s;
+  EXPECT_NE(s.find("No single shift is resolved"), std::string::npos) << s;
+  EXPECT_NE(s.find("every one points the same way"), std::string::npos) << s;
 }
 
 TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
@@ -427,7 +501,10 @@ TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
   EXPECT_EQ(rows[0].rule, "rest 0.001/1e-08");
   EXPECT_NEAR(rows[0].phi_c, 0.828, 1e-12);
   EXPECT_NEAR(rows[1].phi_c, 0.8185, 1e-12);
-  EXPECT_NE(protocol_sentence(rows).find("depend on the relaxation protocol"), std::string::npos);
+  // The shifts are taken within one rule, from its shortest to its longest t_relax_min.
+  EXPECT_NE(protocol_sentence(rows).find("No value of mu was run under more than one t_relax_min"),
+            std::string::npos)
+      << protocol_sentence(rows);
 }
 
 // docs/report.md prints every threshold, by name and value.

@@ -31,13 +31,15 @@ TEST(Markdown, PageHasHeaderTablesAndKeys) {
 }  // namespace fj::report
 
 // The finite-size section: a row per (quantity, mu at every N), the change between the two
-// largest N judged against finite_size_sigma, and a mu that one N lacks left out.
+// largest N judged by the report's Student-t rule at its dof, and a mu that one N lacks left out.
 namespace fj::report {
 namespace {
 
-analysis::SizePoint size_point(std::int64_t n, double mu, double phi_c, double phi_c_error, double g0) {
+analysis::SizePoint size_point(std::int64_t n, double mu, double phi_c, double phi_c_error, double g0,
+                               std::size_t samples = 8) {
   analysis::SizePoint p;
-  p.n = n, p.mu = mu, p.samples = 2, p.phi_c = phi_c, p.phi_c_error = phi_c_error;
+  p.n = n, p.mu = mu, p.samples = samples, p.phi_c = phi_c, p.phi_c_error = phi_c_error;
+  p.fit_samples = static_cast<double>(samples), p.fit_dof = 20;
   p.z0 = 3.5, p.z0_error = 0.1, p.g0 = g0, p.g0_error = 0.001, p.a = 0.5, p.a_error = 0.05;
   p.converged = true;
   return p;
@@ -52,10 +54,19 @@ TEST(FiniteSizeSection, JudgesTheChangeBetweenTheTwoLargestN) {
   EXPECT_NE(s.find("| N = 500 | N = 1000 | N = 4000 |"), std::string::npos) << s;
   EXPECT_NE(s.find("| phi_c | 0.01 |"), std::string::npos) << s;
   EXPECT_EQ(s.find("| phi_c | 0.5 |"), std::string::npos) << s;
-  EXPECT_NE(s.find("(3.536σ): still moves with N"), std::string::npos) << s;
+  EXPECT_NE(s.find("(3.536σ; 2σ at dof 7: 2.429σ): still moves with N"), std::string::npos) << s;
   // G0: 0.0005 against 0.0014: within errors; Z0 and a did not change at all.
-  EXPECT_NE(s.find("(0.3536σ): within errors"), std::string::npos) << s;
+  EXPECT_NE(s.find("(0.3536σ; 2σ at dof 20: 2.133σ): within errors"), std::string::npos) << s;
   EXPECT_NE(s.find("| a | 0.01 |"), std::string::npos) << s;
+}
+
+// Issue 21: with two samples the standard error has one degree of freedom, and 3.5σ is well
+// inside the 2σ interval (Student-t, 13.97σ): it was read "still moves with N" at a flat 2σ.
+TEST(FiniteSizeSection, TwoSamplesAreOneDegreeOfFreedom) {
+  const std::string s = finite_size_section({size_point(1000, 0.01, 0.835, 0.001, 0.051, 2),
+                                             size_point(4000, 0.01, 0.840, 0.001, 0.0515, 2)});
+  EXPECT_NE(s.find("(3.536σ; 2σ at dof 1: 13.97σ): within errors"), std::string::npos) << s;
+  EXPECT_EQ(s.find("): still moves with N"), std::string::npos) << s;
 }
 
 TEST(FiniteSizeSection, SaysSoWhenNotRun) {

@@ -53,6 +53,7 @@ std::string verdict_of(const std::string& md, const std::string& row_start) {
 void expect_verdicts_follow_from_the_numbers(const std::string& md) {
   const std::regex pm(R"((-?[0-9][0-9.eE+-]*) ± ([0-9][0-9.eE+-]*))");
   const std::regex read_as(R"(read as (-?[0-9][0-9.eE+-]*) ± ([0-9][0-9.eE+-]*))");
+  const std::regex above(R"(^> (-?[0-9][0-9.eE+-]*))");
   std::istringstream lines(md);
   std::size_t judged = 0;
   for (std::string line; std::getline(lines, line);) {
@@ -63,10 +64,14 @@ void expect_verdicts_follow_from_the_numbers(const std::string& md) {
     if (!reproduced && !deviates) continue;
     std::smatch ours, paper;
     ASSERT_TRUE(std::regex_search(c[2], ours, pm)) << line;
-    ASSERT_TRUE(std::regex_search(c[1], paper, read_as) || std::regex_search(c[1], paper, pm))
-        << line;
     const double v = std::stod(ours[1]), e = std::stod(ours[2]);
-    const double lo = std::stod(paper[1]) - std::stod(paper[2]), hi = std::stod(paper[1]) + std::stod(paper[2]);
+    double lo = -INFINITY, hi = INFINITY;
+    if (std::regex_search(c[1], paper, above)) {
+      lo = std::stod(paper[1]);
+    } else {
+      ASSERT_TRUE(std::regex_search(c[1], paper, read_as) || std::regex_search(c[1], paper, pm)) << line;
+      lo = std::stod(paper[1]) - std::stod(paper[2]), hi = std::stod(paper[1]) + std::stod(paper[2]);
+    }
     if (reproduced) {
       EXPECT_TRUE(v - 2 * e >= lo && v + 2 * e <= hi) << line;
     } else {
@@ -101,7 +106,9 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   m.param("fig3.mu", 0.01);
   for (const auto* c : {&c0, &c1})
     for (const char* g : {"1e-6", "1e-4"}) {
-      const RunResult s = stage(FJ_SHEAR_EXE, root, {"--in", c->path(), "--phi", "0.86", "--gamma0", g});
+      // Three cycles: the error of G is the change over the last, never against the start-up.
+      const RunResult s = stage(FJ_SHEAR_EXE, root, {"--in", c->path(), "--phi", "0.86", "--gamma0", g,
+                                                     "--set", "shear.cycles=3"});
       ASSERT_EQ(s.rc, 0) << s.err;
       m.add("fig1.shear", "shear", key_of(s.path()));
       if (std::string(g) == "1e-6") m.add("fig2.shear", "shear", key_of(s.path()));
@@ -143,10 +150,13 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
                             "| [3,5] phi_c(mu = 0.01)", "preset: smoke", "N: 64", "t_relax_min"})
     EXPECT_NE(md.find(claim), std::string::npos) << claim << "\n" << md;
   expect_verdicts_follow_from_the_numbers(md);
-  // On these smoke data, verdicts of each kind: phi_c(0.01) = 0.842 +- 0.0006 inside
-  // 0.84 +- 0.005; the large-amplitude ratio 3.55 +- 0.61 far from 1 +- 0.1; an unconverged fit.
+  // On these smoke data: phi_c(0.01) = 0.842 +- 0.0006 inside 0.84 +- 0.005; the linear-regime
+  // ratio 4.8 with the error of its last two cycles (three cycles: the start-up is not counted);
+  // the large-amplitude ratio at 1e-4 is not the paper's 1e-2, so not tested; an unconverged fit.
   EXPECT_EQ(verdict_of(md, "| [3,5] phi_c(mu = 0.01)").rfind("reproduced", 0), 0u) << md;
-  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0").rfind("deviates", 0), 0u);
+  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0), linear regime").rfind("reproduced", 0), 0u) << md;
+  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0").rfind("not resolved (not tested at this preset", 0), 0u)
+      << verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0");
   EXPECT_EQ(verdict_of(md, "| [4] scaling exponent b1"), "not resolved (fit not converged)");
   EXPECT_NE(md.find("not run in this preset: no fig5.g0"), std::string::npos);
   EXPECT_NE(md.find("not run in this preset: no S1.shear"), std::string::npos);
