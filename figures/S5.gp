@@ -19,4 +19,4 @@ plot F using (pos($1)):2:3:4 with yerrorbars lt 1 title "sample mean (bars: min 
      '' using (pos($1)):2 with lines lt 1 notitle, \
      datadir.'/samples.dat' using (pos($1)):2 with points pt 6 ps 0.8 lc rgb '#999999' \
        title "samples", \
-     fl with lines dt 3 lw 2 lc rgb 'black' title (finite(fl) ? "mu = 0 (frictionless)" : "")
+     fl with lines dt 3 lw 2 lc rgb 'black' title (finite(fl) ? "μ = 0 (frictionless)" : "")

@@ -134,7 +134,17 @@ std::vector<DataTable> per_mu_summary(const FigureInputs& in, const std::string&
 }
 
 std::string mu_title(double mu) {
-  return mu == 0.0 ? "μ = 0 (frictionless)" : "μ = " + legend_number(mu);
+  return mu == 0.0 ? "μ = 0 (frictionless)" : "μ = " + key_number(mu);
+}
+
+std::string key_number(double v) {
+  const std::string plain = legend_number(v);  // "3e-6": mantissa, then the exponent
+  const auto e = plain.find('e');
+  if (e == std::string::npos) return plain;
+  const std::string mantissa = plain.substr(0, e), power = "10^{" + plain.substr(e + 1) + "}";
+  if (mantissa == "1") return power;
+  if (mantissa == "-1") return "-" + power;
+  return mantissa + "×" + power;
 }
 
 std::string legend_number(double v) {

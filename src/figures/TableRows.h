@@ -72,9 +72,11 @@ DataTable per_mu_rows(const std::string& name, const pipeline::G0Output& g,
 std::vector<DataTable> per_mu_summary(const FigureInputs& in, const std::string& name,
                                       const std::function<double(const pipeline::PhicInput&)>& value);
 
-// A legend's mu: "μ = 0 (frictionless)", "μ = 1e-2".
+// A legend's mu, in gnuplot's enhanced text: "μ = 0 (frictionless)", "μ = 10^{-2}".
 std::string mu_title(double mu);
-// A number for a legend: "0", "1e-2", "3e-6", "0.5", "1".
+// A number in gnuplot's enhanced text, as a key shows it: "0", "10^{-2}", "3×10^{-6}", "0.5".
+std::string key_number(double v);
+// A number as plain text (messages): "0", "1e-2", "3e-6", "0.5", "1".
 std::string legend_number(double v);
 
 }  // namespace fj::figures

@@ -17,7 +17,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   std::vector<double> g0s;
   for (const auto& r : s) g0s.push_back(r.gamma0);
   for (double g0 : figures::distinct(g0s, false)) {
-    t.add_series("γ₀ = " + figures::legend_number(g0));
+    t.add_series("γ_0 = " + figures::key_number(g0));
     const auto rows = figures::rows_where(
         s, [&](const auto& r) { return figures::same(r.gamma0, g0); }, &ShearInput::phi);
     for (const auto& r : rows) t.add_row({r.phi, r.g, r.g_loss, r.gamma0, r.mu, r.key});

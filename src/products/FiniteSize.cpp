@@ -2,7 +2,6 @@
 // has samples for, from the groups N<n>.g0 (one fit_g0_dz per N) and N<n>.phic (its samples'
 // find_phic).
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 
@@ -25,12 +24,6 @@ std::int64_t n_of_group(const figures::FigureInputs& in, const std::string& grou
     throw pipeline::InputError(in.manifest_name() + ": group '" + group +
                                "' is not N<number>.g0 or N<number>.phic");
   return *n;
-}
-
-std::string mu_series(double mu) {
-  char b[32];
-  std::snprintf(b, sizeof b, "μ = %g", mu);
-  return b;
 }
 
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
@@ -68,7 +61,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   const auto points = analysis::finite_size_points(samples, fits);
   for (const auto& [mu, ns] : sizes_of_mu) {
     if (ns != sizes) continue;
-    t.add_series(mu_series(mu));
+    t.add_series(figures::mu_title(mu));
     for (const auto& p : points)
       if (p.mu == mu)
         t.add_row({static_cast<double>(p.n), 1.0 / std::sqrt(static_cast<double>(p.n)), p.mu,

@@ -12,7 +12,7 @@ namespace fj::products {
 namespace {
 
 using figures::DataTable;
-using figures::legend_number;
+using figures::key_number;
 
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   in.param("mu");
@@ -32,7 +32,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   std::sort(levels.rbegin(), levels.rend());
   DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key"}, true);
   for (double level : levels) {
-    t.add_series("φ − φc = " + legend_number(level));
+    t.add_series("φ − φ_c = " + key_number(level));
     std::vector<std::size_t> rows;
     for (std::size_t k = 0; k < s.size(); ++k)
       if (std::fabs(dphi_of[k] - level) < 1e-9) rows.push_back(k);
@@ -41,7 +41,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
     for (std::size_t k : rows)
       t.add_row({s[k].omega, s[k].g, s[k].g_loss, dphi_of[k], s[k].phi, s[k].phi - dphi_of[k],
                  s[k].mu, s[k].gamma0, s[k].key});
-    st.add_series("G_static, φ − φc = " + legend_number(level));
+    st.add_series("G_{static}, φ − φ_c = " + key_number(level));
     const pipeline::LinearInput* l =
         rows.empty() ? nullptr : figures::linear_of(statics, s[rows[0]].sample);
     const pipeline::LinearState* state = l ? l->at(s[rows[0]].phi) : nullptr;

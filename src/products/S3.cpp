@@ -22,7 +22,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
     std::vector<double> g0s;
     for (const auto& r : s) g0s.push_back(r.gamma0);
     for (double g0 : figures::distinct(g0s, true)) {
-      t.add_series(prefix + "γ₀ = " + figures::legend_number(g0));
+      t.add_series(prefix + "γ_0 = " + figures::key_number(g0));
       for (std::size_t k = 0; k < s.size(); ++k)
         if (figures::same(s[k].gamma0, g0)) figures::add_loop_rows(t, *g[k], s[k]);
     }
