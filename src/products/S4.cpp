@@ -1,6 +1,9 @@
 // S4: G against phi of two (or more) samples, in order of first appearance, with each phi_c; and
-// G_static of every saved state of each sample over the phi range of its shears.
+// G_static of each sample's saved states across its onset: from one state below its onset (its
+// phi_c, or its first rigid state when that lies lower) through its largest phi, as the
+// supplement's Fig S4 draws G across phi_c, whatever phi the shears were run at.
 #include <algorithm>
+#include <cmath>
 
 #include "figures/TableRows.h"
 #include "products/ProductSpec.h"
@@ -12,6 +15,21 @@ namespace {
 using figures::DataTable;
 using figures::kNaN;
 using pipeline::ShearInput;
+
+// The index of the first saved state the static curve shows: the last one below the onset, so
+// that the drop to G = 0 is in the figure (0 when none lies below).
+std::size_t first_static(const pipeline::LinearInput& l, double phi_c) {
+  double onset = std::isfinite(phi_c) ? phi_c : INFINITY;
+  for (const auto& state : l.states)
+    if (state.status == linear::ResponseStatus::kRigid) {
+      onset = std::min(onset, state.phi);
+      break;
+    }
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < l.states.size(); ++k)
+    if (l.states[k].phi < onset - 1e-9) first = k;
+  return first;
+}
 
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   in.param("mu");
@@ -32,19 +50,21 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
         s, [&](const auto& r) { return r.sample == samples[i]; }, &ShearInput::phi);
     for (const auto& r : rows)
       t.add_row({r.phi, r.g, r.g_loss, static_cast<double>(i + 1), r.mu, r.gamma0, r.key});
-    st.add_series("sample " + std::to_string(i + 1) + ", static");
-    if (const pipeline::LinearInput* l = figures::linear_of(statics, samples[i]); l && !rows.empty())
-      for (const auto& state : l->states)
-        if (state.phi >= rows.front().phi - 1e-9 && state.phi <= rows.back().phi + 1e-9)
-          st.add_row({state.phi, state.g, state.g_stuck,
-                      static_cast<double>(static_cast<int>(state.status)),
-                      static_cast<double>(i + 1), l->key});
     const auto it = std::find_if(phic.begin(), phic.end(),
                                  [&](const auto& p) { return p.sample == samples[i]; });
+    const double phi_c = it == phic.end() ? kNaN : it->phi_c;
     if (it == phic.end())
       pc.add_row({static_cast<double>(i + 1), kNaN, kNaN, std::string("none")});
     else
       pc.add_row({static_cast<double>(i + 1), it->phi_c, it->z0, it->key});
+    st.add_series("sample " + std::to_string(i + 1) + ", G_{static}");
+    if (const pipeline::LinearInput* l = figures::linear_of(statics, samples[i]))
+      for (std::size_t k = first_static(*l, phi_c); k < l->states.size(); ++k) {
+        const auto& state = l->states[k];
+        st.add_row({state.phi, state.g, state.g_stuck,
+                    static_cast<double>(static_cast<int>(state.status)),
+                    static_cast<double>(i + 1), l->key});
+      }
   }
   return {t, pc, st};
 }
