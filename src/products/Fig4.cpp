@@ -1,4 +1,7 @@
-// fig4: G/G_lin against the scaling variable x, a series per (gamma0, mu), and the fit.
+// fig4: G/G_lin against the scaling variable x, a series per (gamma0, mu), and the fit. The
+// script gives each mu one colour and each gamma0 one symbol: every point carries the rank of its
+// mu and of its gamma0, and the key's entries are the tables mu_key and gamma0_key (a series of
+// one row each), so the key has one line per mu and one per gamma0, not one per pair.
 #include <algorithm>
 
 #include "figures/TableRows.h"
@@ -15,7 +18,8 @@ using figures::same;
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   const pipeline::ScalingOutput f =
       pipeline::scaling_output(figures::single(in, "scaling", "fit_scaling"));
-  DataTable t("points", {"x", "G_over_G_lin", "used", "reason", "mu", "gamma0", "dphi", "phi", "sample"},
+  DataTable t("points", {"x", "G_over_G_lin", "used", "reason", "mu", "gamma0", "dphi", "phi", "sample",
+                         "mu_index", "gamma0_index"},
               true);
   std::vector<std::pair<double, double>> pairs;  // (gamma0, mu), first appearance order
   for (const auto& p : f.rows) {
@@ -26,15 +30,33 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
       pairs.push_back(key);
   }
   std::sort(pairs.begin(), pairs.end());
+  std::vector<double> g0s, mus;
+  for (const auto& [g0, mu] : pairs) g0s.push_back(g0), mus.push_back(mu);
+  g0s = figures::distinct(g0s, false);
+  mus = figures::distinct(mus, false);
+  // 1-based, as gnuplot's linetypes
+  auto rank = [](const std::vector<double>& v, double x) {
+    return static_cast<double>(std::find_if(v.begin(), v.end(), [&](double y) { return same(x, y); }) -
+                               v.begin() + 1);
+  };
   for (const auto& [g0, mu] : pairs) {
-    // the key title says (gamma0, mu)
-    t.add_series(figures::legend_number(g0) + ", " + figures::legend_number(mu));
+    t.add_series("γ_0 = " + figures::key_number(g0) + ", " + figures::mu_title(mu));
     for (const auto& p : f.rows)
       if (same(p.gamma0, g0) && same(p.mu, mu))
         t.add_row({p.x, p.g_over_g_lin, p.used, static_cast<double>(static_cast<int>(p.reason)), mu,
-                   g0, p.dphi, p.phi, p.sample});
+                   g0, p.dphi, p.phi, p.sample, rank(mus, mu), rank(g0s, g0)});
   }
-  return {t, figures::one_row("fit", {{"b1", f.b1.value}, {"b1_error", f.b1.error},
+  DataTable mu_key("mu_key", {"mu", "mu_index"}, true);
+  for (double mu : mus) {
+    mu_key.add_series(figures::mu_title(mu));
+    mu_key.add_row({mu, rank(mus, mu)});
+  }
+  DataTable g0_key("gamma0_key", {"gamma0", "gamma0_index"}, true);
+  for (double g0 : g0s) {
+    g0_key.add_series("γ_0 = " + figures::key_number(g0));
+    g0_key.add_row({g0, rank(g0s, g0)});
+  }
+  return {t, mu_key, g0_key, figures::one_row("fit", {{"b1", f.b1.value}, {"b1_error", f.b1.error},
                                       {"b2", f.b2.value}, {"b2_error", f.b2.error},
                                       {"A0", f.a0.value}, {"A0_error", f.a0.error},
                                       {"A1", f.a1.value}, {"A1_error", f.a1.error},
