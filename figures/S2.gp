@@ -1,6 +1,8 @@
 # Fig. S2: the loss modulus G'' against omega at one (mu, gamma0), one series per phi - phi_c,
 # log-log; the dashed line is G'' proportional to omega (Kelvin-Voigt), through the geometric
 # mean of G''/omega over all points.
+# G'' <= 0 cannot sit on the log axis: counted in the key and marked on the bottom axis
+# (style.gp). The key sits right of the plot, off the curves.
 # Data: datadir/G.dat as Fig. S1: omega G G_loss dphi phi phi_c mu gamma0 key
 load scriptdir.'/style.gp'
 @logxy
@@ -10,9 +12,14 @@ stats F using (lpos($1)):(lpos($3)) nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-4:1]; @nodata }
 stats F using (lpos($1) == lpos($1) ? lpos($3 / $1) : NaN) nooutput name "R"
 ref = exists("R_mean") ? 10**R_mean : NaN
+stats F using (cut($3)) nooutput name "CUT"
+ncut = counted("CUT")
+@cutaxis
 
 set xlabel "angular frequency ω τ"
 set ylabel "loss modulus G'' / k_n"
-set key top left
+@keyout
 plot for [i=0:B_blocks-1] F index i using 1:(pos($3)) with linespoints lt i+1 title columnheader(1), \
-     ref * x with lines dt 2 lw 1.5 lc rgb 'black' title "G'' ∝ ω"
+     for [i=0:B_blocks-1] F index i using (pos($1)):(cutat($3)) axes x1y2 @cutmark lt i+1 notitle, \
+     ref * x with lines dt 2 lw 1.5 lc rgb 'black' title "G'' ∝ ω", \
+     NaN @cutmark lc rgb 'black' title cutnote(ncut, "point", "G''")

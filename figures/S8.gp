@@ -4,6 +4,8 @@
 # Data: datadir/dG.dat, one block per mu (first line the title), columns:
 #   dphi dG G_lin G0 used mu phi sample
 # datadir/a.dat, one row per mu of the fit: mu a a_error converged
+# A used state with dG <= 0 or phi - phi_c <= 0 cannot sit on the log axes: counted in the key,
+# and marked on the bottom axis at its phi - phi_c when that is > 0 (style.gp).
 load scriptdir.'/style.gp'
 @logxy
 F = datadir.'/dG.dat'
@@ -13,6 +15,9 @@ stats F using (lpos($1)):($5 == 1 ? lpos($2) : NaN) nooutput name "V"
 if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata; set label 99 at graph 0.3, graph 0.6 }
 stats F using ($5 == 1 ? lpos($2) - 0.5 * lpos($1) : NaN) nooutput name "R"
 ref = exists("R_mean") ? 10**R_mean : NaN
+stats F using ($5 == 1 ? (cut($1) || cut($2)) : 0) nooutput name "CUT"
+ncut = counted("CUT")
+@cutaxis
 
 set multiplot
 set xlabel "φ − φ_c"
@@ -20,7 +25,10 @@ set ylabel "(G^{(lin)} − G_0) / k_n"
 set key top left
 plot for [i=0:B_blocks-1] F index i using 1:($5 == 1 ? pos($2) : NaN) with points lt i+1 \
        title columnheader(1), \
-     ref * sqrt(x) with lines dt 2 lw 1.5 lc rgb 'black' title "slope 1/2"
+     for [i=0:B_blocks-1] F index i using (pos($1)):($5 == 1 ? cutat($2) : NaN) axes x1y2 \
+       @cutmark lt i+1 notitle, \
+     ref * sqrt(x) with lines dt 2 lw 1.5 lc rgb 'black' title "slope 1/2", \
+     NaN @cutmark lc rgb 'black' title cutnote(ncut, "state", "G^{(lin)} − G_0 or φ − φ_c")
 
 # The inset, bottom right (the data rise to the top right).
 unset label 99

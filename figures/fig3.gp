@@ -3,12 +3,16 @@
 # Data: datadir/G.dat, one block per gamma0 (first line the title), columns:
 #   phi G G_loss gamma0 mu key
 # datadir/phic.dat, one row per find_phic artifact: phi_c Z0 mu key
+# G <= 0 cannot sit on the log axis: counted in the key and marked on the bottom axis (style.gp).
 load scriptdir.'/style.gp'
 @logy
 F = datadir.'/G.dat'
 stats F using 0 nooutput name "B"
 stats F using 1:(lpos($2)) nooutput name "V"
 if (!exists("V_records")) { set xrange [0.8:0.9]; set yrange [1e-4:1]; @nodata }
+stats F using (cut($2)) nooutput name "CUT"
+ncut = counted("CUT")
+@cutaxis
 stats datadir.'/phic.dat' using 1 nooutput name "PC"
 if (exists("PC_mean") && finite(PC_mean)) {
   set arrow 1 from PC_mean, graph 0 to PC_mean, graph 1 nohead dt 2 lw 1.5 lc rgb 'black' back
@@ -24,4 +28,6 @@ if (exists("PC_mean") && finite(PC_mean)) {
 set xlabel "packing fraction φ"
 set ylabel "storage modulus G / k_n"
 set key bottom right
-plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with linespoints lt i+1 title columnheader(1)
+plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with linespoints lt i+1 title columnheader(1), \
+     for [i=0:B_blocks-1] F index i using 1:(cutat($2)) axes x1y2 @cutmark lt i+1 notitle, \
+     NaN @cutmark lc rgb 'black' title cutnote(ncut, "point", "G")

@@ -1,5 +1,7 @@
 # Fig. 5: G0(mu), the modulus at phi_c in the linear-response limit, against mu (log x), with
-# its fit error; only the mu whose G_lin = G0 + A (phi - phi_c)^a fit converged.
+# its fit error, for the mu whose G_lin = G0 + A (phi - phi_c)^a fit converged. The y axis is
+# linear and holds every converged G0 with its bar, negative ones too, and G0 = 0 (dotted).
+# A mu whose fit did not converge is an x on the bottom axis, and the key names it.
 # The open circle stands for the frictionless system at the origin: there G0 = 0, since
 # G ~ (phi - phi_c)^(1/2) vanishes at phi_c. A log axis has no mu = 0, so it sits on the left
 # edge at G0 = 0.
@@ -8,13 +10,30 @@ load scriptdir.'/style.gp'
 @logx
 F = datadir.'/G0.dat'
 stats F using (lpos($1)):($4 == 1 ? $2 : NaN) nooutput name "V"
+# the bars' ends (an unknown error counts as none)
+err(e) = finite(e) ? e : 0
+stats F using ($4 == 1 && finite($2) ? $2 - err($3) : NaN) nooutput name "LO"
+stats F using ($4 == 1 && finite($2) ? $2 + err($3) : NaN) nooutput name "HI"
 if (!exists("V_records")) { set xrange [1e-2:1]; set yrange [0:0.1]; @nodata } \
-else { set yrange [0:*] }
+else {
+  lo = LO_min < 0 ? LO_min : 0
+  hi = HI_max > 0 ? HI_max : 0
+  if (hi <= lo) { hi = lo + 0.1 }
+  set yrange [lo - 0.08 * (hi - lo) : hi + 0.3 * (hi - lo)]   # headroom for the key
+}
+# the mu whose fit did not converge, for the key
+nc = ""
+stats F using ($4 == 1 || !(pos($1) > 0) ? 0 : (nc = nc . (nc eq "" ? "" : ", ") . gprintf("%g", $1), 0)) \
+  nooutput name "NC"
+@cutaxis
 
 set xlabel "friction coefficient μ"
 set ylabel "G_0 / k_n"
 set key top right
 set label 2 "" at graph 0, first 0 point pt 6 ps 2.2 lw 2 lc rgb 'black' front
-plot F using (pos($1)):($4 == 1 ? $2 : NaN):3 with yerrorbars lt 1 title "mu > 0", \
+plot 0 with lines dt 3 lw 1 lc rgb '#999999' notitle, \
+     F using (pos($1)):($4 == 1 ? $2 : NaN):3 with yerrorbars lt 1 title "μ > 0", \
      '' using (pos($1)):($4 == 1 ? $2 : NaN) with lines lt 1 notitle, \
-     NaN with points pt 6 ps 2.2 lw 2 lc rgb 'black' title "mu = 0 (frictionless)"
+     NaN with points pt 6 ps 2.2 lw 2 lc rgb 'black' title "μ = 0 (frictionless)", \
+     F using (pos($1)):($4 == 1 ? NaN : 0.025) axes x1y2 with points pt 2 ps 1.6 lw 2 \
+       lc rgb '#D55E00' title (nc eq "" ? "" : "fit not converged: μ = " . nc)

@@ -1,14 +1,18 @@
 # Shared styling of every figure, loaded first by each figures/<product>.gp.
 # render passes: scriptdir (this folder), datadir (the figure's tables), outfile, terminal
-# ('pdf' or 'png'). Sizes are for one journal column.
+# ('pdf' or 'png'; 'svg' for tests/figures, whose text a test can read). Sizes are for one
+# journal column.
 # Font sizes in the scripts are given for the png (base 16) and scaled by fnt() for the pdf.
 if (terminal eq 'pdf') {
   set terminal pdfcairo enhanced color size 4in,3in font "Helvetica,9" linewidth 1.2 pointscale 0.45
   fscale = 9.0 / 16
+} else { if (terminal eq 'svg') {
+  set terminal svg enhanced size 800,600 font "Helvetica,16" linewidth 2
+  fscale = 1.0
 } else {
   set terminal pngcairo enhanced color size 800,600 font "Helvetica,16" linewidth 2
   fscale = 1.0
-}
+} }
 fnt(n) = sprintf(",%g", n * fscale)
 f11 = fnt(11); f12 = fnt(12); f13 = fnt(13); f14 = fnt(14)
 set output outfile
@@ -33,7 +37,8 @@ set border lw 1
 set tics front
 set mxtics default
 set key samplen 2 spacing 1.1
-set key noenhanced   # series titles are plain text ("mu = 1e-2")
+# Series titles are enhanced text ("μ = 10^{-2}", "φ − φ_c"): the table builders write them so.
+set key enhanced
 set bars small
 logfmt = "10^{%L}"   # tick labels of a log axis
 set format x "%h"
@@ -51,6 +56,22 @@ logxy = 'set logscale xy; set format x logfmt; set format y logfmt; set autoscal
 pos(v) = (v > 0 ? v : NaN)
 lpos(v) = (v > 0 ? log10(v) : NaN)
 finite(v) = (v == v && abs(v) < 1e300)
+
+# No silent censoring: a finite value <= 0 has no place on a log axis, so it is counted in the key
+# and marked at the bottom axis at its x, never dropped without a word. A script counts with
+#   stats F using (cut($2)) nooutput name "CUT"; ncut = counted("CUT")
+# adds the key line  NaN @cutmark title cutnote(ncut, "point", "G")  and the markers
+#   F using (pos($1)):(cutat($2)) axes x1y2 @cutmark lt i+1 notitle
+# on the y2 axis of @cutaxis (0 to 1: height 0.025 sits on the bottom axis).
+cut(v) = (finite(v) && v <= 0) ? 1 : 0
+cutat(v) = cut(v) ? 0.025 : NaN
+counted(name) = exists(name.'_sum') ? int(value(name.'_sum')) : 0
+cutnote(n, thing, q) = n > 0 ? sprintf("%d %s%s with %s ≤ 0 not drawn", n, thing, n == 1 ? "" : "s", q) : ""
+cutmark = "with points pt 10 ps 1.6 lw 1.5"
+cutaxis = 'set y2range [0:1]; unset y2tics'
+# Keys with many entries, or over the data, go below the plot (beside it, gnuplot's estimate of
+# enhanced text's width squeezes the plot).
+keyout = 'set key outside below center vertical maxrows 3 Left reverse width -6 samplen 3 font f14'
 
 # When a figure has nothing to show (a small preset), keep the axes and say so.
 nodata = 'set label 99 "no data to plot" at graph 0.5, graph 0.5 center front'
