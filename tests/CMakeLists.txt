@@ -159,7 +159,8 @@ gtest_discover_tests(static_vs_dynamic_tests DISCOVERY_TIMEOUT 60 PROPERTIES COS
 # render on smoke artifacts made by the stages (tests/figures). One ctest entry for the whole
 # suite: the smoke artifacts are made once per process (~15 s), which per-test discovery would
 # repeat for each test.
-add_executable(figure_tests figures/test_render.cpp figures/test_phi_c_of_shear.cpp)
+add_executable(figure_tests figures/test_render.cpp figures/test_phi_c_of_shear.cpp
+  figures/test_scripts.cpp figures/test_key_text.cpp)
 target_link_libraries(figure_tests PRIVATE fj_products GTest::gtest_main)
 fj_uses_stages(figure_tests)
 add_test(NAME figure_tests COMMAND figure_tests)

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +23,7 @@
 #include "common/TempDir.h"
 #include "pipeline/G0Artifact.h"
 #include "pipeline/GLinTable.h"
+#include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ScalingArtifact.h"
@@ -111,6 +114,7 @@ struct Smoke {
   fs::path root;
   std::string error;  // set when building them failed
   std::map<std::string, std::string> compress, phic;  // "mu/seed" -> key
+  std::map<std::string, std::string> linear;          // "0.01/seed" -> key (S4's samples)
   std::map<std::string, double> phi_c;                // "mu/seed" -> phi_c
   std::vector<std::string> fixed_phi;    // mu 0.01 and 0, seed 1, phi 0.86, gamma0 1e-6 and 1e-4
   std::vector<std::string> fig3_shears;  // mu 0.01, seed 1, phi 0.85 and 0.86, gamma0 1e-4
@@ -154,6 +158,10 @@ struct Smoke {
         if (!ok(fp, "find_phic " + id)) return;
         phic[id] = key_of(fp.path());
         phi_c[id] = pipeline::phic_input(store::read_artifact(fp.path())).phi_c;
+        if (std::string(mu) != "0.01") continue;
+        const RunResult lin = stage(FJ_LINEAR_EXE, {"--in", comp.path()});
+        if (!ok(lin, "linear " + id)) return;
+        linear[id] = key_of(lin.path());
       }
     }
     for (const char* mu : {"0.01/1", "0/1"})
@@ -294,6 +302,8 @@ class Render : public ::testing::Test {
       for (const auto& k : S.s4_shears) m.add("shear", "shear", k);
       m.add("phic", "find_phic", S.phic["0.01/1"]);
       m.add("phic", "find_phic", S.phic["0.01/2"]);
+      m.add("linear", "linear", S.linear["0.01/1"]);
+      m.add("linear", "linear", S.linear["0.01/2"]);
     }
     for (const char* p : {"S5", "S7"}) {
       auto& m = make(p);
@@ -518,7 +528,87 @@ TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
   // S1's table: phi - phi_c from the sample's own phi_c, one series per offset.
   std::ifstream t(out_dir() / "data" / "S1" / "G.dat");
   std::string text((std::istreambuf_iterator<char>(t)), {});
-  EXPECT_NE(text.find("\"φ − φc = 4e-3\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"φ − φ_c = 4×10^{-3}\""), std::string::npos) << text;
+}
+
+// Keys in symbols (issue 21): no series title of any table names a quantity by its identifier or
+// writes a number as "1e-2"; and every script, drawn with the svg terminal on these tables, shows
+// no enhanced-text markup literally (style.gp's key is enhanced).
+TEST_F(Render, EveryKeyIsInSymbols) {
+  const std::map<std::string, pipeline::Manifest> ms = every_manifest();
+  const std::regex identifier("\\b(mu|phi|phi_c|gamma0|omega|G_loss)\\b|[0-9]e-?[0-9]|φc");
+  for (const auto& [product, m] : ms) {
+    const RunResult r = render(write_manifest(m), product);
+    ASSERT_EQ(r.rc, 0) << product << ": " << r.err;
+    const fs::path data = out_dir() / "data" / product;
+    for (const auto& e : fs::directory_iterator(data)) {
+      if (e.path().extension() != ".dat") continue;
+      for (const std::string& title : read_dat(e.path()).titles)
+        EXPECT_FALSE(std::regex_search(title, identifier)) << e.path() << ": " << title;
+    }
+    const fs::path svg = out_dir() / (product + ".svg");
+    const RunResult g = run("gnuplot",
+                            {"-e", "scriptdir='" + std::string(FJ_FIGURES_DIR) + "'; datadir='" +
+                                       data.string() + "'; outfile='" + svg.string() +
+                                       "'; terminal='svg'",
+                             std::string(FJ_FIGURES_DIR) + "/" + product + ".gp"},
+                            s().dir.path());
+    ASSERT_EQ(g.rc, 0) << product << ": " << g.err;
+    const std::string text = read_bytes(svg);
+    for (const char* markup : {"_{", "^{"})
+      EXPECT_EQ(text.find(markup), std::string::npos) << product << " prints " << markup;
+  }
+  // fig1's keys, from its mu (0.01 and 0)
+  const DatFile fig1 = read_dat(out_dir() / "data" / "fig1" / "G.dat");
+  EXPECT_EQ(fig1.titles, (std::vector<std::string>{"μ = 10^{-2}", "μ = 0 (frictionless)"}));
+}
+
+// Fig S4 draws G_static across the onset (issue 21: it showed two dots at the one phi of the
+// shears): every saved state of each sample from the last one below its onset (phi_c, or a
+// lower first rigid state) through its largest phi, whatever phi the shears are at.
+TEST_F(Render, S4DrawsEveryStaticStateAcrossTheOnset) {
+  Smoke& S = s();
+  pipeline::Manifest m;
+  m.product = "S4";
+  m.preset = "smoke";
+  m.param("mu", 0.01);
+  m.param("gamma0", 1e-4);
+  m.add("shear", "shear", S.s4_shears[2]);  // phi 0.86 only, seeds 1 and 2
+  m.add("shear", "shear", S.s4_shears[3]);
+  for (const char* id : {"0.01/1", "0.01/2"}) {
+    m.add("phic", "find_phic", S.phic.at(id));
+    m.add("linear", "linear", S.linear.at(id));
+  }
+  const RunResult r = render(write_manifest(m), "S4");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const DatFile t = read_dat(out_dir() / "data" / "S4" / "static.dat");
+  ASSERT_EQ(t.series.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string id = i == 0 ? "0.01/1" : "0.01/2";
+    const auto f = store::find_artifact(S.root, S.linear.at(id));
+    ASSERT_TRUE(f);
+    const pipeline::LinearInput l = pipeline::linear_input(store::read_artifact(*f));
+    double onset = S.phi_c.at(id);
+    for (const auto& st : l.states)
+      if (st.status == linear::ResponseStatus::kRigid) {
+        onset = std::min(onset, st.phi);
+        break;
+      }
+    std::vector<pipeline::LinearState> expected;
+    for (std::size_t k = 0; k < l.states.size(); ++k)
+      if (l.states[k].phi >= onset - 1e-9 ||
+          (k + 1 < l.states.size() && l.states[k + 1].phi >= onset - 1e-9))
+        expected.push_back(l.states[k]);
+    const auto& rows = t.series[i];
+    ASSERT_EQ(rows.size(), expected.size()) << id;
+    ASSERT_GT(rows.size(), 2u) << id << ": more than the state of the shears";
+    EXPECT_LT(number(rows.front()[t.col("phi")]), S.phi_c.at(id)) << id << ": starts below phi_c";
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_TRUE(same_value(number(rows[k][t.col("phi")]), expected[k].phi)) << id << " " << k;
+      EXPECT_TRUE(same_value(number(rows[k][t.col("G_static")]), expected[k].g)) << id << " " << k;
+      EXPECT_EQ(rows[k][t.col("key")], S.linear.at(id));
+    }
+  }
 }
 
 // Every product's data tables hold the values of its input artifacts, checked against what the
@@ -649,6 +739,30 @@ TEST_F(Render, EveryTableHoldsTheValuesOfItsArtifacts) {
       ++checked;
     }
     EXPECT_EQ(checked, S.ladder.size());
+    // one colour per mu and one symbol per gamma0: each point's ranks among the distinct values
+    std::set<double> mus, g0s;
+    for (const auto& r : rows) mus.insert(number(r[t.col("mu")])), g0s.insert(number(r[t.col("gamma0")]));
+    auto rank = [](const std::set<double>& v, double x) {
+      return static_cast<double>(std::distance(v.begin(), v.find(x)) + 1);
+    };
+    for (const auto& r : rows) {
+      EXPECT_EQ(number(r[t.col("mu_index")]), rank(mus, number(r[t.col("mu")])));
+      EXPECT_EQ(number(r[t.col("gamma0_index")]), rank(g0s, number(r[t.col("gamma0")])));
+    }
+    const DatFile mk = read_dat(dir["fig4"] / "mu_key.dat");
+    const DatFile gk = read_dat(dir["fig4"] / "gamma0_key.dat");
+    ASSERT_EQ(mk.series.size(), mus.size());
+    ASSERT_EQ(gk.series.size(), g0s.size());
+    std::size_t k = 0;
+    for (double mu : mus) {
+      EXPECT_TRUE(same_value(number(mk.series[k][0][mk.col("mu")]), mu));
+      EXPECT_EQ(mk.titles[k++].substr(0, 5), "μ = ");
+    }
+    k = 0;
+    for (double g : g0s) {
+      EXPECT_TRUE(same_value(number(gk.series[k][0][gk.col("gamma0")]), g));
+      EXPECT_EQ(gk.titles[k++].substr(0, 7), "γ_0 = ");
+    }
     const DatFile fit = read_dat(dir["fig4"] / "fit.dat");
     const auto fit_rows = fit.rows();
     ASSERT_EQ(fit_rows.size(), 1u);

@@ -1,0 +1,194 @@
+// What the gnuplot scripts draw, on small tables written here in the format of each script's
+// header: every script is run with the svg terminal (style.gp), whose text the test reads, and
+// what it must show follows from the table written (a count of values <= 0, the mu whose fit did
+// not converge, one key entry per mu), not from an earlier figure. No stage runs.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "common/RunExecutable.h"
+#include "common/TempDir.h"
+
+namespace fj::figures::test {
+namespace {
+
+namespace fs = std::filesystem;
+using fj::test_support::run;
+using fj::test_support::TempDir;
+
+struct Drawn {
+  int rc = -1;
+  std::string svg;     // the figure
+  std::string out;     // what `after` printed
+  std::string err;     // gnuplot's messages
+  std::string text;    // every text element's content, tags removed (enhanced text is split)
+};
+
+// Runs figures/<script>.gp on `tables` (name -> contents) with the svg terminal, then `after`.
+Drawn draw(const std::string& script, const std::map<std::string, std::string>& tables,
+           const std::string& after = "") {
+  TempDir dir;
+  const fs::path data = dir / "data";
+  fs::create_directories(data);
+  for (const auto& [name, text] : tables) std::ofstream(data / (name + ".dat")) << text;
+  const fs::path svg = dir / "figure.svg";
+  const std::string vars = "scriptdir='" + std::string(FJ_FIGURES_DIR) + "'; datadir='" +
+                           data.string() + "'; outfile='" + svg.string() + "'; terminal='svg'";
+  std::vector<std::string> args = {"-e", vars, std::string(FJ_FIGURES_DIR) + "/" + script + ".gp"};
+  if (!after.empty()) args.insert(args.end(), {"-e", "set print '-'; " + after});
+  const auto r = run("gnuplot", args, dir.path());
+  Drawn d;
+  d.rc = r.rc;
+  d.out = r.out;
+  d.err = r.err;
+  std::ifstream in(svg);
+  d.svg.assign(std::istreambuf_iterator<char>(in), {});
+  // The text of each <text> element: its tspans joined.
+  static const std::regex element("<text[^>]*>([\\s\\S]*?)</text>");
+  static const std::regex tag("<[^>]*>");
+  for (auto it = std::sregex_iterator(d.svg.begin(), d.svg.end(), element);
+       it != std::sregex_iterator(); ++it)
+    d.text += std::regex_replace((*it)[1].str(), tag, "") + "\n";
+  return d;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+// fig1's G.dat: two series; G <= 0 in `cut` of the rows.
+const char* kFig1 =
+    "# gamma0 G G_loss mu phi key\n"
+    "\"μ = 10^{-2}\"\n"
+    "1e-7 0.5 0.01 0.01 0.86 a\n"
+    "1e-6 -0.2 0.01 0.01 0.86 b\n"
+    "1e-5 0.3 0.01 0.01 0.86 c\n"
+    "\n\n"
+    "\"μ = 0 (frictionless)\"\n"
+    "1e-7 0 0.01 0 0.86 d\n"
+    "1e-6 0.1 0.01 0 0.86 e\n";
+
+TEST(Scripts, AValueALogAxisCannotHoldIsCountedInTheKey) {
+  const Drawn d = draw("fig1", {{"G", kFig1}});
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_NE(d.text.find("2 points with G ≤ 0 not drawn"), std::string::npos) << d.text;
+  // and nothing is said when every value can be drawn
+  std::string all_positive = kFig1;
+  all_positive = std::regex_replace(all_positive, std::regex(" -0.2 "), " 0.2 ");
+  all_positive = std::regex_replace(all_positive, std::regex("1e-7 0 "), "1e-7 0.4 ");
+  const Drawn e = draw("fig1", {{"G", all_positive}});
+  ASSERT_EQ(e.rc, 0) << e.err;
+  EXPECT_EQ(e.text.find("not drawn"), std::string::npos) << e.text;
+}
+
+TEST(Scripts, S2CountsANegativeLossModulus) {
+  const std::string g =
+      "# omega G G_loss dphi phi phi_c mu gamma0 key\n"
+      "\"φ − φ_c = 3×10^{-2}\"\n"
+      "0.001 0.25 0.00025 0.03 0.837 0.807 1 1e-7 a\n"
+      "0.01 0.31 0.0025 0.03 0.837 0.807 1 1e-7 b\n"
+      "0.1 0.27 -1.85 0.03 0.837 0.807 1 1e-7 c\n";
+  const Drawn d = draw("S2", {{"G", g}, {"static", "# omega G_static G_stuck dphi phi key\n"}});
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_NE(d.text.find("1 point with G'' ≤ 0 not drawn"), std::string::npos) << d.text;
+}
+
+TEST(Scripts, S1DrawsItsKeyInSymbolsAndCountsANegativeStaticModulus) {
+  const std::string g =
+      "# omega G G_loss dphi phi phi_c mu gamma0 key\n"
+      "\"φ − φ_c = 3×10^{-3}\"\n"
+      "0.001 0.05 0.001 0.003 0.81 0.807 1 1e-7 a\n"
+      "0.01 12.1 15.2 0.003 0.81 0.807 1 1e-7 b\n";
+  const std::string st =
+      "# omega G_static G_stuck dphi phi key\n"
+      "\"G_{static}, φ − φ_c = 3×10^{-3}\"\n"
+      "0.001 -0.04 0.03 0.003 0.81 k\n"
+      "0.01 -0.04 0.03 0.003 0.81 k\n";
+  const Drawn d = draw("S1", {{"G", g}, {"static", st}});
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_EQ(d.text.find("_{"), std::string::npos) << "enhanced text printed literally:\n" << d.text;
+  EXPECT_NE(d.text.find("Gstatic (ω → 0)"), std::string::npos) << d.text;  // G with a subscript
+  EXPECT_NE(d.text.find("φ − φc = 3×10-3"), std::string::npos) << d.text;
+  EXPECT_NE(d.text.find("1 Gstatic ≤ 0 not drawn"), std::string::npos) << d.text;
+}
+
+// Fig. 5 on a fit with negative G0 and two mu that did not converge.
+TEST(Scripts, Fig5HoldsNegativeG0AndNamesTheMuThatDidNotConverge) {
+  const std::string g0 =
+      "# mu G0 G0_error converged states\n"
+      "0.01 -0.041 0.052 1 10\n"
+      "0.05 0.029 NaN 0 10\n"
+      "0.1 -0.018 0.050 1 10\n"
+      "0.2 0.010 0.008 1 10\n"
+      "0.7 0.005 NaN 0 10\n"
+      "1 0.0034 0.0045 1 10\n";
+  const Drawn d = draw("fig5", {{"G0", g0}}, "print GPVAL_Y_MIN, GPVAL_Y_MAX");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  double lo = 0, hi = 0;
+  std::istringstream(d.out) >> lo >> hi;
+  // every converged G0 with its bar: the lowest bar ends at -0.041 - 0.052, the highest at 0.018
+  EXPECT_LE(lo, -0.041 - 0.052) << d.out;
+  EXPECT_GE(hi, 0.010 + 0.008) << d.out;
+  EXPECT_NE(d.text.find("fit not converged: μ = 0.05, 0.7"), std::string::npos) << d.text;
+}
+
+// Fig. 4: three mu and two gamma0 give six series but five key entries, one per mu and one per
+// gamma0.
+TEST(Scripts, Fig4KeysOneColourPerMuAndOneSymbolPerGamma0) {
+  std::string points = "# x G_over_G_lin used reason mu gamma0 dphi phi sample mu_index gamma0_index\n";
+  std::string mu_key = "# mu mu_index\n", g0_key = "# gamma0 gamma0_index\n";
+  const char* mus[] = {"1e-3", "1e-2", "0.1"};
+  const char* g0s[] = {"1e-7", "1e-4"};
+  int block = 0;
+  for (int gi = 0; gi < 2; ++gi)
+    for (int mi = 0; mi < 3; ++mi) {
+      if (block++ > 0) points += "\n\n";
+      points += "\"γ_0 = " + std::string(g0s[gi]) + ", μ = " + mus[mi] + "\"\n";
+      points += std::to_string(0.01 * (block + 1)) + " " + (block == 2 ? "-0.5" : "0.9") +
+                " 1 0 " + mus[mi] + " " + g0s[gi] + " 0.01 0.85 0 " + std::to_string(mi + 1) +
+                " " + std::to_string(gi + 1) + "\n";
+    }
+  for (int mi = 0; mi < 3; ++mi)
+    mu_key += std::string(mi ? "\n\n" : "") + "\"μ = " + mus[mi] + "\"\n" + mus[mi] + " " +
+              std::to_string(mi + 1) + "\n";
+  for (int gi = 0; gi < 2; ++gi)
+    g0_key += std::string(gi ? "\n\n" : "") + "\"γ_0 = " + g0s[gi] + "\"\n" + g0s[gi] + " " +
+              std::to_string(gi + 1) + "\n";
+  const std::string fit =
+      "# b1 b1_error b2 b2_error A0 A0_error A1 A1_error c c_error converged used points\n"
+      "-1 0.1 1 0.1 0 0.1 1 0.1 0.5 0.1 1 6 6\n";
+  const Drawn d = draw("fig4", {{"points", points}, {"mu_key", mu_key}, {"gamma0_key", g0_key},
+                                {"fit", fit}});
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_EQ(count(d.text, "μ = "), 3u) << d.text;
+  EXPECT_EQ(count(d.text, "γ0 = "), 2u) << d.text;
+  EXPECT_NE(d.text.find("1 point with G/G(lin) ≤ 0 not drawn"), std::string::npos) << d.text;
+}
+
+// S4 on a sample whose static states run from below phi_c (G_static = 0) to the largest phi.
+TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
+  const std::string g =
+      "# phi G G_loss sample mu gamma0 key\n\"sample 1\"\n0.87 0.49 0.001 1 0.01 1e-7 a\n";
+  const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
+  const std::string st =
+      "# phi G_static G_stuck status sample key\n\"sample 1, G_{static}\"\n"
+      "0.8336 0 0 1 1 l\n0.8337 0.002 0.003 0 1 l\n0.85 0.2 0.21 0 1 l\n0.87 0.49 0.5 0 1 l\n";
+  const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_X_MIN, GPVAL_X_MAX");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_NE(d.text.find("1 state with Gstatic ≤ 0 not drawn"), std::string::npos) << d.text;
+  double lo = 0, hi = 0;
+  std::istringstream(d.out) >> lo >> hi;
+  EXPECT_LE(lo, 0.8336) << "the static states below the shears are in the x range";
+  EXPECT_GE(hi, 0.87);
+}
+
+}  // namespace
+}  // namespace fj::figures::test
