@@ -14,14 +14,16 @@ F = datadir.'/G.dat'
 S = datadir.'/static.dat'
 stats F using 0 nooutput name "B"
 stats F using 1:(lpos($2)) nooutput name "V"
-stats S using 1:(lpos($2)) nooutput name "VS"
-if (!exists("V_records") && !exists("VS_records")) { set xrange [0.8:0.9]; set yrange [1e-4:1]; @nodata }
+# every static state's phi, drawn or marked on the axis
+stats S using 1:(lpos($2)) nooutput name "VL"
+stats S using 1 nooutput name "VS"
+if (!exists("V_records") && !exists("VL_records")) { set xrange [0.8:0.9]; set yrange [1e-4:1]; @nodata }
 array PC[B_blocks]
 stats datadir.'/phic.dat' using 2 nooutput name "PS"
 # the x range holds the shears, the static states and every phi_c
 lo = 1e300; hi = -1e300
 if (exists("V_records")) { lo = V_min_x; hi = V_max_x }
-if (exists("VS_records")) { lo = VS_min_x < lo ? VS_min_x : lo; hi = VS_max_x > hi ? VS_max_x : hi }
+if (exists("VS_records")) { lo = VS_min < lo ? VS_min : lo; hi = VS_max > hi ? VS_max : hi }
 if (exists("PS_min")) { lo = PS_min < lo ? PS_min : lo; hi = PS_max > hi ? PS_max : hi }
 if (hi > lo) { set xrange [lo - 0.05 * (hi - lo) : hi + 0.05 * (hi - lo)] }
 do for [k = 1:B_blocks] { PC[k] = NaN }

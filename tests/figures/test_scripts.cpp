@@ -180,13 +180,13 @@ TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
   const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
   const std::string st =
       "# phi G_static G_stuck status sample key\n\"sample 1, G_{static}\"\n"
-      "0.8336 0 0 1 1 l\n0.8337 0.002 0.003 0 1 l\n0.85 0.2 0.21 0 1 l\n0.87 0.49 0.5 0 1 l\n";
+      "0.82 0 0 1 1 l\n0.8337 0.002 0.003 0 1 l\n0.85 0.2 0.21 0 1 l\n0.87 0.49 0.5 0 1 l\n";
   const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_X_MIN, GPVAL_X_MAX");
   ASSERT_EQ(d.rc, 0) << d.err;
   EXPECT_NE(d.text.find("1 state with Gstatic ≤ 0 not drawn"), std::string::npos) << d.text;
   double lo = 0, hi = 0;
   std::istringstream(d.out) >> lo >> hi;
-  EXPECT_LE(lo, 0.8336) << "the static states below the shears are in the x range";
+  EXPECT_LE(lo, 0.82) << "every static state, drawn or marked on the axis, is in the x range";
   EXPECT_GE(hi, 0.87);
 }
 
