@@ -1,5 +1,5 @@
 // fit_g0_dz: per mu, the fit G_lin = G0 + A (phi - phi_c)^a over the states available (SPEC §4,
-// paper Eq. 8), then G0 against Z0 - Z_iso as a line through the origin (Fig S6), Z_iso = 3 for
+// paper Eq. 8), then G0 against Z0 - Z_iso as a line G0 = c + s dZ (Fig S6), Z_iso = 3 for
 // frictional disks (docs/fit-stages.md).
 //
 //   build/bin/fit_g0_dz --params params/smoke.yaml --in <shear>... --phic <find_phic>...
@@ -68,9 +68,9 @@ int main(int argc, char** argv) {
       "G_static from the --linear artifacts, at phi_c + figures.fig5.dphi of every sample, and "
       "no shears needed) against phi - phi_c (phi_c of the state's own find_phic, else the mean "
       "at that mu), fitted as G_lin = G0 + A (phi - "
-      "phi_c)^a (at least 4 states per mu); then G0 = s (Z0 - Z_iso) through the origin over "
+      "phi_c)^a (at least 4 states per mu); then G0 = c + s (Z0 - Z_iso) (weighted by G0's errors) over "
       "the mu > 0 (Z_iso = 3, Z0 the mean over the find_phic artifacts of that mu). Stores the "
-      "tables per_mu and g_lin and fit/line (slope, R^2); prints the artifact path.",
+      "tables per_mu and g_lin and fit/line (slope, intercept, R^2); prints the artifact path.",
       "fit_g0_dz"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
@@ -180,23 +180,26 @@ int main(int argc, char** argv) {
       // Too few converged G0 is a result, not a crash: the line is stored as NaN with n, so
       // that figures and the report can say "not resolved" (the per_mu table says why).
       analysis::LineFit line;
-      line.slope = line.slope_error = line.r_squared = line.r_squared_centered = line.chi2 = NAN;
+      line.slope = line.slope_error = line.intercept = line.intercept_error = NAN;
+      line.r_squared = line.r_squared_centered = line.chi2 = NAN;
       line.n = dz.size();
-      if (dz.size() >= 2) {
-        // Weighted by G0's errors when every one is known.
+      const bool spread = std::any_of(dz.begin(), dz.end(), [&](double v) { return v != dz.front(); });
+      if (dz.size() >= 2 && spread) {
+        // The line with its intercept, the one Fig S6 draws and the report judges
+        // (proportional: the intercept within 0); weighted by G0's errors when all are known.
         const bool weighted = std::all_of(g0_error.begin(), g0_error.end(),
                                           [](double e) { return std::isfinite(e) && e > 0.0; });
-        line = weighted ? analysis::fit_line_through_origin(dz, g0, g0_error)
-                        : analysis::fit_line_through_origin(dz, g0);
+        line = weighted ? analysis::fit_line(dz, g0, g0_error) : analysis::fit_line(dz, g0);
         std::fprintf(stderr,
-                     "[fit_g0_dz] G0 = s (Z0 - 3): s = %.4e +- %.1e over %zu mu, R^2 = "
-                     "%.4f (centred %.4f)\n",
-                     line.slope, line.slope_error, line.n, line.r_squared, line.r_squared_centered);
+                     "[fit_g0_dz] G0 = c + s (Z0 - 3): c = %.4e +- %.1e, s = %.4e +- %.1e over "
+                     "%zu mu, R^2 = %.4f (centred %.4f)\n",
+                     line.intercept, line.intercept_error, line.slope, line.slope_error, line.n,
+                     line.r_squared, line.r_squared_centered);
       } else {
         std::fprintf(stderr,
-                     "[fit_g0_dz] warning: the G0 fit converged for %zu value(s) of mu > 0; the "
-                     "line G0 = s (Z0 - Z_iso) needs 2: stored as NaN\n",
-                     dz.size());
+                     "[fit_g0_dz] warning: the G0 fit converged for %zu value(s) of mu > 0%s; the "
+                     "line G0 = c + s (Z0 - Z_iso) needs 2 with different Z0: stored as NaN\n",
+                     dz.size(), dz.size() >= 2 ? " with one Z0" : "");
       }
 
       store::Content out;

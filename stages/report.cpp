@@ -13,6 +13,7 @@
 
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/G0Artifact.h"
+#include "pipeline/GLinTable.h"
 #include "pipeline/GenerateArtifact.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
@@ -93,13 +94,6 @@ std::optional<std::int64_t> finite_size_n(const std::string& group) {
 std::string date_range(std::set<std::string> dates) {
   if (dates.empty()) return "unknown";
   return *dates.begin() == *dates.rbegin() ? *dates.begin() : *dates.begin() + " to " + *dates.rbegin();
-}
-
-// Every find_phic the report read, from any group.
-std::vector<report::Phic> every_phic(const report::ReportData& d) {
-  std::vector<report::Phic> all;
-  for (const auto* g : {&d.fig3_phic, &d.s1_phic, &d.s5, &d.trelax}) all.insert(all.end(), g->begin(), g->end());
-  return all;
 }
 
 std::string joined(const std::set<std::string>& v) {
@@ -228,17 +222,35 @@ int main(int argc, char** argv) {
         s.used = f.used;
         s.points = f.points;
         s.reduced_chi2 = f.reduced_chi2;
+        // Both tables' `sample` index the fit's sorted compress keys (FitInputs::samples).
+        const std::vector<std::string> samples = pipeline::g_lin_table_of(a).samples;
         for (const pipeline::ScalingRow& r : f.rows) {
+          const auto k = static_cast<std::size_t>(r.sample);
+          s.point_sample.push_back(k < samples.size() ? samples[k] : std::string());
+          s.point_phi.push_back(r.phi);
           s.point_mu.push_back(r.mu);
           s.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));
           s.point_g_frictionless.push_back(r.g_frictionless);
         }
         d.scaling = s;
+        // Fig 4's shears join the static-vs-dynamic table (and the method's median of claim 4).
+        for (const std::string& k : a.provenance.input_keys) {
+          const store::Artifact& in_shear = reader.get(k);
+          if (in_shear.provenance.stage == "shear" && shear_keys.insert(k).second)
+            d.shears.push_back(shear_row(in_shear, false));
+        }
       } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
         const pipeline::G0Output g0 = pipeline::g0_output(a);
         report::G0Dz z;
         z.key = g0.key;
         z.per_mu = g0_rows(g0);
+        const pipeline::GLinTable t = pipeline::g_lin_table_of(a);
+        for (const pipeline::GLinRow& r : t.rows) {
+          const auto k = static_cast<std::size_t>(r.sample);
+          if (r.used == 1.0 && k < t.samples.size()) z.used.push_back({t.samples[k], r.mu, r.phi});
+        }
+        z.line = {g0.line.slope, g0.line.slope_error, g0.line.intercept, g0.line.intercept_error,
+                  static_cast<double>(g0.line.dof), static_cast<double>(g0.line.n)};
         d.methods.g_lin = g0.g_lin_method;
         d.g0 = z;
       }
@@ -264,7 +276,7 @@ int main(int argc, char** argv) {
     const std::string text =
         report::render(h, claims, protocol, statics, sizes,
                        report::attribute(claims, d, protocol, statics, sizes),
-                       report::onset_rows(d.statics, every_phic(d), d.methods.t_relax_min));
+                       report::onset_rows(d.statics, d.every_phic(), d.methods.t_relax_min));
     products.write(out, text, "--out");
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

@@ -74,6 +74,16 @@ LineFit fit_line(std::span<const double> x, std::span<const double> y,
     gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &f.intercept, &f.slope, &c00, &c01, &c11,
                    &f.chi2);
   f.intercept_variance_unscaled = f.weighted ? c00 : kNaN;
+  double rss = 0.0, syy = 0.0, ss_centred = 0.0, my = 0.0;
+  for (double v : y) my += v / static_cast<double>(y.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double r = y[i] - f.intercept - f.slope * x[i];
+    rss += r * r;
+    syy += y[i] * y[i];
+    ss_centred += (y[i] - my) * (y[i] - my);
+  }
+  f.r_squared = syy > 0.0 ? 1.0 - rss / syy : kNaN;
+  f.r_squared_centered = ss_centred > 0.0 ? 1.0 - rss / ss_centred : kNaN;
   if (f.dof == 0) {
     f.intercept_error = f.slope_error = f.covariance = kNaN;
     return f;

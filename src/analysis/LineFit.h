@@ -24,7 +24,7 @@ struct LineFit {
   double chi2 = 0.0;        // weighted sum of squared residuals (the RSS when unweighted)
   std::size_t n = 0, dof = 0;
   bool weighted = false;
-  // Through the origin: R^2 = 1 - RSS / sum y^2 (uncentred) and 1 - RSS / sum (y - <y>)^2.
+  // R^2 = 1 - RSS / sum y^2 (uncentred) and 1 - RSS / sum (y - <y>)^2, RSS unweighted.
   double r_squared = 0.0, r_squared_centered = 0.0;
 };
 

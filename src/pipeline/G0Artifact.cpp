@@ -40,15 +40,19 @@ void put_g0(store::Content& out, const std::vector<G0MuRow>& rows,
   store::put_table(out, kPerMu, per_mu, per_mu_units(per_mu.names()));
   store::FitResult f;
   f.add("slope", line.slope, line.slope_error);
+  f.add("intercept", line.intercept, line.intercept_error);
   f.add("r_squared", line.r_squared, NAN);
   f.add("r_squared_centered", line.r_squared_centered, NAN);
   f.add("rss", line.chi2, NAN);
   f.add("n", static_cast<double>(line.n), NAN);
+  f.add("dof", static_cast<double>(line.dof), NAN);
   // chi2 ("rss") is weighted by the G0 errors when the line was (per_mu/weighted), so a number.
   store::put_fit(out, kLine, f,
-                 {{"slope", "k_n"}, {"r_squared", "1"}, {"r_squared_centered", "1"}, {"rss", "1"},
-                  {"n", "1"}});
-  out.set_attribute(kLine, "model", std::string("G0 = slope (Z0 - Z_iso), mu > 0"));
+                 {{"slope", "k_n"}, {"intercept", "k_n"}, {"r_squared", "1"},
+                  {"r_squared_centered", "1"}, {"rss", "1"}, {"n", "1"}, {"dof", "1"}});
+  out.set_attribute(kLine, "model",
+                    std::string("G0 = intercept + slope (Z0 - Z_iso), mu > 0, weighted by G0's "
+                                "errors when all are known"));
   put_g_lin(out, inputs, sweeps, used);
   set_layout(out, kG0Layout);
 }
@@ -57,7 +61,7 @@ G0Output g0_output(const store::Artifact& a) {
   if (a.provenance.stage != "fit_g0_dz")
     throw InputError(a.file.string() + " is not a fit_g0_dz artifact but a " + a.provenance.stage +
                      " artifact");
-  require_layout(a, kG0Layout);
+  const int version = require_layout(a, kG0Layout);
   G0Output out;
   out.key = a.provenance.key;
   out.g_lin_method = recorded_text(a, "fit.g_lin_method").value_or("extrapolated");
@@ -82,6 +86,14 @@ G0Output g0_output(const store::Artifact& a) {
   out.line.r_squared_centered = f.at("r_squared_centered").value;
   out.line.chi2 = f.at("rss").value;
   out.line.n = static_cast<std::size_t>(f.at("n").value);
+  if (version >= 2) {
+    out.line.intercept = f.at("intercept").value;
+    out.line.intercept_error = f.at("intercept").error;
+    out.line.dof = static_cast<std::size_t>(f.at("dof").value);
+  } else {  // through the origin
+    out.line.intercept = out.line.intercept_error = 0.0;
+    out.line.dof = out.line.n >= 1 ? out.line.n - 1 : 0;
+  }
   return out;
 }
 

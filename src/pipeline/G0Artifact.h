@@ -1,6 +1,6 @@
 #pragma once
 // The fit_g0_dz artifact (SPEC §4, paper Eq. 8 and Fig S6): per mu the fit G_lin = G0 + A
-// (phi - phi_c)^a, then G0 = slope (Z0 - Z_iso) through the origin; its one writer and its one
+// (phi - phi_c)^a, then G0 = c + s (Z0 - Z_iso); its one writer and its one
 // reader (docs/store.md, "Layouts"; docs/fit-stages.md).
 //
 //   per_mu    table, one row per mu (ascending): mu, states, samples, phi_c (mean), Z0, Z0_raw,
@@ -8,9 +8,11 @@
 //             Z0_error (standard error over samples, NaN with one), G0_error_phi_c,
 //             a_error_phi_c (phi_c's part of G0_error, a_error alone), weighted (1 when the fit
 //             was weighted by the G_lin errors); errors of G0, A, a include phi_c's
-//   fit/line  fit scalars, in this order: slope (with its error), r_squared (uncentred),
-//             r_squared_centered, rss (the line's chi2: weighted when G0's errors are all
-//             known), n (errors NaN); attribute model
+//   fit/line  fit scalars, in this order: slope, intercept (with their errors), r_squared
+//             (uncentred), r_squared_centered, rss (the line's chi2: weighted when G0's
+//             errors are all known), n, dof (errors NaN); attribute model. The line
+//             G0 = intercept + slope (Z0 - Z_iso) over the converged mu > 0 is the one that
+//             Fig S6 draws and the report judges.
 //   g_lin     the states' G_lin (GLinTable.h), with the column used
 //   inputs    shear keys sorted, find_phic keys sorted, linear keys sorted
 
@@ -25,7 +27,8 @@
 
 namespace fj::pipeline {
 
-inline constexpr Layout kG0Layout{"fit_g0_dz", 1};
+// 2: fit/line has an intercept (layout 1: through the origin, read as intercept 0 ± 0).
+inline constexpr Layout kG0Layout{"fit_g0_dz", 2, 1};
 
 struct G0MuRow {
   double mu = 0, states = 0, samples = 0, phi_c = 0, z0 = 0, z0_raw = 0, z_iso = 0, dz = 0,

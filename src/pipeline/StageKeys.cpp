@@ -144,7 +144,9 @@ constexpr int kScalingVersion = 2;
 // Version 3: the G0 fit's start (its grid over a) is the project's one line fit, analysis/LineFit
 // (GSL's weighted line), instead of a line fit of its own: the fitted numbers moved in their last
 // bits (issue 23).
-constexpr int kG0Version = 3;
+// Version 4: the line of G0 against Z0 - Z_iso has an intercept (G0 = c + s dZ), the one fit
+// that Fig S6 draws and the report judges (issue 21: they were two fits).
+constexpr int kG0Version = 4;
 
 // A fit's key: `keys`, then fit.gamma0_min and fit.lin_points for the extrapolated G_lin, or
 // fit.g_lin_method and `static_keys` for the static one, whose linear artifacts join the inputs.

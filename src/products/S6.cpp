@@ -1,4 +1,5 @@
-// S6: G0 against Z0 - Z_iso, and the line through the origin.
+// S6: G0 against Z0 - Z_iso, and fit_g0_dz's line G0 = c + s (Z0 - Z_iso), the one the report
+// judges.
 #include "figures/TableRows.h"
 #include "products/ProductSpec.h"
 
@@ -17,6 +18,8 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                }),
           figures::one_row("line", {{"slope", g.line.slope},
                                     {"slope_error", g.line.slope_error},
+                                    {"intercept", g.line.intercept},
+                                    {"intercept_error", g.line.intercept_error},
                                     {"r_squared", g.line.r_squared},
                                     {"n", static_cast<double>(g.line.n)}})};
 }
@@ -26,7 +29,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
 const ProductSpec& s6_product() {
   static const ProductSpec spec{
       .name = "S6",
-      .description = "G0 against Z0 - 3, and the line through the origin",
+      .description = "G0 against Z0 - 3, and the line G0 = c + s (Z0 - 3) the report judges",
       .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
       .tables = tables,
   };

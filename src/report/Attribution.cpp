@@ -78,7 +78,12 @@ Evidence protocol_evidence(const RestsOn& b, const std::vector<ProtocolRow>& pro
 Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& d,
                          const std::vector<StaticComparison>& statics) {
   if (c.method.empty()) return {"as the paper", false};
+  // The row's own saved states when it lists them; else those at its mu or at Fig 1's phi.
   auto used = [&](const StaticComparison& s) {
+    if (!c.states.empty())
+      return std::any_of(c.states.begin(), c.states.end(), [&](const UsedState& u) {
+        return u.sample == s.sample && std::fabs(u.phi - s.phi) <= 1e-9;
+      });
     if (b.mus.empty()) return d.fig1_phi && same(s.phi, *d.fig1_phi);
     return std::any_of(b.mus.begin(), b.mus.end(), [&](double mu) { return same(s.mu, mu); });
   };
@@ -90,7 +95,9 @@ Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& 
   const double median = rel.size() % 2 ? rel[rel.size() / 2] : 0.5 * (rel[rel.size() / 2 - 1] + rel[rel.size() / 2]);
   const bool points = median > threshold("ratio_band");
   return {"median |G/G_static - 1| = " + fmt(median) + " over " + std::to_string(rel.size()) +
-              " rigid states " + (b.mus.empty() ? "at phi = " + fmt(d.fig1_phi.value_or(NAN)) : std::string("at its mu")) +
+              " rigid states " + (!c.states.empty() ? std::string("the claim uses")
+                                        : b.mus.empty() ? "at phi = " + fmt(d.fig1_phi.value_or(NAN))
+                                                        : std::string("at its mu")) +
               (points ? ": differ" : ": agree"),
           points};
 }

@@ -69,21 +69,18 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
                             howg, k, method));
     return rows;
   }
-  std::vector<double> dz;
+  // The line is fit_g0_dz's (fit/line), the one Fig S6 draws: not refitted here.
   double top = 0.0;
-  bool weights = true;
-  for (const G0Row* r : fitted) {
-    dz.push_back(r->z0 - 3.0);
-    top = std::max(top, r->g0);
-    weights = weights && std::isfinite(r->g0_error) && r->g0_error > 0.0;
-  }
-  if (std::all_of(dz.begin(), dz.end(), [&](double v) { return v == dz.front(); })) {
+  for (const G0Row* r : fitted) top = std::max(top, r->g0);
+  const G0Line& line = d.g0->line;
+  if (!std::isfinite(line.slope)) {
     rows.push_back(make_row(q3, "proportional (Fig S6)", "—",
-                            not_resolved("Z0 - 3 is the same at every mu"), howg, k, method));
+                            not_resolved("fit_g0_dz stored no line (Z0 - 3 the same at every mu, "
+                                         "or fewer than 2 converged mu)"),
+                            howg, k, method));
     return rows;
   }
-  const analysis::LineFit line = weights ? analysis::fit_line(dz, g0, err) : analysis::fit_line(dz, g0);
-  const double dof = static_cast<double>(line.dof);
+  const double dof = line.dof;
   const double resolution = threshold("proportionality_resolution") * top;
   const Verdict v = all_of({judge({line.slope, line.slope_error, dof}, band_above(0.0)),
                             judge({line.intercept, line.intercept_error, dof},
@@ -92,10 +89,10 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
   rows.push_back(make_row(q3, "proportional (Fig S6; no slope quoted)",
                           "G0 = (" + fmt_pm(line.intercept, line.intercept_error) + ") + (" +
                               fmt_pm(line.slope, line.slope_error) + ") (Z0 - 3) over " +
-                              std::to_string(fitted.size()) + " mu",
+                              fmt(line.n) + " mu",
                           v,
-                          howg + " and their Z0 (mean over samples); weighted least squares "
-                                 "(G0's errors); rule: slope's 2σ interval above 0 and the "
+                          howg + " and their Z0 (mean over samples); fit_g0_dz's fit/line, "
+                                 "weighted by G0's errors, the line Fig S6 draws; rule: slope's 2σ interval above 0 and the "
                                  "intercept's within 0 ± proportionality_resolution x max G0",
                           k, method));
   return rows;

@@ -46,53 +46,8 @@ struct Sweep {
   }
 };
 
-using Windows = std::map<std::string, analysis::OnsetWindow>;  // by sample (compress key)
-
-// Each sample's onset window from its saved states' G_static (the static.linear group) and its
-// find_phic's G_th; none without them (the dynamic method).
-Windows windows_of(const std::vector<Phic>& phic, const std::vector<StaticState>& statics) {
-  Windows out;
-  for (const auto& f : phic) {
-    if (!std::isfinite(f.g_th)) continue;
-    out[f.sample] = onset_window_of(statics, f.sample, f.g_th);  // none above: first is NaN
-  }
-  return out;
-}
-
-bool inside(const Windows& w, const std::string& sample, double phi) {
-  const auto it = w.find(sample);
-  if (it == w.end() || it->second.is_step() || !std::isfinite(it->second.first)) return false;
-  const auto& o = it->second;
-  return phi >= o.first - 1e-9 && (!std::isfinite(o.steady) || phi < o.steady - 1e-9);
-}
-
-std::string window_text(const Windows& w) {
-  std::string out;
-  for (const auto& [sample, o] : w) {
-    if (!std::isfinite(o.first)) continue;
-    if (!out.empty()) out += "; ";
-    out += sample.substr(0, 12);
-    out += ": ";
-    if (o.is_step()) {
-      out += "a step at ";
-      out += fmt(o.first);
-      continue;
-    }
-    out += "[";
-    out += fmt(o.first);
-    out += ", ";
-    out += std::isfinite(o.steady) ? fmt(o.steady) : std::string("never");
-    out += "), ";
-    out += std::to_string(o.above);
-    out += " of ";
-    out += std::to_string(o.states);
-    out += " states above G_th";
-  }
-  return out.empty() ? out : "onset window (saved states' G_static) " + out;
-}
-
 std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vector<Phic>& phic,
-                                  const Windows& windows) {
+                                  const OnsetWindows& windows) {
   std::map<double, std::map<std::string, std::vector<const Shear*>>> by_gamma;
   for (const auto& s : sh) {
     double g0 = s.gamma0;
@@ -111,7 +66,7 @@ std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vecto
       for (const Shear* s : ss) {
         const double d = s->phi - pc.value;
         if (d < -1e-9) below = std::max(below, s->phi);
-        else w.above.push_back({std::max(d, 0.0), s->g, s->g_error(), inside(windows, sample, s->phi)});
+        else w.above.push_back({std::max(d, 0.0), s->g, s->g_error(), in_onset_window(windows, sample, s->phi)});
         if (s->phi > top_phi) {
           top_phi = s->phi;
           w.g_top = s->g;
@@ -174,11 +129,11 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   }
   std::vector<std::string> keys = keys_of(sh);
   for (const auto& f : d.fig3_phic) keys.push_back(f.key);
-  const Windows windows = windows_of(d.fig3_phic, d.statics);
+  const OnsetWindows windows = onset_windows(d.fig3_phic, d.statics);
   const std::map<double, Sweep> sweeps = sweeps_of(sh, d.fig3_phic, windows);
   std::vector<ClaimRow> rows;
   // Not one branch: the verdict of a row whose fitted states lie in an onset window.
-  const std::string window = window_text(windows);
+  const std::string window = onset_window_text(windows);
   auto on_branch = [&](const Sweep& w, const Verdict& v) {
     const std::size_t k = w.in_window();
     if (k == 0) return v;

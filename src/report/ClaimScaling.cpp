@@ -7,6 +7,24 @@
 
 namespace fj::report {
 
+namespace {
+
+// The points the fit left out, by fit_scaling's stated rule (ScalingReason): "12 on the second
+// plateau, 5 with G/G_lin <= 0 (no logarithm)"; empty when it used them all.
+std::string left_out(const Scaling& s) {
+  static const char* const names[] = {"", "on the second plateau", "without a G_lin",
+                                      "not above phi_c", "with G <= 0 or G_lin <= 0 (fit_scaling's rule)"};
+  std::size_t count[5] = {0, 0, 0, 0, 0};
+  for (double r : s.point_reason)
+    if (r >= 0 && r < 5) ++count[static_cast<int>(r)];
+  std::string out;
+  for (int k = 1; k < 5; ++k)
+    if (count[k] > 0) out += (out.empty() ? "" : ", ") + std::to_string(count[k]) + " " + names[k];
+  return out;
+}
+
+}  // namespace
+
 std::vector<ClaimRow> scaling_rows(const ReportData& d) {
   struct Par {
     const char* name;
@@ -36,7 +54,11 @@ std::vector<ClaimRow> scaling_rows(const ReportData& d) {
                       : s.used < min_points ? not_resolved("only " + fmt(s.used) + " points (< " +
                                                            fmt(min_points) + ")")
                                             : judge(est, band);
-    rows.push_back(make_row(q, band.text, fmt_pm(v, e), verdict,
+    const std::string out = left_out(s);
+    rows.push_back(make_row(q, band.text,
+                            fmt_pm(v, e) + " (" + fmt(s.used) + " of " + fmt(s.points) + " points" +
+                                (out.empty() ? "" : "; left out: " + out) + ")",
+                            verdict,
                             how + "; " + fmt(s.used) + " of " + fmt(s.points) +
                                 " points used, reduced chi2 " + fmt(s.reduced_chi2),
                             {s.key}, method));

@@ -11,7 +11,7 @@ namespace fj::report {
 ClaimRow make_row(std::string quantity, std::string paper, std::string ours, Verdict v,
                   std::string how, std::vector<std::string> keys, std::string method) {
   return {std::move(quantity), std::move(paper), std::move(ours), std::move(v), std::move(how),
-          std::move(keys), std::move(method), {}};
+          std::move(keys), std::move(method), {}, {}};
 }
 
 ClaimRow absent_row(std::string quantity, std::string paper, const std::string& group,

@@ -2,8 +2,11 @@
 
 #include "report/Claims.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+
+#include "report/OnsetSection.h"
 
 namespace fj::report {
 
@@ -14,7 +17,53 @@ std::vector<ClaimRow> resting_on(std::vector<ClaimRow> rows, const RestsOn& on) 
   return rows;
 }
 
+std::vector<ClaimRow> using_states(std::vector<ClaimRow> rows, const std::vector<UsedState>& states) {
+  for (ClaimRow& r : rows) r.states = states;
+  return rows;
+}
+
+// The saved states behind each fit and figure group, once each.
+std::vector<UsedState> unique(std::vector<UsedState> v) {
+  std::sort(v.begin(), v.end(), [](const UsedState& a, const UsedState& b) {
+    return a.sample != b.sample ? a.sample < b.sample : a.phi < b.phi;
+  });
+  v.erase(std::unique(v.begin(), v.end(),
+                      [](const UsedState& a, const UsedState& b) {
+                        return a.sample == b.sample && std::fabs(a.phi - b.phi) <= 1e-9;
+                      }),
+          v.end());
+  return v;
+}
+
+std::vector<UsedState> scaling_states(const ReportData& d) {
+  std::vector<UsedState> v;
+  if (!d.scaling) return v;
+  const Scaling& s = *d.scaling;
+  for (std::size_t k = 0; k < s.point_sample.size() && k < s.point_reason.size(); ++k)
+    if (s.point_reason[k] == 0.0) v.push_back({s.point_sample[k], s.point_phi[k]});
+  return unique(v);
+}
+
+std::vector<UsedState> g0_states(const ReportData& d) {
+  std::vector<UsedState> v;
+  if (d.g0)
+    for (const G0State& s : d.g0->used) v.push_back({s.sample, s.phi});
+  return unique(v);
+}
+
+std::vector<UsedState> s1_states(const ReportData& d) {
+  std::vector<UsedState> v;
+  for (const Shear& s : d.s1) v.push_back({s.sample, s.phi});
+  return unique(v);
+}
+
 }  // namespace
+
+std::vector<Phic> ReportData::every_phic() const {
+  std::vector<Phic> all;
+  for (const auto* g : {&fig3_phic, &s1_phic, &s5, &trelax}) all.insert(all.end(), g->begin(), g->end());
+  return all;
+}
 
 std::vector<ClaimRow> all_claims(const ReportData& d) {
   // Claims 1, 2 and 6 are G at a fixed phi (no phi_c, no finite-size row); phic_rows sets its own.
@@ -24,10 +73,18 @@ std::vector<ClaimRow> all_claims(const ReportData& d) {
   const RestsOn fig4{{"phi_c"}, {scaling_mu.begin(), scaling_mu.end()}};
   const RestsOn g0{{"G0", "phi_c"}, {}, true}, a{{"a", "phi_c"}, {}, true};
   std::vector<ClaimRow> rows;
+  // Claims 4-7 use saved states near phi_c: each row lists them, and a row whose states lie in
+  // an onset window is not on one branch (claim 3 applies the rule to its own fitted states).
+  const std::vector<UsedState> g0_used = g0_states(d);
+  const OnsetWindows windows = onset_windows(d.every_phic(), d.statics);
   for (auto part : {claim1_rows(d), claim2_rows(d), resting_on(claim3_rows(d), fig3),
-                    resting_on(scaling_rows(d), fig4), resting_on(claim5_g0_rows(d), g0),
-                    phic_rows(d), claim6_rows(d), resting_on(exponent_rows(d), a)})
+                    using_states(resting_on(scaling_rows(d), fig4), scaling_states(d)),
+                    using_states(resting_on(claim5_g0_rows(d), g0), g0_used), phic_rows(d),
+                    using_states(claim6_rows(d), s1_states(d)),
+                    using_states(resting_on(exponent_rows(d), a), g0_used)}) {
+    for (ClaimRow& r : part) flag_non_monotone_onset(r, windows);
     rows.insert(rows.end(), part.begin(), part.end());
+  }
   return rows;
 }
 

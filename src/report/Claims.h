@@ -23,6 +23,12 @@ struct RestsOn {
   bool every_mu = false;
 };
 
+// A saved state a row's number uses: its sample (compress key) and phi.
+struct UsedState {
+  std::string sample;
+  double phi = 0.0;
+};
+
 struct ClaimRow {
   std::string quantity, paper, ours;
   Verdict verdict;
@@ -30,6 +36,8 @@ struct ClaimRow {
   std::vector<std::string> keys;  // full keys of the artifacts used
   std::string method;             // where our protocol differs from the paper's (empty: same)
   RestsOn rests_on;               // set by all_claims (per group) and phic_rows (per mu)
+  std::vector<UsedState> states;  // the saved states it uses (claims 4-7), for the onset flag
+                                  // and the method's median (Attribution.h)
 };
 
 // Claim 1 (fig1.shear): ClaimLinearRegime.cpp.

@@ -125,7 +125,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
     s << ".\n";
   }
   if (!statics.empty())
-    s << "- **static limit table**: every shear of the manifest at its state's smallest gamma0 "
+    s << "- **static limit table**: every shear of the manifest and of Fig 4's fit at its state's smallest gamma0 "
          "(per omega), beside the row of the same saved state in the linear artifact of its "
          "compression (group static.linear).\n";
   return s.str();

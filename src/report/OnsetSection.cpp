@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "report/MarkdownTable.h"
@@ -19,6 +20,70 @@ analysis::OnsetWindow onset_window_of(const std::vector<StaticState>& statics,
       g.push_back(st.g);
     }
   return analysis::onset_window(phi, g, g_th);
+}
+
+OnsetWindows onset_windows(const std::vector<Phic>& phic, const std::vector<StaticState>& statics) {
+  OnsetWindows out;
+  for (const auto& f : phic) {
+    if (!std::isfinite(f.g_th) || out.count(f.sample)) continue;
+    out[f.sample] = onset_window_of(statics, f.sample, f.g_th);  // none above: first is NaN
+  }
+  return out;
+}
+
+bool in_onset_window(const OnsetWindows& w, const std::string& sample, double phi) {
+  const auto it = w.find(sample);
+  if (it == w.end() || it->second.is_step() || !std::isfinite(it->second.first)) return false;
+  const auto& o = it->second;
+  return phi >= o.first - 1e-9 && (!std::isfinite(o.steady) || phi < o.steady - 1e-9);
+}
+
+std::string onset_window_text(const OnsetWindows& w) {
+  std::string out;
+  for (const auto& [sample, o] : w) {
+    if (!std::isfinite(o.first)) continue;
+    if (!out.empty()) out += "; ";
+    out += sample.substr(0, 12);
+    out += ": ";
+    if (o.is_step()) {
+      out += "a step at ";
+      out += fmt(o.first);
+      continue;
+    }
+    out += "[";
+    out += fmt(o.first);
+    out += ", ";
+    out += std::isfinite(o.steady) ? fmt(o.steady) : std::string("never");
+    out += "), ";
+    out += std::to_string(o.above);
+    out += " of ";
+    out += std::to_string(o.states);
+    out += " states above G_th";
+  }
+  return out.empty() ? out : "onset window (saved states' G_static) " + out;
+}
+
+void flag_non_monotone_onset(ClaimRow& row, const OnsetWindows& w) {
+  std::size_t k = 0;
+  std::set<std::string> samples;
+  for (const UsedState& s : row.states)
+    if (in_onset_window(w, s.sample, s.phi)) {
+      ++k;
+      samples.insert(s.sample.substr(0, 12));
+    }
+  if (k == 0) return;
+  std::string names;
+  for (const auto& s : samples) names += (names.empty() ? "" : ", ") + s;
+  const std::string why = "non-monotone onset: " + std::to_string(k) + " of the " +
+                          std::to_string(row.states.size()) +
+                          " states it uses lie in their sample's onset window (samples " + names +
+                          "), where saved states above and below G_th alternate: not one branch "
+                          "of G(phi)";
+  const Outcome o = row.verdict.outcome;
+  if (o == Outcome::kReproduced || o == Outcome::kDeviates)
+    row.verdict = not_resolved(why + "; without it: " + row.verdict.text());
+  else
+    row.verdict.detail += (row.verdict.detail.empty() ? "" : "; ") + why;
 }
 
 std::vector<OnsetRow> onset_rows(const std::vector<StaticState>& statics,

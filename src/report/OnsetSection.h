@@ -5,10 +5,12 @@
 // below G_th alternate, so phi - phi_c there is not a distance from one onset: the states a claim
 // uses at phi_c + dphi with dphi inside a window are not on one branch of G(phi).
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "analysis/OnsetWindow.h"
+#include "report/Claims.h"
 #include "report/Rows.h"
 
 namespace fj::report {
@@ -17,6 +19,25 @@ namespace fj::report {
 // (first NaN) when the sample has no state there.
 analysis::OnsetWindow onset_window_of(const std::vector<StaticState>& statics,
                                       const std::string& sample, double g_th);
+
+// Every sample's window, by sample (compress key), from the find_phic rows with a G_th (the
+// static method; none otherwise) and the samples' saved states.
+using OnsetWindows = std::map<std::string, analysis::OnsetWindow>;
+OnsetWindows onset_windows(const std::vector<Phic>& phic, const std::vector<StaticState>& statics);
+
+// Whether a saved state (sample, phi) lies inside its sample's window: from phi_c up to the
+// state from which every later one is rigid (never for a step, or a sample without a window).
+bool in_onset_window(const OnsetWindows& w, const std::string& sample, double phi);
+
+// "onset window (saved states' G_static) <sample>: [first, steady), k of n states above G_th;
+// ..." for the samples with one; empty when there is none.
+std::string onset_window_text(const OnsetWindows& w);
+
+// A claim row whose states are not on one branch of G(phi): when any of `row.states` lies in
+// its sample's window, a reproduced or deviates verdict becomes not resolved ("non-monotone
+// onset: k of the n states ..."), and any other verdict says so in its detail. Claim 3 applies
+// the same rule to its fitted states (ClaimJump.cpp); all_claims applies this to claims 4-7.
+void flag_non_monotone_onset(ClaimRow& row, const OnsetWindows& w);
 
 struct OnsetRow {
   double mu = 0.0;

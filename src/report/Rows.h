@@ -52,6 +52,8 @@ struct Scaling {
   bool converged = false;
   double used = 0, points = 0, reduced_chi2 = 0;
   std::vector<double> point_mu, point_reason, point_g_frictionless;  // reason 1: second plateau
+  std::vector<std::string> point_sample;  // compress key of each point
+  std::vector<double> point_phi;
 };
 
 // One row of a fit_g0_dz artifact's per_mu table (errors include phi_c's).
@@ -60,9 +62,20 @@ struct G0Row {
          a = 0, a_error = 0, dof = 0;
   bool converged = false;
 };
+// fit/line: G0 = intercept + slope (Z0 - 3) over the converged mu > 0, the one line Fig S6 draws.
+struct G0Line {
+  double slope = NAN, slope_error = NAN, intercept = NAN, intercept_error = NAN, dof = NAN, n = 0;
+};
+// A state of the g_lin table that is in its mu's G0 fit (used = 1).
+struct G0State {
+  std::string sample;
+  double mu = 0, phi = 0;
+};
 struct G0Dz {
   std::string key;
   std::vector<G0Row> per_mu;
+  G0Line line;
+  std::vector<G0State> used;
 };
 
 // How our data were made, where the paper's protocol could differ (each row says which of
@@ -95,6 +108,8 @@ struct ReportData {
   std::optional<double> fig1_phi, fig3_mu, s1_mu, s1_gamma0;
   Methods methods;
   FiniteSize finite_size;
+
+  std::vector<Phic> every_phic() const;  // of every group, in the order fig3, S1, S5, trelax
 };
 
 }  // namespace fj::report

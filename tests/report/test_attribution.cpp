@@ -73,6 +73,20 @@ TEST(Attribution, TwoSamplesPerProtocolAreOneDegreeOfFreedom) {
       << rows[0].protocol.text;
 }
 
+// Issue 21: the method's median was over every rigid state at the claim's mu, not over the
+// states the claim uses (Fig 4's were not even in the table).
+TEST(Attribution, MethodMedianIsOverTheStatesTheClaimUses) {
+  ClaimRow c = deviating("[4] scaling exponent b1", {{"phi_c"}, {0.01}});
+  c.states = {{"s1", 0.841}};
+  StaticComparison near = state(0.5), far = state(0.001), other = state(0.002);
+  near.sample = far.sample = other.sample = "s1";
+  near.phi = 0.841, far.phi = 0.86, other.phi = 0.87;
+  const auto rows = attribute({c}, ReportData{}, {}, {near, far, other}, {});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].points_to, "method") << rows[0].method.text;
+  EXPECT_NE(rows[0].method.text.find("over 1 rigid states the claim uses"), std::string::npos) << rows[0].method.text;
+}
+
 TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {
   ReportData d;
   d.fig1_phi = 0.86;

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <random>
 
+#include "analysis/LineFit.h"
 #include "report/Claims.h"
 #include "report/Thresholds.h"
 #include "report/Verdict.h"
@@ -302,16 +304,57 @@ TEST(Claim4, ScalingExponentsAgainstThePaper) {
   EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, true, 9)), "[4] scaling exponent b1"), N);
 }
 
+// Issue 21: the scaling fit used states inside an onset window unflagged, and what it left out
+// (G <= 0) vanished from the row.
+TEST(Claim4, StatesInAnOnsetWindowAndPointsLeftOutAreStated) {
+  ReportData d = scaling_data(1.00, 0.005, true);
+  Scaling& s = *d.scaling;
+  s.points = 4;
+  s.used = 50;  // as the fit says; the points table below is a part of it
+  for (double phi : {0.841, 0.843, 0.850, 0.860}) {
+    s.point_mu.push_back(0.01), s.point_g_frictionless.push_back(NAN);
+    s.point_sample.push_back("s1"), s.point_phi.push_back(phi), s.point_reason.push_back(0.0);
+  }
+  s.point_mu.push_back(0.01), s.point_g_frictionless.push_back(NAN);
+  s.point_sample.push_back("s1"), s.point_phi.push_back(0.845), s.point_reason.push_back(4.0);
+  // One branch: G_static above G_th from 0.84 on.
+  d.s5 = {{key(7), "s1", 0.01, 0.84, 3.8, 100, 1e-3 / std::sqrt(12.0), 1e-3}};
+  for (int i = 0; i <= 30; ++i) {
+    const double phi = 0.835 + 1e-3 * i;
+    const double g = phi < 0.84 - 1e-9 ? 0.0 : 0.2;
+    d.statics.push_back({key(8), "s1", 0.01, phi, g, g, 0.0, g > 0.0 ? 0 : 1});
+  }
+  auto rows = all_claims(d);
+  EXPECT_EQ(outcome(rows, "[4] scaling exponent b1"), R) << find(rows, "[4] scaling exponent b1").verdict.text();
+  EXPECT_NE(find(rows, "[4] scaling exponent b1").ours.find("left out: 1 with G <= 0"), std::string::npos)
+      << find(rows, "[4] scaling exponent b1").ours;
+  // The state at 0.842 lost rigidity again: 0.841 and 0.843 are inside the window [0.84, 0.843).
+  for (auto& st : d.statics)
+    if (std::fabs(st.phi - 0.842) < 1e-9) st.g = 0.0, st.status = 1;
+  rows = all_claims(d);
+  const ClaimRow& r = find(rows, "[4] scaling exponent b1");
+  EXPECT_EQ(r.verdict.outcome, N);
+  EXPECT_NE(r.verdict.detail.find("non-monotone onset: 1 of the 4 states"), std::string::npos) << r.verdict.text();
+}
+
 // ---- claim 5 -----------------------------------------------------------------------------------
 
-// per_mu rows G0 = g0(mu) +- error, Z0 = z0(mu).
+// per_mu rows G0 = g0(mu) +- error, Z0 = z0(mu), and fit/line as fit_g0_dz fits it (weighted).
 ReportData g0_data(const std::function<double(double)>& g0, double error,
                    const std::function<double(double)>& z0) {
   ReportData d;
   G0Dz z;
   z.key = key(3);
-  for (double mu : {0.01, 0.03, 0.1, 0.3, 1.0})
+  std::vector<double> dz, g, e;
+  for (double mu : {0.01, 0.03, 0.1, 0.3, 1.0}) {
     z.per_mu.push_back({mu, 10, 2, 0.84, z0(mu), 0.02, g0(mu), error, 0.5, 0.05, 7, true});
+    dz.push_back(z0(mu) - 3.0), g.push_back(g0(mu)), e.push_back(error);
+  }
+  if (std::any_of(dz.begin(), dz.end(), [&](double v) { return v != dz.front(); })) {
+    const analysis::LineFit l = analysis::fit_line(dz, g, e);
+    z.line = {l.slope, l.slope_error, l.intercept, l.intercept_error, static_cast<double>(l.dof),
+              static_cast<double>(l.n)};
+  }
   d.g0 = z;
   return d;
 }
@@ -340,6 +383,19 @@ TEST(Claim5, G0ProportionalToZ0MinusThree) {
   EXPECT_EQ(outcome(claim5_g0_rows(g0_data(proportional, 0.002, z)), "[5] G0 ∝ Z0 - 3"), R);
   EXPECT_EQ(outcome(claim5_g0_rows(g0_data(offset, 0.002, z)), "[5] G0 ∝ Z0 - 3"), D);
   EXPECT_EQ(outcome(claim5_g0_rows(g0_data(proportional, 0.3, z)), "[5] G0 ∝ Z0 - 3"), N);
+}
+
+// Issue 21: Fig S6 drew fit_g0_dz's line while the report fitted its own. The row now reads the
+// artifact's line: a line with an offset is judged as that line, whatever the per-mu rows say.
+TEST(Claim5, G0LineIsTheFitsOwn) {
+  const auto z = [](double mu) { return 3.0 + 0.9 / (1.0 + 3.0 * mu); };
+  ReportData d = g0_data([&](double mu) { return 0.4 * (z(mu) - 3.0); }, 0.002, z);
+  d.g0->line.intercept = 0.3;  // as if the artifact's fit said so
+  const auto rows = claim5_g0_rows(d);
+  EXPECT_EQ(outcome(rows, "[5] G0 ∝ Z0 - 3"), D) << find(rows, "[5] G0 ∝ Z0 - 3").ours;
+  EXPECT_NE(find(rows, "[5] G0 ∝ Z0 - 3").ours.find("G0 = (0.3"), std::string::npos);
+  d.g0->line = {};
+  EXPECT_EQ(outcome(claim5_g0_rows(d), "[5] G0 ∝ Z0 - 3"), N) << "no stored line: not refitted";
 }
 
 // S5: two samples per mu, phi_c(mu) and Z0(mu), grid step 5e-4.
