@@ -816,6 +816,9 @@ TEST_F(Render, EveryTableHoldsTheValuesOfItsArtifacts) {
     ASSERT_EQ(line.rows().size(), 1u);
     EXPECT_TRUE(same_value(number(line.rows()[0][line.col("slope")]), g0.line.slope));
     EXPECT_TRUE(same_value(number(line.rows()[0][line.col("slope_error")]), g0.line.slope_error));
+    // The line with its intercept, the one the report judges (issue 21).
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("intercept")]), g0.line.intercept));
+    EXPECT_TRUE(same_value(number(line.rows()[0][line.col("intercept_error")]), g0.line.intercept_error));
     EXPECT_TRUE(same_value(number(line.rows()[0][line.col("r_squared")]), g0.line.r_squared));
     EXPECT_TRUE(same_value(number(line.rows()[0][line.col("n")]), static_cast<double>(g0.line.n)));
   }
