@@ -347,8 +347,11 @@ TEST(G0Artifact, PerMuLineAndGLinWithUsed) {
   analysis::LineFit line;
   line.slope = 0.2;
   line.slope_error = 0.02;
+  line.intercept = 0.004;
+  line.intercept_error = 0.003;
   line.r_squared = 0.9;
   line.n = 3;
+  line.dof = 1;
   store::Content c;
   put_g0(c, {row}, line, f.inputs, f.sweeps, {1.0, 0.0});
   EXPECT_EQ(strings(c, "per_mu", "columns"),
@@ -358,7 +361,8 @@ TEST(G0Artifact, PerMuLineAndGLinWithUsed) {
                                       "Z0_error", "G0_error_phi_c", "a_error_phi_c",
                                       "weighted"}));
   EXPECT_EQ(strings(c, "fit/line", "names"),
-            (std::vector<std::string>{"slope", "r_squared", "r_squared_centered", "rss", "n"}));
+            (std::vector<std::string>{"slope", "intercept", "r_squared", "r_squared_centered", "rss",
+                                      "n", "dof"}));
   EXPECT_EQ(strings(c, "g_lin", "columns").back(), "used");
 
   const store::Artifact a = artifact("fit_g0_dz", c, "{}", {});
@@ -371,6 +375,9 @@ TEST(G0Artifact, PerMuLineAndGLinWithUsed) {
   EXPECT_EQ(g.per_mu[0].weighted, 1.0);
   EXPECT_EQ(g.g_lin_method, "extrapolated") << "not recorded";
   EXPECT_EQ(g.line.slope_error, 0.02);
+  EXPECT_EQ(g.line.intercept, 0.004) << "the line S6 draws and the report judges has an intercept";
+  EXPECT_EQ(g.line.intercept_error, 0.003);
+  EXPECT_EQ(g.line.dof, 1u);
   EXPECT_EQ(g.line.n, 3u);
   const GLinTable t = g_lin_table_of(a);
   EXPECT_EQ(t.rows[0].used, 1.0);

@@ -185,7 +185,7 @@ TEST(FitScalingStage, RecoversTheScalingLawAndExcludesTheSecondPlateau) {
       << no_phic.err;
 }
 
-TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
+TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheirLineInDZ) {
   TempDir dir;
   const fs::path root = dir.root();
   const double slope = 0.05, amplitude = 0.6, exponent = 0.52;
@@ -235,6 +235,7 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
     EXPECT_NEAR(row.a, exponent, 1e-6);
   }
   EXPECT_NEAR(out.line.slope, slope, 1e-6 * slope);
+  EXPECT_NEAR(out.line.intercept, 0.0, 1e-6 * slope) << "G0 built proportional: the line's intercept is 0";
   EXPECT_NEAR(out.line.r_squared, 1.0, 1e-9);
   EXPECT_EQ(out.line.n, 3u);
 
@@ -254,7 +255,7 @@ TEST(FitG0DzStage, RecoversG0AndExponentPerMuAndTheLineThroughTheOrigin) {
   const pipeline::G0Output one_out = pipeline::g0_output(b);
   EXPECT_EQ(one_out.per_mu.size(), 1u);
   EXPECT_TRUE(std::isnan(one_out.line.slope));
-  EXPECT_NE(one.err.find("needs 2: stored as NaN"), std::string::npos) << one.err;
+  EXPECT_NE(one.err.find("needs 2 with different Z0: stored as NaN"), std::string::npos) << one.err;
 
   // Too few states for any G0 fit: bad input, exit 2.
   const std::vector<std::string> few_states(shears.end() - 3, shears.end());

@@ -150,7 +150,7 @@ TEST(SmokeChain, GenerateCompressFindPhicShearAndBothFits) {
   const double slope = out.line.slope;
   EXPECT_EQ(std::isfinite(slope), in_line >= 2.0) << g0_run.err;
   if (in_line < 2.0) {
-    EXPECT_NE(g0_run.err.find("needs 2: stored as NaN"), std::string::npos) << g0_run.err;
+    EXPECT_NE(g0_run.err.find("needs 2 with different Z0: stored as NaN"), std::string::npos) << g0_run.err;
   }
 
   // The static path too: every state's stiffness matrix, and phi_c from it.
