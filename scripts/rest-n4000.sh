@@ -9,6 +9,8 @@
 # A compression keeps a checkpoint (every 10 min): the same command run again goes on from it.
 # TIME_LIMIT=<seconds> stops each compression there with a fresh checkpoint (exit 4).
 # COMPRESS_THREADS=<n> (default 1) threads per compression: the artifact is the same bit for bit.
+# REST_SET="--set relax.force_tol=1e-2 --set relax.P_floor=1e-7" runs the rule at other
+# tolerances (into another RESULTS: the .path files are per mu, not per tolerance).
 #
 #   scripts/rest-n4000.sh [BIN] [RESULTS] [MU...]    e.g. scripts/rest-n4000.sh build/bin
 set -euo pipefail
@@ -18,7 +20,7 @@ ROOT=${2:-results/rest-n4000}
 shift $(( $# > 2 ? 2 : $# ))
 MUS=${*:-0.01 1.0}
 PARAMS=$(realpath params/n4000.yaml)
-REST="--set relax.rule=rest --set relax.t_relax_min=1"
+REST="--set relax.rule=rest --set relax.t_relax_min=1 ${REST_SET:-}"
 mkdir -p "$ROOT" && cd "$ROOT"
 timed() { /usr/bin/time -v -o "$1.time" "${@:2}"; }
 cpu() { awk -F': ' '/User time|System time/{s+=$2} END{printf "%.0f", s}' "$1.time"; }

@@ -140,6 +140,31 @@ TEST(Scripts, Fig5HoldsNegativeG0AndNamesTheMuThatDidNotConverge) {
   EXPECT_NE(d.text.find("fit not converged: μ = 0.05, 0.7"), std::string::npos) << d.text;
 }
 
+// S6 on the quick gallery's numbers: a G0 whose fit did not converge (-60) took the y range, and
+// the line's points were a flat row at 0. The range holds the line's points with their bars; the
+// far one is marked at the axis and counted in the key.
+TEST(Scripts, S6KeepsTheLinesRangeAndCountsAGZeroOffIt) {
+  const std::string g0 =
+      "# dZ G0 G0_error mu in_line converged\n"
+      "0.727 0.287 0.006 0.01 1 1\n"
+      "0.743 0.338 0.002 0.03 1 1\n"
+      "0.557 -0.126 0.160 0.1 1 1\n"
+      "0.332 -60.47 NaN 0.3 0 0\n"
+      "0.055 -0.265 0.076 1 1 1\n";
+  const std::string line =
+      "# slope slope_error intercept intercept_error r_squared n\n"
+      "1.06 0.45 -0.45 0.33 0.69 4\n";
+  const Drawn d = draw("S6", {{"G0", g0}, {"line", line}}, "print GPVAL_Y_MIN, GPVAL_Y_MAX");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  double lo = 0, hi = 0;
+  std::istringstream(d.out) >> lo >> hi;
+  EXPECT_LE(lo, -0.265 - 0.076) << d.out;
+  EXPECT_GT(lo, -1.0) << "the G0 of -60 is not in the line: it must not take the range";
+  EXPECT_GE(hi, 0.338 + 0.002) << d.out;
+  EXPECT_NE(d.text.find("1 not in the line, off the range"), std::string::npos) << d.text;
+  EXPECT_NE(d.text.find("c = -0.45 ± 0.33"), std::string::npos) << "the line with its intercept: " << d.text;
+}
+
 // Fig. 4: three mu and two gamma0 give six series but five key entries, one per mu and one per
 // gamma0.
 TEST(Scripts, Fig4KeysOneColourPerMuAndOneSymbolPerGamma0) {
