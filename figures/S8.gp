@@ -12,7 +12,11 @@ F = datadir.'/dG.dat'
 A = datadir.'/a.dat'
 stats F using 0 nooutput name "B"
 stats F using (lpos($1)):($5 == 1 ? lpos($2) : NaN) nooutput name "V"
-if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata; set label 99 at graph 0.3, graph 0.6 }
+if (!exists("V_records")) { set xrange [1e-4:1e-1]; set yrange [1e-3:1]; @nodata; set label 99 at graph 0.3, graph 0.6 } \
+else {
+  # a decade of headroom above the data for the key (top left), so that it sits on no point
+  set yrange [10**floor(V_min_y) : 10**(ceil(V_max_y) + 1)]
+}
 stats F using ($5 == 1 ? lpos($2) - 0.5 * lpos($1) : NaN) nooutput name "R"
 ref = exists("R_mean") ? 10**R_mean : NaN
 stats F using ($5 == 1 ? (cut($1) || cut($2)) : 0) nooutput name "CUT"
@@ -35,6 +39,7 @@ unset label 99
 set origin 0.56, 0.17
 set size 0.41, 0.4
 unset logscale y
+set autoscale y   # not the main plot's range
 set format y "%.2f"
 set xlabel "μ" offset 0, 0.8
 set ylabel "a" offset 1.5, 0
