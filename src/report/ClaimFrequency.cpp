@@ -27,6 +27,7 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
   // G'': a least-squares slope per state with >= 3 omegas, combined by inverse variance; the
   // spread of G over omega < omega_linear per state, judged below ratio_band.
   double sw = 0.0, sws = 0.0, dof = 0.0;
+  std::size_t left_out = 0;  // G'' <= 0 has no logarithm: left out of the slope, and counted
   std::string list, spreads;
   std::vector<Verdict> spread_parts;
   std::vector<std::string> spread_names;
@@ -37,6 +38,8 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
       if (s->omega > 0.0 && s->g_loss > 0.0) {
         x.push_back(std::log(s->omega));
         y.push_back(std::log(s->g_loss));
+      } else if (s->omega > 0.0) {
+        ++left_out;
       }
       if (s->omega < omega_linear) low.push_back(s);
     }
@@ -71,8 +74,10 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
                             not_resolved("no state with >= 3 omegas"), how, keys, method));
   } else {
     const Estimate slope{sws / sw, 1.0 / std::sqrt(sw), dof};
+    const std::string out =
+        left_out == 0 ? "" : "; left out: " + std::to_string(left_out) + " with G'' <= 0 (no logarithm)";
     rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ")",
-                            fmt_pm(slope) + " (" + list + ")", judge(slope, band_pm(1.0, reading)),
+                            fmt_pm(slope) + " (" + list + out + ")", judge(slope, band_pm(1.0, reading)),
                             how + "; least squares of ln G'' on ln omega per state, inverse-variance "
                                   "mean; rule: value",
                             keys, method));

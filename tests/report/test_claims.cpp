@@ -478,6 +478,17 @@ TEST(Claim6, LossModulusProportionalToOmega) {
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 1.0, 0.0)), "[6] slope"), N);
 }
 
+// Issue 21: a G'' <= 0 (the two-cycle quick gallery had one at omega = 1e-3) left the slope
+// without a word.
+TEST(Claim6, ALossModulusAtOrBelowZeroIsCounted) {
+  ReportData d = claim6(1.0, 0.001, 0.0);
+  d.s1[1].g_loss = -1.6e-5;
+  const auto rows = claim6_rows(d);
+  EXPECT_NE(find(rows, "[6] slope").ours.find("left out: 1 with G'' <= 0"), std::string::npos)
+      << find(rows, "[6] slope").ours;
+  EXPECT_EQ(find(claim6_rows(claim6(1.0, 0.001, 0.0)), "[6] slope").ours.find("left out"), std::string::npos);
+}
+
 TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.001)), "[6] spread"), R);
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.3)), "[6] spread"), D);
