@@ -222,11 +222,9 @@ int main(int argc, char** argv) {
         s.used = f.used;
         s.points = f.points;
         s.reduced_chi2 = f.reduced_chi2;
-        // Both tables' `sample` index the fit's sorted compress keys (FitInputs::samples).
-        const std::vector<std::string> samples = pipeline::g_lin_table_of(a).samples;
         for (const pipeline::ScalingRow& r : f.rows) {
           const auto k = static_cast<std::size_t>(r.sample);
-          s.point_sample.push_back(k < samples.size() ? samples[k] : std::string());
+          s.point_sample.push_back(k < f.samples.size() ? f.samples[k] : std::string());
           s.point_phi.push_back(r.phi);
           s.point_mu.push_back(r.mu);
           s.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));

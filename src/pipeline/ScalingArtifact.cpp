@@ -1,6 +1,7 @@
 #include "pipeline/ScalingArtifact.h"
 
 #include <cmath>
+#include <variant>
 
 #include "pipeline/GLinTable.h"
 #include "pipeline/InputError.h"
@@ -112,6 +113,8 @@ ScalingOutput scaling_output(const store::Artifact& a) {
     if (const auto* text = std::get_if<std::string>(m)) s.message = *text;
   s.covariance = a.content.get<double>(kCovariance);
   const store::Table t = store::get_table(a.content, kPoints);
+  if (const auto* v = a.content.attribute(kPoints, "samples"))
+    if (const auto* keys = std::get_if<std::vector<std::string>>(v)) s.samples = *keys;
   auto col = [&](const char* name, std::size_t k) { return t.column(name)[k]; };
   for (std::size_t k = 0; k < t.rows(); ++k)
     s.rows.push_back({col("sample", k), col("mu", k), col("phi", k), col("phi_c", k),

@@ -63,6 +63,7 @@ struct ScalingOutput {
   std::string message;
   std::vector<double> covariance;  // 4 x 4, (b1, b2, A0, A1)
   std::vector<ScalingRow> rows;    // the points table
+  std::vector<std::string> samples;  // the sorted compress keys its `sample` column indexes
 };
 
 // InputError when `a` is not a fit_scaling artifact.

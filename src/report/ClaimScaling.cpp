@@ -10,7 +10,7 @@ namespace fj::report {
 namespace {
 
 // The points the fit left out, by fit_scaling's stated rule (ScalingReason): "12 on the second
-// plateau, 5 with G/G_lin <= 0 (no logarithm)"; empty when it used them all.
+// plateau, 5 with G <= 0 or G_lin <= 0 (fit_scaling's rule)"; empty when it used them all.
 std::string left_out(const Scaling& s) {
   static const char* const names[] = {"", "on the second plateau", "without a G_lin",
                                       "not above phi_c", "with G <= 0 or G_lin <= 0 (fit_scaling's rule)"};

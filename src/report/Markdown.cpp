@@ -19,8 +19,8 @@ std::string cycles_text(const std::vector<double>& g) {
 // Whether the dynamic G converged over its cycles (threshold cycle_converged; the start-up
 // cycle is never compared, so two cycles cannot tell).
 std::string converged_text(const std::vector<double>& g) {
-  if (g.size() < 3) return "not known (" + std::to_string(g.size()) + " cycles)";
-  const double change = std::fabs(g.back() - g[g.size() - 2]);
+  const double change = last_cycle_change(g);
+  if (!std::isfinite(change)) return "not known (" + std::to_string(g.size()) + " cycles)";
   return change <= threshold("cycle_converged") * std::fabs(g.back()) ? "yes" : "no";
 }
 

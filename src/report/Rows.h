@@ -12,6 +12,14 @@
 
 namespace fj::report {
 
+// How much a shear's G still moved over its last cycle, |G_n - G_n-1|, from G of every cycle. The
+// first cycle holds the start-up from rest and is never compared with the last: NaN (not known)
+// with fewer than 3 cycles. The error of a shear's G (Shear::g_error) and whether it converged
+// (the static-vs-dynamic table) both come from here.
+inline double last_cycle_change(const std::vector<double>& cycle_g) {
+  return cycle_g.size() >= 3 ? std::fabs(cycle_g.back() - cycle_g[cycle_g.size() - 2]) : NAN;
+}
+
 // One shear artifact: results/moduli, its sample (compress key), omega, G per cycle, and the
 // last cycle's stress-strain loop (observables/loop) for Fig 2.
 struct Shear {
@@ -20,12 +28,9 @@ struct Shear {
   std::vector<double> loop_strain, loop_stress;
   std::vector<double> cycle_g;  // G of every cycle (observables/cycles), the last is g
 
-  // The error of G: how much it still moved over the last cycle, |G_n - G_n-1|, a bound on the
-  // convergence of the dynamic G taken as its standard error. The first cycle holds the start-up
-  // from rest and is never counted against the last: NaN (not known) with fewer than 3 cycles.
-  double g_error() const {
-    return cycle_g.size() >= 3 ? std::fabs(cycle_g.back() - cycle_g[cycle_g.size() - 2]) : NAN;
-  }
+  // The error of G: its last-cycle change, a bound on the convergence of the dynamic G taken as
+  // its standard error (NaN with fewer than 3 cycles).
+  double g_error() const { return last_cycle_change(cycle_g); }
 };
 
 // One saved state's static response (a row of a linear artifact, SPEC §7).

@@ -325,6 +325,7 @@ TEST(ScalingArtifact, FitPointsAndGLinRoundTrip) {
   ASSERT_EQ(s.rows.size(), 2u);
   EXPECT_EQ(s.rows[0].x, 2.0);
   EXPECT_EQ(s.rows[1].reason, ScalingReason::kSecondPlateau);
+  EXPECT_EQ(s.samples, f.inputs.samples) << "the keys the points' `sample` indexes";
   const GLinTable g = g_lin_table_of(a);
   ASSERT_EQ(g.rows.size(), 2u);
   EXPECT_EQ(g.rows[0].sample, 1.0) << "b is the second of the sorted samples";

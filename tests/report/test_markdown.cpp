@@ -27,6 +27,24 @@ TEST(Markdown, PageHasHeaderTablesAndKeys) {
   EXPECT_NE(page.find("Not run in this preset"), std::string::npos);
 }
 
+// Issue 21: the static-vs-dynamic table says per shear whether it converged over its last two
+// cycles; the start-up is never compared, so two cycles cannot tell.
+TEST(Markdown, StaticTableSaysWhetherEachShearConverged) {
+  auto row = [](std::vector<double> cycles, double phi) {
+    StaticComparison c;
+    c.sample = std::string(64, 'a');
+    c.mu = 0.01, c.phi = phi, c.gamma0 = 1e-7, c.omega = 2e-3, c.g_static = 0.34;
+    c.cycle_g = std::move(cycles);
+    return c;
+  };
+  const std::string page =
+      render({"quick", "2026-01-01", "500", "abc", 1}, {}, {},
+             {row({0.78, 0.41, 0.34}, 0.84), row({0.40, 0.3649, 0.3641}, 0.842), row({41.3, 0.069}, 0.87)});
+  EXPECT_NE(page.find("| 0.78, 0.41, 0.34 | no |"), std::string::npos) << page;     // 0.07 > 0.05 x 0.34
+  EXPECT_NE(page.find("| 0.4, 0.3649, 0.3641 | yes |"), std::string::npos) << page;  // 8e-4 <= 0.018
+  EXPECT_NE(page.find("| 41.3, 0.069 | not known (2 cycles) |"), std::string::npos) << page;
+}
+
 }  // namespace
 }  // namespace fj::report
 
