@@ -1,30 +1,43 @@
-# n4000: the paper's system size, N = 4000, in ~2.8 CPU hours on a 2-core machine (2.6 measured) (issue 14; `make cost`).
-# `make -j2 figures PRESET=n4000`; gallery in figures/gallery-n4000/. The paper's protocol
-# (params/paper.yaml) with these deviations, each with the measurement that allows it (the
-# numbers are quoted from this preset's own report, figures/gallery-n4000/report.md):
+# n4000: the paper's N = 4000 on packings at rest (issue 22). `make -j2 figures PRESET=n4000`;
+# gallery in figures/gallery-n4000/. The paper's protocol (params/paper.yaml) with the deviations
+# below, each with the measurement behind it (docs/rest.md; the report's tables).
 #
-# - find_phic.method = static, fit.g_lin_method = static: phi_c (smallest saved phi with
+# - relax.rule = rest at (force_tol, P_floor) = (1e-3, 1e-8), t_relax_min = 1, verification
+#   100 tau to 1e-3 (the defaults; issue 20, docs/rest.md): every saved state is balanced (static
+#   forces to 1e-3 of the mean contact force, P steady over the window) or unjammed (P < 1e-8).
+#   At N = 4000, seed 1, check_rest kept class and G_static to 1% on every balanced state of the
+#   claims (mu = 1: 10 of 10, largest +0.61%). The step-by-step schedule (coarse_delta_phi = 0).
+#   The old rule (cold, 20 tau per step, this preset's gallery before issue 22) is in the
+#   report's protocol table (report.t_relax_min).
+# - find_phic.method = static, fit.g_lin_method = static: phi_c (the first balanced state with
 #   G_static > G_th) and G_lin from the stiffness matrix (SPEC §7, docs/linear.md), the paper's
-#   gamma0 -> 0, omega -> 0 limits without the ~1e10 particle-steps per point. The report's
-#   static-vs-dynamic table compares G_static with the shears' G state by state.
-# - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error; the first is the
-#   start-up): claim 6 (Fig S1 on these packings, omega from
-#   1e-3 to 1e-1 against the static omega -> 0 line) and the static-vs-dynamic table.
-# - compress.delta_phi = 1e-4 as in the paper; save_fine [0.80, 0.86] covers phi_c(mu) to
-#   phi_c + 0.02 for every mu (phi_c from 0.80 to 0.84 at N = 4000).
-# - relax.t_relax_min = 20 tau per step (paper preset: 1000 tau, ~50x the compression cost). Measured
-#   on these seeds by hand (linear and find_phic on their t_relax_min = 5 compressions; README,
-#   "Gallery at the paper's N"): phi_c(mu = 0.01) = 0.8298, 0.8325 at 5 tau and 0.8337, 0.8338 at 20 tau;
-#   phi_c(mu = 1) = 0.8067, 0.8063 at 5 tau and 0.8069, 0.8094 at 20 tau. phi_c still rises with
-#   t_relax_min (by 1-2 sample spreads from 5 to 20 tau; at N = 500 from 20 to 100 tau by 0.013 at
-#   mu = 1): a cost compromise with a known bias toward lower phi_c, not a deviation shown to be
-#   harmless. The report's protocol table (SPEC §4) sets t_relax_min = 5 beside 20 at mu = 0.01
-#   and 1 (report.t_relax_min, report.t_relax_mu: the ends of fig5's mu; every fig5 mu would add
-#   0.5 CPU h more).
-# - Figure grids thinned to what the claims need and finite_size at N = 500, 1000, 2000 (mu = 0.01,
-#   1), within 3 CPU h (Fig 1's mu = 1e-5 and 1e-4 for the second
-#   plateau, Fig 4's three mu and five gamma0 at two samples, Fig 5 / S5-S8's eight mu);
-#   Fig S1 without omega = 1e-4, 1e-5 (0.13 and 1.3 CPU h a point here).
+#   gamma0 -> 0, omega -> 0 limits; the report's static-vs-dynamic table compares G_static with
+#   every shear's G.
+# - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error): claim 6 on these
+#   packings (Fig S1) is what licenses it.
+# - The budget. One compression under the rule costs ~1 CPU h here (measured, seed 1: 68 CPU min
+#   at mu = 0.01, ~58 at mu = 1; most of it the unjammed steps creeping to the floor just below
+#   phi_c), generating the gas 31 CPU min: in one sitting on 2 cores (~1 h 45 min) that is one
+#   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs:
+#   - mu = 0.01 and 1 only (paper: 0 to 1, twelve values): claim 5's phi_c(mu), Z0(mu), G0(mu)
+#     have two mu; claim 4's scaling fit has two mu (b1 from two points in mu); there is no
+#     mu = 0, so claim 1's ratio to the frictionless G, claim 2 (the second plateau, Fig 2's
+#     small mu) and Fig S3's frictionless loop are not tested at this preset (the quick preset
+#     tests them at N = 500).
+#   - one seed (generate.seeds [1]): every sample spread has no degree of freedom, so a claim
+#     that averages over samples (phi_c, Z0 against the paper's) is not resolved by its error;
+#     Fig S4 has one sample.
+#   - the grids are the states the claims read, around the measured phi_c of this seed
+#     (0.8447 at mu = 0.01, 0.8352 at mu = 1: docs/rest.md), each shear shared where it can
+#     be: Fig 3 at the paper's gamma0 = 1e-6 (the jump) and 1e-3 (the exponent) on six states
+#     from the last unjammed one (0.8446) to 0.87; Fig 4 at gamma0 = 1e-6, 1e-4, 1e-3 and
+#     dphi = 2e-3, 1e-2 (claim 4's fit has 12 points for its 4 parameters, the fewest it takes
+#     is 10); Figs 1, 2, S3, S4 on Fig 3's shears (Fig 1 adds gamma0 = 1e-2); Fig S1 at
+#     gamma0 = 1e-6, dphi = 1e-2 and 2e-3 (Fig 4's states), omega = 2e-3, 5e-3, 1e-2, 1e-1
+#     (no 1e-4, 1e-5: 0.4 and 4 CPU h a point here): claim 6's slope spans 1.7 decades of
+#     omega, and two omegas lie below 1e-2.
+#   - finite_size at N = 500 and 1000 on the same rule (N = 2000 would add ~1 CPU h): the
+#     finite-size table has three N, with b1, b2, c at N = 4000 only.
 preset: n4000
 model:
   kn: 1.0
@@ -36,19 +49,24 @@ integrator:
   dt: 0.05
   skin: 0.3
 relax:
+  rule: rest
   T_th: 1.0e-8
-  t_relax_min: 20.0
+  t_relax_min: 1.0
+  force_tol: 1.0e-3
+  P_floor: 1.0e-8
+  t_verify: 100.0
+  verify_rtol: 1.0e-3
   max_steps: 100000000
 generate:
   N: 4000
   phi_I: 0.75
-  seeds: [1, 2]
+  seeds: [1]
 compress:
-  mu: [0.0, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]
+  mu: [1.0e-2, 1.0]
   delta_phi: 1.0e-4
   save_coarse: 0.01
   save_fine: [0.80, 0.86]
-  phi_max: 0.87           # the last state any stage asks for (Figs 1, 2, S3, S4 at 0.87)
+  phi_max: 0.87           # the last state any stage asks for (Figs 1, 2, 3, S3 at 0.87)
 shear:
   omega: 2.0e-3
   cycles: 3
@@ -58,21 +76,19 @@ find_phic:
   G_th: 1.0e-3
 fit:
   g_lin_method: static
-figures:                    # the paper's grids (SPEC §5), thinned where the claims allow
-  fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 1.0e-5, 0.0],
-         gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]}
-  fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 1.0e-5, 0.0]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.83, 0.833, 0.835, 0.84, 0.845, 0.85, 0.87]}
-  fig4: {mu: [1.0e-3, 1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3],
-         dphi: [2.0e-4, 2.0e-3, 2.0e-2]}
-  fig5: {mu: [0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]}
-  S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
-  S3: {mu: 1.0e-4, phi: 0.87, gamma0: [1.0e-6, 1.0e-7], frictionless_gamma0: 1.0e-6}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.87]}
-  S8: {mu: [0.01, 0.1, 1.0]}
-finite_size:                # the report's finite-size table (issue 14): static phi_c, G_lin
-  N: [500, 1000, 2000]
+figures:                    # the states the claims read (see above); shared shears run once
+  fig1: {phi: 0.87, mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-3, 1.0e-2]}
+  fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-2]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.8467, 0.8547, 0.87]}
+  fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
+  fig5: {mu: [0.01, 1.0]}
+  S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
+  S3: {mu: 1.0e-2, phi: 0.87, gamma0: [1.0e-3, 1.0e-6], frictionless_gamma0: 0.0}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.8467, 0.8547, 0.87]}
+  S8: {mu: [0.01, 1.0]}
+finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule
+  N: [500, 1000]
   mu: [0.01, 1.0]
 report:
-  t_relax_min: [5.0]
+  t_relax_min: [20.0]       # the old rule: cold, 20 tau per step
   t_relax_mu: [0.01, 1.0]

@@ -31,15 +31,19 @@ constexpr double kCompressExtraSteps = 100.0;
 // The rule of rest (docs/rest.md, "Cost") relaxes each step as long as it takes: the tau relaxed
 // per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
 // force_tol = 1e-3, P_floor = 1e-8 (N = 1000, seed 1: 141000 tau at mu = 0.01, 238000 at mu = 1,
-// over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c), log-linear
-// in mu between, flat beyond; growing with N as (N / 1000)^kRestTauExponent, measured at
-// mu = 0.01 from the N = 4000 compression (n4000's seed 1, 0.75 -> 0.87: 537011 tau over 1200
-// steps, 447.5 a step: ln(447.5 / 128) / ln 4 = 0.90); assumed the same at mu = 1, whose N = 4000
-// compression has not finished.
+// over 1100 steps; most of it unjammed steps creeping down to the floor near phi_c), growing
+// with N as (N / 1000)^exponent, the exponent measured at each mu from the N = 4000 compressions
+// of n4000's seed 1, 0.75 -> 0.87 over 1200 steps (the last state's clock): 537026 tau at
+// mu = 0.01 (447.5 a step: ln(447.5 / 128) / ln 4 = 0.90) and 399752 tau at mu = 1 (333.1 a
+// step: 0.31). Both log-linear in mu between, flat beyond.
 constexpr double kRestTauMu[] = {0.01, 1.0};
 constexpr double kRestTauPerStep[] = {128.0, 216.0};
-constexpr double kRestTauExponent = 0.90;
-
+constexpr double kRestTauExponent[] = {0.9025, 0.3118};
+// The rule's saved states are at rest or unjammed below the floor, with no creeping flowing
+// states: their static solves cost about half those of the cold rule's (N = 4000, seed 1,
+// linear over its 607 saved states: 40 and 78 CPU s at mu = 0.01 and 1, 0.53 and 0.48 of the
+// solve costs below).
+constexpr double kRestSolveFactor = 0.5;
 // The static solves of one saved state, one thread, at N = 4000, by friction: the mean over
 // the linear jobs of that run at each mu (its two seeds, and both t_relax_min at mu = 0.01 and
 // 1) of the job's wall seconds / its 607 saved states (save_fine [0.80, 0.86]: the share of
@@ -75,19 +79,27 @@ double generate_steps(const params::Params& p) {
   return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, kGenerateExponent);
 }
 
-double rest_tau_per_step(double mu) {
-  if (mu <= kRestTauMu[0]) return kRestTauPerStep[0];
-  if (mu >= kRestTauMu[1]) return kRestTauPerStep[1];
-  const double t = std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
-  return kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
+namespace {
+// 0 at and below the first measured mu, 1 at and beyond the last, log-linear between.
+double rest_mu_weight(double mu) {
+  if (mu <= kRestTauMu[0]) return 0.0;
+  if (mu >= kRestTauMu[1]) return 1.0;
+  return std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
 }
+
+double rest_tau_per_step(double mu, double disks) {
+  const double t = rest_mu_weight(mu);
+  const double tau = kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
+  const double exponent = kRestTauExponent[0] + t * (kRestTauExponent[1] - kRestTauExponent[0]);
+  return tau * std::pow(disks / 1000.0, exponent);
+}
+}  // namespace
 
 double compress_steps(const params::Params& p, double mu) {
   const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
                                   p.real("compress.delta_phi"));
   if (p.text("relax.rule") == "rest")
-    return n_disks(p) * steps * rest_tau_per_step(mu) *
-           std::pow(n_disks(p) / 1000.0, kRestTauExponent) / p.real("integrator.dt");
+    return n_disks(p) * steps * rest_tau_per_step(mu, n_disks(p)) / p.real("integrator.dt");
   return n_disks(p) * steps *
          (p.real("relax.t_relax_min") / p.real("integrator.dt") + kCompressExtraSteps);
 }
@@ -105,7 +117,8 @@ double find_phic_steps(const params::Params& p) {
 double linear_seconds(const params::Params& p, double mu) {
   const double states =
       static_cast<double>(pipeline::save_grid(p.real("generate.phi_I"), p).size());
-  return states * solve_seconds_per_state(mu) * std::pow(n_disks(p) / 4000.0, 1.5);
+  const double rule = p.text("relax.rule") == "rest" ? kRestSolveFactor : 1.0;
+  return rule * states * solve_seconds_per_state(mu) * std::pow(n_disks(p) / 4000.0, 1.5);
 }
 
 double solve_seconds_at(double reference_seconds, double particle_steps_per_second) {

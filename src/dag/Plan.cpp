@@ -86,13 +86,6 @@ class Builder {
                        "compress.save_fine, and compress.phi_max)");
   }
 
-  std::size_t require_samples(std::size_t n, const std::string& key) {
-    if (seeds_.size() < n)
-      throw ParamError(where(key) + " needs " + std::to_string(n) +
-                       " samples; generate.seeds has " + std::to_string(seeds_.size()));
-    return n;
-  }
-
   // A rule of the relaxation other than the preset's (docs/rest.md): the cold rule, or the rule
   // of rest at another (force_tol, P_floor).
   struct Rule {
@@ -325,24 +318,25 @@ Plan Builder::build() {
     f.add("phic", find_phic(mu, 0));
     f.add("linear", linear(mu, 0));  // G_static: the omega -> 0 line
   }
-  {  // S3: loops at small mu, and one frictionless loop.
+  {  // S3: loops at small mu, and one frictionless loop (none when its gamma0 is 0).
     const double mu = p_.real("figures.S3.mu"), phi = p_.real("figures.S3.phi");
+    const double frictionless_g0 = p_.real("figures.S3.frictionless_gamma0");
     require_mu(mu, "figures.S3.mu");
-    require_mu(0.0, "figures.S3.frictionless_gamma0");
+    if (frictionless_g0 > 0.0) require_mu(0.0, "figures.S3.frictionless_gamma0");
     require_saved_phi(phi, "figures.S3.phi");
     auto f = product("S3");
     f.param("mu", mu);
     f.param("phi", phi);
     for (double g0 : p_.reals("figures.S3.gamma0")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
-    f.add("frictionless", shear_at_phi(0.0, 0, phi, p_.real("figures.S3.frictionless_gamma0")));
+    if (frictionless_g0 > 0.0) f.add("frictionless", shear_at_phi(0.0, 0, phi, frictionless_g0));
   }
-  {  // S4: G vs phi for two samples.
+  {  // S4: G vs phi for two samples (the one there is, in a preset of one seed).
     const double mu = p_.real("figures.S4.mu"), g0 = p_.real("figures.S4.gamma0");
     require_mu(mu, "figures.S4.mu");
     auto f = product("S4");
     f.param("mu", mu);
     f.param("gamma0", g0);
-    for (std::size_t s = 0; s < require_samples(2, "figures.S4"); ++s) {
+    for (std::size_t s = 0; s < std::min<std::size_t>(2, all); ++s) {
       for (double phi : phis("figures.S4.phi")) f.add("shear", shear_at_phi(mu, s, phi, g0));
       f.add("phic", find_phic(mu, s));
       f.add("linear", linear(mu, s));  // G_static of every saved state

@@ -57,5 +57,28 @@ TEST(PlanProducts, EveryManifestOfEveryPresetIsWhatItsProductDeclares) {
   }
 }
 
+const Product& product_named(const Plan& plan, const std::string& name) {
+  for (const Product& p : plan.products)
+    if (p.name == name) return p;
+  throw std::logic_error("no product " + name);
+}
+
+TEST(PlanProducts, S3WithoutAFrictionlessLoopNeedsNoMuZero) {
+  // figures.S3.frictionless_gamma0 = 0: no mu = 0 shear, and no mu = 0 compression asked for.
+  const Plan with = plan_of("smoke");
+  EXPECT_FALSE(product_named(with, "S3").manifest.keys("frictionless").empty());
+  const Plan without = plan_of("smoke", {"figures.S3.frictionless_gamma0=0"});
+  EXPECT_TRUE(product_named(without, "S3").manifest.keys("frictionless").empty());
+  EXPECT_FALSE(product_named(without, "S3").manifest.keys("shear").empty());
+}
+
+TEST(PlanProducts, S4DrawsTheOneSampleOfAOneSeedPreset) {
+  const auto samples = [](const Plan& plan) {
+    return product_named(plan, "S4").manifest.keys("phic").size();
+  };
+  EXPECT_EQ(samples(plan_of("smoke")), 2u);
+  EXPECT_EQ(samples(plan_of("smoke", {"generate.seeds=[1]"})), 1u);
+}
+
 }  // namespace
 }  // namespace fj::dag

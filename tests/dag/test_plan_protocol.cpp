@@ -116,11 +116,27 @@ TEST(PlanProtocol, TheRuleOfRestCostsItsMeasuredRelaxationNotTRelaxMin) {
 }
 
 TEST(PlanProtocol, TheRuleOfRestsCostAtN4000IsTheMeasuredCompression) {
-  // The model's constants are the measurements: n4000's mu = 0.01 compression under the rule
-  // (docs/rest.md, "Cost") relaxed 537011 tau over 1200 steps of 4000 disks at dt = 0.05.
+  // The model's constants are the measurements: n4000's compressions under the rule
+  // (docs/rest.md, "Cost") relaxed 537026 tau (mu = 0.01) and 399752 tau (mu = 1) over 1200
+  // steps of 4000 disks at dt = 0.05; the N = 1000 ones 128 and 216 tau a step.
   const params::Params n4000 = params::Params::load(
       std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest"});
-  EXPECT_NEAR(compress_steps(n4000, 0.01) / (4000.0 * 537011.0 / 0.05), 1.0, 0.01);
+  EXPECT_NEAR(compress_steps(n4000, 0.01) / (4000.0 * 537026.0 / 0.05), 1.0, 0.01);
+  EXPECT_NEAR(compress_steps(n4000, 1.0) / (4000.0 * 399752.0 / 0.05), 1.0, 0.01);
+  const params::Params n1000 = params::Params::load(
+      std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest", "generate.N=1000"});
+  EXPECT_NEAR(compress_steps(n1000, 0.01) / (1000.0 * 1200 * 128.0 / 0.05), 1.0, 0.01);
+  EXPECT_NEAR(compress_steps(n1000, 1.0) / (1000.0 * 1200 * 216.0 / 0.05), 1.0, 0.01);
+}
+
+TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
+  // n4000's seed 1 under the rule: linear over 607 saved states took 40 and 78 CPU s at
+  // mu = 0.01 and 1, about half the cold rule's solves (docs/rest.md, "Cost").
+  const std::string file = std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml";
+  const params::Params cold = params::Params::load(file, {"relax.rule=cold", "relax.t_relax_min=20"});
+  const params::Params rest = params::Params::load(file, {"relax.rule=rest"});
+  for (double mu : {0.01, 1.0})
+    EXPECT_DOUBLE_EQ(linear_seconds(rest, mu), 0.5 * linear_seconds(cold, mu)) << "mu = " << mu;
 }
 
 TEST(PlanProtocol, AMuOutsideFig5IsRefusedNamingTheKey) {
