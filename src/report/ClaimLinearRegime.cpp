@@ -29,7 +29,8 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   const Grid grid = grid_of(sh);
   const auto keys = keys_of(sh);
   if (!grid.count(0.0) || grid.size() < 2) {
-    const Verdict v = not_resolved(!grid.count(0.0) ? "no mu = 0 shears" : "no mu > 0 shears");
+    const Verdict v = not_resolved(!grid.count(0.0) ? "not tested at this preset: no mu = 0 shears"
+                                                     : "no mu > 0 shears");
     return {make_row(qa, "> 1 for every mu > 0", "—", v, how0, keys, method),
             make_row(qb, "nearly independent of mu", "—", v, how0, keys, method),
             make_row(qc, "~1", "—", v, how0, keys, method)};

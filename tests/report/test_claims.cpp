@@ -161,6 +161,22 @@ ReportData claim2(double plateau, double error) {
   return d;
 }
 
+// Issue 22: a preset without mu = 0 (n4000 on packings at rest) leaves claim 1 out; its rows say
+// so rather than read as an open question of the data.
+TEST(Claim1, APresetWithoutMuZeroDoesNotTestIt) {
+  ReportData d = claim1(7.0, 0.01, 0.0, 1.0, 0.01);
+  std::erase_if(d.fig1, [](const auto& s) { return s.mu == 0.0; });
+  for (const ClaimRow& r : claim1_rows(d)) {
+    EXPECT_EQ(r.verdict.outcome, N) << r.quantity;
+    EXPECT_NE(r.verdict.detail.find("not tested at this preset: no mu = 0"), std::string::npos)
+        << r.verdict.text();
+  }
+  ReportData d2 = claim2(1.0, 0.001);
+  std::erase_if(d2.fig1, [](const auto& s) { return s.mu == 0.0; });
+  EXPECT_NE(find(claim2_rows(d2), "[2] second plateau").verdict.detail.find("not tested at this preset"),
+            std::string::npos);
+}
+
 TEST(Claim2, SecondPlateauAtTheFrictionlessValue) {
   EXPECT_EQ(outcome(claim2_rows(claim2(1.0, 0.001)), "[2] second plateau"), R);
   EXPECT_EQ(outcome(claim2_rows(claim2(2.0, 0.001)), "[2] second plateau"), D);
