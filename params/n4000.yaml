@@ -18,7 +18,10 @@
 # - The budget. One compression under the rule costs ~1 CPU h here (measured, seed 1: 68 CPU min
 #   at mu = 0.01, ~58 at mu = 1; most of it the unjammed steps creeping to the floor just below
 #   phi_c), generating the gas 31 CPU min: in one sitting on 2 cores (~1 h 45 min) that is one
-#   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs:
+#   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs.
+#   Measured (2026-12-21, AMD EPYC, 2 vCPUs, from an empty results/): 1 h 50 min wall, 3.51 CPU
+#   h; `make cost` 3.9 CPU h at 1e7 particle-steps/s (over the 3.5 of issue 22: the two
+#   compressions alone are 2.1 CPU h measured). The old grids under this rule: 29.6 CPU h.
 #   - mu = 0.01 and 1 only (paper: 0 to 1, twelve values): claim 5's phi_c(mu), Z0(mu), G0(mu)
 #     have two mu; claim 4's scaling fit has two mu (b1 from two points in mu); there is no
 #     mu = 0, so claim 1's ratio to the frictionless G, claim 2 (the second plateau, Fig 2's
