@@ -68,7 +68,7 @@ std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::str
     rows.push_back(make_row(qa, pa, "—", not_resolved("no frictional find_phic"), group, keys, method));
   else if (m.front().mu > small * (1 + 1e-9))
     rows.push_back(make_row(qa, pa, "smallest mu = " + fmt(m.front().mu),
-                            not_resolved("not tested at this preset: no mu <= " + fmt(small)),
+                            not_tested("no mu <= " + fmt(small)),
                             group + ": Z0 at the smallest frictional mu", keys, method));
   else
     rows.push_back(make_row(qa + " (" + mu_text(m.front().mu) + ")", pa + ", read as " + b.text,

@@ -201,7 +201,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
                                      [&](const auto& s) { return same_value(s.first, paper_gamma0); });
   if (at_paper == sweeps.end()) {
     rows.push_back(make_row(qc + " = " + fmt(paper_gamma0), "~1", "—",
-                            not_resolved("not tested at this preset: no fig3 shears at gamma0 = " +
+                            not_tested("no fig3 shears at gamma0 = " +
                                          fmt(paper_gamma0) + " (largest " + fmt(sweeps.rbegin()->first) + ")"),
                             how, keys, method));
     return rows;

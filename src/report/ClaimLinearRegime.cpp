@@ -29,8 +29,8 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   const Grid grid = grid_of(sh);
   const auto keys = keys_of(sh);
   if (!grid.count(0.0) || grid.size() < 2) {
-    const Verdict v = not_resolved(!grid.count(0.0) ? "not tested at this preset: no mu = 0 shears"
-                                                     : "no mu > 0 shears");
+    const Verdict v = !grid.count(0.0) ? not_tested("no mu = 0 shears")
+                                        : not_resolved("no mu > 0 shears");
     return {make_row(qa, "> 1 for every mu > 0", "—", v, how0, keys, method),
             make_row(qb, "nearly independent of mu", "—", v, how0, keys, method),
             make_row(qc, "~1", "—", v, how0, keys, method)};
@@ -90,7 +90,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   const bool tested = g_large >= paper_large * (1 - 1e-9);
   rows.push_back(make_row(qc + " = " + fmt(g_large), "~1 (read as 1 ± " + fmt(band) + ") at gamma0 = " + fmt(paper_large),
                           lc.empty() ? "—" : lc,
-                          !tested ? not_resolved("not tested at this preset: largest gamma0 " + fmt(g_large) +
+                          !tested ? not_tested("largest gamma0 " + fmt(g_large) +
                                                  " < the paper's " + fmt(paper_large))
                           : lc.empty() ? not_resolved("no mu > 0 at gamma0 = " + fmt(g_large)) : vc,
                           how0 + "; rule: every ratio's 2σ interval within 1 ± ratio_band", keys,

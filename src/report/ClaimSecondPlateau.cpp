@@ -88,7 +88,7 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
     const Grid grid = grid_of(sh);
     const auto keys = keys_of(sh);
     if (!grid.count(0.0)) {
-      rows.push_back(make_row(qp, "at mu = 1e-5 and 1e-4", "—", not_resolved("not tested at this preset: no mu = 0 shears"),
+      rows.push_back(make_row(qp, "at mu = 1e-5 and 1e-4", "—", not_tested("no mu = 0 shears"),
                               how1, keys, method));
     } else {
       std::vector<Verdict> parts;
@@ -196,13 +196,13 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
   const double small_loop = threshold("small_mu_loop");
   if (!fl || !smallest) {
     rows.push_back(make_row(ql, "1 (and the first branch steeper)", "—",
-                            not_resolved(!fl ? "not tested at this preset: no mu = 0 loop" : "no mu > 0 loop"), howl,
+                            !fl ? not_tested("no mu = 0 loop") : not_resolved("no mu > 0 loop"), howl,
                             keys_of(d.fig2), method));
   } else if (smallest->mu > small_loop * (1 + 1e-9)) {
     // The paper shows the two-branch loop at mu = 1e-6; a larger mu is not expected to slip
     // at gamma0 = 1e-6.
     rows.push_back(make_row(ql, "1 (and the first branch steeper), at mu <= " + fmt(small_loop), "—",
-                            not_resolved("not tested at this preset: smallest fig2 mu = " +
+                            not_tested("smallest fig2 mu = " +
                                          fmt(smallest->mu) + " > " + fmt(small_loop)),
                             howl, keys_of(d.fig2), method));
   } else {

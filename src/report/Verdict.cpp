@@ -21,6 +21,7 @@ std::string Verdict::text() const {
 Verdict reproduced(const std::string& d) { return {Outcome::kReproduced, d}; }
 Verdict deviates(const std::string& d) { return {Outcome::kDeviates, d}; }
 Verdict not_resolved(const std::string& why) { return {Outcome::kNotResolved, why}; }
+Verdict not_tested(const std::string& why) { return not_resolved("not tested at this preset: " + why); }
 Verdict no_paper_value(const std::string& d) { return {Outcome::kNoPaperValue, d}; }
 
 std::string fmt(double v) {

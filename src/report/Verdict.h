@@ -29,6 +29,8 @@ struct Verdict {
 Verdict reproduced(const std::string& detail = "");
 Verdict deviates(const std::string& detail);
 Verdict not_resolved(const std::string& why);
+// Not resolved because the preset has no data at the paper's point: "not tested at this preset: <why>".
+Verdict not_tested(const std::string& why);
 Verdict no_paper_value(const std::string& detail = "");
 
 // A statistic: its value, its standard error, and the degrees of freedom of that error
