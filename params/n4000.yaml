@@ -8,7 +8,8 @@
 #   At N = 4000, seed 1, check_rest kept class and G_static to 1% on every balanced state of the
 #   claims (mu = 1: 10 of 10, largest +0.61%). The step-by-step schedule (coarse_delta_phi = 0).
 #   The old rule (cold, 20 tau per step, this preset's gallery before issue 22) is in the
-#   report's protocol table (report.t_relax_min).
+#   report's protocol table (report.t_relax_min), at N = 1000 (report.t_relax_N) beside the
+#   rule's own N = 1000 chains: see the budget below.
 # - find_phic.method = static, fit.g_lin_method = static: phi_c (the first balanced state with
 #   G_static > G_th) and G_lin from the stiffness matrix (SPEC §7, docs/linear.md), the paper's
 #   gamma0 -> 0, omega -> 0 limits; the report's static-vs-dynamic table compares G_static with
@@ -19,9 +20,18 @@
 #   at mu = 0.01, ~58 at mu = 1; most of it the unjammed steps creeping to the floor just below
 #   phi_c), generating the gas 31 CPU min: in one sitting on 2 cores (~1 h 45 min) that is one
 #   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs.
-#   Measured (2026-12-21, AMD EPYC, 2 vCPUs, from an empty results/): 1 h 50 min wall, 3.51 CPU
-#   h; `make cost` 3.9 CPU h at 1e7 particle-steps/s (over the 3.5 of issue 22: the two
-#   compressions alone are 2.1 CPU h measured). The old grids under this rule: 29.6 CPU h.
+#   The first run of this preset (2026-12-21, AMD EPYC, 2 vCPUs, from an empty results/) took
+#   1 h 50 min wall and 3.51 CPU h, over both marks of issue 22; two cuts followed, each below.
+#   The old grids under this rule: 29.6 CPU h.
+#   - the protocol table at N = 1000, not 4000 (report.t_relax_N): the old rule's two N = 4000
+#     compressions and their stiffness solves cost ~0.28 CPU h (~1000 CPU s measured), all on
+#     the second core while the first compresses mu = 0.01, so they lengthened the run by the
+#     shears they delayed. At N = 1000 the same comparison costs ~0.04 CPU h and runs while the
+#     N = 4000 gas is generated. It weakens nothing a claim reads (no claim uses the old rule);
+#     the table's shift is then N = 1000's. The N = 4000 shift is in this preset's gallery
+#     before the rerun (git history): phi_c 0.8337 -> 0.8447 (mu = 0.01), 0.8069 -> 0.8353.
+#   - Figs 3 and S4 at phi_c + 2e-3 and 1e-2 by dphi (figures.fig3.dphi): those are Fig 4's
+#     shears, run once; by their absolute phi they were four shears of the same states.
 #   - mu = 0.01 and 1 only (paper: 0 to 1, twelve values): claim 5's phi_c(mu), Z0(mu), G0(mu)
 #     have two mu; claim 4's scaling fit has two mu (b1 from two points in mu); there is no
 #     mu = 0, so claim 1's ratio to the frictionless G, claim 2 (the second plateau, Fig 2's
@@ -31,9 +41,9 @@
 #     that averages over samples (phi_c, Z0 against the paper's) is not resolved by its error;
 #     Fig S4 has one sample.
 #   - the grids are the states the claims read, around the measured phi_c of this seed
-#     (0.8447 at mu = 0.01, 0.8352 at mu = 1: docs/rest.md), each shear shared where it can
+#     (0.8447 at mu = 0.01, 0.8353 at mu = 1: the first run), each shear shared where it can
 #     be: Fig 3 at the paper's gamma0 = 1e-6 (the jump) and 1e-3 (the exponent) on six states
-#     from the last unjammed one (0.8446) to 0.87; Fig 4 at gamma0 = 1e-6, 1e-4, 1e-3 and
+#     from the last unjammed one (0.8446) to 0.87 (two of them by dphi); Fig 4 at gamma0 = 1e-6, 1e-4, 1e-3 and
 #     dphi = 2e-3, 1e-2 (claim 4's fit has 12 points for its 4 parameters, the fewest it takes
 #     is 10); Figs 1, 2, S3, S4 on Fig 3's shears (Fig 1 adds gamma0 = 1e-2); Fig S1 at
 #     gamma0 = 1e-6, dphi = 1e-2 and 2e-3 (Fig 4's states), omega = 2e-3, 5e-3, 1e-2, 1e-1
@@ -82,12 +92,12 @@ fit:
 figures:                    # the states the claims read (see above); shared shears run once
   fig1: {phi: 0.87, mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-3, 1.0e-2]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-2]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.8467, 0.8547, 0.87]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
   S3: {mu: 1.0e-2, phi: 0.87, gamma0: [1.0e-3, 1.0e-6], frictionless_gamma0: 0.0}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.8467, 0.8547, 0.87]}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   S8: {mu: [0.01, 1.0]}
 finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule
   N: [500, 1000]
@@ -95,3 +105,4 @@ finite_size:                # the report's finite-size table: static phi_c, G_li
 report:
   t_relax_min: [20.0]       # the old rule: cold, 20 tau per step
   t_relax_mu: [0.01, 1.0]
+  t_relax_N: 1000           # beside the rule's own N = 1000 chains (finite_size)

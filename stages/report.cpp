@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
         if (std::isfinite(n)) add_n(n);
         const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
                                p.z0,      t_relax,     p.phi_c_error, p.g_th,
-                               compress.rule_label()};
+                               compress.rule_label(), n};
         // How phi_c was found (the figures' own compressions, not the t_relax variants).
         if (g != "trelax.phic") {
           d.methods.phi_c = p.method;

@@ -253,8 +253,10 @@ Plan Builder::build() {
     require_mu(mu, "figures.fig3.mu");
     auto f = product("fig3");
     f.param("mu", mu);
-    for (double g0 : p_.reals("figures.fig3.gamma0"))
+    for (double g0 : p_.reals("figures.fig3.gamma0")) {
       for (double phi : phis("figures.fig3.phi")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
+      for (double dphi : p_.reals("figures.fig3.dphi")) f.add("shear", shear_at_dphi(mu, 0, dphi, g0));
+    }
     f.add("phic", find_phic(mu, 0));
   }
   // Fig 4: the scaling fit over every sample (G_lin static: the samples' linear artifacts too).
@@ -338,6 +340,7 @@ Plan Builder::build() {
     f.param("gamma0", g0);
     for (std::size_t s = 0; s < std::min<std::size_t>(2, all); ++s) {
       for (double phi : phis("figures.S4.phi")) f.add("shear", shear_at_phi(mu, s, phi, g0));
+      for (double dphi : p_.reals("figures.S4.dphi")) f.add("shear", shear_at_dphi(mu, s, dphi, g0));
       f.add("phic", find_phic(mu, s));
       f.add("linear", linear(mu, s));  // G_static of every saved state
     }
@@ -369,9 +372,20 @@ Plan Builder::build() {
   // The cold rule's t_relax_min (the old protocol, beside a preset of the rule of rest), and
   // the rule of rest at other tolerances.
   const bool rest_preset = p_.text("relax.rule") == "rest";
+  // At another N (report.t_relax_N), one of the finite-size chains is the preset's own row.
+  std::optional<std::int64_t> protocol_disks;
+  if (const std::int64_t n = p_.integer("report.t_relax_N");
+      n != 0 && n != static_cast<std::int64_t>(plan_.disks)) {
+    const auto sizes = p_.integers("finite_size.N");
+    if (std::find(sizes.begin(), sizes.end(), n) == sizes.end())
+      throw ParamError(where("report.t_relax_N") + ": N = " + std::to_string(n) +
+                       " is not in finite_size.N, whose chain would be the preset's own row");
+    protocol_disks = n;
+  }
   std::vector<Variant> protocols;
+  if (protocol_disks) protocols.push_back({{}, protocol_disks, {}});
   for (double t : p_.reals("report.t_relax_min"))
-    protocols.push_back({t, {}, rest_preset ? std::optional<Rule>(Rule{}) : std::nullopt});
+    protocols.push_back({t, protocol_disks, rest_preset ? std::optional<Rule>(Rule{}) : std::nullopt});
   const std::vector<double> tols = p_.reals("report.rest_force_tol");
   const std::vector<double> floors = p_.reals("report.rest_P_floor");
   if (tols.size() != floors.size())
@@ -379,7 +393,7 @@ Plan Builder::build() {
                      "report.rest_force_tol (" + std::to_string(tols.size()) + "), not " +
                      std::to_string(floors.size()));
   for (std::size_t k = 0; k < tols.size(); ++k)
-    protocols.push_back({{}, {}, Rule{true, tols[k], floors[k]}});
+    protocols.push_back({{}, protocol_disks, Rule{true, tols[k], floors[k]}});
   for (const Variant& v : protocols)
     for (double mu : trelax_mus)
       for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", find_phic(mu, s, v));

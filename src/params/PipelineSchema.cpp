@@ -123,6 +123,10 @@ const Schema& pipeline_schema() {
       {"figures.fig3.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 3: amplitudes"},
       {"figures.fig3.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
        "Fig 3: packing fractions (saved states of the compression)"},
+      {"figures.fig3.dphi", Kind::kRealList, open(0, 0.2), {}, "[]",
+       "Fig 3: more states, at phi_c + dphi of the sample (the shears of Fig 4 at the same "
+       "dphi, run once; []: none)",
+       false, true},
       {"figures.fig4.mu", Kind::kRealList, above(0), {}, "[1.0e-3, 1.0e-2, 1.0e-1]", "Fig 4: friction values"},
       {"figures.fig4.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
       {"figures.fig4.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
@@ -148,6 +152,8 @@ const Schema& pipeline_schema() {
       {"figures.S4.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Fig S4: amplitude"},
       {"figures.S4.phi", Kind::kRealList, open(0, 0.95), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
        "Fig S4: packing fractions"},
+      {"figures.S4.dphi", Kind::kRealList, open(0, 0.2), {}, "[]",
+       "Fig S4: more states, at phi_c + dphi of each sample ([]: none)", false, true},
       {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
       // The finite-size table of the report (issue 14): the same protocol at other N.
       {"finite_size.N", Kind::kIntegerList, closed(4, 1e7), {}, "[]",
@@ -168,6 +174,11 @@ const Schema& pipeline_schema() {
        false, true},
       {"report.rest_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
        "the relax.P_floor of each report.rest_force_tol", false, true},
+      {"report.t_relax_N", Kind::kInteger, closed(0, 1e7), {}, "0",
+       "the N the protocol table's compressions run at (0: generate.N); another N must be one "
+       "of finite_size.N, whose chain under the preset's rule is then the table's row beside "
+       "them (the old rule compared at an N that costs less than the preset's)",
+       true},
       {"report.t_relax_mu", Kind::kRealList, at_least(0), {}, "[]",
        "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
        "figures.fig5.mu)",

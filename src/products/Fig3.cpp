@@ -31,7 +31,7 @@ const ProductSpec& fig3_product() {
   static const ProductSpec spec{
       .name = "fig3",
       .description = "G against phi at one mu, per gamma0, with phi_c",
-      .groups = {{"shear", "shear", "shears over figures.fig3.phi of the first sample, per gamma0"},
+      .groups = {{"shear", "shear", "shears over figures.fig3.phi and phi_c + figures.fig3.dphi of the first sample, per gamma0"},
                  {"phic", "find_phic", "the first sample's find_phic"}},
       .params = {"mu"},
       .tables = tables,

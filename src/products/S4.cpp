@@ -75,7 +75,7 @@ const ProductSpec& s4_product() {
   static const ProductSpec spec{
       .name = "S4",
       .description = "G against phi of two samples, with their phi_c and G_static",
-      .groups = {{"shear", "shear", "shears over figures.S4.phi of two samples"},
+      .groups = {{"shear", "shear", "shears over figures.S4.phi and phi_c + figures.S4.dphi of two samples"},
                  {"phic", "find_phic", "each sample's find_phic"},
                  {"linear", "linear", "each sample's static response"}},
       .params = {"mu", "gamma0"},

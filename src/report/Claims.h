@@ -59,9 +59,10 @@ std::vector<ClaimRow> exponent_rows(const ReportData& d);
 // Every row, in the order of SPEC §6.
 std::vector<ClaimRow> all_claims(const ReportData& d);
 
-// The protocol table (ProtocolTable.cpp): phi_c and Z0 per (mu, relaxation rule, t_relax_min),
+// The protocol table (ProtocolTable.cpp): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min),
 // mean and spread over samples, and one sentence on how much they move with the protocol.
 struct ProtocolRow {
+  double disks = NAN;  // N of the chains (NaN: not read)
   double mu = 0, t_relax_min = 0;
   std::string rule = "cold";
   std::size_t samples = 0;
@@ -70,10 +71,11 @@ struct ProtocolRow {
 };
 std::vector<ProtocolRow> protocol_rows(const ReportData& d);
 
-// Per (mu, rule) run at two t_relax_min or more: phi_c's change from the shortest to the longest,
+// Per (N, mu, rule) run at two t_relax_min or more: phi_c's change from the shortest to the longest,
 // its error the two standard errors (spread / sqrt samples) in quadrature, resolved by the
 // report's value rule (beyond k sigma, Student-t at the smaller samples - 1; one sample: never).
 struct ProtocolShift {
+  double disks = NAN;
   double mu = 0;
   std::string rule;
   double t_short = 0, t_long = 0;

@@ -87,12 +87,13 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   s << "\n## phi_c and Z0 against the relaxation protocol\n\n";
   rows.clear();
   for (const auto& p : protocol)
-    rows.push_back({fmt(p.mu), p.rule, fmt(p.t_relax_min), std::to_string(p.samples),
+    rows.push_back({std::isfinite(p.disks) ? fmt(p.disks) : "?", fmt(p.mu), p.rule, fmt(p.t_relax_min),
+                    std::to_string(p.samples),
                     fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread)});
   if (rows.empty()) {
     s << "Not run in this preset (no S5.phic or trelax.phic group).\n";
   } else {
-    s << table({"mu", "rule (docs/rest.md)", "t_relax_min", "samples", "phi_c (mean ± spread)",
+    s << table({"N", "mu", "rule (docs/rest.md)", "t_relax_min", "samples", "phi_c (mean ± spread)",
                 "Z0 (mean ± spread)"},
                rows);
     s << "\n" << protocol_sentence(protocol) << "\n";
@@ -116,7 +117,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
     s << "\n";
   }
   if (!protocol.empty()) {
-    s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by mu and "
+    s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by N, mu and "
          "the relax.rule (cold, or rest force_tol/P_floor) and relax.t_relax_min of their "
          "compress input; spread = sample standard deviation. "
          "Artifacts:";

@@ -1,4 +1,4 @@
-// The protocol table (SPEC §4): phi_c and Z0 per (mu, relaxation rule, t_relax_min) over S5.phic
+// The protocol table (SPEC §4): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min) over S5.phic
 // and trelax.phic, mean and sample spread, and one sentence on how much they move.
 
 #include <algorithm>
@@ -13,17 +13,23 @@
 
 namespace fj::report {
 
+namespace {
+// N as a map key: NaN (not read) orders before every N instead of breaking the order.
+double disks_key(double disks) { return std::isfinite(disks) ? disks : -1.0; }
+}  // namespace
+
 std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
-  std::map<std::tuple<double, std::string, double>, std::vector<const Phic*>> groups;
+  std::map<std::tuple<double, double, std::string, double>, std::vector<const Phic*>> groups;
   for (const auto* v : {&d.s5, &d.trelax})
-    for (const auto& f : *v) groups[{f.mu, f.rule, f.t_relax_min}].push_back(&f);
+    for (const auto& f : *v) groups[{disks_key(f.disks), f.mu, f.rule, f.t_relax_min}].push_back(&f);
   std::vector<ProtocolRow> rows;
   for (const auto& [k, fs] : groups) {
     std::vector<double> pc, z;
     ProtocolRow r;
-    r.mu = std::get<0>(k);
-    r.rule = std::get<1>(k);
-    r.t_relax_min = std::get<2>(k);
+    r.disks = fs.front()->disks;
+    r.mu = std::get<1>(k);
+    r.rule = std::get<2>(k);
+    r.t_relax_min = std::get<3>(k);
     r.samples = fs.size();
     std::set<std::string> seen;
     for (const Phic* f : fs) {
@@ -43,8 +49,8 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
 }
 
 std::vector<ProtocolShift> protocol_shifts(const std::vector<ProtocolRow>& rows) {
-  std::map<std::pair<double, std::string>, std::vector<const ProtocolRow*>> groups;
-  for (const auto& r : rows) groups[{r.mu, r.rule}].push_back(&r);
+  std::map<std::tuple<double, double, std::string>, std::vector<const ProtocolRow*>> groups;
+  for (const auto& r : rows) groups[{disks_key(r.disks), r.mu, r.rule}].push_back(&r);
   std::vector<ProtocolShift> out;
   for (const auto& [k, rs] : groups) {
     if (rs.size() < 2) continue;
@@ -54,8 +60,9 @@ std::vector<ProtocolShift> protocol_shifts(const std::vector<ProtocolRow>& rows)
     const ProtocolRow& a = **lo;
     const ProtocolRow& b = **hi;
     ProtocolShift p;
-    p.mu = k.first;
-    p.rule = k.second;
+    p.disks = a.disks;
+    p.mu = std::get<1>(k);
+    p.rule = std::get<2>(k);
     p.t_short = a.t_relax_min;
     p.t_long = b.t_relax_min;
     p.shift = b.phi_c - a.phi_c;

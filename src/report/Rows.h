@@ -47,6 +47,7 @@ struct Phic {
   double phi_c_error = 0.0;  // the grid step at phi_c / sqrt(12): phi_c is known to a step
   double g_th = NAN;         // find_phic.G_th (phi_c: the first saved phi with G > G_th)
   std::string rule = "cold";  // CompressInput::rule_label() of the compression
+  double disks = NAN;         // its N (generate.N of its chain); NaN: not read
 };
 
 // One fit_scaling artifact: fit/scaling (errors include phi_c's) and the points table's mu and

@@ -80,5 +80,39 @@ TEST(PlanProducts, S4DrawsTheOneSampleOfAOneSeedPreset) {
   EXPECT_EQ(samples(plan_of("smoke", {"generate.seeds=[1]"})), 1u);
 }
 
+// figures.fig3.dphi / S4.dphi: a state at phi_c + dphi is Fig 4's shear of the same dphi and
+// gamma0, one key and one job, not a second shear of the same state by its absolute phi.
+TEST(PlanProducts, Fig3AndS4AtPhiCPlusDphiShareFig4sShears) {
+  const auto keys = [](const Plan& plan, const std::string& name) {
+    const auto k = product_named(plan, name).manifest.keys("shear");
+    return std::set<std::string>(k.begin(), k.end());
+  };
+  const std::vector<std::string> grid = {
+      "figures.fig3.mu=0.01", "figures.fig3.gamma0=[1.0e-6]", "figures.S4.mu=0.01",
+      "figures.S4.gamma0=1.0e-6", "figures.fig4.mu=[0.01]", "figures.fig4.gamma0=[1.0e-6]",
+      "figures.fig4.dphi=[2.0e-3, 1.0e-2]"};
+  const Plan without = plan_of("smoke", grid);
+  auto sets = grid;
+  sets.push_back("figures.fig3.dphi=[2.0e-3, 1.0e-2]");
+  sets.push_back("figures.S4.dphi=[2.0e-3]");
+  const Plan with = plan_of("smoke", sets);
+  // Fig 4's shears are the inputs of its fit_scaling.
+  const auto scaling = product_named(with, "fig4").manifest.keys("scaling");
+  ASSERT_EQ(scaling.size(), 1u);
+  const auto& fit_inputs = with.job(scaling.front()).inputs;
+  const std::set<std::string> fig4(fit_inputs.begin(), fit_inputs.end());
+  EXPECT_EQ(keys(with, "fig3").size(), keys(without, "fig3").size() + 2);
+  std::size_t shared = 0;
+  for (const auto& k : keys(with, "fig3")) shared += fig4.count(k);
+  EXPECT_EQ(shared, 2u);
+  shared = 0;
+  for (const auto& k : keys(with, "S4")) shared += fig4.count(k);
+  EXPECT_EQ(shared, 2u) << "S4's two samples at phi_c + 2e-3, both in Fig 4's fit";
+  std::size_t shears = 0, shears_before = 0;
+  for (const Job& j : with.jobs) shears += j.stage == "shear";
+  for (const Job& j : without.jobs) shears_before += j.stage == "shear";
+  EXPECT_EQ(shears, shears_before) << "no new shear: Fig 4 runs them already";
+}
+
 }  // namespace
 }  // namespace fj::dag

@@ -139,6 +139,50 @@ TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
     EXPECT_DOUBLE_EQ(linear_seconds(rest, mu), 0.5 * linear_seconds(cold, mu)) << "mu = " << mu;
 }
 
+// report.t_relax_N: the old rule compared at a finite-size N, beside that N's chain under the
+// preset's rule (the finite-size table's own compressions, not run twice).
+TEST(PlanProtocol, AtAFiniteSizeNTheComparisonIsThatNsChains) {
+  const std::vector<std::string> sets = {
+      "figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]", "relax.rule=rest",
+      "find_phic.method=static", "fit.g_lin_method=static", "finite_size.N=[16]",
+      "finite_size.mu=[0.01]", "report.t_relax_N=16"};
+  const Plan plan = plan_with(sets);
+  const auto jobs = trelax_compressions(plan);
+  ASSERT_EQ(jobs.size(), 4u);  // (the preset's rule, the cold rule) x 2 samples
+  std::size_t cold = 0;
+  for (const Job* j : jobs) {
+    EXPECT_TRUE(has(j->sets, "generate.N=16")) << j->label;
+    cold += has(j->sets, "relax.rule=cold");
+  }
+  EXPECT_EQ(cold, 2u);
+  std::set<std::string> finite_size;
+  for (const auto& p : plan.products)
+    if (p.name == "finite_size")
+      for (const auto& in : p.manifest.inputs) finite_size.insert(in.key);
+  std::set<std::string> report_trelax;
+  for (const auto& p : plan.products)
+    if (p.name == "report")
+      for (const auto& k : p.manifest.keys("trelax.phic")) report_trelax.insert(k);
+  std::size_t shared = 0;
+  for (const auto& k : report_trelax) shared += finite_size.count(k);
+  EXPECT_EQ(shared, 2u) << "the preset's rule at N = 16 is the finite-size chain's find_phic";
+  // No compression at the preset's N under the cold rule.
+  for (const Job& j : plan.jobs) {
+    if (j.stage != "compress") continue;
+    EXPECT_FALSE(has(j.sets, "relax.rule=cold") && !has(j.sets, "generate.N=16")) << j.label;
+  }
+
+  auto elsewhere = sets;
+  elsewhere.back() = "report.t_relax_N=32";
+  try {
+    plan_with(elsewhere);
+    FAIL() << "accepted an N without its finite-size chain";
+  } catch (const params::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("report.t_relax_N"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("finite_size.N"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlanProtocol, AMuOutsideFig5IsRefusedNamingTheKey) {
   try {
     plan_with({"report.t_relax_mu=[0.0]"});

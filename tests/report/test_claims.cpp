@@ -590,6 +590,27 @@ TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
       << protocol_sentence(rows);
 }
 
+// report.t_relax_N: rows of one (mu, rule, t_relax_min) at two N are two rows, and a shift is
+// taken within one N.
+TEST(Claims, ProtocolTableSeparatesTheN) {
+  ReportData d;
+  const double e = 1e-4 / std::sqrt(12.0);
+  d.s5 = {{key(1), "a", 1.0, 0.835, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 4000}};
+  d.trelax = {{key(2), "b", 1.0, 0.831, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000},
+              {key(3), "c", 1.0, 0.807, 3.0, 20, e, 1e-3, "cold", 1000}};
+  const auto rows = protocol_rows(d);
+  ASSERT_EQ(rows.size(), 3u) << "the rule at two N, and the cold rule";
+  EXPECT_EQ(rows[0].disks, 1000);
+  EXPECT_NEAR(rows[1].phi_c, 0.831, 1e-12);
+  EXPECT_EQ(rows[2].disks, 4000);
+  EXPECT_NEAR(rows[2].phi_c, 0.835, 1e-12);
+  d.trelax.push_back({key(4), "d", 1.0, 0.8351, 3.1, 20, e, 1e-3, "rest 0.001/1e-08", 4000});
+  const auto shifts = protocol_shifts(protocol_rows(d));
+  ASSERT_EQ(shifts.size(), 1u) << "t_relax_min 1 and 20 of one rule at N = 4000 only";
+  EXPECT_EQ(shifts[0].disks, 4000);
+  EXPECT_NEAR(shifts[0].shift, 1e-4, 1e-12);
+}
+
 // docs/report.md prints every threshold, by name and value.
 TEST(Thresholds, DocsReportPrintsEveryOne) {
   std::ifstream in(std::string(FJ_SOURCE_DIR) + "/docs/report.md");
