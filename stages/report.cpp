@@ -190,7 +190,8 @@ int main(int argc, char** argv) {
         const pipeline::CompressInput compress = pipeline::compress_input(reader.get(p.sample));
         const double t_relax = compress.t_relax_min;
         const double n = reader.particles_under(p.sample);
-        if (std::isfinite(n)) add_n(n);
+        // The protocol table's chains may be at another N (report.t_relax_N): not the preset's.
+        if (std::isfinite(n) && g != "trelax.phic") add_n(n);
         const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
                                p.z0,      t_relax,     p.phi_c_error, p.g_th,
                                compress.rule_label(), n};

@@ -133,6 +133,21 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   m.add("fig4.scaling", "fit_scaling", key_of(fs_run.path()));
   m.add("S5.phic", "find_phic", key_of(f1.path()));
   m.add("trelax.phic", "find_phic", key_of(f2.path()));
+  // The protocol table at another N (report.t_relax_N): a row of its own, and not the N the
+  // claims and the header name.
+  const std::vector<std::string> n32 = {"--set", "generate.N=32"};
+  auto with32 = [&](std::vector<std::string> args) {
+    args.insert(args.end(), n32.begin(), n32.end());
+    return args;
+  };
+  const RunResult g32 = stage(FJ_GENERATE_EXE, root, with32({"--seed", "1"}));
+  ASSERT_EQ(g32.rc, 0) << g32.err;
+  const RunResult c32 = stage(FJ_COMPRESS_EXE, root,
+                              with32({"--in", g32.path(), "--mu", "0.01", "--set", "relax.t_relax_min=10"}));
+  ASSERT_EQ(c32.rc, 0) << c32.err;
+  const RunResult f32 = stage(FJ_FIND_PHIC_EXE, root, with32({"--in", c32.path()}));
+  ASSERT_EQ(f32.rc, 0) << f32.err;
+  m.add("trelax.phic", "find_phic", key_of(f32.path()));
   const fs::path manifest = dir / "report.txt";
   m.write_if_changed(manifest);
 
@@ -163,7 +178,10 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   EXPECT_NE(md.find("`" + key_of(fs_run.path()).substr(0, 12) + "`"), std::string::npos);
   // Both t_relax_min values (5 from the preset, 10 by --set) in the protocol table.
   EXPECT_NE(md.find("| 0.01 | cold | 5 | 1 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 64 | 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 32 | 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- N: 64\n"), std::string::npos) << "the protocol table's N is not the preset's";
+  EXPECT_EQ(md.find("N = 32 ("), std::string::npos) << md;
 
   bool rendered = false;
   for (const auto& line : read_lines(root / "events.jsonl"))
