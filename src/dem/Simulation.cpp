@@ -408,7 +408,11 @@ void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy
   }
 }
 
-SystemState Simulation::state() const {
+SystemState Simulation::state() const { return state_with(false); }
+
+SystemState Simulation::resume_state() const { return state_with(true); }
+
+SystemState Simulation::state_with(bool every_spring) const {
   SystemState s;
   s.particles = p_;
   s.box = box_;
@@ -421,7 +425,8 @@ SystemState Simulation::state() const {
     double dx = p_.x[i] - p_.x[j], dy = p_.y[i] - p_.y[j];
     Box::minimum_image(dx, dy, L, off);
     const double reach = radius_[i] + radius_[j];
-    if (dx * dx + dy * dy < reach * reach)
+    const bool overlapping = dx * dx + dy * dy < reach * reach;
+    if (overlapping || (every_spring && list_.delta[k] != 0.0))
       s.contacts.push_back({std::min(i, j), std::max(i, j), list_.delta[k]});
   }
   std::sort(s.contacts.begin(), s.contacts.end(), [](const Contact& a, const Contact& b) {

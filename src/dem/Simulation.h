@@ -74,9 +74,15 @@ class Simulation {
   std::uint64_t run_until(std::uint64_t max_steps, std::uint64_t measure_every,
                           const std::function<bool(const StepSample&)>& done);
 
-  // The exact state: positions, half-step momenta and spins, box, time, and the history of
-  // every pair now overlapping. A Simulation made from it continues bitwise identically.
+  // The state: positions, half-step momenta and spins, box, time, and the history of every
+  // pair now overlapping (a packing's contacts: Z and the stiffness matrix read them). A
+  // Simulation made from it steps on bitwise identically.
   SystemState state() const;
+  // The same with every spring the pairs still hold, also of a pair that touched at the last
+  // force evaluation and has come apart since. Only this one continues bitwise after the
+  // positions are moved by hand (rescale(): a compression step can press such a pair back into
+  // contact, with its old spring); a checkpoint holds this one.
+  SystemState resume_state() const;
 
   // The observables of the current state without advancing it or changing the history: the
   // contact part at the current positions and half-step velocities, the kinetic part from the
@@ -122,6 +128,7 @@ class Simulation {
     double kxx = 0, kxy = 0, kyy = 0, translational = 0, rotational = 0, max_disp2 = 0;
   };
 
+  SystemState state_with(bool every_spring) const;  // state(), resume_state()
   void refresh_kinematics();
   void rebuild();
   void apply_edits();  // after mutable_particles(): refresh_kinematics() and rebuild()

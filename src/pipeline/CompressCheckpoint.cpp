@@ -10,7 +10,10 @@ namespace fj::pipeline {
 namespace {
 const std::string kCursor = "cursor/";
 const std::string kIndex = kCompressIndex;
-const std::string kCheckpointLayout = "compress-checkpoint 1";  // the artifact's plus a cursor
+// The artifact's layout plus a cursor. 2: the cursor's state keeps every spring
+// (Simulation::resume_state()); a 1 had dropped those of pairs just come apart, so it cannot
+// go on bitwise.
+const std::string kCheckpointLayout = "compress-checkpoint 2";
 }  // namespace
 
 store::Content compress_checkpoint(const store::Content& states,
@@ -29,9 +32,10 @@ store::Content compress_checkpoint(const store::Content& states,
 }
 
 CompressSoFar read_compress_checkpoint(const store::Content& checkpoint) {
-  if (!checkpoint.layout().empty() && checkpoint.layout() != kCheckpointLayout)
+  if (checkpoint.layout() != kCheckpointLayout)
     throw std::runtime_error("checkpoint: layout '" + checkpoint.layout() + "', but this build reads '" +
-                             kCheckpointLayout + "'");
+                             kCheckpointLayout + "' (an older cursor cannot go on bitwise: remove "
+                             "the checkpoint to run the compression from its start)");
   const auto integer = [&](const std::string& name) {
     const auto& v = checkpoint.get<std::int64_t>(kCursor + name);
     if (v.size() != 1) throw std::runtime_error("checkpoint: " + kCursor + name + " is not a scalar");

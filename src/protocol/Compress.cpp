@@ -140,7 +140,7 @@ void compress(const dem::SystemState& start, const CompressSpec& spec, const Sav
       if (c.fine_until && c.k >= *c.fine_until) c.phase = CompressPhase::kAbove;
     }
     if (c.k < steps.back() && hooks.checkpoint_due && hooks.checkpoint_due()) {
-      c.state = sim.state();
+      c.state = sim.resume_state();  // with the springs of pairs just come apart
       hooks.checkpoint(c);
     }
   }

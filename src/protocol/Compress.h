@@ -61,7 +61,7 @@ struct CompressCursor {
   std::optional<long> fine_until;                 // kFine: the last fine step, once known
   std::optional<dem::SystemState> last_unjammed;  // kSearch: where to go back to
   long last_unjammed_k = 0;
-  dem::SystemState state;  // relaxed at step k
+  dem::SystemState state;  // relaxed at step k; Simulation::resume_state(), every spring kept
 };
 
 struct CompressHooks {

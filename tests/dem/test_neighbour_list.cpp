@@ -12,6 +12,7 @@
 #include "dem/NeighbourList.h"
 #include "dem/Observables.h"
 #include "dem/Random.h"
+#include "dem/Relaxation.h"
 
 namespace fj::dem {
 namespace {
@@ -143,6 +144,44 @@ TEST(NeighbourList, SavedStateRestoresHistoryAndContinuesIdentically) {
     ASSERT_EQ(p.spin[i], q.spin[i]);
   }
   EXPECT_EQ(original.time(), restored.time());
+}
+
+// A pair that touched at the last force evaluation and has come apart since still holds its
+// spring until the next one. A compression step (rescale) can press it back into contact
+// first: a Simulation made from state() (the overlapping pairs) then starts that contact with
+// a spring of 0, one made from resume_state() with the spring it had. On a frictional packing
+// compressed step by step, such states occur, and only resume_state() continues bitwise.
+TEST(NeighbourList, ResumeStateKeepsTheSpringsOfPairsJustApart) {
+  const ContactLaw law = testing::friction(1.0);
+  const IntegratorSettings settings{0.05, 0.3, 1};
+  Simulation original(testing::packed(300, 0.83, 14, 500), law, ShearProtocol{}, settings);
+  std::size_t apart = 0, plain_diverged = 0;
+  for (int round = 0; round < 30; ++round) {
+    original.run(40);
+    const SystemState plain = original.state(), resume = original.resume_state();
+    ASSERT_GE(resume.contacts.size(), plain.contacts.size());
+    const double phi_next = packing_fraction(original) + 1e-3;
+    if (resume.contacts.size() == plain.contacts.size()) {
+      compress_to(original, phi_next);
+      continue;
+    }
+    ++apart;
+    Simulation from_resume(resume, law, ShearProtocol{}, settings);
+    Simulation from_plain(plain, law, ShearProtocol{}, settings);
+    for (Simulation* sim : {&original, &from_resume, &from_plain}) {
+      compress_to(*sim, phi_next);
+      sim->run(40);
+    }
+    const Particles &p = original.particles(), &q = from_resume.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(p.x[i], q.x[i]) << "round " << round;
+      ASSERT_EQ(p.px[i], q.px[i]) << "round " << round;
+      ASSERT_EQ(p.spin[i], q.spin[i]) << "round " << round;
+    }
+    plain_diverged += from_plain.particles().px != p.px;
+  }
+  EXPECT_GT(apart, 0u) << "no state held a spring of a pair just apart: the test shows nothing";
+  EXPECT_GT(plain_diverged, 0u) << "state() lost no spring that the next step pressed back";
 }
 
 }  // namespace

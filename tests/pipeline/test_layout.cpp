@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/CompressCheckpoint.h"
 #include "pipeline/GenerateArtifact.h"
 #include "pipeline/InputError.h"
 #include "pipeline/Layout.h"
@@ -82,6 +83,31 @@ TEST(Layout, AReaderRefusesAnotherVersionOrKindNamingTheFileAndBothLayouts) {
   EXPECT_NE(refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); })
                 .find("'compress one'"),
             std::string::npos);
+}
+
+// A compress checkpoint of layout 1 (or none) holds a cursor whose state dropped the springs
+// of pairs just come apart: it cannot go on bitwise, so it is refused, saying what to do.
+TEST(Layout, ACompressCheckpointOfAnOlderCursorIsRefused) {
+  protocol::CompressCursor cursor;
+  cursor.k = 3;
+  cursor.state = one_disk();
+  cursor.state.particles.add(1.6, 0.5, 1.0);
+  cursor.state.contacts.push_back({0, 1, 0.25});  // apart (1.1 > 1), with its spring
+  store::Content checkpoint = compress_checkpoint(store::Content{}, {}, cursor);
+  EXPECT_EQ(checkpoint.layout(), "compress-checkpoint 2");
+  const CompressSoFar read = read_compress_checkpoint(checkpoint);
+  EXPECT_EQ(read.cursor.k, 3);
+  ASSERT_EQ(read.cursor.state.contacts.size(), 1u) << "the spring of a pair apart is kept";
+  EXPECT_EQ(read.cursor.state.contacts[0].delta, 0.25);
+  for (const std::string old : {"compress-checkpoint 1", ""}) {
+    checkpoint.set_layout(old);
+    try {
+      read_compress_checkpoint(checkpoint);
+      ADD_FAILURE() << "read a checkpoint of layout '" << old << "'";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("remove the checkpoint"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Layout, AFileWithoutALayoutReadsAsVersionOneOfItsKind) {

@@ -272,6 +272,64 @@ TEST(Compress, ResumedFromAnyCursorItSavesBitwiseWhatTheWholeRunSaved) {
   }
 }
 
+// The N = 4000 gallery's resumed compression left the uninterrupted one after a pause in the
+// creeping contact network below phi_c (docs/rest.md): the cursor's state had dropped the
+// springs of pairs just come apart, which the next affine step pressed back into contact. Here
+// a frictional compression step by step through that network (short relaxations, so that
+// contacts open and close at every step), a cursor after every step: the cursors that hold
+// such a spring exist, and going on from each hands over, bitwise, what the whole run did.
+TEST(Compress, ResumedInAContactNetworkBelowPhiCItSavesBitwiseWhatTheWholeRunSaved) {
+  const dem::SystemState start = generate(small_generate(5));
+  CompressSpec spec;
+  spec.law.mu = 1.0;
+  spec.delta_phi = 1e-3;
+  spec.relax.min_time = 2.0;
+  spec.relax.temperature_threshold = 1e-5;
+  spec.relax.max_steps = 2'000'000;
+  spec.integrator.threads = 1;
+  for (int k = 0; k <= 100; ++k) spec.save.push_back(0.75 + 1e-3 * k);  // every step, 0.75-0.85
+  std::vector<Saved> whole;
+  std::vector<CompressCursor> cursors;
+  CompressHooks hooks;
+  hooks.checkpoint_due = [] { return true; };
+  hooks.checkpoint = [&](const CompressCursor& c) { cursors.push_back(c); };
+  compress(
+      start, spec,
+      [&](double phi, const dem::SystemState& s, const SavedRest& r) { whole.push_back({phi, s, r}); },
+      hooks);
+  ASSERT_EQ(whole.size(), spec.save.size());
+  ASSERT_EQ(cursors.size() + 2, whole.size());  // cursors[c] is at step c + 1, whole[k] at k
+  std::vector<std::size_t> apart;  // cursors holding more springs than the state saved there
+  for (std::size_t k = 0; k < cursors.size(); ++k)
+    if (cursors[k].state.contacts.size() > whole[k + 1].state.contacts.size()) apart.push_back(k);
+  ASSERT_FALSE(apart.empty()) << "no pair just apart at any cursor: the test shows nothing";
+  for (std::size_t n = 0; n < std::min<std::size_t>(apart.size(), 3); ++n) {
+    const std::size_t pick = apart[n * (apart.size() - 1) / 2];
+    std::vector<Saved> rest;
+    compress(
+        start, spec,
+        [&](double phi, const dem::SystemState& s, const SavedRest& r) { rest.push_back({phi, s, r}); },
+        {}, &cursors[pick]);
+    ASSERT_EQ(rest.size(), whole.size() - pick - 2) << "cursor " << pick;
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      expect_bitwise_equal(rest[k].state, whole[pick + 2 + k].state, rest[k].phi);
+  }
+  // The old cursor: the state saved there (its overlapping pairs only). Going on from it leaves
+  // the whole run's trajectory from some cursor on, which is what the fix is for.
+  std::size_t left = 0;
+  for (const std::size_t pick : apart) {
+    CompressCursor old = cursors[pick];
+    old.state.contacts = whole[pick + 1].state.contacts;
+    std::vector<double> last_x;
+    compress(
+        start, spec,
+        [&](double, const dem::SystemState& s, const SavedRest&) { last_x = s.particles.x; }, {},
+        &old);
+    left += last_x != whole.back().state.particles.x;
+  }
+  EXPECT_GT(left, 0u) << "no cursor's lost spring mattered: the test shows nothing";
+}
+
 TEST(Compress, ACursorOffThisCompressionsGridIsRefused) {
   const dem::SystemState start = generate(small_generate(5));
   CompressSpec spec = rest_spec(0.1);
