@@ -22,6 +22,10 @@
 #   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs.
 #   The first run of this preset (2026-12-21, AMD EPYC, 2 vCPUs, from an empty results/) took
 #   1 h 50 min wall and 3.51 CPU h, over both marks of issue 22; two cuts followed, each below.
+#   The rerun with them (2026-12-21, clean build 576c366) took 1 h 55 min and 3.61 CPU h, but
+#   beside a background build that autogroup scheduling did not hold back (README): the cuts'
+#   effect is not yet measured on a quiet machine. Its critical path alone (generate, then the
+#   mu = 0.01 compression, then that mu's shears) was ~1 h 42 min in the first run.
 #   The old grids under this rule: 29.6 CPU h.
 #   - the protocol table at N = 1000, not 4000 (report.t_relax_N): the old rule's two N = 4000
 #     compressions and their stiffness solves cost ~0.28 CPU h (~1000 CPU s measured), all on
