@@ -222,6 +222,35 @@ void expect_bitwise_equal(const dem::SystemState& a, const dem::SystemState& b, 
   }
 }
 
+// A whole compression with a cursor taken after every step (as a checkpoint would take it).
+struct WholeRun {
+  std::vector<Saved> saved;
+  std::vector<CompressCursor> cursors;
+};
+
+WholeRun with_a_cursor_after_every_step(const dem::SystemState& start, const CompressSpec& spec) {
+  WholeRun w;
+  CompressHooks hooks;
+  hooks.checkpoint_due = [] { return true; };
+  hooks.checkpoint = [&](const CompressCursor& c) { w.cursors.push_back(c); };
+  compress(
+      start, spec,
+      [&](double phi, const dem::SystemState& s, const SavedRest& r) { w.saved.push_back({phi, s, r}); },
+      hooks);
+  return w;
+}
+
+// What a compression resumed from `cursor` hands over.
+std::vector<Saved> resumed(const dem::SystemState& start, const CompressSpec& spec,
+                           const CompressCursor& cursor) {
+  std::vector<Saved> out;
+  compress(
+      start, spec,
+      [&](double phi, const dem::SystemState& s, const SavedRest& r) { out.push_back({phi, s, r}); },
+      {}, &cursor);
+  return out;
+}
+
 TEST(Compress, ResumedFromAnyCursorItSavesBitwiseWhatTheWholeRunSaved) {
   // The coarse schedule (search, back, fine, above), so that every field of the cursor matters;
   // a cursor after every step. Going on from one must hand over, bitwise, the states the
@@ -231,15 +260,7 @@ TEST(Compress, ResumedFromAnyCursorItSavesBitwiseWhatTheWholeRunSaved) {
   spec.save = {0.76, 0.80, 0.82, 0.84, 0.86, 0.87};
   spec.coarse_delta_phi = 5e-3;
   spec.fine_above = 0.01;
-  std::vector<Saved> whole;
-  std::vector<CompressCursor> cursors;
-  CompressHooks hooks;
-  hooks.checkpoint_due = [] { return true; };
-  hooks.checkpoint = [&](const CompressCursor& c) { cursors.push_back(c); };
-  compress(
-      start, spec,
-      [&](double phi, const dem::SystemState& s, const SavedRest& r) { whole.push_back({phi, s, r}); },
-      hooks);
+  const auto [whole, cursors] = with_a_cursor_after_every_step(start, spec);
   ASSERT_EQ(whole.size(), spec.save.size());
   std::size_t searching = 0, fine = 0, above = 0;
   for (const CompressCursor& c : cursors) {
@@ -254,11 +275,7 @@ TEST(Compress, ResumedFromAnyCursorItSavesBitwiseWhatTheWholeRunSaved) {
   const std::size_t picks[] = {0, searching - 1, searching + fine / 2, cursors.size() - 1};
   for (const std::size_t pick : picks) {
     const CompressCursor& from = cursors[pick];
-    std::vector<Saved> rest;
-    compress(
-        start, spec,
-        [&](double phi, const dem::SystemState& s, const SavedRest& r) { rest.push_back({phi, s, r}); },
-        {}, &from);
+    const std::vector<Saved> rest = resumed(start, spec, from);
     const double phi_from = from.state.packing_fraction();
     std::size_t before = 0;
     while (before < whole.size() && whole[before].phi <= phi_from + 1e-12) ++before;
@@ -288,15 +305,7 @@ TEST(Compress, ResumedInAContactNetworkBelowPhiCItSavesBitwiseWhatTheWholeRunSav
   spec.relax.max_steps = 2'000'000;
   spec.integrator.threads = 1;
   for (int k = 0; k <= 100; ++k) spec.save.push_back(0.75 + 1e-3 * k);  // every step, 0.75-0.85
-  std::vector<Saved> whole;
-  std::vector<CompressCursor> cursors;
-  CompressHooks hooks;
-  hooks.checkpoint_due = [] { return true; };
-  hooks.checkpoint = [&](const CompressCursor& c) { cursors.push_back(c); };
-  compress(
-      start, spec,
-      [&](double phi, const dem::SystemState& s, const SavedRest& r) { whole.push_back({phi, s, r}); },
-      hooks);
+  const auto [whole, cursors] = with_a_cursor_after_every_step(start, spec);
   ASSERT_EQ(whole.size(), spec.save.size());
   ASSERT_EQ(cursors.size() + 2, whole.size());  // cursors[c] is at step c + 1, whole[k] at k
   std::vector<std::size_t> apart;  // cursors holding more springs than the state saved there
@@ -305,11 +314,7 @@ TEST(Compress, ResumedInAContactNetworkBelowPhiCItSavesBitwiseWhatTheWholeRunSav
   ASSERT_FALSE(apart.empty()) << "no pair just apart at any cursor: the test shows nothing";
   for (std::size_t n = 0; n < std::min<std::size_t>(apart.size(), 3); ++n) {
     const std::size_t pick = apart[n * (apart.size() - 1) / 2];
-    std::vector<Saved> rest;
-    compress(
-        start, spec,
-        [&](double phi, const dem::SystemState& s, const SavedRest& r) { rest.push_back({phi, s, r}); },
-        {}, &cursors[pick]);
+    const std::vector<Saved> rest = resumed(start, spec, cursors[pick]);
     ASSERT_EQ(rest.size(), whole.size() - pick - 2) << "cursor " << pick;
     for (std::size_t k = 0; k < rest.size(); ++k)
       expect_bitwise_equal(rest[k].state, whole[pick + 2 + k].state, rest[k].phi);
@@ -320,12 +325,7 @@ TEST(Compress, ResumedInAContactNetworkBelowPhiCItSavesBitwiseWhatTheWholeRunSav
   for (const std::size_t pick : apart) {
     CompressCursor old = cursors[pick];
     old.state.contacts = whole[pick + 1].state.contacts;
-    std::vector<double> last_x;
-    compress(
-        start, spec,
-        [&](double, const dem::SystemState& s, const SavedRest&) { last_x = s.particles.x; }, {},
-        &old);
-    left += last_x != whole.back().state.particles.x;
+    left += resumed(start, spec, old).back().state.particles.x != whole.back().state.particles.x;
   }
   EXPECT_GT(left, 0u) << "no cursor's lost spring mattered: the test shows nothing";
 }
