@@ -6,7 +6,9 @@
 #   100 tau to 1e-3 (the defaults; issue 20, docs/rest.md): every saved state is balanced (static
 #   forces to 1e-3 of the mean contact force, P steady over the window) or unjammed (P < 1e-8).
 #   At N = 4000, seed 1, check_rest kept class and G_static to 1% on every balanced state of the
-#   claims (mu = 1: 10 of 10, largest +0.61%). The step-by-step schedule (coarse_delta_phi = 0).
+#   claims at mu = 0.01, but at mu = 1 only from phi_c + 3e-4 on: phi_c and the next two states
+#   of this gallery's trajectory moved by +4.7%, +1.4%, +1.2% in 5000 tau (docs/rest.md; a
+#   resumed trajectory kept all ten). The step-by-step schedule (coarse_delta_phi = 0).
 #   The old rule (cold, 20 tau per step, this preset's gallery before issue 22) is in the
 #   report's protocol table (report.t_relax_min), at N = 1000 (report.t_relax_N) beside the
 #   rule's own N = 1000 chains: see the budget below.
