@@ -56,18 +56,22 @@ int main(int argc, char** argv) {
 
     std::printf("state\tphi\tclass_before\tclass_after\tG_before\tG_after\tG_change\t"
                 "P_before\tP_after\tforce_ratio_before\tforce_ratio_after\tz_before\tz_after\t"
-                "kept\n");
+                "kept\tG_stuck_before\tG_stuck_after\tG_stuck_change\tsliding_before\t"
+                "sliding_after\tmax_displacement\tcontacts_made\tcontacts_broken\tchanged_overlap\n");
     std::size_t kept = 0, done = 0;
     for (std::size_t k : chosen) {
       const protocol::RestCheck c =
           protocol::check_rest(pipeline::compress_state(in, k), law, integrator, time, solve);
       const bool ok = c.kept(rtol);
       kept += ok;
-      std::printf("%zu\t%.6f\t%s\t%s\t%.6e\t%.6e\t%+.3e\t%.4e\t%.4e\t%.3e\t%.3e\t%.4f\t%.4f\t%d\n",
+      std::printf("%zu\t%.6f\t%s\t%s\t%.6e\t%.6e\t%+.3e\t%.4e\t%.4e\t%.3e\t%.3e\t%.4f\t%.4f\t%d\t"
+                  "%.6e\t%.6e\t%+.3e\t%zu\t%zu\t%.3e\t%zu\t%zu\t%.3e\n",
                   k, index.index[k].phi, linear::to_string(c.before.status).c_str(),
                   linear::to_string(c.after.status).c_str(), c.before.g, c.after.g, c.g_change(),
                   c.before.rest.pressure, c.after.rest.pressure, c.before.rest.force_ratio,
-                  c.after.rest.force_ratio, c.before.z, c.after.z, ok ? 1 : 0);
+                  c.after.rest.force_ratio, c.before.z, c.after.z, ok ? 1 : 0, c.before.g_stuck, c.after.g_stuck,
+                  c.g_stuck_change(), c.before.sliding, c.after.sliding, c.max_displacement,
+                  c.contacts_made, c.contacts_broken, c.changed_overlap);
       std::fflush(stdout);
       std::fprintf(stderr, "[check_rest] %zu/%zu phi = %.5f: %s -> %s, G %+.2e\n", ++done,
                    chosen.size(), index.index[k].phi, linear::to_string(c.before.status).c_str(),

@@ -3,6 +3,9 @@
 // The state is relaxed `time` more under the damped dynamics of its own law, and its class
 // (rigid, unjammed, flowing: the static response of SPEC §7), G_static, static pressure and
 // force ratio are compared before and after. A state at rest keeps its class and its G_static.
+// The all-stuck G and the count of contacts at the Coulomb limit are reported beside it: at
+// mu = 1 a state whose disks no longer move can still change G_static by a few percent when a
+// contact at the limit flips between sliding and stuck (docs/rest.md).
 
 #include "dem/ContactLaw.h"
 #include "dem/Rest.h"
@@ -14,16 +17,29 @@ namespace fj::protocol {
 
 struct RestCheckSide {
   linear::ResponseStatus status = linear::ResponseStatus::kUnjammed;
-  double g = 0.0;  // G_static, sliding contacts as sliding
+  double g = 0.0;        // G_static, sliding contacts as sliding
+  double g_stuck = 0.0;  // G_static with every contact stuck: no contact at the Coulomb limit
+                         // can flip it, so it moves only when the disks do
+  std::size_t sliding = 0;  // contacts at the Coulomb limit, |k_t delta| >= mu k_n xi
   dem::RestMeasure rest;
   double z = 0.0;  // rattlers removed
 };
 
 struct RestCheck {
   RestCheckSide before, after;
+  // What moved: the largest distance a disk of the network (rattlers of the state before
+  // removed) moved over the window, in d0; and the network contacts made and broken (pairs of
+  // network disks in contact after and not before, and the reverse), with the largest overlap
+  // any of them has where it exists, over the network's mean overlap there. A contact made or
+  // broken at a vanishing overlap carries no force (P and the force ratio do not see it) but a
+  // whole spring k_n, which G_static does see.
+  double max_displacement = 0.0;
+  std::size_t contacts_made = 0, contacts_broken = 0;
+  double changed_overlap = 0.0;
   // Same class and |G_after - G_before| <= rtol |G_before| (G = 0 on both sides when unjammed).
   bool kept(double rtol) const;
   double g_change() const;  // (G_after - G_before) / |G_before|; 0 when both are 0
+  double g_stuck_change() const;  // the same of the all-stuck G
 };
 
 RestCheck check_rest(const dem::SystemState& state, const dem::ContactLaw& law,

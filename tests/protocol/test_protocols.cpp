@@ -379,6 +379,8 @@ TEST(RestCheck, AStateAtRestKeepsItsClassAndGAndACreepingOneDoesNot) {
   EXPECT_EQ(rest.before.status, linear::ResponseStatus::kRigid);
   EXPECT_TRUE(rest.kept(0.01)) << "G " << rest.before.g << " -> " << rest.after.g;
   EXPECT_LT(std::fabs(rest.g_change()), 1e-3);
+  EXPECT_LT(std::fabs(rest.g_stuck_change()), 1e-3);
+  EXPECT_EQ(rest.contacts_made + rest.contacts_broken, 0u) << "no network contact came or went";
 
   dem::compress_to(sim, dem::packing_fraction(sim) + 1e-2);
   sim.run(1);
@@ -386,6 +388,10 @@ TEST(RestCheck, AStateAtRestKeepsItsClassAndGAndACreepingOneDoesNot) {
   EXPECT_GT(creeping.before.rest.force_ratio, 1e-2);
   EXPECT_LT(creeping.after.rest.force_ratio, creeping.before.rest.force_ratio);
   EXPECT_FALSE(creeping.kept(0.01)) << "G " << creeping.before.g << " -> " << creeping.after.g;
+  EXPECT_GT(std::fabs(creeping.g_stuck_change()), 1e-2);
+  EXPECT_GT(creeping.max_displacement, 10.0 * rest.max_displacement)
+      << "at rest " << rest.max_displacement << ", creeping " << creeping.max_displacement;
+  EXPECT_GT(creeping.contacts_made + creeping.contacts_broken, 0u);
 }
 
 TEST(Shear, RecordsCyclesAndAnElasticResponse) {
