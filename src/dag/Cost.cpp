@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "dag/Plan.h"
@@ -36,13 +37,14 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
                 "particle-steps", "stale p-steps", "CPU hours");
   o << line;
   double total = 0.0, solves = 0.0, seconds = 0.0, stale_seconds = 0.0;
+  std::map<std::string, double> stage_seconds;
   for (const Job& j : plan.jobs) {
     seconds += job_seconds(j, throughput);
+    stage_seconds[j.stage] += job_seconds(j, throughput);
     if (!std::filesystem::exists(plan.artifact(j))) stale_seconds += job_seconds(j, throughput);
   }
   for (const StageCost& c : cost_by_stage(plan)) {
-    const double hours =
-        (c.particle_steps / throughput + solve_seconds_at(c.solve_seconds, throughput)) / 3600.0;
+    const double hours = stage_seconds[c.stage] / 3600.0;
     std::snprintf(line, sizeof line, "  %-12s %6zu %6zu %14.3e %14.3e %10.3g\n", c.stage.c_str(),
                   c.runs, c.stale, c.particle_steps, c.stale_particle_steps, hours);
     o << line;

@@ -16,6 +16,7 @@ struct Job {
   double particle_steps = 0.0;      // estimated work (JobCost.h)
   std::string params_yaml;          // the params in its key, for explanations
   double solve_seconds = 0.0;       // estimated work that is not engine steps: static solves
+  double step_rate = 1.0;           // its particle-steps per second over measure_throughput's
 };
 
 }  // namespace fj::dag

@@ -11,22 +11,37 @@
 
 namespace fj::dag {
 
-// The engine's throughput in the session the solve costs below were measured in
-// (measure_throughput(4000) by `make cost` before the run, quiet: 2.60e7, 2.49e7, 2.58e7).
-const double kSolveReferenceThroughput = 2.557e7;
+// Calibrated in one quiet make -j2 run of the n4000 preset (2026-12-21, AMD EPYC, 2 vCPUs, from an
+// empty results/, clean build of a6aefce; measure_throughput(4000) = 3.20e7, 3.32e7, 3.28e7 on
+// the idle machine after it, bench_engine 3.41e7): each job's wall seconds in the event log
+// against its estimate at 3.28e7. The shears (exact step counts) took 524 s against 511: the
+// benchmark's rate is theirs.
+//
+// The solves: the seconds per saved state below are those of an older session; they are taken to
+// hold at this throughput, so that the run's 8 linear jobs (93 s) are what they predict.
+const double kSolveReferenceThroughput = 1.81e7;
 
 namespace {
 
-// Measured in one make -j2 run of the n4000 preset (2026-12-18, AMD EPYC, 2 vCPUs; the wall
-// seconds of each job in the event log, one job per core): generate relaxes a random placement
-// at phi_I = 0.75 to T < 1e-8 in a time worth ~0.89e6 (N / 500)^0.75 steps of the dense
-// engine that measure_throughput times (fitted to the two seeds at N = 500, 1000, 2000, 4000:
-// 0.84e6, 1.43e6, 3.2e6, 3.6e6; a dilute gas steps faster than a dense packing, so this is less
-// than its true step count); compress needs about kCompressExtraSteps beyond t_relax_min per
-// step near and above jamming.
-constexpr double kGenerateSteps = 0.89e6;  // at N = 500
+// generate relaxes a random placement at phi_I = 0.75 to T < 1e-8 in a time worth
+// ~kGenerateSteps (N / 500)^0.75 steps of the benchmark's engine (a dilute gas steps faster than
+// a dense packing, so this is less than its true step count). The exponent is the fit of an
+// earlier session's two seeds at N = 500, 1000, 2000, 4000 (0.84e6, 1.43e6, 3.2e6, 3.6e6 in its
+// units); the prefactor is the calibration run's N = 4000 job (667 s; its N = 500 and 1000 jobs
+// took 14 and 48 s, 18 and 59 predicted: the cooling time of one seed scatters).
+constexpr double kGenerateSteps = 1.15e6;  // at N = 500
 constexpr double kGenerateExponent = 0.75;
+// compress (cold rule) needs about kCompressExtraSteps beyond t_relax_min per step near and
+// above jamming.
 constexpr double kCompressExtraSteps = 100.0;
+// Under the rule of rest a compression steps at this fraction of the benchmark's rate: the
+// calibration run's two N = 4000 compressions ran 4.30e10 particle-steps in 1758 s (mu = 0.01)
+// and 3.20e10 in 1224 s (mu = 1) at 3.28e7, 0.75 and 0.80 of it (likely the rule's own test:
+// the static forces and the rattlers every t_check = 1 tau, 20 steps, which a shear does not do).
+constexpr double kRestStepRate = 0.77;
+// Untimed relaxation of measure_throughput's placement (100 tau): its overlaps are gone and the
+// list is rebuilt as rarely as in a job.
+constexpr std::uint64_t kThroughputPrepSteps = 2000;
 
 // The rule of rest (docs/rest.md, "Cost") relaxes each step as long as it takes: the tau relaxed
 // per Delta phi step of a compression from phi_I = 0.75 to ~0.86-0.87, by friction, measured at
@@ -125,19 +140,32 @@ double solve_seconds_at(double reference_seconds, double particle_steps_per_seco
   return reference_seconds * kSolveReferenceThroughput / particle_steps_per_second;
 }
 
+double compress_step_rate(const params::Params& p) {
+  return p.text("relax.rule") == "rest" ? kRestStepRate : 1.0;
+}
+
 double job_seconds(const Job& job, double particle_steps_per_second) {
-  return job.particle_steps / particle_steps_per_second +
+  return job.particle_steps / (particle_steps_per_second * job.step_rate) +
          solve_seconds_at(job.solve_seconds, particle_steps_per_second);
 }
 
 double measure_throughput(std::size_t n) {
   using namespace dem;
   n = std::max<std::size_t>(64, std::min<std::size_t>(n, 4000)) & ~std::size_t{1};
+  // The stages step packings near rest, whose neighbour list is rebuilt rarely; a placement
+  // timed at once (as before 2026-12-21) still flies apart, rebuilds the list every few steps
+  // and read this host's rate 20-50% below the jobs'. So relax it first, untimed, then time
+  // a slow frictional shear of it (bench_engine's system, shorter).
+  Simulation prep(random_placement(n, 0.86, 1), ContactLaw{}, ShearProtocol{}, {0.05, 0.3, 1});
+  prep.run(kThroughputPrepSteps, 0);
+  SystemState packed = prep.state();
+  packed.time_origin = 0.0;
+  packed.step = 0;
   ContactLaw law;
   law.mu = 0.1;
-  Simulation sim(random_placement(n, 0.86, 1), law, ShearProtocol{1e-4, 1e-3}, {0.05, 0.3, 1});
-  sim.run(200, 0);  // first touch, the first list
-  const std::uint64_t steps = std::max<std::uint64_t>(200, 4000000 / n);
+  Simulation sim(packed, law, ShearProtocol{1e-4, 1e-3}, {0.05, 0.3, 1});
+  sim.run(100, 0);  // first touch of every buffer
+  const std::uint64_t steps = std::max<std::uint64_t>(400, 8000000 / n);
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(steps, 100);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -137,6 +137,7 @@ class Builder {
     Job j{"compress", "", {"--in", gen, "--mu", real_text(mu)}, sets, {gen},
           "compress mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) + v.label(),
           compress_steps(q, mu), ""};
+    j.step_rate = compress_step_rate(q);
     return add(j, pipeline::compress_key(q, mu, gen));
   }
 

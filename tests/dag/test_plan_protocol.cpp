@@ -129,6 +129,31 @@ TEST(PlanProtocol, TheRuleOfRestsCostAtN4000IsTheMeasuredCompression) {
   EXPECT_NEAR(compress_steps(n1000, 1.0) / (1000.0 * 1200 * 216.0 / 0.05), 1.0, 0.01);
 }
 
+TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
+  // The rule tests the static forces every t_check tau, which the benchmark's shear does not:
+  // its compressions ran at 0.75-0.80 of measure_throughput's rate (JobCost.cpp). A cold
+  // compression, and every other job, is timed at the benchmark's rate.
+  // (The report's protocol table compresses under the cold rule too, as a variant.)
+  Plan plan = plan_with({"relax.rule=rest"});
+  std::size_t rest = 0, cold = 0;
+  for (const Job& j : plan.jobs) {
+    const bool cold_variant =
+        std::find(j.sets.begin(), j.sets.end(), "relax.rule=cold") != j.sets.end();
+    if (j.stage == "compress" && !cold_variant) {
+      ++rest;
+      EXPECT_NEAR(j.step_rate, 0.77, 1e-12) << j.label;
+      EXPECT_DOUBLE_EQ(job_seconds(j, 1e7), j.particle_steps / (0.77e7)) << j.label;
+    } else {
+      cold += j.stage == "compress";
+      EXPECT_EQ(j.step_rate, 1.0) << j.label;
+    }
+  }
+  EXPECT_GT(rest, 0u);
+  EXPECT_GT(cold, 0u);
+  for (const Job& j : plan_with({"relax.rule=cold"}).jobs)
+    if (j.stage == "compress") EXPECT_EQ(j.step_rate, 1.0) << j.label;
+}
+
 TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
   // n4000's seed 1 under the rule: linear over 607 saved states took 40 and 78 CPU s at
   // mu = 0.01 and 1, about half the cold rule's solves (docs/rest.md, "Cost").
