@@ -22,5 +22,11 @@ target_include_directories(fj_linear SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
 # GCC 12 warns of uninitialised AVX-512 registers inside Eigen's vectorised kernels (a known
 # false positive with -march=native); the rest of the project keeps the warning.
 target_compile_options(fj_linear PRIVATE -Wno-maybe-uninitialized)
+# Eigen's vectorised reductions (dot products, the supernodal kernels of SparseLU) sum in packets
+# as wide as the machine's vector unit, so with -march=native their bits depend on the CPU: an
+# AVX-512 host and an AVX2 one gave static G differing in the 16th digit and different content
+# hashes of linear and find_phic (2026-12-21). Scalar Eigen sums in one order everywhere. PUBLIC:
+# every target that sees an Eigen type of these headers compiles it the same way.
+target_compile_definitions(fj_linear PUBLIC EIGEN_DONT_VECTORIZE)
 target_link_libraries(fj_linear PUBLIC fj_dem Eigen3::Eigen
   PRIVATE ${SPQR_LIBRARY} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})

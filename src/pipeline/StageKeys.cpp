@@ -63,8 +63,14 @@ RunKey compress_key(const params::Params& p, double mu, const std::string& gener
 bool static_phi_c(const params::Params& p) { return p.text("find_phic.method") == "static"; }
 bool static_g_lin(const params::Params& p) { return p.text("fit.g_lin_method") == "static"; }
 
+namespace {
+// Version 2: Eigen scalar (src/linear/CMakeLists.txt), so that the solves' bits no longer depend
+// on the CPU's vector width; the numbers moved in the last digits.
+constexpr int kLinearVersion = 2;
+}  // namespace
+
 RunKey linear_key(const params::Params& p, const std::string& compress) {
-  return {"linear", 1, p.resolved({"linear.max_residual"}), {compress}};
+  return {"linear", kLinearVersion, p.resolved({"linear.max_residual"}), {compress}};
 }
 
 RunKey find_phic_key(const params::Params& p, const std::string& compress,
@@ -122,7 +128,7 @@ RunKey linear_key_of_saved_state(const params::Params& p, const std::string& com
                                  std::size_t index) {
   YAML::Node key = p.resolved({"linear.max_residual"});
   key["linear"]["state"] = std::to_string(index);
-  return {"linear", 1, key, {compress}};
+  return {"linear", kLinearVersion, key, {compress}};
 }
 
 RunKey linear_key_of_state(const params::Params& p, const std::string& state, double mu) {
@@ -132,7 +138,7 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
   YAML::Node key = p.resolved({"linear.max_residual", "model.kn", "model.kt", "model.eta_n",
                                "model.eta_t", "model.tangential_rule", "integrator.dt"});
   key["linear"]["mu"] = params::real_value(mu);
-  return {"linear", 1, key, {state}};
+  return {"linear", kLinearVersion, key, {state}};
 }
 
 namespace {
