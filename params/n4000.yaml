@@ -7,8 +7,12 @@
 #   forces to 1e-3 of the mean contact force, P steady over the window) or unjammed (P < 1e-8).
 #   At N = 4000, seed 1, check_rest kept class and G_static to 1% on every balanced state of the
 #   claims at mu = 0.01, but at mu = 1 only from phi_c + 3e-4 on: phi_c and the next two states
-#   of this gallery's trajectory moved by +4.7%, +1.4%, +1.2% in 5000 tau (docs/rest.md; a
-#   resumed trajectory kept all ten). The step-by-step schedule (coarse_delta_phi = 0).
+#   of this gallery's trajectory moved by +4.7%, +1.4%, +1.2% in 5000 tau. Not the packing: P
+#   stays to 1e-6, and what changes G_static is network contacts of next to no force (overlap
+#   < 2% of the mean) made or broken, each a whole spring k_n; at N = 1000 G_static steps up and
+#   down with them and does not converge with time (docs/rest.md, "What moves G_static at
+#   mu = 1"). The changes (< 8.3e-4 in G) are 36x below G0(1)'s error. The step-by-step
+#   schedule (coarse_delta_phi = 0).
 #   The old rule (cold, 20 tau per step, this preset's gallery before issue 22) is in the
 #   report's protocol table (report.t_relax_min), at N = 1000 (report.t_relax_N) beside the
 #   rule's own N = 1000 chains: see the budget below.
@@ -18,16 +22,19 @@
 #   every shear's G.
 # - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error): claim 6 on these
 #   packings (Fig S1) is what licenses it.
-# - The budget. One compression under the rule costs ~1 CPU h here (measured, seed 1: 68 CPU min
-#   at mu = 0.01, ~58 at mu = 1; most of it the unjammed steps creeping to the floor just below
-#   phi_c), generating the gas 31 CPU min: in one sitting on 2 cores (~1 h 45 min) that is one
-#   seed and two mu, and the rest of the paper's study is cut, each cut with what it costs.
+# - The budget. One compression under the rule cost ~1 CPU h on the first host (seed 1: 62 CPU
+#   min at mu = 0.01, 50 at mu = 1; most of it the unjammed steps creeping to the floor just below
+#   phi_c; 29 and 20 min on the later one), generating the gas 31 CPU min (11): in one sitting
+#   on 2 cores (~1 h 45 min) on the first host that is one seed and two mu, and the rest of the
+#   paper's study is cut, each cut with what it costs.
 #   The first run of this preset (2026-12-21, AMD EPYC, 2 vCPUs, from an empty results/) took
 #   1 h 50 min wall and 3.51 CPU h, over both marks of issue 22; two cuts followed, each below.
-#   The rerun with them (2026-12-21, clean build 576c366) took 1 h 55 min and 3.61 CPU h, but
-#   beside a background build that autogroup scheduling did not hold back (README): the cuts'
-#   effect is not yet measured on a quiet machine. Its critical path alone (generate, then the
-#   mu = 0.01 compression, then that mu's shears) was ~1 h 42 min in the first run.
+#   The rerun with them on a quiet machine (2026-12-21, later host: the same trajectories ran
+#   2.1-2.8x faster) took 44 min and 1.33 CPU h, which `make cost` (calibrated on that run,
+#   src/dag/JobCost.cpp) predicts; finite_size N = 2000 was then added back (+0.33 CPU h there).
+#   On the earlier host the preset with N = 2000 would take ~4 CPU h (job rates 2.5x lower):
+#   there, `make cost` says so, and N = 2000 is the cut to make (it weakens only the
+#   finite-size table).
 #   The old grids under this rule: 29.6 CPU h.
 #   - the protocol table at N = 1000, not 4000 (report.t_relax_N): the old rule's two N = 4000
 #     compressions and their stiffness solves cost ~0.28 CPU h (~1000 CPU s measured), all on
@@ -55,8 +62,8 @@
 #     gamma0 = 1e-6, dphi = 1e-2 and 2e-3 (Fig 4's states), omega = 2e-3, 5e-3, 1e-2, 1e-1
 #     (no 1e-4, 1e-5: 0.4 and 4 CPU h a point here): claim 6's slope spans 1.7 decades of
 #     omega, and two omegas lie below 1e-2.
-#   - finite_size at N = 500 and 1000 on the same rule (N = 2000 would add ~1 CPU h): the
-#     finite-size table has three N, with b1, b2, c at N = 4000 only.
+#   - finite_size at N = 500, 1000 and 2000 on the same rule: the finite-size table has four N
+#     (phi_c, Z0, G0 at each), with b1, b2, c at N = 4000 only (their 12 shears are per N).
 preset: n4000
 model:
   kn: 1.0
@@ -106,7 +113,7 @@ figures:                    # the states the claims read (see above); shared she
   S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   S8: {mu: [0.01, 1.0]}
 finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule
-  N: [500, 1000]
+  N: [500, 1000, 2000]
   mu: [0.01, 1.0]
 report:
   t_relax_min: [20.0]       # the old rule: cold, 20 tau per step
