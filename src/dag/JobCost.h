@@ -41,9 +41,9 @@ extern const double kSolveReferenceThroughput;
 double solve_seconds_at(double reference_seconds, double particle_steps_per_second);
 
 // The estimated seconds one job takes on one process running `particle_steps_per_second`: its
-// particle-steps at that rate times its step_rate plus its other work (the static solves of a linear job, scaled
-// by solve_seconds_at). The one place a job's duration is computed (the total CPU hours of Cost.h,
-// the critical path in CriticalPath.h, plan's "still to run").
+// particle-steps at that rate times its step_rate, plus its other work (the static solves of a
+// linear job, scaled by solve_seconds_at). The one place a job's duration is computed (the CPU
+// hours of Cost.h, the critical path in CriticalPath.h, plan's "still to run").
 double job_seconds(const Job& job, double particle_steps_per_second);
 
 // Particle-steps per second of one thread of this build on `n` disks near jamming, as the stages

@@ -26,13 +26,11 @@ RestCheckSide describe(const dem::SystemState& s, const dem::ContactLaw& law,
   return side;
 }
 
-}  // namespace
-
-namespace {
 double relative_change(double before, double after) {
   if (before == 0.0 && after == 0.0) return 0.0;
   return (after - before) / std::fabs(before);
 }
+
 // Overlap (d_i + d_j) / 2 - |r_ij| of a pair in a state.
 double overlap(const dem::SystemState& s, std::uint32_t i, std::uint32_t j) {
   const dem::Particles& p = s.particles;
