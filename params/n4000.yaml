@@ -31,7 +31,8 @@
 #   1 h 50 min wall and 3.51 CPU h, over both marks of issue 22; two cuts followed, each below.
 #   The rerun with them on a quiet machine (2026-12-21, later host: the same trajectories ran
 #   2.1-2.8x faster) took 44 min and 1.33 CPU h, which `make cost` (calibrated on that run,
-#   src/dag/JobCost.cpp) predicts; finite_size N = 2000 was then added back (+0.33 CPU h there).
+#   src/dag/JobCost.cpp) predicts; finite_size N = 2000 was then added back: from an empty
+#   results/ the preset took 48 min 31 s and 1.61 CPU h there (clean build 3b3d74b).
 #   On the earlier host the preset with N = 2000 would take ~4 CPU h (job rates 2.5x lower):
 #   there, `make cost` says so, and N = 2000 is the cut to make (it weakens only the
 #   finite-size table).

@@ -150,8 +150,11 @@ TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
   }
   EXPECT_GT(rest, 0u);
   EXPECT_GT(cold, 0u);
-  for (const Job& j : plan_with({"relax.rule=cold"}).jobs)
-    if (j.stage == "compress") EXPECT_EQ(j.step_rate, 1.0) << j.label;
+  for (const Job& j : plan_with({"relax.rule=cold"}).jobs) {
+    if (j.stage == "compress") {
+      EXPECT_EQ(j.step_rate, 1.0) << j.label;
+    }
+  }
 }
 
 TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
