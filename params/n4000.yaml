@@ -87,7 +87,7 @@ relax:
 generate:
   N: 4000
   phi_I: 0.75
-  seeds: [1]
+  seeds: [1, 2]
 compress:
   mu: [1.0e-2, 1.0]
   delta_phi: 1.0e-4
@@ -116,6 +116,7 @@ figures:                    # the states the claims read (see above); shared she
 finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule
   N: [500, 1000, 2000]
   mu: [0.01, 1.0]
+  samples: 1                # seed 1 at the other N (seed 2 there would add ~0.5 CPU h)
 report:
   t_relax_min: [20.0]       # the old rule: cold, 20 tau per step
   t_relax_mu: [0.01, 1.0]

@@ -383,6 +383,11 @@ Plan Builder::build() {
                        " is not in finite_size.N, whose chain would be the preset's own row");
     protocol_disks = n;
   }
+  // The chains at another N run the first finite_size.samples seeds (0: all of them).
+  const std::int64_t other_n_samples = p_.integer("finite_size.samples");
+  const std::size_t other_n_all =
+      other_n_samples == 0 ? all : std::min<std::size_t>(all, static_cast<std::size_t>(other_n_samples));
+  const std::size_t protocol_all = protocol_disks ? other_n_all : all;
   std::vector<Variant> protocols;
   if (protocol_disks) protocols.push_back({{}, protocol_disks, {}});
   for (double t : p_.reals("report.t_relax_min"))
@@ -397,7 +402,7 @@ Plan Builder::build() {
     protocols.push_back({{}, protocol_disks, Rule{true, tols[k], floors[k]}});
   for (const Variant& v : protocols)
     for (double mu : trelax_mus)
-      for (std::size_t s = 0; s < all; ++s) report.add("trelax.phic", find_phic(mu, s, v));
+      for (std::size_t s = 0; s < protocol_all; ++s) report.add("trelax.phic", find_phic(mu, s, v));
   // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
   // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.
   if (!p_.integers("finite_size.N").empty()) {
@@ -421,7 +426,7 @@ Plan Builder::build() {
         if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end())
           throw ParamError(where("finite_size.mu") + ": mu = " + fmt_g(mu) +
                            " is not in figures.fig5.mu, so the preset's own N has no G0 there");
-        for (std::size_t s = 0; s < all; ++s) {
+        for (std::size_t s = 0; s < other_n_all; ++s) {
           phic.push_back(find_phic(mu, s, v));
           lin.push_back(linear(mu, s, v));
         }

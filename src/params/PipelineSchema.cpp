@@ -162,6 +162,10 @@ const Schema& pipeline_schema() {
        true, true},
       {"finite_size.mu", Kind::kRealList, above(0), {}, "[0.01, 0.1, 1.0]",
        "friction values of the finite-size chains (each in compress.mu and figures.fig5.mu)"},
+      {"finite_size.samples", Kind::kInteger, closed(0, 1e6), {}, "0",
+       "samples of the finite-size chains (and of the protocol table at report.t_relax_N): the "
+       "first this many of generate.seeds (0: every seed), where more seeds at the preset's N "
+       "would cost their chains at every other N too"},
       // The report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
       {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
        "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "

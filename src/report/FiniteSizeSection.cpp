@@ -120,7 +120,7 @@ std::string finite_size_section(const std::vector<analysis::SizePoint>& points) 
     }
   s << table(header, rows);
   s << "\nSame protocol at every N (the preset's compress and relax keys; find_phic and G_lin by "
-       "the static method, SPEC §7); samples = generate.seeds at each N. phi_c: mean ± standard "
+       "the static method, SPEC §7); samples: generate.seeds at the preset's N, the first finite_size.samples of them (0: all) at the others. phi_c: mean ± standard "
        "error over the samples; Z0: the fit_g0_dz's mean ± standard error over samples; G0 and a: "
        "the fit G_lin = G0 + A (phi - phi_c)^a at that N, errors including phi_c's. The last "
        "column: the change from the second largest to the largest N, in units of its sigma (the "

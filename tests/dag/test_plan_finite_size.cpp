@@ -67,6 +67,24 @@ TEST(PlanFiniteSize, EachOtherNIsAChainKeyedByItsN) {
   }
 }
 
+TEST(PlanFiniteSize, OtherNsRunTheFirstFiniteSizeSamplesSeedsAndThePresetsNAll) {
+  const Plan plan = plan_with({"finite_size.N=[16]", "finite_size.mu=[0.01]", "finite_size.samples=1",
+                               "report.t_relax_N=16"});
+  const Product& f = product(plan, "finite_size");
+  EXPECT_EQ(f.manifest.keys("N64.phic").size(), 2u);  // the preset's N: both seeds
+  EXPECT_EQ(f.manifest.keys("N16.phic").size(), 1u);  // the other N: seed 1 only
+  std::vector<std::string> sets = kStatic;
+  sets.push_back("generate.N=16");
+  const params::Params q = params::Params::load(kSmoke, sets);
+  EXPECT_TRUE(plan.job_of_key.count(pipeline::generate_key(q, 1).key()));
+  EXPECT_FALSE(plan.job_of_key.count(pipeline::generate_key(q, 2).key()));
+  // The protocol table at N = 16 compares the same one sample under each rule.
+  const Product& report = product(plan, "report");
+  const auto trelax = report.manifest.keys("trelax.phic");
+  EXPECT_FALSE(trelax.empty());
+  for (const auto& k : trelax) EXPECT_EQ(plan.job(k).label.find("seed=2"), std::string::npos) << plan.job(k).label;
+}
+
 TEST(PlanFiniteSize, AGroupNamesItsNOrNothing) {
   EXPECT_EQ(pipeline::finite_size_of_group("N4000.g0"), 4000);
   EXPECT_EQ(pipeline::finite_size_of_group("N500.phic"), 500);
