@@ -71,15 +71,16 @@ std::vector<bool> rattlers(std::size_t n, const std::vector<Contact>& contacts, 
   return remove_rattlers(n, contacts, frictional).removed;
 }
 
-double max_overlap(const SystemState& s) {
+double overlap(const SystemState& s, std::uint32_t i, std::uint32_t j) {
   const Particles& p = s.particles;
+  double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+  s.box.minimum_image(dx, dy);
+  return 0.5 * (p.diameter[i] + p.diameter[j]) - std::sqrt(dx * dx + dy * dy);
+}
+
+double max_overlap(const SystemState& s) {
   double worst = 0.0;
-  for (const Contact& c : s.contacts) {
-    double dx = p.x[c.i] - p.x[c.j], dy = p.y[c.i] - p.y[c.j];
-    s.box.minimum_image(dx, dy);
-    const double xi = 0.5 * (p.diameter[c.i] + p.diameter[c.j]) - std::sqrt(dx * dx + dy * dy);
-    worst = std::max(worst, xi);
-  }
+  for (const Contact& c : s.contacts) worst = std::max(worst, overlap(s, c.i, c.j));
   return worst;
 }
 

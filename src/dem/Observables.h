@@ -6,6 +6,7 @@
 // and sigma_xy is the paper's shear stress sigma(t) (S17).
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "dem/Simulation.h"
@@ -47,7 +48,9 @@ inline Coordination coordination(const SystemState& s, bool frictional) {
   return coordination(s.particles.size(), s.contacts, frictional);
 }
 
-// Largest overlap (d_i + d_j)/2 - |r_ij| over the contacts of a state; 0 without contacts.
+// Overlap (d_i + d_j)/2 - |r_ij| of disks i and j (minimum image; negative when apart).
+double overlap(const SystemState& s, std::uint32_t i, std::uint32_t j);
+// Largest overlap over the contacts of a state; 0 without contacts.
 double max_overlap(const SystemState& s);
 
 }  // namespace fj::dem

@@ -31,14 +31,6 @@ double relative_change(double before, double after) {
   return (after - before) / std::fabs(before);
 }
 
-// Overlap (d_i + d_j) / 2 - |r_ij| of a pair in a state.
-double overlap(const dem::SystemState& s, std::uint32_t i, std::uint32_t j) {
-  const dem::Particles& p = s.particles;
-  double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-  s.box.minimum_image(dx, dy);
-  return 0.5 * (p.diameter[i] + p.diameter[j]) - std::hypot(dx, dy);
-}
-
 // The network contacts of a state (both disks non-rattlers), as (i, j) pairs, and their mean
 // overlap.
 struct Network {
@@ -54,7 +46,7 @@ Network network_of(const dem::SystemState& s, bool frictional) {
   for (const dem::Contact& k : s.contacts) {
     if (n.rattler[k.i] || n.rattler[k.j]) continue;
     n.pairs.emplace(k.i, k.j);
-    sum += overlap(s, k.i, k.j);
+    sum += dem::overlap(s, k.i, k.j);
   }
   if (!n.pairs.empty()) n.mean_overlap = sum / static_cast<double>(n.pairs.size());
   return n;
@@ -76,7 +68,7 @@ void compare_networks(const dem::SystemState& a, const dem::SystemState& b, bool
       if (to.pairs.count({i, j})) continue;
       ++count;
       if (from.mean_overlap > 0.0)
-        c.changed_overlap = std::max(c.changed_overlap, overlap(s, i, j) / from.mean_overlap);
+        c.changed_overlap = std::max(c.changed_overlap, dem::overlap(s, i, j) / from.mean_overlap);
     }
   };
   missing(nb, na, b, c.contacts_made);
