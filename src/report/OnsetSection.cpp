@@ -17,9 +17,16 @@ analysis::OnsetWindow onset_window_of(const std::vector<StaticState>& statics,
   for (const auto& st : statics)
     if (st.sample == sample) {
       phi.push_back(st.phi);
-      g.push_back(st.g);
+      g.push_back(st.unjammed_by_rule ? 0.0 : st.g);  // below G_th, as find_phic takes it
     }
   return analysis::onset_window(phi, g, g_th);
+}
+
+std::size_t rigid_at_floor(const std::vector<StaticState>& statics, const std::string& sample,
+                           double g_th) {
+  std::size_t n = 0;
+  for (const auto& st : statics) n += st.sample == sample && st.unjammed_by_rule && st.g > g_th;
+  return n;
 }
 
 OnsetWindows onset_windows(const std::vector<Phic>& phic, const std::vector<StaticState>& statics) {
@@ -102,7 +109,8 @@ std::vector<OnsetRow> onset_rows(const std::vector<StaticState>& statics,
     const analysis::OnsetWindow w = onset_window_of(statics, sample, g_th);
     if (!std::isfinite(w.first)) continue;
     const auto t = t_relax.find(sample);
-    rows.push_back({mu, t == t_relax.end() ? t_relax_min : t->second, sample, w});
+    rows.push_back({mu, t == t_relax.end() ? t_relax_min : t->second, sample, w,
+                    rigid_at_floor(statics, sample, g_th)});
   }
   std::stable_sort(rows.begin(), rows.end(), [](const OnsetRow& a, const OnsetRow& b) {
     return a.mu < b.mu || (a.mu == b.mu && a.t_relax_min > b.t_relax_min);
@@ -131,16 +139,21 @@ std::string onset_section(const std::vector<OnsetRow>& rows) {
     cells.push_back({fmt(r.mu), fmt(r.t_relax_min), short_key(r.sample), fmt(w.first),
                      std::isfinite(w.steady) ? fmt(w.steady) : std::string("never"),
                      step ? std::string("0 (a step)") : fmt(width(w)),
-                     step ? std::string("—") : std::to_string(w.above) + " of " + std::to_string(w.states)});
+                     step ? std::string("—") : std::to_string(w.above) + " of " + std::to_string(w.states),
+                     std::to_string(r.rigid_at_floor)});
     if (!widest || width(w) > width(widest->window)) widest = &r;
   }
   s << table({"mu", "t_relax_min", "sample", "phi_c (first state above G_th)",
-              "rigid from (every later state above G_th)", "window", "states above G_th in it"},
+              "rigid from (every later state above G_th)", "window", "states above G_th in it",
+              "unjammed by the rule, G_static > G_th"},
              cells);
   s << "\nBetween phi_c and the state from which every saved state is rigid, states above and "
        "below G_th alternate: phi - phi_c there is not a distance from one onset, and a state a "
        "claim uses at phi_c + dphi with dphi inside the window is not on one branch of G(phi). "
-       "The widest window: "
+       "A state the rule of rest classed unjammed (it relaxed until P < relax.P_floor) counts as "
+       "below G_th, as find_phic takes it, so phi_c here is find_phic's; the last column counts "
+       "such states whose G_static was above G_th all the same (a tenuous network stopped at the "
+       "floor, not at rest: pipeline/JammingScan.h). The widest window: "
     << (std::isfinite(width(widest->window)) ? fmt(width(widest->window)) : std::string("never closed"))
     << " at mu = " << fmt(widest->mu) << " (sample " << short_key(widest->sample) << ").\n";
   return s.str();

@@ -3,7 +3,9 @@
 // (the static.linear group): phi_c, the first state above G_th; the state from which every later
 // one is above it; and how many states in between are. Inside that window saved states above and
 // below G_th alternate, so phi - phi_c there is not a distance from one onset: the states a claim
-// uses at phi_c + dphi with dphi inside a window are not on one branch of G(phi).
+// uses at phi_c + dphi with dphi inside a window are not on one branch of G(phi). A state the
+// rule of rest classed unjammed counts as below G_th (StaticState::unjammed_by_rule), as in
+// find_phic: phi_c here is find_phic's.
 
 #include <map>
 #include <string>
@@ -19,6 +21,9 @@ namespace fj::report {
 // (first NaN) when the sample has no state there.
 analysis::OnsetWindow onset_window_of(const std::vector<StaticState>& statics,
                                       const std::string& sample, double g_th);
+// How many of the sample's states the rule classed unjammed have G_static above G_th.
+std::size_t rigid_at_floor(const std::vector<StaticState>& statics, const std::string& sample,
+                           double g_th);
 
 // Every sample's window, by sample (compress key), from the find_phic rows with a G_th (the
 // static method; none otherwise) and the samples' saved states.
@@ -44,6 +49,7 @@ struct OnsetRow {
   double t_relax_min = 0.0;
   std::string sample;
   analysis::OnsetWindow window;
+  std::size_t rigid_at_floor = 0;  // states unjammed by the rule whose G_static exceeds G_th
 };
 
 // One row per sample of `statics` with a state above G_th, by mu and then sample key. G_th is

@@ -38,6 +38,9 @@ struct StaticState {
   std::string key, sample;  // the linear artifact, its compress artifact
   double mu = 0.0, phi = 0.0, g = 0.0, g_stuck = 0.0, sliding = 0.0;
   int status = 0;  // linear::ResponseStatus: 0 rigid, 1 unjammed, 3 flowing
+  // The rule of rest classed the saved state unjammed (P below relax.P_floor): below phi_c
+  // whatever its G, as find_phic takes it (pipeline/JammingScan.h).
+  bool unjammed_by_rule = false;
 };
 
 // One find_phic artifact, with the relaxation rule and t_relax_min of the compression it scanned.

@@ -53,8 +53,8 @@ TEST(OnsetSection, OneRowPerSampleWithItsWindow) {
 
   const std::string md = onset_section(rows);
   EXPECT_NE(md.find("## The onset of rigidity in each sample"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0.1 | 20 | a | 0.83 | 0.832 | 0.002 | 1 of 2 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 0.01 | 5 | b | 0.835 | 0.835 | 0 (a step) | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.1 | 20 | a | 0.83 | 0.832 | 0.002 | 1 of 2 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.01 | 5 | b | 0.835 | 0.835 | 0 (a step) | — | 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("The widest window: 0.002 at mu = 0.1 (sample a)"), std::string::npos) << md;
 }
 
@@ -66,6 +66,32 @@ TEST(OnsetSection, AWindowThatNeverClosesIsTheWidest) {
   const std::string md = onset_section(rows);
   EXPECT_NE(md.find("| 1 | 20 | c | 0.8 | never |"), std::string::npos) << md;
   EXPECT_NE(md.find("The widest window: never closed at mu = 1 (sample c)"), std::string::npos) << md;
+}
+
+TEST(OnsetSection, AStateTheRuleClassedUnjammedIsBelowGThWhateverItsG) {
+  // Sample "r": creeping states stopped at the pressure floor, two with a G_static above G_th,
+  // then the first balanced state. find_phic takes the floor states as below G_th, and so
+  // does the table: a step at the balanced state, the two counted in the last column.
+  std::vector<StaticState> s;
+  for (auto [phi, g] : {std::pair{0.8453, 0.0}, {0.8454, 0.01}, {0.8455, 0.0}, {0.8456, 0.02}}) {
+    add(s, "r", 0.01, phi, g);
+    s.back().unjammed_by_rule = true;
+  }
+  for (auto [phi, g] : {std::pair{0.8457, 0.3}, {0.8458, 0.32}}) add(s, "r", 0.01, phi, g);
+  const auto rows = onset_rows(s, {phic("r", 0.01, 1.0, 1e-3)}, 1.0);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_TRUE(rows[0].window.is_step());
+  EXPECT_DOUBLE_EQ(rows[0].window.first, 0.8457);
+  EXPECT_EQ(rows[0].rigid_at_floor, 2u);
+  EXPECT_NE(onset_section(rows).find("| 0.01 | 1 | r | 0.8457 | 0.8457 | 0 (a step) | — | 2 |"),
+            std::string::npos)
+      << onset_section(rows);
+  // Taken at their G_static instead, the same states would open a window [0.8454, 0.8456).
+  for (auto& st : s) st.unjammed_by_rule = false;
+  const auto by_g = onset_rows(s, {phic("r", 0.01, 1.0, 1e-3)}, 1.0);
+  EXPECT_DOUBLE_EQ(by_g[0].window.first, 0.8454);
+  EXPECT_DOUBLE_EQ(by_g[0].window.steady, 0.8456);
+  EXPECT_EQ(by_g[0].rigid_at_floor, 0u);
 }
 
 TEST(OnsetSection, NothingWithoutAThreshold) {
