@@ -143,7 +143,7 @@ std::string onset_section(const std::vector<OnsetRow>& rows) {
                      std::to_string(r.rigid_at_floor)});
     if (!widest || width(w) > width(widest->window)) widest = &r;
   }
-  s << table({"mu", "t_relax_min", "sample", "phi_c (first state above G_th)",
+  s << table({"mu", "t_relax_min", "sample", "phi_c (the first state above G_th that is not unjammed by the rule)",
               "rigid from (every later state above G_th)", "window", "states above G_th in it",
               "unjammed by the rule, G_static > G_th"},
              cells);
