@@ -7,7 +7,9 @@
 #   forces to 1e-3 of the mean contact force, P steady over the window) or unjammed (P < 1e-8).
 #   At N = 4000, seed 1, check_rest kept class and G_static to 1% on every balanced state of the
 #   claims at mu = 0.01, but at mu = 1 only from phi_c + 3e-4 on: phi_c and the next two states
-#   of this gallery's trajectory moved by +4.7%, +1.4%, +1.2% in 5000 tau. Not the packing: P
+#   of this gallery's trajectory moved by +4.7%, +1.4%, +1.2% in 5000 tau. Seed 2: every
+#   balanced state from phi_c to phi_c + 3e-4 kept G_static to 0.5% at mu = 0.01, and to 1.4%
+#   at mu = 1 (phi_c + 1e-4: +1.43%, the all-stuck G the same). Not the packing: P
 #   stays to 1e-6, and what changes G_static is network contacts of next to no force (overlap
 #   < 2% of the mean) made or broken, each a whole spring k_n; at N = 1000 G_static steps up and
 #   down with them and does not converge with time (docs/rest.md, "What moves G_static at
@@ -35,7 +37,10 @@
 #   results/ the preset took 48 min 31 s and 1.61 CPU h there (clean build 3b3d74b).
 #   On the earlier host the preset with N = 2000 would take ~4 CPU h (job rates 2.5x lower):
 #   there, `make cost` says so, and N = 2000 is the cut to make (it weakens only the
-#   finite-size table).
+#   finite-size table). Seed 2 at N = 4000 was then added (issue 22: two samples per mu): from
+#   an empty results/ the preset took 1 h 16 min 54 s and 2.55 CPU h on the later host (clean
+#   build b781e9c; `make cost` 2.79). On the earlier host that is ~6 CPU h: there cut seed 2
+#   first (generate.seeds [1]), then N = 2000.
 #   The old grids under this rule: 29.6 CPU h.
 #   - the protocol table at N = 1000, not 4000 (report.t_relax_N): the old rule's two N = 4000
 #     compressions and their stiffness solves cost ~0.28 CPU h (~1000 CPU s measured), all on
@@ -50,10 +55,16 @@
 #     have two mu; claim 4's scaling fit has two mu (b1 from two points in mu); there is no
 #     mu = 0, so claim 1's ratio to the frictionless G, claim 2 (the second plateau, Fig 2's
 #     small mu) and Fig S3's frictionless loop are not tested at this preset (the quick preset
-#     tests them at N = 500).
-#   - one seed (generate.seeds [1]): every sample spread has no degree of freedom, so a claim
-#     that averages over samples (phi_c, Z0 against the paper's) is not resolved by its error;
-#     Fig S4 has one sample.
+#     tests them at N = 500). Fig 2 at mu = 1e-6 is not run either. Measured cost: mu = 0 is one
+#     more compression of seed 1 to phi = 0.87 (~0.47 CPU h; `make cost` with it: 3.28 CPU h,
+#     at least 1 h 38 min on 2 cores), mu = 1e-6 another: with both the run passes 3.5 CPU h,
+#     with mu = 0 alone it leaves no margin under 1 h 45 min.
+#   - two seeds (generate.seeds [1, 2]) at N = 4000, where the claims average over samples
+#     (phi_c and Z0 per mu, Fig 4's fit over both, Fig S4's two samples); the sample spread has
+#     one degree of freedom (Student-t 13.97 at the report's 2 sigma), so phi_c(0.01) = 0.8447,
+#     0.8457 is not resolved against 0.84 ± 0.005. The other N run seed 1 only
+#     (finite_size.samples 1): seed 2 there would add ~0.5 CPU h (`make cost`: 3.28 CPU h in
+#     all), and their rows have no sample error.
 #   - the grids are the states the claims read, around the measured phi_c of this seed
 #     (0.8447 at mu = 0.01, 0.8353 at mu = 1: the first run), each shear shared where it can
 #     be: Fig 3 at the paper's gamma0 = 1e-6 (the jump) and 1e-3 (the exponent) on six states
