@@ -89,7 +89,8 @@ Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& 
   };
   std::vector<double> rel;
   for (const auto& s : statics)
-    if (s.status == 0 && std::isfinite(s.relative) && used(s)) rel.push_back(std::fabs(s.relative));
+    if (s.status == 0 && !s.unjammed_by_rule && std::isfinite(s.relative) && used(s))
+      rel.push_back(std::fabs(s.relative));
   if (rel.empty()) return {"differs (" + c.method + "); no static-vs-dynamic state to compare", false};
   std::sort(rel.begin(), rel.end());
   const double median = rel.size() % 2 ? rel[rel.size() / 2] : 0.5 * (rel[rel.size() / 2 - 1] + rel[rel.size() / 2]);

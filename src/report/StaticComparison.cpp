@@ -32,6 +32,7 @@ std::vector<StaticComparison> static_comparison(const std::vector<Shear>& shears
     c.g_static = st->g;
     c.g_stuck = st->g_stuck;
     c.status = st->status;
+    c.unjammed_by_rule = st->unjammed_by_rule;
     c.sliding = st->sliding;
     c.relative = st->g != 0.0 ? s->g / st->g - 1.0 : NAN;
     c.keys = {s->key, st->key};

@@ -18,6 +18,7 @@ struct StaticComparison {
   std::vector<double> cycle_g;  // dynamic G per cycle; the last is the shear's G
   double g_static = 0, g_stuck = 0;
   int status = 0;
+  bool unjammed_by_rule = false;  // the rule of rest classed the state unjammed (StaticState)
   double sliding = 0;
   double relative = 0;  // G_dynamic (last cycle) / G_static - 1; NaN when G_static = 0
   std::vector<std::string> keys;  // the shear and the linear artifact

@@ -87,6 +87,21 @@ TEST(Attribution, MethodMedianIsOverTheStatesTheClaimUses) {
   EXPECT_NE(rows[0].method.text.find("over 1 rigid states the claim uses"), std::string::npos) << rows[0].method.text;
 }
 
+// A state stopped at the pressure floor is not at rest: its G_static is no static limit to
+// judge the method by, even when its stiffness matrix is rigid.
+TEST(Attribution, MethodMedianLeavesOutStatesUnjammedByTheRule) {
+  ClaimRow c = deviating("[4] scaling exponent b1", {{"phi_c"}, {0.01}});
+  c.states = {{"s1", 0.841}, {"s1", 0.86}};
+  StaticComparison floor = state(0.9), rest = state(0.001);
+  floor.sample = rest.sample = "s1";
+  floor.phi = 0.841, rest.phi = 0.86;
+  floor.unjammed_by_rule = true;
+  const auto rows = attribute({c}, ReportData{}, {}, {floor, rest}, {});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].points_to, "none of the three") << rows[0].method.text;
+  EXPECT_NE(rows[0].method.text.find("over 1 rigid states the claim uses"), std::string::npos) << rows[0].method.text;
+}
+
 TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {
   ReportData d;
   d.fig1_phi = 0.86;

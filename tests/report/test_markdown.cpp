@@ -45,6 +45,23 @@ TEST(Markdown, StaticTableSaysWhetherEachShearConverged) {
   EXPECT_NE(page.find("| 41.3, 0.069 | not known (2 cycles) |"), std::string::npos) << page;
 }
 
+// A state the rule of rest classed unjammed can have a rigid stiffness matrix (a network stopped
+// at the pressure floor): the table says both, so that its G_static is not read as at rest.
+TEST(Markdown, StaticTableMarksAStateUnjammedByTheRule) {
+  StaticComparison c;
+  c.sample = std::string(64, 'a');
+  c.mu = 0.01, c.phi = 0.8446, c.gamma0 = 1e-6, c.omega = 2e-3, c.g_static = 0.0115;
+  c.cycle_g = {0.0, 0.0, 0.0};
+  c.unjammed_by_rule = true;
+  StaticComparison at_rest = c;
+  at_rest.phi = 0.8447;
+  at_rest.unjammed_by_rule = false;
+  const std::string page = render({"n4000", "2026-01-01", "4000", "abc", 1}, {}, {}, {c, at_rest});
+  EXPECT_NE(page.find("| 0.8446 | 1e-06 | 0.002 |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| rigid (unjammed by the rule) |"), std::string::npos) << page;
+  EXPECT_EQ(page.find("unjammed by the rule) |", page.find("| 0.8447 |")), std::string::npos) << page;
+}
+
 }  // namespace
 }  // namespace fj::report
 
