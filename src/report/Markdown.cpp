@@ -46,14 +46,16 @@ void static_section(std::ostringstream& s, const std::vector<StaticComparison>& 
        "the per-cycle values show whether the dynamic G is still converging; omega not small "
        "against the state's slowest relaxation (near phi_c) and gamma0 outside the linear range "
        "are the other two causes (docs/linear.md). A state the rule of rest classed unjammed "
-       "(stopped at the pressure floor, still creeping) is marked so: its G_static is not that "
+       "(stopped at the pressure floor, still creeping) but whose stiffness matrix is not is marked "
+       "so: its G_static is not that "
        "of a state at rest, and find_phic counts it below G_th.\n\n";
   std::vector<std::vector<std::string>> t;
   for (const auto& r : rows)
     t.push_back({fmt(r.mu), short_key(r.sample), fmt(r.phi), fmt(r.gamma0), fmt(r.omega),
                  cycles_text(r.cycle_g), converged_text(r.cycle_g), fmt(r.g_static) + " (" + fmt(r.g_stuck) + ")",
                  std::isfinite(r.relative) ? fmt(r.relative) : "-",
-                 std::string(status_name(r.status)) + (r.unjammed_by_rule ? " (unjammed by the rule)" : ""),
+                 std::string(status_name(r.status)) +
+                     (r.unjammed_by_rule && r.status != 1 ? " (unjammed by the rule)" : ""),
                  fmt(r.sliding)});
   s << table({"mu", "sample", "phi", "gamma0", "omega", "G dynamic, per cycle",
               "converged (last two cycles)", "G_static (all stuck)", "G/G_static - 1", "static state", "sliding contacts"},
