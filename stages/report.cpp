@@ -13,9 +13,9 @@
 
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/G0Artifact.h"
-#include "pipeline/JammingScan.h"
 #include "pipeline/GLinTable.h"
 #include "pipeline/GenerateArtifact.h"
+#include "pipeline/JammingScan.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
@@ -214,8 +214,10 @@ int main(int argc, char** argv) {
           report::StaticState row{l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
                                   static_cast<int>(st.status)};
           for (std::size_t k = 0; k < compress.index.size(); ++k)
-            if (std::fabs(compress.index[k].phi - st.phi) <= 1e-9)
+            if (std::fabs(compress.index[k].phi - st.phi) <= 1e-9) {
               row.unjammed_by_rule = pipeline::unjammed_by_rule(compress, k);
+              break;
+            }
           d.statics.push_back(row);
         }
       } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
