@@ -57,8 +57,10 @@
 #     small mu) and Fig S3's frictionless loop are not tested at this preset (the quick preset
 #     tests them at N = 500). Fig 2 at mu = 1e-6 is not run either. Measured cost: mu = 0 is one
 #     more compression of seed 1 to phi = 0.87 (~0.47 CPU h; `make cost` with it: 3.28 CPU h,
-#     at least 1 h 38 min on 2 cores), mu = 1e-6 another: with both the run passes 3.5 CPU h,
-#     with mu = 0 alone it leaves no margin under 1 h 45 min.
+#     at least 1 h 38 min on 2 cores; the run with seed 2 took 0.91 of its estimate, so ~3.0
+#     CPU h and ~1 h 30 min), mu = 1e-6 another: with both the run passes 3.5 CPU h. mu = 0
+#     alone fits both marks on this host, with ~15 min to spare: it is the next run to make
+#     (claims 1 and 2), not made in the session that added seed 2.
 #   - two seeds (generate.seeds [1, 2]) at N = 4000, where the claims average over samples
 #     (phi_c and Z0 per mu, Fig 4's fit over both, Fig S4's two samples); the sample spread has
 #     one degree of freedom (Student-t 13.97 at the report's 2 sigma), so phi_c(0.01) = 0.8447,
