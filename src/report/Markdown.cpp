@@ -46,9 +46,9 @@ void static_section(std::ostringstream& s, const std::vector<StaticComparison>& 
        "the per-cycle values show whether the dynamic G is still converging; omega not small "
        "against the state's slowest relaxation (near phi_c) and gamma0 outside the linear range "
        "are the other two causes (docs/linear.md). A state the rule of rest classed unjammed "
-       "(stopped at the pressure floor, still creeping) but whose stiffness matrix is not is marked "
-       "so: its G_static is not that "
-       "of a state at rest, and find_phic counts it below G_th.\n\n";
+       "(stopped at the pressure floor, still creeping) but whose stiffness matrix is not is "
+       "marked so: its G_static is not that of a state at rest, and find_phic counts it below "
+       "G_th.\n\n";
   std::vector<std::vector<std::string>> t;
   for (const auto& r : rows)
     t.push_back({fmt(r.mu), short_key(r.sample), fmt(r.phi), fmt(r.gamma0), fmt(r.omega),
