@@ -39,9 +39,10 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   double total = 0.0, solves = 0.0, seconds = 0.0, stale_seconds = 0.0;
   std::map<std::string, double> stage_seconds;
   for (const Job& j : plan.jobs) {
-    seconds += job_seconds(j, throughput);
-    stage_seconds[j.stage] += job_seconds(j, throughput);
-    if (!std::filesystem::exists(plan.artifact(j))) stale_seconds += job_seconds(j, throughput);
+    const double s = job_seconds(j, throughput);
+    seconds += s;
+    stage_seconds[j.stage] += s;
+    if (!std::filesystem::exists(plan.artifact(j))) stale_seconds += s;
   }
   for (const StageCost& c : cost_by_stage(plan)) {
     const double hours = stage_seconds[c.stage] / 3600.0;

@@ -3,9 +3,10 @@
 // The state is relaxed `time` more under the damped dynamics of its own law, and its class
 // (rigid, unjammed, flowing: the static response of SPEC §7), G_static, static pressure and
 // force ratio are compared before and after. A state at rest keeps its class and its G_static.
-// The all-stuck G and the count of contacts at the Coulomb limit are reported beside it: at
-// mu = 1 a state whose disks no longer move can still change G_static by a few percent when a
-// contact at the limit flips between sliding and stuck (docs/rest.md).
+// The all-stuck G, the contacts at the Coulomb limit and what moved (below) are reported beside
+// it: near phi_c(mu = 1) G_static changes by a few percent with P unchanged, and the all-stuck G
+// with it, as network contacts of next to no force are made or broken (docs/rest.md, "What
+// moves G_static at mu = 1").
 
 #include "dem/ContactLaw.h"
 #include "dem/Rest.h"
