@@ -51,16 +51,14 @@
 #     before the rerun (git history): phi_c 0.8337 -> 0.8447 (mu = 0.01), 0.8069 -> 0.8353.
 #   - Figs 3 and S4 at phi_c + 2e-3 and 1e-2 by dphi (figures.fig3.dphi): those are Fig 4's
 #     shears, run once; by their absolute phi they were four shears of the same states.
-#   - mu = 0.01 and 1 only (paper: 0 to 1, twelve values): claim 5's phi_c(mu), Z0(mu), G0(mu)
-#     have two mu; claim 4's scaling fit has two mu (b1 from two points in mu); there is no
-#     mu = 0, so claim 1's ratio to the frictionless G, claim 2 (the second plateau, Fig 2's
-#     small mu) and Fig S3's frictionless loop are not tested at this preset (the quick preset
-#     tests them at N = 500). Fig 2 at mu = 1e-6 is not run either. Measured cost: mu = 0 is one
-#     more compression of seed 1 to phi = 0.87 (~0.47 CPU h; `make cost` with it: 3.28 CPU h,
-#     at least 1 h 38 min on 2 cores; the run with seed 2 took 0.91 of its estimate, so ~3.0
-#     CPU h and ~1 h 30 min), mu = 1e-6 another: with both the run passes 3.5 CPU h. mu = 0
-#     alone fits both marks on this host, with ~15 min to spare: it is the next run to make
-#     (claims 1 and 2), not made in the session that added seed 2.
+#   - mu = 0, 0.01 and 1 only (paper: 0 to 1, twelve values): claim 5's phi_c(mu), Z0(mu), G0(mu)
+#     and claim 4's scaling fit (b1 from two points in mu) have two mu. mu = 0 is compressed for
+#     seed 1 alone, for the figures that read the first sample at phi = 0.87: Fig 1 (claim 1's
+#     ratio to the frictionless G; gamma0 1e-6 to 1e-2, six amplitudes, so that claim 2's second
+#     plateau has candidates), Fig 2 (the loops) and Fig S3's frictionless loop. It costs one more
+#     compression to phi = 0.87 (~0.47 CPU h; `make cost` 3.24 CPU h in all, at least 1 h 37 min
+#     on 2 cores). No mu = 1e-6, 1e-5, 1e-4 (Fig 2's small mu, claim 2's second plateau at the
+#     paper's mu): each another compression, and with one the run passes 3.5 CPU h.
 #   - two seeds (generate.seeds [1, 2]) at N = 4000, where the claims average over samples
 #     (phi_c and Z0 per mu, Fig 4's fit over both, Fig S4's two samples); the sample spread has
 #     one degree of freedom (Student-t 13.97 at the report's 2 sigma), so phi_c(0.01) = 0.8447,
@@ -102,7 +100,7 @@ generate:
   phi_I: 0.75
   seeds: [1, 2]
 compress:
-  mu: [1.0e-2, 1.0]
+  mu: [0.0, 1.0e-2, 1.0]   # mu = 0: seed 1 only (the figures at phi = 0.87 read the first sample)
   delta_phi: 1.0e-4
   save_coarse: 0.01
   save_fine: [0.80, 0.86]
@@ -117,13 +115,13 @@ find_phic:
 fit:
   g_lin_method: static
 figures:                    # the states the claims read (see above); shared shears run once
-  fig1: {phi: 0.87, mu: [1.0e-2], gamma0: [1.0e-6, 1.0e-3, 1.0e-2]}
-  fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-2]}
+  fig1: {phi: 0.87, mu: [0.0, 1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]}
+  fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [0.0, 1.0e-2]}
   fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
-  S3: {mu: 1.0e-2, phi: 0.87, gamma0: [1.0e-3, 1.0e-6], frictionless_gamma0: 0.0}
+  S3: {mu: 1.0e-2, phi: 0.87, gamma0: [1.0e-3, 1.0e-6], frictionless_gamma0: 1.0e-6}
   S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   S8: {mu: [0.01, 1.0]}
 finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule

@@ -20,6 +20,7 @@
 #include "dem/Observables.h"
 #include "linear/StaticResponse.h"
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/JammingScan.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/OutPath.h"
 #include "pipeline/NumberOption.h"
@@ -155,6 +156,7 @@ int main(int argc, char** argv) {
         row.z = at.z;
         row.z_raw = at.z_raw;
         row.pressure = at.pressure;
+        row.unjammed_by_rule = pipeline::unjammed_by_rule(compress, k);
         row.result = linear::static_response(s, law, solve);
 #pragma omp critical(linear_progress)
         print_row(row, ++done, n);

@@ -15,7 +15,6 @@
 #include "pipeline/G0Artifact.h"
 #include "pipeline/GLinTable.h"
 #include "pipeline/GenerateArtifact.h"
-#include "pipeline/JammingScan.h"
 #include "pipeline/LinearArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
@@ -209,15 +208,10 @@ int main(int argc, char** argv) {
         else if (g == "trelax.phic") d.trelax.push_back(row);
       } else if (in.stage == "linear" && g == "static.linear") {
         const pipeline::LinearInput l = pipeline::linear_input(a);
-        const pipeline::CompressInput compress = pipeline::compress_input(reader.get(l.sample));
         for (const auto& st : l.states) {
           report::StaticState row{l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
                                   static_cast<int>(st.status)};
-          for (std::size_t k = 0; k < compress.index.size(); ++k)
-            if (std::fabs(compress.index[k].phi - st.phi) <= 1e-9) {
-              row.unjammed_by_rule = pipeline::unjammed_by_rule(compress, k);
-              break;
-            }
+          row.unjammed_by_rule = st.unjammed_by_rule;
           d.statics.push_back(row);
         }
       } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {

@@ -14,7 +14,7 @@ const std::vector<std::string> kColumns = {
     "state", "phi", "z", "z_raw", "pressure", "G", "G_affine", "G_nonaffine", "status", "solver",
     "residual", "floppy_modes", "self_stresses", "shear_residual", "G_stuck", "status_stuck",
     "solver_stuck", "residual_stuck", "floppy_modes_stuck", "disks", "rattlers", "contacts",
-    "stuck", "sliding", "restuck"};
+    "stuck", "sliding", "restuck", "unjammed_by_rule"};
 
 // G's in k_n (a 2D modulus); residuals relative; codes and counts pure numbers.
 store::Units units_of_states() {
@@ -41,7 +41,7 @@ void put_linear(store::Content& content, double mu, const std::vector<LinearRow>
                count(a.floppy.floppy_modes), count(a.floppy.self_stresses), a.floppy.shear_residual,
                b.g, code(b.status), code(b.solver), b.residual, count(b.floppy.floppy_modes),
                count(r.disks), count(r.rattlers), count(r.contacts), count(r.stuck),
-               count(r.sliding), count(r.restuck)});
+               count(r.sliding), count(r.restuck), row.unjammed_by_rule ? 1.0 : 0.0});
     rigid += a.status == linear::ResponseStatus::kRigid ? 1 : 0;
     unjammed += a.status == linear::ResponseStatus::kUnjammed ? 1 : 0;
     flowing += a.status == linear::ResponseStatus::kFlowing ? 1 : 0;
@@ -81,11 +81,12 @@ LinearInput linear_input(const store::Artifact& a) {
   const store::Table t = store::get_table(a.content, "linear/states");
   const auto &phi = t.column("phi"), &g = t.column("G"), &g_stuck = t.column("G_stuck"),
              &status = t.column("status"), &floppy = t.column("floppy_modes"),
-             &sliding = t.column("sliding"), &z = t.column("z");
+             &sliding = t.column("sliding"), &z = t.column("z"),
+             &unjammed = t.column("unjammed_by_rule");
   for (std::size_t k = 0; k < t.rows(); ++k)
     in.states.push_back({phi[k], g[k], g_stuck[k],
                          static_cast<linear::ResponseStatus>(static_cast<int>(status[k])),
-                         floppy[k], sliding[k], z[k]});
+                         floppy[k], sliding[k], z[k], unjammed[k] != 0.0});
   return in;
 }
 

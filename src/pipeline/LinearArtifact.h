@@ -4,6 +4,8 @@
 //
 //   linear/states   table, one row per saved state, in the compress artifact's order:
 //     state, phi, z, z_raw, pressure                    (from the compress artifact's index)
+//     unjammed_by_rule   1 when the rule of rest classed the state unjammed (P below
+//                        relax.P_floor, still creeping: docs/rest.md), else 0; from the index
 //     G, G_affine, G_nonaffine, status, solver, residual  (sliding contacts as sliding)
 //     floppy_modes, self_stresses, shear_residual
 //     G_stuck, status_stuck, solver_stuck, residual_stuck, floppy_modes_stuck   (all stuck)
@@ -21,22 +23,25 @@
 
 namespace fj::pipeline {
 
-inline constexpr Layout kLinearLayout{"linear", 1};
+inline constexpr Layout kLinearLayout{"linear", 2};
 
 struct LinearRow {
   std::size_t state = 0;
   double phi = 0.0, z = 0.0, z_raw = 0.0, pressure = 0.0;
+  bool unjammed_by_rule = false;
   linear::StaticResult result;
 };
 
 void put_linear(store::Content& content, double mu, const std::vector<LinearRow>& rows);
 
 // What the readers need of a linear artifact: the compress artifact it answers, mu, and per
-// state phi, G (the paper's rule), G with every contact stuck, and the status.
+// state phi, G (the paper's rule), G with every contact stuck, the status, and whether the rule
+// of rest classed the state unjammed (then below G_th whatever its G, as find_phic takes it).
 struct LinearState {
   double phi = 0.0, g = 0.0, g_stuck = 0.0;
   linear::ResponseStatus status = linear::ResponseStatus::kRigid;
   double floppy_modes = 0.0, sliding = 0.0, z = 0.0;
+  bool unjammed_by_rule = false;
 };
 
 struct LinearInput {

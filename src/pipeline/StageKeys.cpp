@@ -65,8 +65,9 @@ bool static_g_lin(const params::Params& p) { return p.text("fit.g_lin_method") =
 
 namespace {
 // Version 2: Eigen scalar (src/linear/CMakeLists.txt), so that the solves' bits no longer depend
-// on the CPU's vector width; the numbers moved in the last digits.
-constexpr int kLinearVersion = 2;
+// on the CPU's vector width; the numbers moved in the last digits. Version 3: each state records
+// whether the rule of rest classed it unjammed (LinearArtifact.h), for the report and Fig S4.
+constexpr int kLinearVersion = 3;
 }  // namespace
 
 RunKey linear_key(const params::Params& p, const std::string& compress) {

@@ -1,7 +1,9 @@
 // S4: G against phi of two (or more) samples, in order of first appearance, with each phi_c; and
 // G_static of each sample's saved states across its onset: from one state below its onset (its
 // phi_c, or its first rigid state when that lies lower) through its largest phi, as the
-// supplement's Fig S4 draws G across phi_c, whatever phi the shears were run at.
+// supplement's Fig S4 draws G across phi_c, whatever phi the shears were run at. A state the rule
+// of rest classed unjammed (still creeping at the pressure floor, docs/rest.md) is drawn at
+// G = 0, below G_th, as find_phic takes it, whatever its stiffness matrix says.
 #include <algorithm>
 #include <cmath>
 
@@ -21,7 +23,7 @@ using pipeline::ShearInput;
 std::size_t first_static(const pipeline::LinearInput& l, double phi_c) {
   double onset = std::isfinite(phi_c) ? phi_c : INFINITY;
   for (const auto& state : l.states)
-    if (state.status == linear::ResponseStatus::kRigid) {
+    if (state.status == linear::ResponseStatus::kRigid && !state.unjammed_by_rule) {
       onset = std::min(onset, state.phi);
       break;
     }
@@ -37,7 +39,8 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   const auto s = figures::shears(in, "shear");
   const auto phic = figures::phics(in, "phic", true);
   const auto statics = figures::linears(in, "linear");
-  DataTable st("static", {"phi", "G_static", "G_stuck", "status", "sample", "key"}, true);
+  DataTable st("static", {"phi", "G_static", "G_stuck", "status", "sample", "key",
+                          "unjammed_by_rule"}, true);
   std::vector<std::string> samples;
   for (const auto& r : s)
     if (std::find(samples.begin(), samples.end(), r.sample) == samples.end())
@@ -63,7 +66,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
         const auto& state = l->states[k];
         st.add_row({state.phi, state.g, state.g_stuck,
                     static_cast<double>(static_cast<int>(state.status)),
-                    static_cast<double>(i + 1), l->key});
+                    static_cast<double>(i + 1), l->key, state.unjammed_by_rule ? 1.0 : 0.0});
       }
   }
   return {t, pc, st};

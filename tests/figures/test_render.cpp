@@ -590,7 +590,7 @@ TEST_F(Render, S4DrawsEveryStaticStateAcrossTheOnset) {
     const pipeline::LinearInput l = pipeline::linear_input(store::read_artifact(*f));
     double onset = S.phi_c.at(id);
     for (const auto& st : l.states)
-      if (st.status == linear::ResponseStatus::kRigid) {
+      if (st.status == linear::ResponseStatus::kRigid && !st.unjammed_by_rule) {
         onset = std::min(onset, st.phi);
         break;
       }
@@ -607,6 +607,8 @@ TEST_F(Render, S4DrawsEveryStaticStateAcrossTheOnset) {
       EXPECT_TRUE(same_value(number(rows[k][t.col("phi")]), expected[k].phi)) << id << " " << k;
       EXPECT_TRUE(same_value(number(rows[k][t.col("G_static")]), expected[k].g)) << id << " " << k;
       EXPECT_EQ(rows[k][t.col("key")], S.linear.at(id));
+      EXPECT_EQ(number(rows[k][t.col("unjammed_by_rule")]), expected[k].unjammed_by_rule ? 1 : 0)
+          << id << " " << k;
     }
   }
 }

@@ -204,15 +204,34 @@ TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
       "# phi G G_loss sample mu gamma0 key\n\"sample 1\"\n0.87 0.49 0.001 1 0.01 1e-7 a\n";
   const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
   const std::string st =
-      "# phi G_static G_stuck status sample key\n\"sample 1, G_{static}\"\n"
-      "0.82 0 0 1 1 l\n0.8337 0.002 0.003 0 1 l\n0.85 0.2 0.21 0 1 l\n0.87 0.49 0.5 0 1 l\n";
+      "# phi G_static G_stuck status sample key unjammed_by_rule\n\"sample 1, G_{static}\"\n"
+      "0.82 0 0 1 1 l 0\n0.8337 0.002 0.003 0 1 l 0\n0.85 0.2 0.21 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n";
   const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_X_MIN, GPVAL_X_MAX");
   ASSERT_EQ(d.rc, 0) << d.err;
   EXPECT_NE(d.text.find("1 state with Gstatic ≤ 0 not drawn"), std::string::npos) << d.text;
+  EXPECT_EQ(d.text.find("the rule of rest"), std::string::npos) << d.text;
   double lo = 0, hi = 0;
   std::istringstream(d.out) >> lo >> hi;
   EXPECT_LE(lo, 0.82) << "every static state, drawn or marked on the axis, is in the x range";
   EXPECT_GE(hi, 0.87);
+}
+
+// A state the rule of rest classed unjammed (a floor state whose stiffness matrix is rigid) is
+// below G_th as find_phic takes it: marked on the axis and counted apart, not drawn at its G.
+TEST(Scripts, S4MarksAStateTheRuleClassedUnjammedNotItsG) {
+  const std::string g =
+      "# phi G G_loss sample mu gamma0 key\n\"sample 1\"\n0.87 0.49 0.001 1 0.01 1e-7 a\n";
+  const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
+  const std::string st =
+      "# phi G_static G_stuck status sample key unjammed_by_rule\n\"sample 1, G_{static}\"\n"
+      "0.82 1e-5 0.02 0 1 l 1\n0.8337 0.002 0.003 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n";
+  const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_DATA_Y_MIN");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  double y_min = 0;
+  std::istringstream(d.out) >> y_min;
+  EXPECT_GT(y_min, 1e-3) << "the floor state's G_static (1e-5) is not drawn";
+  EXPECT_NE(d.text.find("1 state the rule of rest classed unjammed"), std::string::npos) << d.text;
+  EXPECT_EQ(d.text.find("not drawn"), std::string::npos) << "no state of G <= 0 besides: " << d.text;
 }
 
 }  // namespace

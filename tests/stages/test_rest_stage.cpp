@@ -8,6 +8,7 @@
 #include "params/Params.h"
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/JammingScan.h"
+#include "pipeline/LinearArtifact.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/StageKeys.h"
 #include "store/Artifact.h"
@@ -107,6 +108,21 @@ TEST(RestStage, FindPhicOfARestCompressionIsVersionTwoAndNeverARuleUnjammedState
     EXPECT_FALSE(pipeline::unjammed_by_rule(ci, phic.index)) << "phi_c " << phic.phi_c;
     if (under_rest)
       EXPECT_EQ(ci.index[phic.index].rest_class, 1.0) << "phi_c is a balanced state";
+    // The linear artifact carries each state's class from the index (the report and Fig S4
+    // read it there): the states below phi_c under the rule are unjammed by it, none under cold.
+    const RunResult lin = stage(FJ_LINEAR_EXE, dir.root(),
+                                under_rest ? with({"--in", c.path()}, kRest)
+                                           : std::vector<std::string>{"--in", c.path()});
+    ASSERT_EQ(lin.rc, 0) << lin.err;
+    const pipeline::LinearInput l = pipeline::linear_input(store::read_artifact(lin.path()));
+    ASSERT_EQ(l.states.size(), ci.index.size());
+    std::size_t unjammed = 0;
+    for (std::size_t k = 0; k < l.states.size(); ++k) {
+      EXPECT_EQ(l.states[k].unjammed_by_rule, pipeline::unjammed_by_rule(ci, k)) << k;
+      unjammed += l.states[k].unjammed_by_rule;
+    }
+    if (under_rest) EXPECT_GT(unjammed, 0u) << "the smoke compression starts below phi_c";
+    else EXPECT_EQ(unjammed, 0u);
   }
 }
 
