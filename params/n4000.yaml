@@ -67,10 +67,12 @@
 #     all), and their rows have no sample error.
 #   - the grids are the states the claims read, around the measured phi_c of this seed
 #     (0.8447 at mu = 0.01, 0.8353 at mu = 1: the first run), each shear shared where it can
-#     be: Fig 3 at the paper's gamma0 = 1e-6 (the jump) and 1e-3 (the exponent) on six states
+#     be: Fig 3 at the paper's gamma0 = 1e-6 (the jump) and 1e-3 (the exponent), and at 1e-8 (claim 3's
+#     jump below 1e-6, which is not linear at phi_c: G 0.041 there against G_static 0.339), on six states
 #     from the last unjammed one (0.8446) to 0.87 (two of them by dphi); Fig 4 at gamma0 = 1e-6, 1e-4, 1e-3 and
 #     dphi = 2e-3, 1e-2 (claim 4's fit has 12 points for its 4 parameters, the fewest it takes
-#     is 10); Figs 1, 2, S3, S4 on Fig 3's shears (Fig 1 adds gamma0 = 1e-2); Fig S1 at
+#     is 10); Figs 1, 2, S3, S4 on Fig 3's shears (Fig 1 adds mu = 0 and
+#     gamma0 = 1e-5, 1e-4, 3e-3, 1e-2); Fig S1 at
 #     gamma0 = 1e-6, dphi = 1e-2 and 2e-3 (Fig 4's states), omega = 2e-3, 5e-3, 1e-2, 1e-1
 #     (no 1e-4, 1e-5: 0.4 and 4 CPU h a point here): claim 6's slope spans 1.7 decades of
 #     omega, and two omegas lie below 1e-2.
@@ -117,7 +119,7 @@ fit:
 figures:                    # the states the claims read (see above); shared shears run once
   fig1: {phi: 0.87, mu: [0.0, 1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [0.0, 1.0e-2]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-8, 1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
