@@ -39,8 +39,12 @@
 #   there, `make cost` says so, and N = 2000 is the cut to make (it weakens only the
 #   finite-size table). Seed 2 at N = 4000 was then added (issue 22: two samples per mu): from
 #   an empty results/ the preset took 1 h 16 min 54 s and 2.55 CPU h on the later host (clean
-#   build b781e9c; `make cost` 2.79). On the earlier host that is ~6 CPU h: there cut seed 2
-#   first (generate.seeds [1]), then N = 2000.
+#   build b781e9c; `make cost` 2.79). mu = 0 (seed 1) and Fig 1 at six gamma0 were then added:
+#   from an empty results/ the preset took 1 h 36 min 51 s and 3.19 CPU h (clean build e34a26b;
+#   `make cost` 3.24), and Fig 3 at gamma0 = 1e-8, added after it, 1 min 38 s and 178 CPU s more
+#   (0080049): 1 h 38 min 29 s and 3.24 CPU h in all (`make cost` 3.28). On the earlier host that
+#   is ~8 CPU h: there cut mu = 0 first (claim 1 then not tested), then seed 2
+#   (generate.seeds [1]), then N = 2000.
 #   The old grids under this rule: 29.6 CPU h.
 #   - the protocol table at N = 1000, not 4000 (report.t_relax_N): the old rule's two N = 4000
 #     compressions and their stiffness solves cost ~0.28 CPU h (~1000 CPU s measured), all on
