@@ -4,12 +4,12 @@
 //
 //   linear/states   table, one row per saved state, in the compress artifact's order:
 //     state, phi, z, z_raw, pressure                    (from the compress artifact's index)
-//     unjammed_by_rule   1 when the rule of rest classed the state unjammed (P below
-//                        relax.P_floor, still creeping: docs/rest.md), else 0; from the index
 //     G, G_affine, G_nonaffine, status, solver, residual  (sliding contacts as sliding)
 //     floppy_modes, self_stresses, shear_residual
 //     G_stuck, status_stuck, solver_stuck, residual_stuck, floppy_modes_stuck   (all stuck)
 //     disks, rattlers, contacts, stuck, sliding, restuck
+//     unjammed_by_rule   1 when the rule of rest classed the state unjammed (P below
+//                        relax.P_floor, still creeping: docs/rest.md), else 0; from the index
 //   linear/states attributes status_codes, solver_codes (the codes' names)
 //   results/summary fit scalars: mu, states, rigid, unjammed, flowing (errors NaN)
 
