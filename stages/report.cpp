@@ -208,12 +208,9 @@ int main(int argc, char** argv) {
         else if (g == "trelax.phic") d.trelax.push_back(row);
       } else if (in.stage == "linear" && g == "static.linear") {
         const pipeline::LinearInput l = pipeline::linear_input(a);
-        for (const auto& st : l.states) {
-          report::StaticState row{l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
-                                  static_cast<int>(st.status)};
-          row.unjammed_by_rule = st.unjammed_by_rule;
-          d.statics.push_back(row);
-        }
+        for (const auto& st : l.states)
+          d.statics.push_back({l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
+                               static_cast<int>(st.status), st.unjammed_by_rule});
       } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
         const pipeline::ScalingOutput f = pipeline::scaling_output(a);
         report::Scaling s;

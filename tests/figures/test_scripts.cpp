@@ -198,15 +198,23 @@ TEST(Scripts, Fig4KeysOneColourPerMuAndOneSymbolPerGamma0) {
   EXPECT_NE(d.text.find("1 point with G/G(lin) ≤ 0 not drawn"), std::string::npos) << d.text;
 }
 
-// S4 on a sample whose static states run from below phi_c (G_static = 0) to the largest phi.
-TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
+// S4 with one sample (one shear at 0.87, phi_c 0.8337) and the given static states (rows of
+// static.dat after its header and title).
+Drawn draw_s4(const std::string& static_rows, const std::string& after) {
   const std::string g =
       "# phi G G_loss sample mu gamma0 key\n\"sample 1\"\n0.87 0.49 0.001 1 0.01 1e-7 a\n";
   const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
   const std::string st =
-      "# phi G_static G_stuck status sample key unjammed_by_rule\n\"sample 1, G_{static}\"\n"
-      "0.82 0 0 1 1 l 0\n0.8337 0.002 0.003 0 1 l 0\n0.85 0.2 0.21 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n";
-  const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_X_MIN, GPVAL_X_MAX");
+      "# phi G_static G_stuck status sample key unjammed_by_rule\n\"sample 1, G_{static}\"\n" +
+      static_rows;
+  return draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, after);
+}
+
+// S4 on a sample whose static states run from below phi_c (G_static = 0) to the largest phi.
+TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
+  const Drawn d = draw_s4(
+      "0.82 0 0 1 1 l 0\n0.8337 0.002 0.003 0 1 l 0\n0.85 0.2 0.21 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n",
+      "print GPVAL_X_MIN, GPVAL_X_MAX");
   ASSERT_EQ(d.rc, 0) << d.err;
   EXPECT_NE(d.text.find("1 state with Gstatic ≤ 0 not drawn"), std::string::npos) << d.text;
   EXPECT_EQ(d.text.find("the rule of rest"), std::string::npos) << d.text;
@@ -219,13 +227,8 @@ TEST(Scripts, S4CountsTheStatesBelowTheOnset) {
 // A state the rule of rest classed unjammed (a floor state whose stiffness matrix is rigid) is
 // below G_th as find_phic takes it: marked on the axis and counted apart, not drawn at its G.
 TEST(Scripts, S4MarksAStateTheRuleClassedUnjammedNotItsG) {
-  const std::string g =
-      "# phi G G_loss sample mu gamma0 key\n\"sample 1\"\n0.87 0.49 0.001 1 0.01 1e-7 a\n";
-  const std::string pc = "# sample phi_c Z0 key\n1 0.8337 3.3 p\n";
-  const std::string st =
-      "# phi G_static G_stuck status sample key unjammed_by_rule\n\"sample 1, G_{static}\"\n"
-      "0.82 1e-5 0.02 0 1 l 1\n0.8337 0.002 0.003 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n";
-  const Drawn d = draw("S4", {{"G", g}, {"phic", pc}, {"static", st}}, "print GPVAL_DATA_Y_MIN");
+  const Drawn d = draw_s4("0.82 1e-5 0.02 0 1 l 1\n0.8337 0.002 0.003 0 1 l 0\n0.87 0.49 0.5 0 1 l 0\n",
+                          "print GPVAL_DATA_Y_MIN");
   ASSERT_EQ(d.rc, 0) << d.err;
   double y_min = 0;
   std::istringstream(d.out) >> y_min;
