@@ -23,7 +23,11 @@
 #   gamma0 -> 0, omega -> 0 limits; the report's static-vs-dynamic table compares G_static with
 #   every shear's G.
 # - shear.omega = 2e-3 (paper 1e-4), 3 cycles (the last two give G's error): claim 6 on these
-#   packings (Fig S1) is what licenses it.
+#   packings (Fig S1) is what licenses it. Fig 3's gamma0 = 1e-8 shears run 12 cycles
+#   (figures.fig3.cycles): next to phi_c their first cycles are the start-up. By hand on the
+#   gallery before this (seed 1, mu = 0.01), 12 cycles stay within 0.3553-0.3596 from cycle 6 at
+#   phi_c + 2e-4 (G_static 0.3583) and climb to 0.31-0.33 at phi_c (G_static 0.339), where
+#   3 cycles read 0.364 and 0.196.
 # - The budget. One compression under the rule cost ~1 CPU h on the first host (seed 1: 62 CPU
 #   min at mu = 0.01, 50 at mu = 1; most of it the unjammed steps creeping to the floor just below
 #   phi_c; 29 and 20 min on the later one), generating the gas 31 CPU min (11): in one sitting
@@ -123,7 +127,7 @@ fit:
 figures:                    # the states the claims read (see above); shared shears run once
   fig1: {phi: 0.87, mu: [0.0, 1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [0.0, 1.0e-2]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-8, 1.0e-6, 1.0e-3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-8, 1.0e-6, 1.0e-3], cycles: [12, 3, 3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
   fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}

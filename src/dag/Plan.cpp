@@ -168,30 +168,66 @@ class Builder {
     return add(j, pipeline::find_phic_key(q, c, "", q.text("relax.rule")));
   }
 
-  std::string shear_at_phi(double mu, std::size_t sample, double phi, double gamma0) {
+  // A shear's protocol beside the preset's shear.*: another omega (Figs S1, S2) or more cycles
+  // (Fig 3's small amplitudes, whose first cycles near phi_c are the start-up). Each override
+  // goes into the job's sets, and so into its key and its cost.
+  struct ShearProtocol {
+    std::optional<double> omega;
+    std::optional<std::int64_t> cycles;
+    std::vector<std::string> sets() const {
+      std::vector<std::string> out;
+      if (omega) out.push_back("shear.omega=" + real_text(*omega));
+      if (cycles) out.push_back("shear.cycles=" + std::to_string(*cycles));
+      return out;
+    }
+    std::string label() const {
+      return (omega ? " omega=" + fmt_g(*omega) : "") +
+             (cycles ? " cycles=" + std::to_string(*cycles) : "");
+    }
+  };
+
+  std::string shear_at_phi(double mu, std::size_t sample, double phi, double gamma0,
+                           const ShearProtocol& protocol = {}) {
     const std::string c = compress(mu, sample);
-    Job j{"shear", "", {"--in", c, "--phi", real_text(phi), "--gamma0", real_text(gamma0)}, {}, {c},
+    const auto sets = protocol.sets();
+    const Params& q = with(sets);
+    Job j{"shear", "", {"--in", c, "--phi", real_text(phi), "--gamma0", real_text(gamma0)}, sets,
+          {c},
           "shear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              " phi=" + fmt_g(phi) + " gamma0=" + fmt_g(gamma0),
-          shear_steps(p_), ""};
-    return add(j, pipeline::shear_key_at_phi(p_, c, phi, gamma0));
+              " phi=" + fmt_g(phi) + " gamma0=" + fmt_g(gamma0) + protocol.label(),
+          shear_steps(q), ""};
+    return add(j, pipeline::shear_key_at_phi(q, c, phi, gamma0));
   }
 
   std::string shear_at_dphi(double mu, std::size_t sample, double dphi, double gamma0,
-                            std::optional<double> omega = {}) {
+                            const ShearProtocol& protocol = {}) {
     const std::string c = compress(mu, sample);
     const std::string f = find_phic(mu, sample);
-    std::vector<std::string> sets;
-    if (omega) sets.push_back("shear.omega=" + real_text(*omega));
+    const auto sets = protocol.sets();
     const Params& q = with(sets);
     Job j{"shear", "",
           {"--in", c, "--phic", f, "--dphi", real_text(dphi), "--gamma0", real_text(gamma0)}, sets,
           {c, f},
           "shear mu=" + fmt_g(mu) + " seed=" + std::to_string(seeds_[sample]) +
-              " phi_c+" + fmt_g(dphi) + " gamma0=" + fmt_g(gamma0) +
-              (omega ? " omega=" + fmt_g(*omega) : ""),
+              " phi_c+" + fmt_g(dphi) + " gamma0=" + fmt_g(gamma0) + protocol.label(),
           shear_steps(q), ""};
     return add(j, pipeline::shear_key_at_dphi(q, c, f, dphi, gamma0));
+  }
+
+  // figures.fig3.cycles: [] or one count per figures.fig3.gamma0. A count equal to shear.cycles
+  // is no override, so that shear keeps the key it shares with Figs 4 and S4.
+  std::vector<ShearProtocol> fig3_protocols() const {
+    const auto& g0s = p_.reals("figures.fig3.gamma0");
+    const auto cycles = p_.integers("figures.fig3.cycles");
+    if (!cycles.empty() && cycles.size() != g0s.size())
+      throw ParamError(where("figures.fig3.cycles") + ": " + std::to_string(cycles.size()) +
+                       " counts for " + std::to_string(g0s.size()) +
+                       " amplitudes; give one per figures.fig3.gamma0, in its order, or [] "
+                       "(shear.cycles for every one)");
+    std::vector<ShearProtocol> out(g0s.size());
+    for (std::size_t i = 0; i < cycles.size(); ++i)
+      if (cycles[i] != p_.integer("shear.cycles")) out[i].cycles = cycles[i];
+    return out;
   }
 
   // A product of the registry (src/products/): its manifest is filled only through its
@@ -254,9 +290,13 @@ Plan Builder::build() {
     require_mu(mu, "figures.fig3.mu");
     auto f = product("fig3");
     f.param("mu", mu);
-    for (double g0 : p_.reals("figures.fig3.gamma0")) {
-      for (double phi : phis("figures.fig3.phi")) f.add("shear", shear_at_phi(mu, 0, phi, g0));
-      for (double dphi : p_.reals("figures.fig3.dphi")) f.add("shear", shear_at_dphi(mu, 0, dphi, g0));
+    const auto& g0s = p_.reals("figures.fig3.gamma0");
+    const auto protocols = fig3_protocols();
+    for (std::size_t i = 0; i < g0s.size(); ++i) {
+      for (double phi : phis("figures.fig3.phi"))
+        f.add("shear", shear_at_phi(mu, 0, phi, g0s[i], protocols[i]));
+      for (double dphi : p_.reals("figures.fig3.dphi"))
+        f.add("shear", shear_at_dphi(mu, 0, dphi, g0s[i], protocols[i]));
     }
     f.add("phic", find_phic(mu, 0));
   }
@@ -317,7 +357,7 @@ Plan Builder::build() {
     f.param("gamma0", g0);
     for (double dphi : p_.reals("figures.S1.dphi"))
       for (double omega : p_.reals("figures.S1.omega"))
-        f.add("shear", shear_at_dphi(mu, 0, dphi, g0, omega));
+        f.add("shear", shear_at_dphi(mu, 0, dphi, g0, {omega, {}}));
     f.add("phic", find_phic(mu, 0));
     f.add("linear", linear(mu, 0));  // G_static: the omega -> 0 line
   }

@@ -127,6 +127,11 @@ const Schema& pipeline_schema() {
        "Fig 3: more states, at phi_c + dphi of the sample (the shears of Fig 4 at the same "
        "dphi, run once; []: none)",
        false, true},
+      {"figures.fig3.cycles", Kind::kIntegerList, closed(1, 1000), {}, "[]",
+       "Fig 3: shear.cycles of the shears at each figures.fig3.gamma0, one count per amplitude "
+       "in its order (near phi_c the first cycles at a small amplitude are the start-up; []: "
+       "shear.cycles for every one)",
+       false, true},
       {"figures.fig4.mu", Kind::kRealList, above(0), {}, "[1.0e-3, 1.0e-2, 1.0e-1]", "Fig 4: friction values"},
       {"figures.fig4.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
       {"figures.fig4.dphi", Kind::kRealList, open(0, 0.2), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "dag/Plan.h"
+#include "params/Params.h"
 #include "products/ManifestCheck.h"
 #include "products/Registry.h"
 
@@ -112,6 +115,54 @@ TEST(PlanProducts, Fig3AndS4AtPhiCPlusDphiShareFig4sShears) {
   for (const Job& j : with.jobs) shears += j.stage == "shear";
   for (const Job& j : without.jobs) shears_before += j.stage == "shear";
   EXPECT_EQ(shears, shears_before) << "no new shear: Fig 4 runs them already";
+}
+
+// figures.fig3.cycles: the shears at one of Fig 3's amplitudes run longer (their work grows with
+// the count, their key changes); an amplitude whose count is shear.cycles keeps the key it
+// shares with Fig S4, and a count list of the wrong length is refused by its key.
+TEST(PlanProducts, Fig3sCyclesLengthenOnlyTheShearsOfItsAmplitude) {
+  const std::vector<std::string> grid = {
+      "shear.cycles=2", "figures.fig3.mu=0.01", "figures.fig3.gamma0=[1.0e-8, 1.0e-4]",
+      "figures.fig3.phi=[0.84, 0.86]", "figures.S4.gamma0=1.0e-4", "figures.S4.phi=[0.84, 0.86]"};
+  const auto shears_of = [](const Plan& plan) {
+    std::map<std::string, const Job*> by_label;
+    for (const auto& k : product_named(plan, "fig3").manifest.keys("shear")) {
+      const Job& j = plan.job(k);
+      by_label[j.label.substr(0, j.label.find(" cycles="))] = &j;
+    }
+    return by_label;
+  };
+  const Plan base = plan_of("smoke", grid);
+  auto sets = grid;
+  sets.push_back("figures.fig3.cycles=[12, 2]");
+  const Plan longer = plan_of("smoke", sets);
+  const auto before = shears_of(base), after = shears_of(longer);
+  ASSERT_EQ(before.size(), 4u);
+  ASSERT_EQ(after.size(), 4u);
+  const auto s4 = product_named(longer, "S4").manifest.keys("shear");
+  const std::set<std::string> s4_keys(s4.begin(), s4.end());
+  for (const auto& [label, job] : after) {
+    const Job& old = *before.at(label);
+    if (label.find("gamma0=1e-08") != std::string::npos) {
+      EXPECT_NE(job->key, old.key) << label;
+      EXPECT_DOUBLE_EQ(job->particle_steps, 6.0 * old.particle_steps) << label;
+      EXPECT_NE(job->label.find("cycles=12"), std::string::npos) << job->label;
+      EXPECT_NE(std::find(job->sets.begin(), job->sets.end(), "shear.cycles=12"), job->sets.end());
+    } else {
+      EXPECT_EQ(job->key, old.key) << label;
+      EXPECT_TRUE(job->sets.empty()) << label;
+      EXPECT_EQ(s4_keys.count(job->key), 1u) << label << ": no longer Fig S4's shear";
+    }
+  }
+  sets.back() = "figures.fig3.cycles=[12]";
+  try {
+    plan_of("smoke", sets);
+    ADD_FAILURE() << "one count for two amplitudes was taken";
+  } catch (const params::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("figures.fig3.cycles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 counts for 2 amplitudes"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

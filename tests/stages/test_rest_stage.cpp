@@ -106,8 +106,9 @@ TEST(RestStage, FindPhicOfARestCompressionIsVersionTwoAndNeverARuleUnjammedState
     const pipeline::CompressInput ci = pipeline::compress_input(compress);
     ASSERT_LT(phic.index, ci.index.size());
     EXPECT_FALSE(pipeline::unjammed_by_rule(ci, phic.index)) << "phi_c " << phic.phi_c;
-    if (under_rest)
+    if (under_rest) {
       EXPECT_EQ(ci.index[phic.index].rest_class, 1.0) << "phi_c is a balanced state";
+    }
     // The linear artifact carries each state's class from the index (the report and Fig S4
     // read it there): the states below phi_c under the rule are unjammed by it, none under cold.
     const RunResult lin = stage(FJ_LINEAR_EXE, dir.root(),
