@@ -25,7 +25,9 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
   for (const auto& s : d.s1) states[{s.sample, std::round(s.phi * 1e9) / 1e9}].push_back(&s);
   const double omega_linear = threshold("omega_linear"), band = threshold("ratio_band");
   // G'': a least-squares slope per state with >= 3 omegas, combined by inverse variance; the
-  // spread of G over omega < omega_linear per state, judged below ratio_band.
+  // spread of G over omega < omega_linear per state, judged below ratio_band. The spread is >= 0
+  // by construction: its interval reaching below 0 says its errors exceed it, not that it is
+  // large, so the band has no lower end.
   double sw = 0.0, sws = 0.0, dof = 0.0;
   std::size_t left_out = 0;  // G'' <= 0 has no logarithm: left out of the slope, and counted
   std::string list, spreads;
@@ -61,7 +63,7 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
       const double m = sum / static_cast<double>(low.size());
       const Estimate spread{((*hi)->g - (*lo)->g) / std::fabs(m),
                             std::hypot((*hi)->g_error(), (*lo)->g_error()) / std::fabs(m)};
-      spread_parts.push_back(judge(spread, {0.0, band, "[0, " + fmt(band) + "]"}));
+      spread_parts.push_back(judge(spread, band_below(band)));
       spread_names.push_back("phi = " + fmt(state.second));
       spreads += (spreads.empty() ? "" : ", ") + spread_names.back() + ": " + fmt_pm(spread);
     }

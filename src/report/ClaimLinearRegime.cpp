@@ -61,7 +61,8 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
                           la.empty() ? "—" : la, la.empty() ? not_resolved("no mu > 0 at gamma0 = " + fmt(g_small)) : va,
                           how0 + "; rule: every ratio's 2σ interval above 1", keys, method));
 
-  // The relative spread (max - min)/mean over mu > 0, with the errors of max and min.
+  // The relative spread (max - min)/mean over mu > 0, with the errors of max and min; judged
+  // below ratio_band only (it is >= 0 by construction, as claim 6's spread over omega).
   if (g_lin_regime.size() < 2) {
     rows.push_back(make_row(qb, "nearly independent of mu", "—",
                             not_resolved("fewer than 2 mu > 0"), how0, keys, method));
@@ -77,7 +78,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
     rows.push_back(make_row(qb, "nearly independent of mu (spread < " + fmt(band) + ")",
                             "(max - min)/mean = " + fmt_pm(spread) + " over " +
                                 std::to_string(g_lin_regime.size()) + " mu",
-                            judge(spread, {0.0, band, "[0, " + fmt(band) + "]"}),
+                            judge(spread, band_below(band)),
                             how0 + "; at gamma0 = " + fmt(g_small) +
                                 "; rule: the spread's 2σ interval below ratio_band",
                             keys, method));

@@ -124,6 +124,8 @@ TEST(Claim1, SpreadOverMuBelowTenPercent) {
   EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.02, 1.0, 0.001)), "[1] spread"), R);
   EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.5, 1.0, 0.001)), "[1] spread"), D);
   EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.1, 0.09, 1.0, 0.001)), "[1] spread"), N);
+  // The same G at both mu: a spread of 0 whose 2σ interval reaches below 0 is below the band.
+  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.0, 0.001)), "[1] spread"), R);
 }
 
 TEST(Claim1, RatioAtLargeAmplitudeNearOne) {
@@ -508,6 +510,9 @@ TEST(Claim6, ALossModulusAtOrBelowZeroIsCounted) {
 TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.001)), "[6] spread"), R);
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.3)), "[6] spread"), D);
+  // G the same at every omega: a spread of 0 whose 2σ interval reaches below 0 is below the band
+  // (the spread is >= 0 by construction; it said "not resolved" before).
+  EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.0)), "[6] spread"), R);
   ReportData d = claim6(1.0, 0.001, 0.09);  // spread 0.09 with errors 0.02: undecided
   for (auto& s : d.s1) s.cycle_g = {s.g + 1.0, s.g + 0.004, s.g};
   EXPECT_EQ(outcome(claim6_rows(d), "[6] spread"), N);
