@@ -46,7 +46,9 @@
 #   build b781e9c; `make cost` 2.79). mu = 0 (seed 1) and Fig 1 at six gamma0 were then added:
 #   from an empty results/ the preset took 1 h 36 min 51 s and 3.19 CPU h (clean build e34a26b;
 #   `make cost` 3.24), and Fig 3 at gamma0 = 1e-8, added after it, 1 min 38 s and 178 CPU s more
-#   (0080049): 1 h 38 min 29 s and 3.24 CPU h in all (`make cost` 3.28). On the earlier host that
+#   (0080049): 1 h 38 min 29 s and 3.24 CPU h in all (`make cost` 3.28). Fig 3's gamma0 = 1e-8
+#   at 12 cycles followed: from an empty results/ the preset took 1 h 37 min 56 s and 3.24 CPU h
+#   in one sitting (clean build 200b5b7; `make cost` 3.39). On the earlier host that
 #   is ~8 CPU h: there cut mu = 0 first (claim 1 then not tested), then seed 2
 #   (generate.seeds [1]), then N = 2000.
 #   The old grids under this rule: 29.6 CPU h.
