@@ -26,6 +26,8 @@ declare -A RULES=(
   [cold-1000]="--set relax.t_relax_min=1000"
   [rest-1e-2]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-2 --set relax.P_floor=1e-7"
   [rest-1e-3]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-8"
+  [rest-1e-9]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-9"
+  [rest-1e-10]="--set relax.rule=rest --set relax.t_relax_min=1 --set relax.force_tol=1e-3 --set relax.P_floor=1e-10"
 )
 printf "rule\tmu\tseed\tphi_c\tZ0\tcompress_wall_s\n"
 for rule in ${RULE_ORDER:-rest-1e-3 rest-1e-2 cold-20 cold-100}; do

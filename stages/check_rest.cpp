@@ -1,5 +1,6 @@
 // check_rest: do the saved states of a compression stay what they are? Each chosen state is
-// relaxed --time more (the damped dynamics of the compression's own law) and its class (rigid,
+// relaxed --time more (the damped dynamics of the compression's own law; with
+// --set relax.method=fire, FIRE iterations instead) and its class (rigid,
 // unjammed, flowing), G_static, static pressure and force ratio are printed before and after,
 // one tab-separated row per state; the summary line says how many kept their class and their
 // G_static to --rtol (docs/rest.md, "Checking a compression"). Reads the store, writes nothing.
@@ -12,6 +13,7 @@
 
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/NumberOption.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageCli.h"
 #include "protocol/RestCheck.h"
 
@@ -43,6 +45,12 @@ int main(int argc, char** argv) {
     const pipeline::CompressInput index = pipeline::compress_input(in);
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
     const dem::IntegratorSettings integrator = pipeline::integrator(p, options);
+    // The window's method is relax.method (the dynamics by default); only it is read.
+    dem::RelaxSettings relax;
+    if (pipeline::fire_method(p)) {
+      relax.method = dem::RelaxMethod::kFire;
+      relax.fire.dt_max = p.real("relax.fire_dt_max");
+    }
     linear::StaticOptions solve;
     solve.max_residual = p.real("linear.max_residual");
 
@@ -61,7 +69,8 @@ int main(int argc, char** argv) {
     std::size_t kept = 0, done = 0;
     for (std::size_t k : chosen) {
       const protocol::RestCheck c =
-          protocol::check_rest(pipeline::compress_state(in, k), law, integrator, time, solve);
+          protocol::check_rest(pipeline::compress_state(in, k), law, integrator, time, solve,
+                               relax);
       const bool ok = c.kept(rtol);
       kept += ok;
       std::printf("%zu\t%.6f\t%s\t%s\t%.6e\t%.6e\t%+.3e\t%.4e\t%.4e\t%.3e\t%.3e\t%.4f\t%.4f\t%d\t"

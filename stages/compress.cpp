@@ -20,6 +20,7 @@
 #include "pipeline/GenerateArtifact.h"
 #include "pipeline/NumberOption.h"
 #include "pipeline/OutPath.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Compress.h"
@@ -69,14 +70,8 @@ int main(int argc, char** argv) {
     spec.delta_phi = p.real("compress.delta_phi");
     spec.save = grid;
     spec.integrator = pipeline::integrator(p, options);
-    spec.relax.temperature_threshold = p.real("relax.T_th");
-    spec.relax.min_time = p.real("relax.t_relax_min");
-    spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
-    if (p.text("relax.rule") == "rest") {  // docs/rest.md
-      spec.relax.mechanical_rest = true;
-      spec.relax.force_tolerance = p.real("relax.force_tol");
-      spec.relax.pressure_floor = p.real("relax.P_floor");
-      spec.relax.check_interval = p.real("relax.t_check");
+    spec.relax = pipeline::compress_relax_settings(p);  // the method and the rule, docs/rest.md
+    if (p.text("relax.rule") == "rest") {
       spec.verify_time = p.real("relax.t_verify");
       spec.verify_rtol = p.real("relax.verify_rtol");
       spec.coarse_delta_phi = p.real("compress.coarse_delta_phi");

@@ -7,6 +7,7 @@
 #include "pipeline/GenerateArtifact.h"
 #include "pipeline/NumberOption.h"
 #include "pipeline/OutPath.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "protocol/Generate.h"
@@ -35,11 +36,12 @@ int main(int argc, char** argv) {
     spec.kn = p.real("model.kn");  // the law the key records
     spec.eta_n = p.real("model.eta_n");
     spec.integrator = pipeline::integrator(p, options);
-    spec.relax.temperature_threshold = p.real("relax.T_th");
-    spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
+    spec.relax = pipeline::generate_relax_settings(p);  // dynamics, or FIRE: docs/rest.md
     spec.relax.report_every = 100000;
-    spec.relax.progress = [](std::uint64_t step, double T) {
-      std::fprintf(stderr, "[generate] step %llu, T = %.3e\n", static_cast<unsigned long long>(step), T);
+    const char* measure = pipeline::fire_method(p) ? "force ratio" : "T";
+    spec.relax.progress = [measure](std::uint64_t step, double value) {
+      std::fprintf(stderr, "[generate] step %llu, %s = %.3e\n",
+                   static_cast<unsigned long long>(step), measure, value);
     };
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,

@@ -19,6 +19,7 @@ add_executable(dem_tests
   dem/test_determinism.cpp
   dem/test_relaxation.cpp
   dem/test_rest.cpp
+  dem/test_fire.cpp
   dem/test_coordination.cpp
   dem/test_kinetic_stress.cpp
   dem/test_mutable_particles.cpp

@@ -4,6 +4,7 @@ add_library(fj_dem
   Simulation.cpp
   Observables.cpp
   Relaxation.cpp
+  SimulationFire.cpp
   RandomPlacement.cpp
   Rest.cpp
   SpatialOrder.cpp

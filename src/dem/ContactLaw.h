@@ -61,4 +61,30 @@ inline ContactForce evaluate(const ContactLaw& law, double xi, double vn, double
   return f;
 }
 
+// The same law at rest, for a minimiser (Fire.h): no dashpots, and the stick test made with the
+// spring the step would leave, delta + slide (slide = v_t dt, this step's relative tangential
+// displacement), not with the old one:
+//   stick if |kt (delta + slide)| < mu kn xi:  F_t = -kt (delta + slide),  delta += slide
+//   slip otherwise:  F_t = mu kn xi sign(-(delta + slide)),
+//                    delta unchanged (kFrozen) or delta = -F_t / kt (kRescale)
+// As v -> 0 this is evaluate()'s test (both stick while kt |delta| < mu kn xi): the quasi-static
+// limit of the dynamics' rule. Without a dashpot in the trial force, the old-delta test would let
+// a spring left past the limit (its contact's overlap fell) push its contact backwards with the
+// full Coulomb force for ever; here a slip always opposes the slide, and a step back re-sticks.
+inline ContactForce evaluate_static(const ContactLaw& law, double xi, double slide, double& delta) {
+  const bool friction = law.frictional();
+  const double moved = delta + slide;
+  const double trial = -law.kt * moved;
+  const double limit = law.mu * law.kn * xi;
+  const bool stick = std::fabs(trial) < limit;
+  const double slip_force = std::copysign(limit, trial);
+  const double slip_delta = law.rule == TangentialRule::kRescale ? -slip_force / law.kt : delta;
+  ContactForce f;
+  f.fn = law.kn * xi;
+  f.ft = friction ? (stick ? trial : slip_force) : 0.0;
+  f.sliding = friction && !stick;
+  delta = friction ? (stick ? moved : slip_delta) : delta;
+  return f;
+}
+
 }  // namespace fj::dem

@@ -8,7 +8,7 @@
 // Each pair writes the force on its owner i into the owner's slot and its opposite into the
 // partner's slot (zero when apart); both disks get the same F_t, so the same torque sign. When kCommit, the tangential history is updated
 // (and dropped for pairs that are apart). When kMeasure, the quantities that observables are
-// reduced from are stored as well.
+// reduced from are stored as well. kStatic is the minimiser's law (below).
 
 #include <cmath>
 #include <cstddef>
@@ -46,7 +46,8 @@ struct PairOutputs {
   std::uint8_t* state;
 };
 
-template <bool kCommit, bool kMeasure>
+// kStatic: the law at rest of a minimiser, evaluate_static() (ContactLaw.h), with slide = v_t dt.
+template <bool kCommit, bool kMeasure, bool kStatic = false>
 inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_t begin,
                         std::size_t end) {
   const double L = in.L, half = 0.5 * in.L, off = in.offset, rate = in.strain_rate, dt = in.dt;
@@ -86,7 +87,8 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
 
     const double d_old = delta[k];
     double d = d_old;
-    const ContactForce f = evaluate(law, xi, vn, vt, d, dt);
+    const ContactForce f =
+        kStatic ? evaluate_static(law, xi, vt * dt, d) : evaluate(law, xi, vn, vt, d, dt);
     const double fx = touching ? f.fn * nx - f.ft * ny : 0.0;
     const double fy = touching ? f.fn * ny + f.ft * nx : 0.0;
     const double ft = touching ? f.ft : 0.0;

@@ -8,7 +8,67 @@
 
 namespace fj::dem {
 
-RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {
+const char* to_string(RelaxMethod m) { return m == RelaxMethod::kFire ? "fire" : "dynamics"; }
+
+namespace {
+
+[[noreturn]] void not_relaxed(const Simulation& sim, const RelaxSettings& settings,
+                              const RestMeasure& last, double temperature) {
+  std::ostringstream msg;
+  msg << "relaxation (" << to_string(settings.method) << ") at phi = " << packing_fraction(sim)
+      << " did not reach ";
+  if (settings.method == RelaxMethod::kFire)
+    msg << "mechanical rest within " << settings.max_steps << " FIRE iterations";
+  else
+    msg << "T < " << settings.temperature_threshold
+        << (settings.mechanical_rest ? " and mechanical rest" : "") << " within "
+        << settings.max_steps << " steps (t = "
+        << static_cast<double>(settings.max_steps) * sim.settings().dt << ")";
+  msg << ": T = " << temperature << " at the last step";
+  if (settings.mechanical_rest)
+    msg << ", static force ratio " << last.force_ratio << " (tolerance "
+        << settings.force_tolerance << "), P = " << last.pressure << " (floor "
+        << settings.pressure_floor << ")";
+  throw RelaxationError(msg.str());
+}
+
+std::uint64_t steps_of(double time, double dt) {
+  return static_cast<std::uint64_t>(std::max(1.0, std::ceil(time / dt)));
+}
+
+// FIRE from rest until the rule of rest holds, tested every check_interval iterations once
+// min_time is done; the state it leaves is halted.
+RelaxResult relax_by_fire(Simulation& sim, const RelaxSettings& settings) {
+  if (!settings.mechanical_rest)
+    throw std::invalid_argument("relax: the method fire needs the rule of rest (relax.rule = rest)");
+  const double dt = sim.settings().dt;
+  const std::uint64_t min_steps = steps_of(settings.min_time, dt);
+  const std::uint64_t check = steps_of(settings.check_interval, dt);
+  const std::uint64_t cap = settings.max_steps;
+  const RestCriteria rest_criteria = criteria(settings);
+  sim.halt();
+  FireState state = fire_start(settings.fire, dt);
+  std::uint64_t k = 0, reported = 0;
+  RestMeasure last{};
+  while (k < cap) {
+    const std::uint64_t todo = std::min(std::max(check, min_steps > k ? min_steps - k : 0), cap - k);
+    sim.fire(state, settings.fire, todo);
+    k += todo;
+    last = measure_rest(sim.state(), sim.law());
+    last.temperature = 0.0;  // FIRE's velocities are not a temperature; halted below
+    if (settings.progress && settings.report_every && k - reported >= settings.report_every) {
+      settings.progress(k, last.force_ratio);
+      reported = k;
+    }
+    if (at_rest(last, rest_criteria)) {
+      sim.halt();
+      return RelaxResult{k, 0.0, last, classify(last, rest_criteria)};
+    }
+  }
+  not_relaxed(sim, settings, last, 0.0);
+}
+
+RelaxResult relax_by_dynamics(Simulation& sim, const RelaxSettings& settings) {
   const std::size_t n = sim.particles().size();
   const double dt = sim.settings().dt;
   // Stop at the first step k with k dt >= min_time and T < T_th.
@@ -52,15 +112,26 @@ RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {
       k += todo;
     }
   }
-  std::ostringstream msg;
-  msg << "relaxation did not reach T < " << settings.temperature_threshold
-      << (settings.mechanical_rest ? " and mechanical rest" : "") << " within "
-      << settings.max_steps << " steps (t = " << static_cast<double>(settings.max_steps) * dt
-      << "): T = " << temperature(sim.sample(), n) << " at the last step";
-  if (settings.mechanical_rest)
-    msg << ", static force ratio " << last.force_ratio << " (tolerance "
-        << settings.force_tolerance << "), P = " << last.pressure;
-  throw RelaxationError(msg.str());
+  not_relaxed(sim, settings, last, temperature(sim.sample(), n));
+}
+
+}  // namespace
+
+RelaxResult relax(Simulation& sim, const RelaxSettings& settings) {
+  return settings.method == RelaxMethod::kFire ? relax_by_fire(sim, settings)
+                                               : relax_by_dynamics(sim, settings);
+}
+
+void relax_for(Simulation& sim, const RelaxSettings& settings, double time) {
+  const std::uint64_t steps = static_cast<std::uint64_t>(std::ceil(time / sim.settings().dt));
+  if (settings.method == RelaxMethod::kDynamics) {
+    sim.run(steps);
+    return;
+  }
+  sim.halt();
+  FireState state = fire_start(settings.fire, sim.settings().dt);
+  sim.fire(state, settings.fire, steps);
+  sim.halt();
 }
 
 double packing_fraction(const Simulation& sim) {

@@ -11,29 +11,17 @@
 #include "dem/Leapfrog.h"
 #include "dem/ThreadPinning.h"
 #include "dem/PairForces.h"
+#include "dem/ReductionBlocks.h"
 
 namespace fj::dem {
 
 namespace {
-// Fixed reduction blocks: sums are taken block by block in order, so they do not depend on how
-// OpenMP shares the blocks among threads.
-constexpr std::size_t kParticleBlock = 64;
-constexpr std::size_t kPairBlock = 256;
-std::size_t blocks(std::size_t n, std::size_t block) { return (n + block - 1) / block; }
-
-// The blocks [first, last) of the calling thread: whole blocks, split where the *items* split
-// evenly. (OpenMP's static schedule splits the blocks evenly, which gives the first thread the
-// whole extra block: 2048 of 4000 particles, and the other thread waits 5% of every pass.)
-struct BlockRange {
-  std::size_t first, last;
-};
+using reduction::BlockRange;
+using reduction::kPairBlock;
+using reduction::kParticleBlock;
+std::size_t blocks(std::size_t n, std::size_t block) { return reduction::count(n, block); }
 BlockRange blocks_of_this_thread(std::size_t items, std::size_t block) {
-  const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-  const std::size_t team = static_cast<std::size_t>(omp_get_num_threads());
-  auto start = [&](std::size_t k) {
-    return std::min(blocks(items, block), (k * items / team + block / 2) / block);
-  };
-  return {start(t), t + 1 == team ? blocks(items, block) : start(t + 1)};
+  return reduction::of_this_thread(items, block);
 }
 }  // namespace
 
@@ -135,13 +123,13 @@ void Simulation::rescale(double s) {
   rebuild();
 }
 
-template <bool kCommit, bool kMeasure>
-void Simulation::pair_loop(double strain_rate, double offset) {
+template <bool kCommit, bool kMeasure, bool kStatic>
+void Simulation::pair_loop(const ContactLaw& law, double dt, double strain_rate, double offset) {
   const PairInputs in{p_.x.data(),        p_.y.data(),           vx_.data(),
                       vy_.data(),         radius_spin_.data(),
                       list_.owner_of.data(), list_.partner.data(), list_.reach.data(), box_.L,
-                      offset,                strain_rate,        settings_.dt,
-                      law_};
+                      offset,                strain_rate,        dt,
+                      law};
   const PairOutputs out{slot_fx_.data(),        slot_fy_.data(),     slot_ft_.data(),
                         list_.owner_slot.data(), list_.partner_slot.data(), list_.delta.data(),
                         m_dx_.data(),            m_dy_.data(),        m_xi_.data(),
@@ -151,11 +139,14 @@ void Simulation::pair_loop(double strain_rate, double offset) {
   const BlockRange mine = blocks_of_this_thread(m, kPairBlock);
   for (std::size_t b = mine.first; b < mine.last; ++b) {
     const std::size_t begin = b * kPairBlock, end = std::min(m, begin + kPairBlock);
-    pair_forces<kCommit, kMeasure>(in, out, begin, end);
+    pair_forces<kCommit, kMeasure, kStatic>(in, out, begin, end);
     if constexpr (kMeasure) pair_sums_[b] = reduce_pairs(begin, end);
   }
 #pragma omp barrier
 }
+
+// SimulationFire.cpp runs the pair loop on the law at rest.
+template void Simulation::pair_loop<true, false, true>(const ContactLaw&, double, double, double);
 
 // The contact observables of pairs [begin, end), from the pair loop's measurement scratch.
 Simulation::PairSums Simulation::reduce_pairs(std::size_t begin, std::size_t end) const {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "dem/ContactLaw.h"
+#include "dem/Fire.h"
 #include "dem/Leapfrog.h"
 #include "dem/NeighbourList.h"
 #include "dem/ShearProtocol.h"
@@ -93,6 +94,16 @@ class Simulation {
   void compute_forces(std::vector<double>& fx, std::vector<double>& fy,
                       std::vector<double>& torque);
 
+  // FIRE (Fire.h) on the law at rest, the springs and the Coulomb limit without the dashpots
+  // (ContactLaw.h, evaluate_static): `iterations` iterations, each counted as one step of the
+  // clock, at the current strain. The tangential springs take the relative tangential
+  // displacement v_t dt of every drift while they stick, as in step(). It returns with the springs holding the
+  // last drift as well, so state() is the minimiser's configuration exactly; the velocities are
+  // FIRE's, not physical ones (halt() them before a state is saved). SimulationFire.cpp.
+  void fire(FireState& state, const FireParameters& parameters, std::uint64_t iterations);
+  // Every momentum and spin set to zero: the state at rest that a minimiser leaves.
+  void halt();
+
   // Affine rescaling about the centre: L <- s L, r_i <- s r_i (the compression step).
   void rescale(double s);
   void set_shear(const ShearProtocol& shear) { shear_ = shear; }
@@ -135,8 +146,19 @@ class Simulation {
   void resize_pair_buffers(bool measure);
   std::uint64_t advance(std::uint64_t steps, std::uint64_t measure_every,
                         const std::function<bool(const StepSample&)>* done);
+  struct alignas(64) FireSums {  // one reduction block of particles in a FIRE iteration
+    double power = 0, vv = 0, ff = 0;
+  };
+
   template <bool kCommit, bool kMeasure>
-  void pair_loop(double strain_rate, double offset);  // inside a parallel region
+  void pair_loop(double strain_rate, double offset) {  // inside a parallel region
+    pair_loop<kCommit, kMeasure>(law_, settings_.dt, strain_rate, offset);
+  }
+  // kStatic: the minimiser's law at rest (ContactLaw.h, evaluate_static), slides v_t dt.
+  template <bool kCommit, bool kMeasure, bool kStatic = false>
+  void pair_loop(const ContactLaw& law, double dt, double strain_rate, double offset);
+  void fire_gather();                                  // FIRE, inside a parallel region
+  void fire_move(const FireMix& mix, double offset);   // FIRE, inside a parallel region
   void particle_pass(const LeapfrogStep& lf);  // inside a parallel region
   StepSample collect(bool measure, double t, double strain, double rate, double& max_disp) const;
   PairSums reduce_pairs(std::size_t begin, std::size_t end) const;
@@ -163,6 +185,10 @@ class Simulation {
   std::vector<std::uint8_t> m_state_;
   std::vector<PairSums> pair_sums_;
   std::vector<ParticleSums> particle_sums_;
+  // FIRE: the total force of each particle, (F_x, F_y, T / r), and the block sums of P, |v|^2,
+  // |F|^2.
+  std::vector<double> fire_fx_, fire_fy_, fire_fr_;
+  std::vector<FireSums> fire_sums_;
   StepSample sample_;
 };
 

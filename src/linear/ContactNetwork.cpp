@@ -1,5 +1,6 @@
 #include "linear/ContactNetwork.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -31,9 +32,12 @@ ContactNetwork contact_network(const dem::SystemState& state, const dem::Contact
     if (rattler[c.i] || rattler[c.j]) continue;
     double dx = p.x[c.i] - p.x[c.j], dy = p.y[c.i] - p.y[c.j];
     state.box.minimum_image(dx, dy);
-    const double r = std::sqrt(dx * dx + dy * dy);
-    const double xi = net.radius[c.i] + net.radius[c.j] - r;
-    if (!(xi > 0.0) || !(r > 0.0))
+    const double r2 = dx * dx + dy * dy, reach = net.radius[c.i] + net.radius[c.j];
+    const double r = std::sqrt(r2);
+    // In contact as the engine decides it (PairForces.h: r^2 < reach^2). A minimiser leaves
+    // pairs touching to the last bit, where reach - r rounds to 0: a contact of no force.
+    const double xi = std::max(0.0, reach - r);
+    if (!(r2 < reach * reach) || !(r > 0.0))
       throw std::invalid_argument("the state lists a contact (" + std::to_string(c.i) + ", " +
                                   std::to_string(c.j) + ") whose disks do not overlap");
     NetworkContact k{};

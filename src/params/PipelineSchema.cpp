@@ -48,6 +48,12 @@ const Schema& pipeline_schema() {
       {"relax.rule", Kind::kChoice, {}, {"cold", "rest"}, "cold",
        "when a compression step is relaxed: cold (t_relax_min, then T < T_th) or rest (also a "
        "network in force balance or unjammed, docs/rest.md)"},
+      {"relax.method", Kind::kChoice, {}, {"dynamics", "fire"}, "dynamics",
+       "what moves the disks while they relax: dynamics (the damped dynamics of the law) or "
+       "fire (FIRE on the springs and Coulomb limits, no dashpots; needs relax.rule = rest; "
+       "docs/rest.md)"},
+      {"relax.fire_dt_max", Kind::kReal, left_open(0, 1), {}, "0.25",
+       "method fire: the largest FIRE step (tau)"},
       {"relax.force_tol", Kind::kReal, left_open(0, 1), {}, "1.0e-3",
        "rule rest: largest static net force (or torque / radius) on a network disk, in units "
        "of the mean contact force"},

@@ -84,7 +84,11 @@ std::vector<double> CompressInput::phis() const {
 }
 
 std::string CompressInput::rule_label() const {
-  return relax_rule == "rest" ? pipeline::rule_label(true, force_tol, p_floor) : relax_rule;
+  if (relax_rule != "rest") return relax_rule;
+  if (relax_method != "fire") return pipeline::rule_label(true, force_tol, p_floor);
+  char text[64];
+  std::snprintf(text, sizeof text, "fire %g/%g", force_tol, p_floor);
+  return text;
 }
 
 std::size_t CompressInput::nearest(double phi) const {
@@ -104,6 +108,7 @@ CompressInput compress_input(const store::Artifact& a) {
   in.t_relax_min = recorded_real(a, "relax.t_relax_min").value_or(std::nan(""));
   in.delta_phi = recorded_real(a, "compress.delta_phi").value_or(std::nan(""));
   in.relax_rule = recorded_text(a, "relax.rule").value_or("cold");
+  in.relax_method = recorded_text(a, "relax.method").value_or("dynamics");
   in.force_tol = recorded_real(a, "relax.force_tol").value_or(std::nan(""));
   in.p_floor = recorded_real(a, "relax.P_floor").value_or(std::nan(""));
   in.index = get_compress_index(a.content);

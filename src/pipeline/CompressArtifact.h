@@ -57,11 +57,13 @@ struct CompressInput {
   double t_relax_min = 0.0;        // relax.t_relax_min as recorded, NaN when it is not
   double delta_phi = 0.0;          // compress.delta_phi as recorded, NaN when it is not
   std::string relax_rule = "cold";  // relax.rule as recorded (cold when it is not: before it)
+  std::string relax_method = "dynamics";  // relax.method as recorded (dynamics: before it)
   double force_tol = 0.0, p_floor = 0.0;  // relax.force_tol, relax.P_floor; NaN under cold
   std::vector<CompressRow> index;  // row k describes states/<k>/
 
   std::vector<double> phis() const;
-  // The rule of the relaxation in a few words: "cold" or "rest 0.001/1e-08" (force_tol/P_floor).
+  // The rule of the relaxation in a few words: "cold", "rest 0.001/1e-08" (force_tol/P_floor), or
+  // under relax.method = fire "fire 0.001/1e-08".
   std::string rule_label() const;
   // The row of the saved state nearest phi (the first of equals); index must not be empty.
   std::size_t nearest(double phi) const;

@@ -27,8 +27,14 @@ std::vector<std::string> concat(std::vector<std::string> a, const std::vector<st
 std::string RunKey::key() const { return store::compute_key(stage, version, params, inputs); }
 
 RunKey generate_key(const params::Params& p, std::int64_t seed) {
-  YAML::Node key = p.resolved({"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
-                               "model.kn", "model.eta_n"});
+  std::vector<std::string> keys = {"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
+                                   "model.kn", "model.eta_n"};
+  // FIRE and the rule of rest it stops on join the key only when chosen: every gas of the
+  // dynamics keeps its key (docs/rest.md, "Relaxation by FIRE").
+  if (p.text("relax.method") == "fire")
+    keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max", "relax.rule", "relax.force_tol",
+                             "relax.P_floor", "relax.t_check"});
+  YAML::Node key = p.resolved(keys);
   key["generate"]["seed"] = std::to_string(seed);
   return {"generate", 1, key, {}};
 }
@@ -44,6 +50,7 @@ std::vector<std::string> compress_param_keys(const params::Params& p) {
     keys.insert(keys.end(), {"relax.rule", "relax.force_tol", "relax.P_floor", "relax.t_check",
                              "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi",
                              "compress.fine_above"});
+  if (p.text("relax.method") == "fire") keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max"});
   return keys;
 }
 
@@ -207,7 +214,7 @@ std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node
   // A choice at the value the keys were made under before the choice existed: the key says it
   // by leaving the choice out (and holds that method's own params).
   static const std::pair<const char*, const char*> kFirstChoices[] = {
-      {"relax.rule", "cold"}, {"find_phic.method", "dynamic"}, {"fit.g_lin_method", "extrapolated"}};
+      {"relax.rule", "cold"}, {"relax.method", "dynamics"}, {"find_phic.method", "dynamic"}, {"fit.g_lin_method", "extrapolated"}};
   const auto first_choice = [&](const std::string& k) {
     for (const auto& [key, value] : kFirstChoices)
       if (k == key) return p.text(k) == value;  // k was read already

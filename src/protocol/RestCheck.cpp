@@ -89,11 +89,11 @@ bool RestCheck::kept(double rtol) const {
 
 RestCheck check_rest(const dem::SystemState& state, const dem::ContactLaw& law,
                      const dem::IntegratorSettings& integrator, double time,
-                     const linear::StaticOptions& solve) {
+                     const linear::StaticOptions& solve, const dem::RelaxSettings& relax) {
   RestCheck c;
   c.before = describe(state, law, solve);
   dem::Simulation sim(state, law, dem::ShearProtocol{}, integrator);
-  sim.run(static_cast<std::uint64_t>(std::ceil(time / integrator.dt)));
+  dem::relax_for(sim, relax, time);
   const dem::SystemState end = sim.state();
   c.after = describe(end, law, solve);
   compare_networks(state, end, law.frictional(), c);

@@ -1,6 +1,7 @@
 #pragma once
 // Does a saved state stay what it is? (docs/rest.md, "Checking a compression")
-// The state is relaxed `time` more under the damped dynamics of its own law, and its class
+// The state is relaxed `time` more under its own law, by the damped dynamics (or by the method
+// `relax` names: dem::relax_for, docs/rest.md), and its class
 // (rigid, unjammed, flowing: the static response of SPEC §7), G_static, static pressure and
 // force ratio are compared before and after. A state at rest keeps its class and its G_static.
 // The all-stuck G, the contacts at the Coulomb limit and what moved (below) are reported beside
@@ -9,6 +10,7 @@
 // moves G_static at mu = 1").
 
 #include "dem/ContactLaw.h"
+#include "dem/Relaxation.h"
 #include "dem/Rest.h"
 #include "dem/Simulation.h"
 #include "dem/SystemState.h"
@@ -45,6 +47,7 @@ struct RestCheck {
 
 RestCheck check_rest(const dem::SystemState& state, const dem::ContactLaw& law,
                      const dem::IntegratorSettings& integrator, double time,
-                     const linear::StaticOptions& solve = {});
+                     const linear::StaticOptions& solve = {},
+                     const dem::RelaxSettings& relax = {});
 
 }  // namespace fj::protocol
