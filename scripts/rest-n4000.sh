@@ -11,6 +11,11 @@
 # COMPRESS_THREADS=<n> (default 1) threads per compression: the artifact is the same bit for bit.
 # REST_SET="--set relax.force_tol=1e-2 --set relax.P_floor=1e-7" runs the rule at other
 # tolerances (into another RESULTS: the .path files are per mu, not per tolerance).
+# GEN_SET: sets of the generate run (default none); CHECK_SET: sets of check_rest (default the
+# compression's). FIRE (docs/rest.md, "Relaxation by FIRE"), checked by today's dynamics:
+#   FIRE="--set relax.rule=rest --set relax.method=fire"
+#   GEN_SET="$FIRE" REST_SET="--set relax.method=fire --set compress.save_fine=[0.77,0.86]" \
+#     CHECK_SET="--set relax.rule=rest --set relax.t_relax_min=1" scripts/rest-n4000.sh build/bin results/fire-n4000
 #
 #   scripts/rest-n4000.sh [BIN] [RESULTS] [MU...]    e.g. scripts/rest-n4000.sh build/bin
 set -euo pipefail
@@ -27,8 +32,9 @@ cpu() { awk -F': ' '/User time|System time/{s+=$2} END{printf "%.0f", s}' "$1.ti
 scalar() { h5dump -y -d "/fit/scalars/$2/value" "$1" | awk '/^ *[-0-9.]/{print $1; exit}'; }
 
 if [ ! -f "$(cat generate.path 2>/dev/null)" ]; then  # a stage always computes: generate once
-  timed generate "$BIN"/generate --params "$PARAMS" --root . --seed 1 --threads 2 \
-    > generate.path 2> generate.err
+  # shellcheck disable=SC2086
+  timed generate "$BIN"/generate --params "$PARAMS" --root . --seed 1 --threads "${GEN_THREADS:-2}" \
+    ${GEN_SET:-} > generate.path 2> generate.err
 fi
 gen=$(cat generate.path)
 pids=()
@@ -54,12 +60,12 @@ for mu in $MUS; do
   f=$("$BIN"/find_phic --params "$PARAMS" --root . --in "$c" --linear "$(cat linear-mu$mu.path)" \
         --threads 2 $REST 2> find_phic-mu$mu.err)
   phic=$(scalar "$f" phi_c)
-  printf "mu %s: phi_c %s Z0 %s; CPU s: compress %s linear %s\n" "$mu" "$phic" \
-    "$(scalar "$f" Z0)" "$(cpu compress-mu$mu)" "$(cpu linear-mu$mu)"
+  printf "mu %s: phi_c %s Z0 %s; CPU s: generate %s compress %s linear %s\n" "$mu" "$phic" \
+    "$(scalar "$f" Z0)" "$(cpu generate)" "$(cpu compress-mu$mu)" "$(cpu linear-mu$mu)"
   for d in -1e-3 -5e-4 -2e-4 -1e-4 0 1e-4 2e-4 2e-3 3e-3 2e-2; do
     phi=$(awk -v a="$phic" -v b="$d" 'BEGIN{printf "%.4f", a + b}')
     # shellcheck disable=SC2086
-    "$BIN"/check_rest --params "$PARAMS" --root . --in "$c" --threads 2 $REST \
+    "$BIN"/check_rest --params "$PARAMS" --root . --in "$c" --threads 2 ${CHECK_SET:-$REST} \
       --phi-min "$(awk -v p="$phi" 'BEGIN{print p - 5e-5}')" \
       --phi-max "$(awk -v p="$phi" 'BEGIN{print p + 5e-5}')" 2>> check_rest-mu$mu.err || true
   done | tee check_rest-mu$mu.tsv

@@ -9,6 +9,7 @@
 
 #include "common/TempDir.h"
 #include "params/Params.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageCli.h"
 #include "pipeline/StageKeys.h"
 #include "store/StorePaths.h"
@@ -70,6 +71,49 @@ TEST(KeyedReads, UnderTheRuleOfRestTheRuleAndItsTolerancesAreKeyed) {
   EXPECT_EQ(unkeyed_reads(p, generate.params),
             (std::vector<std::string>{"relax.P_floor", "relax.force_tol", "relax.rule"}))
       << "the rule is not in generate's key";
+}
+
+TEST(KeyedReads, TheRelaxationMethodChangesTheKeysOnlyWhenChosen) {
+  const params::Params base = params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"});
+  const params::Params dynamics =
+      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=dynamics"});
+  const params::Params fire =
+      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"});
+  const params::Params fire_dt = params::Params::parse(
+      kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire", "relax.fire_dt_max=0.1"});
+  // The dynamics is the method every key was made under: naming it changes nothing.
+  EXPECT_EQ(compress_key(base, 0.01, kGenerate).key(), compress_key(dynamics, 0.01, kGenerate).key());
+  EXPECT_EQ(generate_key(base, 1).key(), generate_key(dynamics, 1).key());
+  // FIRE is another compression and another gas; its step size is part of it.
+  EXPECT_NE(compress_key(base, 0.01, kGenerate).key(), compress_key(fire, 0.01, kGenerate).key());
+  EXPECT_NE(generate_key(base, 1).key(), generate_key(fire, 1).key());
+  EXPECT_NE(compress_key(fire, 0.01, kGenerate).key(), compress_key(fire_dt, 0.01, kGenerate).key());
+  EXPECT_NE(generate_key(fire, 1).key(), generate_key(fire_dt, 1).key());
+  // What the relaxation of each stage reads is in its key.
+  (void)compress_relax_settings(fire);
+  EXPECT_TRUE(unkeyed_reads(fire, compress_key(fire, 0.01, kGenerate).params).empty());
+  const params::Params fire_generate =
+      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"});
+  (void)generate_relax_settings(fire_generate);
+  EXPECT_TRUE(unkeyed_reads(fire_generate, generate_key(fire_generate, 1).params).empty());
+  const params::Params dynamics_generate = params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"});
+  (void)generate_relax_settings(dynamics_generate);
+  EXPECT_TRUE(unkeyed_reads(dynamics_generate, generate_key(dynamics_generate, 1).params).empty())
+      << "the dynamics' gas reads no rule";
+}
+
+TEST(KeyedReads, FireUnderTheColdRuleIsRefusedNamingBothKeysAndWhereTheyCameFrom) {
+  const params::Params p = params::Params::parse(kParams, "t.yaml", {"relax.method=fire"});
+  for (const auto& read : {compress_relax_settings, generate_relax_settings}) {
+    try {
+      (void)read(p);
+      FAIL() << "expected ParamError";
+    } catch (const params::ParamError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("relax.rule = cold (default)"), std::string::npos) << what;
+      EXPECT_NE(what.find("relax.method = fire (--set relax.method=fire)"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(KeyedReads, AStageThatReadsAParamItsKeyLeavesOutPublishesNothing) {
