@@ -98,6 +98,7 @@ add_executable(pipeline_tests
   pipeline/test_plain_path.cpp
   pipeline/test_jamming_scan.cpp
   pipeline/test_layout.cpp
+  pipeline/test_relaxation_per_step.cpp
 )
 target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)

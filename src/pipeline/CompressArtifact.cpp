@@ -85,10 +85,7 @@ std::vector<double> CompressInput::phis() const {
 
 std::string CompressInput::rule_label() const {
   if (relax_rule != "rest") return relax_rule;
-  if (relax_method != "fire") return pipeline::rule_label(true, force_tol, p_floor);
-  char text[64];
-  std::snprintf(text, sizeof text, "fire %g/%g", force_tol, p_floor);
-  return text;
+  return pipeline::rule_label(true, force_tol, p_floor, relax_method == "fire");
 }
 
 std::size_t CompressInput::nearest(double phi) const {

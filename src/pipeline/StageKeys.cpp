@@ -54,10 +54,10 @@ std::vector<std::string> compress_param_keys(const params::Params& p) {
   return keys;
 }
 
-std::string rule_label(bool rest, double force_tol, double p_floor) {
+std::string rule_label(bool rest, double force_tol, double p_floor, bool fire) {
   if (!rest) return "cold";
   char text[64];
-  std::snprintf(text, sizeof text, "rest %g/%g", force_tol, p_floor);
+  std::snprintf(text, sizeof text, "%s %g/%g", fire ? "fire" : "rest", force_tol, p_floor);
   return text;
 }
 

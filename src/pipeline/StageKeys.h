@@ -27,9 +27,10 @@ struct RunKey {
 RunKey generate_key(const params::Params& p, std::int64_t seed);
 // The params a compression reads: those of the cold rule, and the rule of rest's when chosen.
 std::vector<std::string> compress_param_keys(const params::Params& p);
-// How a relaxation rule is named wherever it is shown (report tables, plan jobs): "cold", or
-// "rest <force_tol>/<P_floor>" (docs/rest.md).
-std::string rule_label(bool rest, double force_tol, double p_floor);
+// How a relaxation rule is named wherever it is shown (report tables, plan jobs, the protocol
+// figure): "cold", "rest <force_tol>/<P_floor>" (docs/rest.md), or under relax.method = fire
+// "fire <force_tol>/<P_floor>" (FIRE needs the rule of rest).
+std::string rule_label(bool rest, double force_tol, double p_floor, bool fire = false);
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate);
 // The static linear response of every saved state of a compress artifact (SPEC §7).
 RunKey linear_key(const params::Params& p, const std::string& compress);

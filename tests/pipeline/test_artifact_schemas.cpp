@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pipeline/CompressArtifact.h"
+#include "pipeline/StageKeys.h"
 #include "store/Table.h"
 #include "pipeline/G0Artifact.h"
 #include "pipeline/GLinTable.h"
@@ -107,6 +108,13 @@ TEST(CompressArtifact, StatesUnderTheirPrefixAndTheIndexTable) {
   EXPECT_EQ(in.index[1].windows, 1.0);
   EXPECT_TRUE(std::isnan(in.index[0].force_ratio)) << "not measured: NaN";
   EXPECT_EQ(in.rule_label(), "cold") << "no relax.rule recorded: the cold rule";
+  // The rule's label by method, the one text plan's jobs and the report show (rule_label).
+  CompressInput rest = in;
+  rest.relax_rule = "rest", rest.force_tol = 1e-3, rest.p_floor = 1e-8;
+  EXPECT_EQ(rest.rule_label(), "rest 0.001/1e-08");
+  rest.relax_method = "fire";
+  EXPECT_EQ(rest.rule_label(), "fire 0.001/1e-08");
+  EXPECT_EQ(rest.rule_label(), rule_label(true, 1e-3, 1e-8, true));
   EXPECT_EQ(in.phis(), (std::vector<double>{0.80, 0.81}));
   EXPECT_EQ(in.nearest(0.8096), 1u);
   EXPECT_EQ(compress_state(a, 1).particles.y[1], 0.5);
