@@ -60,13 +60,16 @@ std::vector<ClaimRow> exponent_rows(const ReportData& d);
 std::vector<ClaimRow> all_claims(const ReportData& d);
 
 // The protocol table (ProtocolTable.cpp): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min),
-// mean and spread over samples, and one sentence on how much they move with the protocol.
+// mean and spread over samples, the relaxation per step below phi_c, and one sentence on how much
+// they move with the protocol.
 struct ProtocolRow {
   double disks = NAN;  // N of the chains (NaN: not read)
   double mu = 0, t_relax_min = 0;
   std::string rule = "cold";
   std::size_t samples = 0;
   double phi_c = 0, phi_c_spread = 0, z0 = 0, z0_spread = 0;
+  // The mean over the samples that have one of the tau relaxed per step below phi_c; NaN: none.
+  double relax_per_step = NAN;
   std::vector<std::string> keys;
 };
 std::vector<ProtocolRow> protocol_rows(const ReportData& d);

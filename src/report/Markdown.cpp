@@ -94,14 +94,18 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   for (const auto& p : protocol)
     rows.push_back({std::isfinite(p.disks) ? fmt(p.disks) : "?", fmt(p.mu), p.rule, fmt(p.t_relax_min),
                     std::to_string(p.samples),
-                    fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread)});
+                    fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread),
+                    std::isfinite(p.relax_per_step) ? fmt(p.relax_per_step) : "none"});
   if (rows.empty()) {
     s << "Not run in this preset (no S5.phic or trelax.phic group).\n";
   } else {
     s << table({"N", "mu", "rule (docs/rest.md)", "t_relax_min", "samples", "phi_c (mean ± spread)",
-                "Z0 (mean ± spread)"},
+                "Z0 (mean ± spread)", "tau per step below phi_c"},
                rows);
     s << "\n" << protocol_sentence(protocol) << "\n";
+    s << "\nThe figure `protocol` (protocol.png among the preset's figures) draws phi_c of each row "
+         "against its tau per step below phi_c: the mean, over the samples, of the tau relaxed at each saved "
+         "state within 0.005 below phi_c (under FIRE iterations x dt).\n";
   }
 
   s << onset_section(onset);
@@ -123,8 +127,11 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
   }
   if (!protocol.empty()) {
     s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by N, mu and "
-         "the relax.rule (cold, or rest force_tol/P_floor) and relax.t_relax_min of their "
-         "compress input; spread = sample standard deviation. "
+         "the relax.rule (cold, rest force_tol/P_floor, or fire force_tol/P_floor under "
+         "relax.method = fire) and relax.t_relax_min of their compress input; spread = sample "
+         "standard deviation; tau per step below phi_c = the mean over the samples of the mean "
+         "relax_time of the compression's saved states in [phi_c - 0.005, phi_c) (every state "
+         "below phi_c when none is there; none: no state below phi_c). "
          "Artifacts:";
     for (const auto& p : protocol)
       for (const auto& k : p.keys) s << " `" << short_key(k) << "`";

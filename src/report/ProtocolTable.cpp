@@ -1,5 +1,6 @@
 // The protocol table (SPEC §4): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min) over S5.phic
-// and trelax.phic, mean and sample spread, and one sentence on how much they move.
+// and trelax.phic, mean and sample spread, the mean relaxation per step below phi_c, and one
+// sentence on how much they move.
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,7 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
     for (const auto& f : *v) groups[{disks_key(f.disks), f.mu, f.rule, f.t_relax_min}].push_back(&f);
   std::vector<ProtocolRow> rows;
   for (const auto& [k, fs] : groups) {
-    std::vector<double> pc, z;
+    std::vector<double> pc, z, relax;
     ProtocolRow r;
     r.disks = fs.front()->disks;
     r.mu = std::get<1>(k);
@@ -36,6 +37,7 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
       if (!seen.insert(f->key).second) continue;
       pc.push_back(f->phi_c);
       z.push_back(f->z0);
+      if (std::isfinite(f->relax_per_step)) relax.push_back(f->relax_per_step);
       r.keys.push_back(f->key);
     }
     r.samples = pc.size();
@@ -43,6 +45,7 @@ std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
     r.phi_c_spread = spread(pc);
     r.z0 = mean(z);
     r.z0_spread = spread(z);
+    r.relax_per_step = mean(relax);
     rows.push_back(r);
   }
   return rows;

@@ -51,6 +51,8 @@ struct Phic {
   double g_th = NAN;         // find_phic.G_th (phi_c: the first saved phi with G > G_th)
   std::string rule = "cold";  // CompressInput::rule_label() of the compression
   double disks = NAN;         // its N (generate.N of its chain); NaN: not read
+  // tau relaxed per compression step just below phi_c (pipeline/RelaxationPerStep.h); NaN: none
+  double relax_per_step = NAN;
 };
 
 // One fit_scaling artifact: fit/scaling (errors include phi_c's) and the points table's mu and

@@ -616,6 +616,28 @@ TEST(Claims, ProtocolTableSeparatesTheN) {
   EXPECT_NEAR(shifts[0].shift, 1e-4, 1e-12);
 }
 
+// The tau per step below phi_c of a row: the mean over its samples that have one (a sample with
+// no saved state below its phi_c has NaN, and is left out, not taken as 0); the rows of FIRE and
+// of the rule of rest by the dynamics at the same tolerances are two rows.
+TEST(Claims, ProtocolTableMeansTheRelaxationPerStepOfItsSamples) {
+  ReportData d;
+  const double e = 1e-4 / std::sqrt(12.0);
+  d.trelax = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000, 200.0},
+              {key(2), "b", 1.0, 0.829, 3.2, 1, e, 1e-3, "rest 0.001/1e-08", 1000, 240.0},
+              {key(3), "c", 1.0, 0.826, 3.1, 1, e, 1e-3, "fire 0.001/1e-08", 1000, 60.0},
+              {key(4), "d", 1.0, 0.828, 3.1, 1, e, 1e-3, "fire 0.001/1e-08", 1000, NAN}};
+  const auto rows = protocol_rows(d);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].rule, "fire 0.001/1e-08");
+  EXPECT_EQ(rows[0].samples, 2u);
+  EXPECT_DOUBLE_EQ(rows[0].relax_per_step, 60.0);
+  EXPECT_EQ(rows[1].rule, "rest 0.001/1e-08");
+  EXPECT_DOUBLE_EQ(rows[1].relax_per_step, 220.0);
+  d.trelax.resize(1);
+  d.trelax[0].relax_per_step = NAN;
+  EXPECT_TRUE(std::isnan(protocol_rows(d)[0].relax_per_step)) << "no sample has one";
+}
+
 // docs/report.md prints every threshold, by name and value.
 TEST(Thresholds, DocsReportPrintsEveryOne) {
   std::ifstream in(std::string(FJ_SOURCE_DIR) + "/docs/report.md");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "report/FiniteSizeSection.h"
 #include "report/Markdown.h"
 
@@ -25,6 +27,27 @@ TEST(Markdown, PageHasHeaderTablesAndKeys) {
   EXPECT_NE(page.find("`ffffffffffff`"), std::string::npos);
   EXPECT_EQ(page.find(std::string(13, 'f')), std::string::npos);
   EXPECT_NE(page.find("Not run in this preset"), std::string::npos);
+}
+
+// The protocol table's last column: the tau relaxed per step below phi_c ("none" when no sample
+// has a saved state below its phi_c), and the sentence that points to the protocol figure.
+TEST(Markdown, ProtocolTableShowsTheRelaxationPerStep) {
+  ProtocolRow fire;
+  fire.disks = 500, fire.mu = 0.1, fire.t_relax_min = 100, fire.rule = "fire 0.001/1e-08";
+  fire.samples = 2, fire.phi_c = 0.8312, fire.phi_c_spread = 0.0011, fire.z0 = 3.5;
+  fire.relax_per_step = 61.25;
+  ProtocolRow none = fire;
+  none.rule = "cold";
+  none.relax_per_step = NAN;
+  const std::string page = render({"quick", "2026-01-01", "500", "abc", 1}, {}, {fire, none});
+  EXPECT_NE(page.find("| Z0 (mean ± spread) | tau per step below phi_c |"), std::string::npos) << page;
+  EXPECT_NE(page.find("| 500 | 0.1 | fire 0.001/1e-08 | 100 | 2 | 0.8312 ± 0.0011 | 3.5 ± 0 | 61.25 |"),
+            std::string::npos)
+      << page;
+  EXPECT_NE(page.find("| 500 | 0.1 | cold | 100 | 2 | 0.8312 ± 0.0011 | 3.5 ± 0 | none |"),
+            std::string::npos)
+      << page;
+  EXPECT_NE(page.find("The figure `protocol`"), std::string::npos) << page;
 }
 
 // Issue 21: the static-vs-dynamic table says per shear whether it converged over its last two
