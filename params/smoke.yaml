@@ -49,3 +49,7 @@ figures:                    # a token of each figure, for the DAG tests
   S8: {mu: [1.0e-2]}
 report:
   t_relax_min: [2.0]        # the protocol comparison of the report, at smoke size
+  # One FIRE chain per sample (the rule of rest by FIRE beside smoke's cold rule), so that the
+  # DAG tests run the protocol figure's every method family; FIRE is cheap at 64 disks.
+  fire_force_tol: [1.0e-3]
+  fire_P_floor: [1.0e-8]

@@ -19,6 +19,7 @@
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ProductFiles.h"
+#include "pipeline/RelaxationPerStep.h"
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
 #include "pipeline/StageCli.h"
@@ -190,13 +191,16 @@ int main(int argc, char** argv) {
         const pipeline::CompressInput compress = pipeline::compress_input(reader.get(p.sample));
         const double t_relax = compress.t_relax_min;
         const double n = reader.particles_under(p.sample);
-        // The protocol table's chains may be at another N (report.t_relax_N): not the preset's.
-        if (std::isfinite(n) && g != "trelax.phic") add_n(n);
+        // The protocol table's and figure's chains may be at another N (report.t_relax_N) or
+        // protocol: not the preset's.
+        const bool protocol_chain = g == "trelax.phic" || g.rfind("protocol.", 0) == 0;
+        if (std::isfinite(n) && !protocol_chain) add_n(n);
         const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
                                p.z0,      t_relax,     p.phi_c_error, p.g_th,
-                               compress.rule_label(), n};
+                               compress.rule_label(), n,
+                               pipeline::relaxation_per_step(compress.index, p.phi_c)};
         // How phi_c was found (the figures' own compressions, not the t_relax variants).
-        if (g != "trelax.phic") {
+        if (!protocol_chain) {
           d.methods.phi_c = p.method;
           d.methods.phi_c_gamma0 = p.method_gamma0;
           d.methods.t_relax_min = t_relax;

@@ -1,5 +1,6 @@
 #include "dag/JobCost.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -7,6 +8,7 @@
 #include "dem/RandomPlacement.h"
 #include "dem/Relaxation.h"
 #include "dem/Simulation.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageKeys.h"
 
 namespace fj::dag {
@@ -54,6 +56,16 @@ constexpr std::uint64_t kThroughputPrepSteps = 2000;
 constexpr double kRestTauMu[] = {0.01, 1.0};
 constexpr double kRestTauPerStep[] = {128.0, 216.0};
 constexpr double kRestTauExponent[] = {0.9025, 0.3118};
+// FIRE (relax.method = fire, under the rule of rest) charges its iterations as steps: its
+// relax_time is iterations x dt. Measured 2026-12-25, AMD EPYC (Zen 5, AVX-512): at N = 1000,
+// mu = 0.01 and 1, about 40-100 tau per compression step, the 100-tau verification of the saved
+// states included; taken as kFireTauPerStep at every mu, growing with N as the rule of rest's
+// model does (kRestTauExponent), and never below t_relax_min, which FIRE iterates first. Its iterations test the static forces as the rule's steps do,
+// so they are timed at kRestStepRate too (compress_step_rate: not measured apart).
+constexpr double kFireTauPerStep = 60.0;  // at N = 1000
+// FIRE's generate brings a random placement at phi_I to rest in almost no work (measured the same
+// day: 0.05 s at N = 1000, ~1.5e6 particle-steps at 3e7 per s): kFireGenerateSteps per disk.
+constexpr double kFireGenerateSteps = 1500.0;
 // The rule's saved states are at rest or unjammed below the floor, with no creeping flowing
 // states: their static solves cost about half those of the cold rule's (N = 4000, seed 1,
 // linear over its 607 saved states: 40 and 78 CPU s at mu = 0.01 and 1, 0.53 and 0.48 of the
@@ -91,6 +103,7 @@ double steps_per_shear(const params::Params& p, double cycles) {
 }  // namespace
 
 double generate_steps(const params::Params& p) {
+  if (pipeline::fire_method(p)) return n_disks(p) * kFireGenerateSteps;
   return n_disks(p) * kGenerateSteps * std::pow(n_disks(p) / 500.0, kGenerateExponent);
 }
 
@@ -102,17 +115,29 @@ double rest_mu_weight(double mu) {
   return std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
 }
 
+double rest_tau_exponent(double mu) {
+  const double t = rest_mu_weight(mu);
+  return kRestTauExponent[0] + t * (kRestTauExponent[1] - kRestTauExponent[0]);
+}
+
 double rest_tau_per_step(double mu, double disks) {
   const double t = rest_mu_weight(mu);
   const double tau = kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
-  const double exponent = kRestTauExponent[0] + t * (kRestTauExponent[1] - kRestTauExponent[0]);
-  return tau * std::pow(disks / 1000.0, exponent);
+  return tau * std::pow(disks / 1000.0, rest_tau_exponent(mu));
+}
+
+double fire_tau_per_step(double mu, double disks) {
+  return kFireTauPerStep * std::pow(disks / 1000.0, rest_tau_exponent(mu));
 }
 }  // namespace
 
 double compress_steps(const params::Params& p, double mu) {
   const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
                                   p.real("compress.delta_phi"));
+  if (pipeline::fire_method(p)) {  // at least t_relax_min / dt iterations a step (min_time)
+    const double tau = std::max(fire_tau_per_step(mu, n_disks(p)), p.real("relax.t_relax_min"));
+    return n_disks(p) * steps * tau / p.real("integrator.dt");
+  }
   if (p.text("relax.rule") == "rest")
     return n_disks(p) * steps * rest_tau_per_step(mu, n_disks(p)) / p.real("integrator.dt");
   return n_disks(p) * steps *

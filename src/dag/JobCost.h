@@ -5,9 +5,11 @@
 //
 // Exact for shears (cycles x 2 pi / (omega dt) steps). Estimates elsewhere, stated as such:
 // - generate: relaxing a random placement is a cooling gas; worth ~1.15e6 (N / 500)^0.75 steps
-//   of the benchmark (calibrated on one n4000 run; SPEC §4 says ~1e6 steps at N = 1000).
+//   of the benchmark (calibrated on one n4000 run; SPEC §4 says ~1e6 steps at N = 1000); by FIRE
+//   nearly free (worth 1500 steps; 0.05 s measured at N = 1000).
 // - compress: every Delta phi step relaxes for t_relax_min and then until T < T_th; the second
-//   part is taken as kCompressExtraSteps per step.
+//   part is taken as kCompressExtraSteps per step. Under the rule of rest, the tau measured per
+//   step; by FIRE, its iterations as steps (measured per step too).
 // - find_phic: a coarse-then-fine scan shears ~1.5 sqrt(grid size) states.
 // - linear: seconds per saved state by mu, measured at N = 4000 and scaled as N^1.5.
 
@@ -20,7 +22,8 @@ namespace fj::dag {
 
 double generate_steps(const params::Params& p);
 // Particle-steps of one compression at friction mu: t_relax_min (+ a measured extra) per step
-// under the cold rule; the tau the rule of rest was measured to relax per step (docs/rest.md).
+// under the cold rule; the tau the rule of rest was measured to relax per step (docs/rest.md);
+// under relax.method = fire the iterations measured per step (iterations x dt is its relax_time).
 double compress_steps(const params::Params& p, double mu);
 // How fast a compression steps against measure_throughput's system (Job::step_rate): under the
 // rule of rest the static forces are measured every relax.t_check tau, a cost the shear's steps

@@ -8,6 +8,7 @@
 #include "analysis/Format.h"
 #include "dag/JobCost.h"
 #include "pipeline/PlainPath.h"
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/StageKeys.h"
 #include "products/ManifestWriter.h"
 #include "products/Registry.h"
@@ -87,10 +88,17 @@ class Builder {
   }
 
   // A rule of the relaxation other than the preset's (docs/rest.md): the cold rule, or the rule
-  // of rest at another (force_tol, P_floor).
+  // of rest at another (force_tol, P_floor), by the dynamics or by FIRE (relax.method = fire).
   struct Rule {
     bool rest = false;
     double force_tol = 0.0, p_floor = 0.0;
+    bool fire = false;
+    // Beside a preset of relax.method = fire the other rules say relax.method = dynamics, so that
+    // each chain relaxes by the method its label names.
+    bool dynamics = false;
+    // Whether the chain's generate relaxes otherwise than the preset's: FIRE's generate reads
+    // the rule, and its key holds the method (pipeline::generate_key).
+    bool own_generate() const { return fire || dynamics; }
   };
   // A chain's protocol beside the preset's own: another relaxation time or rule (the report's
   // protocol table) or another N (the finite-size table). Its overrides go into every key of
@@ -107,25 +115,31 @@ class Builder {
         out.push_back("relax.force_tol=" + real_text(rule->force_tol));
         out.push_back("relax.P_floor=" + real_text(rule->p_floor));
       }
+      if (rule && rule->own_generate())
+        out.push_back(rule->fire ? "relax.method=fire" : "relax.method=dynamics");
       if (t_relax) out.push_back("relax.t_relax_min=" + real_text(*t_relax));
       return out;
     }
     std::string label() const {
       const std::string rule_text =
-          rule ? " " + pipeline::rule_label(rule->rest, rule->force_tol, rule->p_floor) : "";
+          rule ? " " + pipeline::rule_label(rule->rest, rule->force_tol, rule->p_floor, rule->fire)
+               : "";
       return (disks ? " N=" + std::to_string(*disks) : std::string()) + rule_text +
              (t_relax ? " t_relax_min=" + fmt_g(*t_relax) : std::string());
     }
     bool preset() const { return !t_relax && !disks && !rule; }
+    // The chain as its generate sees it: its N, and its rule when that changes the generate.
+    Variant generation() const {
+      return {{}, disks, rule && rule->own_generate() ? rule : std::nullopt};
+    }
   };
 
   std::string generate(std::size_t sample, const Variant& v = {}) {
-    std::vector<std::string> gen_sets;  // the preset's relaxation, another N if the chain's
-    if (v.disks) gen_sets.push_back("generate.N=" + std::to_string(*v.disks));
+    const Variant gv = v.generation();  // the preset's relaxation, or FIRE's; another N
+    const std::vector<std::string> gen_sets = gv.sets();
     const Params& g = with(gen_sets);
     Job j{"generate", "", {"--seed", std::to_string(seeds_[sample])}, gen_sets, {},
-          "generate seed=" + std::to_string(seeds_[sample]) + Variant{{}, v.disks, {}}.label(),
-          generate_steps(g), ""};
+          "generate seed=" + std::to_string(seeds_[sample]) + gv.label(), generate_steps(g), ""};
     return add(j, pipeline::generate_key(g, seeds_[sample]));
   }
 
@@ -428,21 +442,52 @@ Plan Builder::build() {
   const std::size_t other_n_all =
       other_n_samples == 0 ? all : std::min<std::size_t>(all, static_cast<std::size_t>(other_n_samples));
   const std::size_t protocol_all = protocol_disks ? other_n_all : all;
+  // Beside a FIRE preset the other rules relax by the dynamics, and say so.
+  const bool fire_preset = pipeline::fire_method(p_);
   std::vector<Variant> protocols;
   if (protocol_disks) protocols.push_back({{}, protocol_disks, {}});
-  for (double t : p_.reals("report.t_relax_min"))
-    protocols.push_back({t, protocol_disks, rest_preset ? std::optional<Rule>(Rule{}) : std::nullopt});
-  const std::vector<double> tols = p_.reals("report.rest_force_tol");
-  const std::vector<double> floors = p_.reals("report.rest_P_floor");
-  if (tols.size() != floors.size())
-    throw ParamError(where("report.rest_P_floor") + " must have one value per "
-                     "report.rest_force_tol (" + std::to_string(tols.size()) + "), not " +
-                     std::to_string(floors.size()));
-  for (std::size_t k = 0; k < tols.size(); ++k)
-    protocols.push_back({{}, protocol_disks, Rule{true, tols[k], floors[k]}});
+  for (double t : p_.reals("report.t_relax_min")) {
+    std::optional<Rule> cold;
+    if (rest_preset) cold = Rule{false, 0.0, 0.0, false, fire_preset};
+    protocols.push_back({t, protocol_disks, cold});
+  }
+  // Paired lists: the rule of rest at other (force_tol, P_floor), by the dynamics and by FIRE.
+  const auto pairs = [&](const std::string& tol_key, const std::string& floor_key) {
+    const std::vector<double> tols = p_.reals(tol_key), floors = p_.reals(floor_key);
+    if (tols.size() != floors.size())
+      throw ParamError(where(floor_key) + " must have one value per " + tol_key + " (" +
+                       std::to_string(tols.size()) + "), not " + std::to_string(floors.size()));
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t k = 0; k < tols.size(); ++k) out.emplace_back(tols[k], floors[k]);
+    return out;
+  };
+  for (const auto& [tol, p_floor] : pairs("report.rest_force_tol", "report.rest_P_floor"))
+    protocols.push_back({{}, protocol_disks, Rule{true, tol, p_floor, false, fire_preset}});
+  for (const auto& [tol, p_floor] : pairs("report.fire_force_tol", "report.fire_P_floor"))
+    protocols.push_back({{}, protocol_disks, Rule{true, tol, p_floor, true, false}});
   for (const Variant& v : protocols)
     for (double mu : trelax_mus)
       for (std::size_t s = 0; s < protocol_all; ++s) report.add("trelax.phic", find_phic(mu, s, v));
+  {  // The protocol figure: phi_c against the relaxation per step, at one N. The preset's own
+    // chains are S5's (every figures.fig5.mu), or at report.t_relax_N that N's finite-size
+    // chains (the first variant); the variants are the report's trelax.phic. Each find_phic
+    // with its compression, whose index holds the tau relaxed per step.
+    auto f = product("protocol");
+    const auto add_chain = [&](const std::string& group, double mu, std::size_t s,
+                               const Variant& v) {
+      f.add(group, find_phic(mu, s, v));
+      f.add("compress", compress(mu, s, v));
+    };
+    if (!protocol_disks)
+      for (double mu : mus("figures.fig5.mu"))
+        for (std::size_t s = 0; s < all; ++s) add_chain("phic", mu, s, {});
+    for (std::size_t k = 0; k < protocols.size(); ++k)
+      for (double mu : trelax_mus)
+        for (std::size_t s = 0; s < protocol_all; ++s)
+          add_chain(protocol_disks && k == 0 ? "phic" : "trelax.phic", mu, s, protocols[k]);
+    for (const auto& in : plan_.products.back().manifest.inputs)
+      report.add("protocol." + in.group, in.key);
+  }
   // The finite-size table and figure: phi_c, Z0, G0 and a at other N, the preset's protocol,
   // static phi_c and G_lin (no shear), every sample; the preset's own fit is the largest N.
   if (!p_.integers("finite_size.N").empty()) {

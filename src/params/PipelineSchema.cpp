@@ -189,6 +189,13 @@ const Schema& pipeline_schema() {
        false, true},
       {"report.rest_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
        "the relax.P_floor of each report.rest_force_tol", false, true},
+      {"report.fire_force_tol", Kind::kRealList, left_open(0, 1), {}, "[]",
+       "tolerances of the rule of rest relaxed by FIRE, paired with report.fire_P_floor: the "
+       "protocol table's compressions (and their generate) are rerun under relax.method = fire, "
+       "relax.rule = rest with each pair (the protocol figure)",
+       false, true},
+      {"report.fire_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
+       "the relax.P_floor of each report.fire_force_tol", false, true},
       {"report.t_relax_N", Kind::kInteger, closed(0, 1e7), {}, "0",
        "the N the protocol table's compressions run at (0: generate.N); another N must be one "
        "of finite_size.N, whose chain under the preset's rule is then the table's row beside "

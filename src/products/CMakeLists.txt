@@ -5,6 +5,7 @@ add_library(fj_products
   Fig1.cpp Fig2.cpp Fig3.cpp Fig4.cpp Fig5.cpp
   S1.cpp S2.cpp S3.cpp S4.cpp S5.cpp S6.cpp S7.cpp S8.cpp
   FiniteSize.cpp
+  Protocol.cpp
   Report.cpp
   ProductSpec.cpp
   Registry.cpp

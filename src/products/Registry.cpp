@@ -19,6 +19,7 @@ const ProductSpec& s6_product();
 const ProductSpec& s7_product();
 const ProductSpec& s8_product();
 const ProductSpec& finite_size_product();
+const ProductSpec& protocol_product();
 const ProductSpec& report_product();
 
 // The one list of products: an explicit list, built on first use (no static-initialisation
@@ -28,7 +29,7 @@ const std::vector<const ProductSpec*>& all_products() {
       &fig1_product(), &fig2_product(), &fig3_product(), &fig4_product(), &fig5_product(),
       &s1_product(),   &s2_product(),   &s3_product(),   &s4_product(),   &s5_product(),
       &s6_product(),   &s7_product(),   &s8_product(),   &finite_size_product(),
-      &report_product(),
+      &protocol_product(), &report_product(),
   };
   return list;
 }

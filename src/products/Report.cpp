@@ -10,7 +10,8 @@ const ProductSpec& report_product() {
       .description = "the paper's claims beside ours, with verdicts (report.md)",
       .groups = {{"trelax.phic", "find_phic",
                   "find_phic after compressions of other relaxation times and rules "
-                  "(report.t_relax_min, report.rest_force_tol and report.rest_P_floor)"},
+                  "(report.t_relax_min, report.rest_force_tol and report.rest_P_floor, "
+                  "report.fire_force_tol and report.fire_P_floor)"},
                  {"static.linear", "linear",
                   "the static response of every compression the figures use (G_static)"}},
       .carries_figures = true,

@@ -159,8 +159,8 @@ TEST_F(MakeDag, FirstRunMakesEveryArtifactAndProduct) {
   for (const auto& k : field_of(evs, "finished", "key")) finished.insert(k);
   for (const auto& [k, j] : jobs) EXPECT_TRUE(finished.count(k)) << j.stage << " " << j.label;
   EXPECT_EQ(finished.size(), jobs.size());
-  EXPECT_EQ(rendered_products(evs).size(), 14u);  // 13 figures and the report
-  EXPECT_EQ(manifests(*base_).size(), 14u);
+  EXPECT_EQ(rendered_products(evs).size(), 15u);  // 14 figures and the report
+  EXPECT_EQ(manifests(*base_).size(), 15u);
 }
 
 // Promise 1: a second `make figures` runs no stage and renders no figure.
@@ -353,7 +353,7 @@ TEST_F(MakeDag, ExplainOnAFreshRootListsEveryTargetWithReasons) {
   const Cmd c = make(r, "explain");
   ASSERT_EQ(c.rc, 0) << c.out;
   const auto blocks = explain_blocks(c.out);
-  EXPECT_NE(c.out.find(std::to_string(jobs.size() + 14) + " stale target(s)"), std::string::npos)
+  EXPECT_NE(c.out.find(std::to_string(jobs.size() + 15) + " stale target(s)"), std::string::npos)
       << c.out;
   std::size_t not_in_store = 0, input_stale = 0, not_rendered = 0;
   for (const auto& [label, reasons] : blocks) {
@@ -366,7 +366,7 @@ TEST_F(MakeDag, ExplainOnAFreshRootListsEveryTargetWithReasons) {
   }
   EXPECT_GT(not_in_store, 0u);  // the generate runs at least
   EXPECT_GT(input_stale, 0u);
-  EXPECT_EQ(not_rendered, 14u);
+  EXPECT_EQ(not_rendered, 15u);
   for (const auto& [k, j] : jobs) EXPECT_TRUE(blocks.count(j.label)) << j.label;
   EXPECT_FALSE(fs::exists(r.results())) << "explain wrote something";
 }
@@ -447,7 +447,7 @@ TEST_F(MakeDag, AuditOfEveryProductPasses) {
   for (std::size_t at = c.out.find("audit ok: "); at != std::string::npos;
        at = c.out.find("audit ok: ", at + 1))
     ++ok;
-  EXPECT_EQ(ok, 14u) << c.out;
+  EXPECT_EQ(ok, 15u) << c.out;
   const Cmd all = shell(quote(FJ_AUDIT_EXE) + " --all --root " + quote(base_->results().string()));
   EXPECT_EQ(all.rc, 0) << all.out;
 }

@@ -1,5 +1,6 @@
 // The report's protocol comparison in the plan (SPEC §4): find_phic after compressions with each
-// report.t_relax_min, at each report.t_relax_mu ([]: every figures.fig5.mu), group trelax.phic.
+// report.t_relax_min, the rule of rest at other tolerances and FIRE, at each report.t_relax_mu
+// ([]: every figures.fig5.mu), group trelax.phic; and the protocol figure over the same chains.
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,12 @@ Plan plan_with(std::vector<std::string> sets) {
   return make_plan(paths);
 }
 
+// smoke's own FIRE variant (report.fire_*) off, for the tests that count the other variants.
+std::vector<std::string> without_fire(std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"report.fire_force_tol=[]", "report.fire_P_floor=[]"});
+  return sets;
+}
+
 std::size_t trelax_runs(const Plan& plan) {
   for (const auto& p : plan.products)
     if (p.name == "report") return p.manifest.keys("trelax.phic").size();
@@ -30,7 +37,8 @@ std::size_t trelax_runs(const Plan& plan) {
 }
 
 TEST(PlanProtocol, TheComparisonRunsAtTheChosenMu) {
-  const std::vector<std::string> two_mu = {"figures.fig5.mu=[0.01, 0.02]"};
+  // t_relax_min only (smoke's FIRE pair off): one variant.
+  const std::vector<std::string> two_mu = without_fire({"figures.fig5.mu=[0.01, 0.02]"});
   EXPECT_EQ(trelax_runs(plan_with(two_mu)), 4u);  // [] (default): 2 mu x 2 samples
   auto one = two_mu;
   one.push_back("report.t_relax_mu=[0.02]");
@@ -64,7 +72,7 @@ TEST(PlanProtocol, TheRuleOfRestAtOtherTolerancesJoinsTheComparison) {
   const std::vector<std::string> base = {"figures.fig5.mu=[0.01]", "report.t_relax_min=[]",
                                          "report.rest_force_tol=[1.0e-2, 1.0e-3]",
                                          "report.rest_P_floor=[1.0e-7, 1.0e-8]"};
-  const Plan plan = plan_with(base);
+  const Plan plan = plan_with(without_fire(base));
   const auto jobs = trelax_compressions(plan);
   ASSERT_EQ(jobs.size(), 4u);  // 2 tolerances x 2 samples
   std::set<std::string> keys;
@@ -88,8 +96,8 @@ TEST(PlanProtocol, BesideARestPresetTheTRelaxMinRowsAreTheColdRule) {
   const Plan cold = plan_with({"figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]"});
   for (const Job* j : trelax_compressions(cold))
     EXPECT_FALSE(has(j->sets, "relax.rule=cold")) << "a cold preset's keys and rules unchanged";
-  const Plan rest = plan_with({"figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]",
-                               "relax.rule=rest"});
+  const Plan rest = plan_with(without_fire({"figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]",
+                                            "relax.rule=rest"}));
   const auto jobs = trelax_compressions(rest);
   ASSERT_EQ(jobs.size(), 2u);
   for (const Job* j : jobs) EXPECT_TRUE(has(j->sets, "relax.rule=cold"));
@@ -152,7 +160,8 @@ TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
   EXPECT_GT(cold, 0u);
   for (const Job& j : plan_with({"relax.rule=cold"}).jobs) {
     if (j.stage == "compress") {
-      EXPECT_EQ(j.step_rate, 1.0) << j.label;
+      // smoke's FIRE variant relaxes under the rule of rest: its iterations test it too
+      EXPECT_EQ(j.step_rate, has(j.sets, "relax.rule=rest") ? 0.77 : 1.0) << j.label;
     }
   }
 }
@@ -167,6 +176,119 @@ TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
     EXPECT_DOUBLE_EQ(linear_seconds(rest, mu), 0.5 * linear_seconds(cold, mu)) << "mu = " << mu;
 }
 
+// report.fire_force_tol / fire_P_floor: the rule of rest by FIRE, each pair a chain of its own
+// from the generate on (FIRE changes the generate's key too, pipeline::generate_key), beside the
+// rule of rest by the dynamics at the same tolerances, whose chain shares the preset's generate.
+TEST(PlanProtocol, FireVariantsAreChainsOfTheirOwnFromTheGenerateOn) {
+  const std::vector<std::string> base = {
+      "figures.fig5.mu=[0.01]", "report.t_relax_min=[]", "report.rest_force_tol=[1.0e-3]",
+      "report.rest_P_floor=[1.0e-8]", "report.fire_force_tol=[1.0e-3]",
+      "report.fire_P_floor=[1.0e-8]"};
+  const Plan plan = plan_with(base);
+  const auto jobs = trelax_compressions(plan);
+  ASSERT_EQ(jobs.size(), 4u);  // (rest, fire) x 2 samples
+  std::vector<const Job*> fire, rest;
+  for (const Job* j : jobs) (has(j->sets, "relax.method=fire") ? fire : rest).push_back(j);
+  ASSERT_EQ(fire.size(), 2u);
+  ASSERT_EQ(rest.size(), 2u);
+  // The preset's own generate, of the dynamics: the rest chains start from it.
+  std::set<std::string> preset_generates;
+  for (const Job& j : plan.jobs)
+    if (j.stage == "generate" && j.sets.empty()) preset_generates.insert(j.key);
+  ASSERT_EQ(preset_generates.size(), 2u);
+  const std::vector<std::string> fire_sets = {"relax.method=fire", "relax.rule=rest",
+                                              "relax.force_tol=1e-03", "relax.P_floor=1e-08"};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Job& f = *fire[k];
+    const Job& r = *rest[k];
+    EXPECT_NE(f.key, r.key) << "FIRE and the dynamics at the same tolerances: two compressions";
+    EXPECT_FALSE(has(r.sets, "relax.method=fire")) << r.label;
+    EXPECT_NE(f.label.find("fire 0.001/1e-08"), std::string::npos) << f.label;
+    EXPECT_NE(r.label.find("rest 0.001/1e-08"), std::string::npos) << r.label;
+    const Job& fg = job_of(plan, f.inputs.at(0));
+    const Job& rg = job_of(plan, r.inputs.at(0));
+    ASSERT_EQ(fg.stage, "generate");
+    EXPECT_TRUE(preset_generates.count(rg.key)) << "the rule of rest by the dynamics: the preset's gas";
+    EXPECT_FALSE(preset_generates.count(fg.key)) << "FIRE's generate has a key of its own";
+    EXPECT_NE(fg.label.find("fire 0.001/1e-08"), std::string::npos) << fg.label;
+    // Every key of the chain, the generate too, is made with the FIRE settings.
+    for (const std::string& set : fire_sets) {
+      EXPECT_TRUE(has(f.sets, set)) << set << " " << f.label;
+      EXPECT_TRUE(has(fg.sets, set)) << set << " " << fg.label;
+    }
+    EXPECT_LT(fg.particle_steps, 0.01 * rg.particle_steps) << "FIRE's generate is nearly free";
+  }
+  for (const auto& p : plan.products)
+    if (p.name == "report")
+      for (const std::string& k : p.manifest.keys("trelax.phic")) {
+        const Job& fp = job_of(plan, k);
+        if (has(job_of(plan, fp.inputs.at(0)).sets, "relax.method=fire")) {
+          EXPECT_TRUE(has(fp.sets, "relax.method=fire")) << fp.label;
+        }
+      }
+  auto unpaired = base;
+  unpaired.back() = "report.fire_P_floor=[1.0e-8, 1.0e-7]";
+  try {
+    plan_with(unpaired);
+    FAIL() << "accepted unpaired FIRE tolerances";
+  } catch (const params::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("report.fire_P_floor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("report.fire_force_tol"), std::string::npos) << e.what();
+  }
+}
+
+// The protocol figure holds the preset's own chains (S5's) and the report's variants, each
+// find_phic with its compression, and the report carries them under protocol.*.
+TEST(PlanProtocol, TheProtocolFigureHoldsThePresetsChainsAndTheVariants) {
+  const Plan plan = plan_with({"figures.fig5.mu=[0.01]"});  // smoke: t_relax_min 2 and FIRE
+  const Product* figure = nullptr;
+  const Product* report = nullptr;
+  for (const auto& p : plan.products) {
+    if (p.name == "protocol") figure = &p;
+    if (p.name == "report") report = &p;
+  }
+  ASSERT_NE(figure, nullptr);
+  ASSERT_NE(report, nullptr);
+  EXPECT_EQ(figure->manifest.keys("phic"), report->manifest.keys("S5.phic"));
+  EXPECT_EQ(figure->manifest.keys("trelax.phic"), report->manifest.keys("trelax.phic"));
+  ASSERT_EQ(figure->manifest.keys("trelax.phic").size(), 4u);  // (cold 2 tau, FIRE) x 2 samples
+  std::set<std::string> compressions;
+  for (const auto& k : figure->manifest.keys("compress")) compressions.insert(k);
+  for (const char* group : {"phic", "trelax.phic"})
+    for (const auto& k : figure->manifest.keys(group))
+      EXPECT_TRUE(compressions.count(job_of(plan, k).inputs.at(0))) << group << " " << k;
+  EXPECT_EQ(compressions.size(), 6u);
+  for (const char* group : {"phic", "trelax.phic", "compress"})
+    EXPECT_EQ(report->manifest.keys(std::string("protocol.") + group), figure->manifest.keys(group));
+}
+
+TEST(PlanProtocol, FireCostsItsMeasuredIterationsPerStep) {
+  // 60 tau (iterations x dt) per compression step at N = 1000 (JobCost.cpp, measured at
+  // mu = 0.01 and 1), grown with N as the rule of rest's model; the rule's step rate.
+  const std::string file = std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml";
+  const std::vector<std::string> fire = {"relax.method=fire", "relax.rule=rest"};
+  auto at_n = [&](int n) {
+    auto sets = fire;
+    sets.push_back("generate.N=" + std::to_string(n));
+    return params::Params::load(file, sets);
+  };
+  for (double mu : {0.01, 1.0})
+    EXPECT_NEAR(compress_steps(at_n(1000), mu) / (1000.0 * 1200 * 60.0 / 0.05), 1.0, 1e-9) << mu;
+  const params::Params rest = params::Params::load(file, {"relax.rule=rest"});
+  const params::Params fire4000 = params::Params::load(file, fire);
+  for (double mu : {0.01, 1.0})
+    EXPECT_NEAR(compress_steps(fire4000, mu) / compress_steps(rest, mu),
+                60.0 / (mu == 1.0 ? 216.0 : 128.0), 1e-9)
+        << "the rule of rest's N dependence at mu = " << mu;
+  EXPECT_EQ(compress_step_rate(fire4000), compress_step_rate(rest));
+  // FIRE iterates at least t_relax_min / dt a step (its min_time), as quick's 100 tau asks.
+  auto slow = fire;
+  slow.insert(slow.end(), {"generate.N=1000", "relax.t_relax_min=100"});
+  EXPECT_NEAR(compress_steps(params::Params::load(file, slow), 0.01) / (1000.0 * 1200 * 100.0 / 0.05),
+              1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(generate_steps(at_n(1000)), 1000.0 * 1500.0);  // 0.05 s measured
+}
+
 // report.t_relax_N: the old rule compared at a finite-size N, beside that N's chain under the
 // preset's rule (the finite-size table's own compressions, not run twice).
 TEST(PlanProtocol, AtAFiniteSizeNTheComparisonIsThatNsChains) {
@@ -174,7 +296,7 @@ TEST(PlanProtocol, AtAFiniteSizeNTheComparisonIsThatNsChains) {
       "figures.fig5.mu=[0.01]", "report.t_relax_min=[20.0]", "relax.rule=rest",
       "find_phic.method=static", "fit.g_lin_method=static", "finite_size.N=[16]",
       "finite_size.mu=[0.01]", "report.t_relax_N=16"};
-  const Plan plan = plan_with(sets);
+  const Plan plan = plan_with(without_fire(sets));
   const auto jobs = trelax_compressions(plan);
   ASSERT_EQ(jobs.size(), 4u);  // (the preset's rule, the cold rule) x 2 samples
   std::size_t cold = 0;
@@ -194,6 +316,17 @@ TEST(PlanProtocol, AtAFiniteSizeNTheComparisonIsThatNsChains) {
   std::size_t shared = 0;
   for (const auto& k : report_trelax) shared += finite_size.count(k);
   EXPECT_EQ(shared, 2u) << "the preset's rule at N = 16 is the finite-size chain's find_phic";
+  // The protocol figure stays at one N: its own chains are those of N = 16 too.
+  for (const auto& p : plan.products)
+    if (p.name == "protocol") {
+      EXPECT_EQ(p.manifest.keys("phic").size(), 2u);
+      EXPECT_EQ(p.manifest.keys("trelax.phic").size(), 2u);
+      for (const char* group : {"phic", "trelax.phic"})
+        for (const auto& k : p.manifest.keys(group)) {
+          EXPECT_TRUE(has(job_of(plan, k).sets, "generate.N=16")) << group << " " << k;
+          EXPECT_TRUE(report_trelax.count(k)) << group << " " << k;
+        }
+    }
   // No compression at the preset's N under the cold rule.
   for (const Job& j : plan.jobs) {
     if (j.stage != "compress") continue;

@@ -3,7 +3,7 @@
 // 0, shears at fixed phi and at phi_c + dphi, both fits), then manifests written by hand.
 // Checks what render promises: the figure files, the data table's rows, the `rendered` events
 // and the audit; exit 2 for bad manifests and exit 1 for a failing gnuplot, with no figure
-// left; and that every one of the 13 scripts runs on these (tiny, noisy) data.
+// left; and that every one of the 14 scripts runs on these (tiny, noisy) data.
 
 #include <gtest/gtest.h>
 
@@ -21,6 +21,7 @@
 
 #include "common/RunExecutable.h"
 #include "common/TempDir.h"
+#include "pipeline/CompressArtifact.h"
 #include "pipeline/G0Artifact.h"
 #include "pipeline/GLinTable.h"
 #include "pipeline/LinearArtifact.h"
@@ -310,6 +311,13 @@ class Render : public ::testing::Test {
       for (const auto& [id, k] : S.phic) m.add("phic", "find_phic", k);
     }
     make("S6").add("g0", "fit_g0_dz", S.g0);
+    {  // smoke's own chains only: the cold rule at one t_relax_min, a point per mu
+      auto& m = make("protocol");
+      for (const auto& [id, k] : S.phic) {
+        m.add("phic", "find_phic", k);
+        m.add("compress", "compress", S.compress.at(id));
+      }
+    }
     {
       auto& m = make("S8");
       m.param("mu", 0.01);
@@ -507,7 +515,7 @@ TEST_F(Render, FailingGnuplotExitsOneAndLeavesNoFigure) {
 
 TEST_F(Render, EveryProductRendersOnSmokeArtifacts) {
   const std::map<std::string, pipeline::Manifest> ms = every_manifest();
-  ASSERT_EQ(ms.size(), 13u);
+  ASSERT_EQ(ms.size(), 14u);
   for (const auto& [product, m] : ms) {
     const RunResult r = render(write_manifest(m), product);
     EXPECT_EQ(r.rc, 0) << product << ": " << r.err;
@@ -929,6 +937,60 @@ TEST_F(Render, EveryTableHoldsTheValuesOfItsArtifacts) {
       EXPECT_TRUE(same_value(number(r[each.col(name)]),
                              name == "phi_c" ? p->second.phi_c : p->second.z0)) << product;
       EXPECT_TRUE(same_value(number(r[each.col("mu")]), p->second.mu)) << product;
+    }
+  }
+
+  // protocol: per find_phic its phi_c and the mean relax_time of its compression's saved states
+  // in [phi_c - 0.005, phi_c) (every state below phi_c when none is there), computed here from
+  // the index; one point per mu (smoke's one rule), its mean over the samples.
+  {
+    const DatFile each = read_dat(dir["protocol"] / "samples.dat");
+    ASSERT_EQ(each.rows().size(), own.size());
+    std::map<double, std::vector<double>> relax_of_mu, phi_c_of_mu;
+    for (const auto& r : each.rows()) {
+      const auto p = std::find_if(own.begin(), own.end(),
+                                  [&](const auto& o) { return o.second.key == r[each.col("key")]; });
+      ASSERT_NE(p, own.end());
+      const pipeline::PhicInput& f = p->second;
+      EXPECT_EQ(r[each.col("compress")], f.sample);
+      const pipeline::CompressInput c = pipeline::compress_input(artifact(f.sample));
+      double near = 0, below = 0;
+      std::size_t n_near = 0, n_below = 0;
+      for (const auto& row : c.index) {
+        if (row.phi >= f.phi_c - 1e-9) continue;
+        below += row.relax_time, ++n_below;
+        if (row.phi >= f.phi_c - 0.005 - 1e-9) near += row.relax_time, ++n_near;
+      }
+      ASSERT_GT(n_below, 0u) << "smoke's phi_c is above its first saved state";
+      const double relax = n_near > 0 ? near / n_near : below / n_below;
+      EXPECT_GT(relax, 0.0);
+      EXPECT_NEAR(number(r[each.col("relax_per_step")]), relax, 1e-12 * relax) << f.key;
+      EXPECT_TRUE(same_value(number(r[each.col("phi_c")]), f.phi_c));
+      EXPECT_TRUE(same_value(number(r[each.col("family")]), 0.0)) << "smoke is the cold rule";
+      EXPECT_TRUE(same_value(number(r[each.col("t_relax_min")]), c.t_relax_min));
+      relax_of_mu[f.mu].push_back(relax);
+      phi_c_of_mu[f.mu].push_back(f.phi_c);
+    }
+    const DatFile t = read_dat(dir["protocol"] / "protocol.dat");
+    ASSERT_EQ(t.series.size(), relax_of_mu.size());
+    std::size_t k = 0;
+    for (const auto& [mu, relax] : relax_of_mu) {
+      ASSERT_EQ(t.series[k].size(), 1u) << mu;
+      const auto& r = t.series[k][0];
+      EXPECT_EQ(t.titles[k], mu == 0.01 ? "μ = 10^{-2}" : "μ = 0.1");
+      double sum = 0;
+      for (double x : relax) sum += x;
+      EXPECT_NEAR(number(r[t.col("relax_per_step")]), sum / relax.size(), 1e-12 * sum) << mu;
+      const auto& pc = phi_c_of_mu.at(mu);
+      double pc_sum = 0;
+      for (double x : pc) pc_sum += x;
+      EXPECT_NEAR(number(r[t.col("phi_c")]), pc_sum / pc.size(), 1e-15) << mu;
+      EXPECT_TRUE(same_value(number(r[t.col("samples")]), static_cast<double>(pc.size())));
+      if (pc.size() == 2) {
+        EXPECT_NEAR(number(r[t.col("phi_c_spread")]), std::fabs(pc[0] - pc[1]) / std::sqrt(2.0), 1e-15);
+      }
+      EXPECT_TRUE(same_value(number(r[t.col("mu_index")]), static_cast<double>(k + 1)));
+      ++k;
     }
   }
 }

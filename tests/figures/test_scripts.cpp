@@ -237,5 +237,37 @@ TEST(Scripts, S4MarksAStateTheRuleClassedUnjammedNotItsG) {
   EXPECT_EQ(d.text.find("not drawn"), std::string::npos) << "no state of G <= 0 besides: " << d.text;
 }
 
+// The protocol figure: a colour per mu and a symbol per method family, each named once in the
+// key; a point with no relaxation below its phi_c (NaN) is counted, not dropped in silence.
+TEST(Scripts, ProtocolKeysMuAndMethodAndCountsAPointWithNoRelaxation) {
+  const std::string points =
+      "# relax_per_step relax_per_step_spread phi_c phi_c_spread Z0 Z0_spread samples family mu "
+      "t_relax_min force_tol P_floor mu_index\n"
+      "\"μ = 10^{-2}\"\n"
+      "20 0 0.838 0.002 3.9 0.1 2 0 0.01 20 NaN NaN 1\n"
+      "128 20 0.843 0.001 4 0.1 2 1 0.01 100 0.001 1e-08 1\n"
+      "60 10 0.842 0.002 4 0.1 2 2 0.01 100 0.001 1e-08 1\n"
+      "\n\n"
+      "\"μ = 1\"\n"
+      "20 0 0.80 0.002 3.1 0.1 2 0 1 20 NaN NaN 2\n"
+      "NaN NaN 0.808 0.002 3.1 0.1 2 2 1 100 0.001 1e-08 2\n";
+  const std::string samples =
+      "# relax_per_step phi_c Z0 family mu t_relax_min force_tol P_floor mu_index key compress\n"
+      "20 0.837 3.9 0 0.01 20 NaN NaN 1 a b\n"
+      "110 0.844 3.9 1 0.01 100 0.001 1e-08 1 c d\n";
+  const Drawn d = draw("protocol", {{"protocol", points}, {"samples", samples}},
+                       "print GPVAL_X_MIN, GPVAL_X_MAX");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  EXPECT_EQ(count(d.text, "μ = "), 2u) << d.text;
+  for (const char* method : {"cold rule", "rule of rest\n", "rule of rest, FIRE"})
+    EXPECT_EQ(count(d.text, method), 1u) << method << "\n" << d.text;
+  EXPECT_NE(d.text.find("1 point with no τ below φc not drawn"), std::string::npos) << d.text;
+  EXPECT_NE(d.text.find("relaxation per compression step below φc"), std::string::npos) << d.text;
+  double lo = 0, hi = 0;
+  std::istringstream(d.out) >> lo >> hi;
+  EXPECT_LE(lo, 20.0) << d.out;  // whole decades holding every point
+  EXPECT_GE(hi, 128.0) << d.out;
+}
+
 }  // namespace
 }  // namespace fj::figures::test

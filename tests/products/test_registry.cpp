@@ -85,6 +85,9 @@ TEST(ProductRegistry, TheReportReadsOnlyGroupsItDeclares) {
   EXPECT_EQ(declared_group(report, "fig4.scaling")->stage, "fit_scaling");
   EXPECT_EQ(declared_group(report, "finite_size.N1000.g0")->stage, "fit_g0_dz");
   EXPECT_EQ(declared_group(report, "trelax.phic")->stage, "find_phic");
+  // The protocol figure's variants and compressions, as plan carries them.
+  EXPECT_EQ(declared_group(report, "protocol.trelax.phic")->stage, "find_phic");
+  EXPECT_EQ(declared_group(report, "protocol.compress")->stage, "compress");
   for (const char* other : {"fig1.phic", "fig9.shear", "report.trelax.phic", "finite_size.N.g0",
                             "finite_size.N500.shear", "shear", "static.phic"})
     EXPECT_FALSE(declared_group(report, other)) << other;

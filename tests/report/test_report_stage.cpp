@@ -15,6 +15,8 @@
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/Manifest.h"
 #include "pipeline/PhicArtifact.h"
+#include "pipeline/RelaxationPerStep.h"
+#include "report/Verdict.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {
@@ -148,6 +150,11 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   const RunResult f32 = stage(FJ_FIND_PHIC_EXE, root, with32({"--in", c32.path()}));
   ASSERT_EQ(f32.rc, 0) << f32.err;
   m.add("trelax.phic", "find_phic", key_of(f32.path()));
+  // The protocol figure's groups, as plan carries them: verified, and its chains at N = 32 are
+  // no more the preset's N here than in trelax.phic.
+  m.add("protocol.phic", "find_phic", key_of(f1.path()));
+  m.add("protocol.trelax.phic", "find_phic", key_of(f32.path()));
+  for (const auto* c : {&c1, &c32}) m.add("protocol.compress", "compress", key_of(c->path()));
   const fs::path manifest = dir / "report.txt";
   m.write_if_changed(manifest);
 
@@ -178,6 +185,20 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   EXPECT_NE(md.find("`" + key_of(fs_run.path()).substr(0, 12) + "`"), std::string::npos);
   // Both t_relax_min values (5 from the preset, 10 by --set) in the protocol table.
   EXPECT_NE(md.find("| 0.01 | cold | 5 | 1 |"), std::string::npos) << md;
+  // Each row's tau per step below phi_c: its compression's mean relax_time there (one sample).
+  {
+    const auto c = pipeline::compress_input(store::read_artifact(c1.path()));
+    const double relax = pipeline::relaxation_per_step(c.index, phi_c);
+    ASSERT_TRUE(std::isfinite(relax)) << "smoke's phi_c is above its first saved state";
+    EXPECT_GE(relax, 5.0) << "at least t_relax_min at every step";
+    const std::string row = "| 64 | 0.01 | cold | 5 | 1 |";
+    const auto at = md.find(row);
+    ASSERT_NE(at, std::string::npos) << md;
+    const std::string line = md.substr(at, md.find('\n', at) - at);
+    EXPECT_NE(line.find("| " + report::fmt(relax) + " |"), std::string::npos) << line;
+  }
+  EXPECT_NE(md.find("tau per step below phi_c"), std::string::npos) << md;
+  EXPECT_NE(md.find("The figure `protocol`"), std::string::npos) << md;
   EXPECT_NE(md.find("| 64 | 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 32 | 0.01 | cold | 10 | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("- N: 64\n"), std::string::npos) << "the protocol table's N is not the preset's";

@@ -230,18 +230,18 @@ TEST_F(SlurmDag, EveryStageRanAsAJobStepAndSaysWhich) {
       EXPECT_EQ(e["slurm"].value("job_id", ""), job);
       EXPECT_FALSE(e["slurm"].value("step_id", "").empty()) << e.dump();
     }
-  EXPECT_EQ(rendered_products(evs).size(), 14u);  // 13 figures and the report
-  EXPECT_GE(rendered, 14u);
+  EXPECT_EQ(rendered_products(evs).size(), 15u);  // 14 figures and the report
+  EXPECT_GE(rendered, 15u);
 
   // make's log, next to the results: one [dag] line per stage and product.
   const fs::path log = r.results() / "smoke" / ("make-" + job + ".log");
   ASSERT_TRUE(fs::exists(log)) << first_job_->output_text();
-  EXPECT_EQ(count(read_text(log), "[dag] "), jobs.size() + 14) << read_text(log);
+  EXPECT_EQ(count(read_text(log), "[dag] "), jobs.size() + 15) << read_text(log);
 
   // make audit passes on every figure and the report; the lineage says where each stage ran.
   const Cmd a = make(r, "audit");
   EXPECT_EQ(a.rc, 0) << a.out;
-  EXPECT_EQ(count(a.out, "audit ok: "), 14u) << a.out;
+  EXPECT_EQ(count(a.out, "audit ok: "), 15u) << a.out;
   int rc = -1;
   const std::string all = audit_all(r, &rc);
   EXPECT_EQ(rc, 0) << all;
@@ -273,7 +273,7 @@ TEST_F(SlurmDag, SameKeysAndContentHashesAsWithoutSlurm) {
     EXPECT_TRUE(read_text(f) == read_text(under_slurm_->figures() / name)) << name << " differs";
     ++compared;
   }
-  EXPECT_GE(compared, 26u);  // 13 PNGs and at least one table each
+  EXPECT_GE(compared, 28u);  // 14 PNGs and at least one table each
   EXPECT_EQ(read_text(reference_->report()), read_text(under_slurm_->report()));
 }
 
