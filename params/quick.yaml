@@ -64,3 +64,16 @@ figures:
   S8: {mu: [0.01, 0.1, 1.0]}
 report:
   t_relax_min: [20.0]
+  # The protocol figure and table: each protocol at three mu across Fig 5's range (the cold rule
+  # at 20 tau beside the preset's 100, the rule of rest and FIRE), not at all five.
+  t_relax_mu: [0.01, 0.1, 1.0]
+  # The rule of rest by the dynamics at docs/rest.md's tolerances: phi_c where each step relaxes
+  # until the packing is at rest or unjammed, not for a fixed time.
+  rest_force_tol: [1.0e-3]
+  # Its pressure floor, paired with rest_force_tol.
+  rest_P_floor: [1.0e-8]
+  # The same rule and tolerances relaxed by FIRE (relax.method: fire): the same test of rest by
+  # another method, and its work per step beside the dynamics'.
+  fire_force_tol: [1.0e-3]
+  # Its pressure floor, paired with fire_force_tol.
+  fire_P_floor: [1.0e-8]
