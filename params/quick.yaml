@@ -38,7 +38,7 @@ compress:
   mu: [0.0, 1.0e-4, 1.0e-2, 0.03, 0.1, 0.3, 1.0]
   delta_phi: 5.0e-4
   save_coarse: 0.01
-  save_fine: [0.80, 0.88]
+  save_fine: [0.77, 0.88]  # from 0.77: FIRE (the protocol figure) jams below 0.80 at mu = 1 (docs/rest.md)
   phi_max: 0.88
 shear:
   omega: 2.0e-3
