@@ -57,12 +57,16 @@ constexpr double kRestTauMu[] = {0.01, 1.0};
 constexpr double kRestTauPerStep[] = {128.0, 216.0};
 constexpr double kRestTauExponent[] = {0.9025, 0.3118};
 // FIRE (relax.method = fire, under the rule of rest) charges its iterations as steps: its
-// relax_time is iterations x dt. Measured 2026-12-25, AMD EPYC (Zen 5, AVX-512): at N = 1000,
-// mu = 0.01 and 1, about 40-100 tau per compression step, the 100-tau verification of the saved
-// states included; taken as kFireTauPerStep at every mu, growing with N as the rule of rest's
-// model does (kRestTauExponent), and never below t_relax_min, which FIRE iterates first. Its iterations test the static forces as the rule's steps do,
-// so they are timed at kRestStepRate too (compress_step_rate: not measured apart).
-constexpr double kFireTauPerStep = 60.0;  // at N = 1000
+// relax_time is iterations x dt. Measured 2026-12-25, AMD EPYC (Zen 5, AVX-512), the mean
+// relax_time of the saved states from 0.77 to 0.86 (the 100-tau verification of each balanced
+// one included; docs/rest.md, "What FIRE costs"): at N = 1000, three seeds, 64 tau a step at
+// mu = 0.01 (49-88) and 165 at mu = 1 (118-234); at N = 4000, seed 1, 75.1 and 204.7, so the
+// exponents ln(75.1 / 64) / ln 4 = 0.12 and ln(204.7 / 165) / ln 4 = 0.16. Log-linear in mu
+// between, as the rule of rest's; never below t_relax_min, which FIRE iterates first. Its
+// iterations test the static forces as the rule's steps do, so they are timed at kRestStepRate
+// too (compress_step_rate: not measured apart).
+constexpr double kFireTauPerStep[] = {64.0, 165.0};  // at N = 1000, at kRestTauMu
+constexpr double kFireTauExponent[] = {0.12, 0.16};
 // FIRE's generate brings a random placement at phi_I to rest in almost no work (measured the same
 // day: 0.05 s at N = 1000, ~1.5e6 particle-steps at 3e7 per s): kFireGenerateSteps per disk.
 constexpr double kFireGenerateSteps = 1500.0;
@@ -127,7 +131,10 @@ double rest_tau_per_step(double mu, double disks) {
 }
 
 double fire_tau_per_step(double mu, double disks) {
-  return kFireTauPerStep * std::pow(disks / 1000.0, rest_tau_exponent(mu));
+  const double t = rest_mu_weight(mu);
+  const double tau = kFireTauPerStep[0] + t * (kFireTauPerStep[1] - kFireTauPerStep[0]);
+  const double exponent = kFireTauExponent[0] + t * (kFireTauExponent[1] - kFireTauExponent[0]);
+  return tau * std::pow(disks / 1000.0, exponent);
 }
 }  // namespace
 

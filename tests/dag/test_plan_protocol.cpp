@@ -263,8 +263,8 @@ TEST(PlanProtocol, TheProtocolFigureHoldsThePresetsChainsAndTheVariants) {
 }
 
 TEST(PlanProtocol, FireCostsItsMeasuredIterationsPerStep) {
-  // 60 tau (iterations x dt) per compression step at N = 1000 (JobCost.cpp, measured at
-  // mu = 0.01 and 1), grown with N as the rule of rest's model; the rule's step rate.
+  // The measured tau (iterations x dt) per compression step (JobCost.cpp): 64 and 165 at
+  // N = 1000, 75.1 and 204.7 at N = 4000 (mu = 0.01 and 1); the rule's step rate.
   const std::string file = std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml";
   const std::vector<std::string> fire = {"relax.method=fire", "relax.rule=rest"};
   auto at_n = [&](int n) {
@@ -272,14 +272,16 @@ TEST(PlanProtocol, FireCostsItsMeasuredIterationsPerStep) {
     sets.push_back("generate.N=" + std::to_string(n));
     return params::Params::load(file, sets);
   };
-  for (double mu : {0.01, 1.0})
-    EXPECT_NEAR(compress_steps(at_n(1000), mu) / (1000.0 * 1200 * 60.0 / 0.05), 1.0, 1e-9) << mu;
+  const double per_step = 1200.0 / 0.05;  // n4000: 1200 steps, dt = 0.05
+  EXPECT_NEAR(compress_steps(at_n(1000), 0.01) / (1000.0 * per_step * 64.0), 1.0, 1e-9);
+  EXPECT_NEAR(compress_steps(at_n(1000), 1.0) / (1000.0 * per_step * 165.0), 1.0, 1e-9);
   const params::Params rest = params::Params::load(file, {"relax.rule=rest"});
   const params::Params fire4000 = params::Params::load(file, fire);
-  for (double mu : {0.01, 1.0})
-    EXPECT_NEAR(compress_steps(fire4000, mu) / compress_steps(rest, mu),
-                60.0 / (mu == 1.0 ? 216.0 : 128.0), 1e-9)
-        << "the rule of rest's N dependence at mu = " << mu;
+  EXPECT_NEAR(compress_steps(fire4000, 0.01) / (4000.0 * per_step * 75.1), 1.0, 0.01)
+      << "the N = 4000 compression it was fitted to";
+  EXPECT_NEAR(compress_steps(fire4000, 1.0) / (4000.0 * per_step * 204.7), 1.0, 0.01);
+  EXPECT_LT(compress_steps(fire4000, 0.01), compress_steps(rest, 0.01) / 5.0)
+      << "FIRE's steps are the cheap ones below phi_c";
   EXPECT_EQ(compress_step_rate(fire4000), compress_step_rate(rest));
   // FIRE iterates at least t_relax_min / dt a step (its min_time), as quick's 100 tau asks.
   auto slow = fire;
