@@ -13,4 +13,4 @@ add_library(fj_products
   ManifestWriter.cpp
 )
 target_include_directories(fj_products PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fj_products PUBLIC fj_figures fj_pipeline fj_analysis)
+target_link_libraries(fj_products PUBLIC fj_figures fj_pipeline fj_analysis fj_report)

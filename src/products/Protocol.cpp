@@ -12,6 +12,7 @@
 #include "pipeline/InputError.h"
 #include "pipeline/RelaxationPerStep.h"
 #include "products/ProductSpec.h"
+#include "report/Stats.h"
 
 namespace fj::products {
 
@@ -35,22 +36,8 @@ struct Sample {
   std::string key, compress;
 };
 
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-// Sample standard deviation (n - 1); 0 for one value, NaN for none (as the report's).
-double spread(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  if (v.size() == 1) return 0.0;
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
+using report::mean;    // the report's sample statistics: the figure's points are its rows
+using report::spread;
 
 std::vector<double> finite_only(const std::vector<double>& v) {
   std::vector<double> out;
