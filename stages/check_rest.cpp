@@ -20,7 +20,8 @@
 using namespace fj;
 
 int main(int argc, char** argv) {
-  CLI::App app{"check_rest: relax each saved state of a compress artifact --time more and say "
+  CLI::App app{"check_rest: relax each saved state of a compress artifact --time more (the "
+               "damped dynamics; with relax.method = fire, --time / dt FIRE iterations) and say "
                "whether it keeps its class (rigid, unjammed, flowing) and its G_static to "
                "--rtol. Prints one tab-separated row per state on stdout and a summary on "
                "stderr; exit 0 when every state kept both, 3 when some did not.", "check_rest"};

@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   CLI::App app{"compress: from a generated state, with friction mu on, repeat (scale L and "
                "positions by sqrt(phi_n/phi_n+1), relax for at least t_relax_min and until "
                "T < T_th, and with relax.rule = rest until the static forces balance or the "
-               "state unjams, docs/rest.md) up to phi_max. Writes one artifact holding the "
+               "state unjams; relax.method = fire relaxes by FIRE instead of the damped "
+               "dynamics, docs/rest.md) up to phi_max. Writes one artifact holding the "
                "relaxed state at every phi of the save grid, with its rest test in the index; "
                "prints its path.", "compress"};
   pipeline::StageOptions options;

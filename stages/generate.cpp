@@ -17,7 +17,8 @@ using namespace fj;
 int main(int argc, char** argv) {
   CLI::App app{"generate: random placement of N bidisperse disks at phi_I from a seed, relaxed "
                "by the damped dynamics (no shear, no friction; the normal law model.kn, "
-               "model.eta_n) until T < T_th. Writes one state artifact; prints its path.",
+               "model.eta_n) until T < T_th, or with relax.method = fire by FIRE to rest "
+               "(docs/rest.md). Writes one state artifact; prints its path.",
                "generate"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
