@@ -1,6 +1,6 @@
 // FIRE's work on one compression step of a saved packing (docs/rest.md, "Relaxation by FIRE"):
 // the state of a compress artifact nearest --phi, compressed by --dphi and relaxed by FIRE to the
-// rule of rest at (--force-tol, --floor); prints the iterations, FIRE's restarts, the class
+// rule of rest at (--force-tol, --floor); prints the iterations, the class
 // reached, the seconds and the particle-steps (iterations x N) per second. --dt-max and
 // --alpha-start vary FIRE's own parameters, for the choice docs/rest.md records.
 //

@@ -46,12 +46,7 @@ int main(int argc, char** argv) {
     const pipeline::CompressInput index = pipeline::compress_input(in);
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
     const dem::IntegratorSettings integrator = pipeline::integrator(p, options);
-    // The window's method is relax.method (the dynamics by default); only it is read.
-    dem::RelaxSettings relax;
-    if (pipeline::fire_method(p)) {
-      relax.method = dem::RelaxMethod::kFire;
-      relax.fire.dt_max = p.real("relax.fire_dt_max");
-    }
+    const dem::RelaxSettings relax = pipeline::window_relax_settings(p);  // the window's method
     linear::StaticOptions solve;
     solve.max_residual = p.real("linear.max_residual");
 

@@ -119,22 +119,15 @@ double rest_mu_weight(double mu) {
   return std::log(mu / kRestTauMu[0]) / std::log(kRestTauMu[1] / kRestTauMu[0]);
 }
 
-double rest_tau_exponent(double mu) {
+// A quantity measured at the two mu of kRestTauMu, at mu.
+double at_mu(const double (&measured)[2], double mu) {
   const double t = rest_mu_weight(mu);
-  return kRestTauExponent[0] + t * (kRestTauExponent[1] - kRestTauExponent[0]);
+  return measured[0] + t * (measured[1] - measured[0]);
 }
 
-double rest_tau_per_step(double mu, double disks) {
-  const double t = rest_mu_weight(mu);
-  const double tau = kRestTauPerStep[0] + t * (kRestTauPerStep[1] - kRestTauPerStep[0]);
-  return tau * std::pow(disks / 1000.0, rest_tau_exponent(mu));
-}
-
-double fire_tau_per_step(double mu, double disks) {
-  const double t = rest_mu_weight(mu);
-  const double tau = kFireTauPerStep[0] + t * (kFireTauPerStep[1] - kFireTauPerStep[0]);
-  const double exponent = kFireTauExponent[0] + t * (kFireTauExponent[1] - kFireTauExponent[0]);
-  return tau * std::pow(disks / 1000.0, exponent);
+// The tau relaxed per step at N disks, from the tau at N = 1000 and the exponent in N measured.
+double tau_per_step(const double (&tau)[2], const double (&exponent)[2], double mu, double disks) {
+  return at_mu(tau, mu) * std::pow(disks / 1000.0, at_mu(exponent, mu));
 }
 }  // namespace
 
@@ -142,11 +135,13 @@ double compress_steps(const params::Params& p, double mu) {
   const double steps = std::round((p.real("compress.phi_max") - p.real("generate.phi_I")) /
                                   p.real("compress.delta_phi"));
   if (pipeline::fire_method(p)) {  // at least t_relax_min / dt iterations a step (min_time)
-    const double tau = std::max(fire_tau_per_step(mu, n_disks(p)), p.real("relax.t_relax_min"));
+    const double tau = std::max(tau_per_step(kFireTauPerStep, kFireTauExponent, mu, n_disks(p)),
+                                p.real("relax.t_relax_min"));
     return n_disks(p) * steps * tau / p.real("integrator.dt");
   }
   if (p.text("relax.rule") == "rest")
-    return n_disks(p) * steps * rest_tau_per_step(mu, n_disks(p)) / p.real("integrator.dt");
+    return n_disks(p) * steps * tau_per_step(kRestTauPerStep, kRestTauExponent, mu, n_disks(p)) /
+           p.real("integrator.dt");
   return n_disks(p) * steps *
          (p.real("relax.t_relax_min") / p.real("integrator.dt") + kCompressExtraSteps);
 }

@@ -36,7 +36,6 @@ struct FireState {
   std::uint64_t iterations = 0;      // since the start (the initial delay)
   std::uint64_t since_negative = 0;  // iterations since the last P <= 0 (or the start)
   double path_dt = 0.0;  // the step of the last drift, not yet added to the springs (0: none)
-  std::uint64_t restarts = 0;        // iterations with P <= 0
 };
 
 inline FireState fire_start(const FireParameters& p, double dt) {
@@ -70,7 +69,6 @@ inline FireMix fire_update(FireState& s, const FireParameters& p, double dt_inte
     }
   } else {
     s.since_negative = 0;
-    ++s.restarts;
     m.restart = true;
     if (s.iterations > p.delay) {  // FIRE 2.0's initial delay: no slowing down at the start
       s.alpha = p.alpha_start;

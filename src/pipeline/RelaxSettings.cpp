@@ -53,4 +53,10 @@ dem::RelaxSettings generate_relax_settings(const params::Params& p) {
   return r;
 }
 
+dem::RelaxSettings window_relax_settings(const params::Params& p) {
+  dem::RelaxSettings r;
+  if (fire_method(p)) read_fire(p, r);
+  return r;
+}
+
 }  // namespace fj::pipeline

@@ -21,6 +21,10 @@ dem::RelaxSettings compress_relax_settings(const params::Params& p);
 // unjammed, P < P_floor).
 dem::RelaxSettings generate_relax_settings(const params::Params& p);
 
+// check_rest's window: the method alone (relax.method, and relax.fire_dt_max under fire); a
+// fixed window tests no rule.
+dem::RelaxSettings window_relax_settings(const params::Params& p);
+
 bool fire_method(const params::Params& p);  // relax.method = fire
 
 }  // namespace fj::pipeline

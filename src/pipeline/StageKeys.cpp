@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/RelaxSettings.h"
 #include "pipeline/ShearSettings.h"
 #include "store/CanonicalParams.h"
 
@@ -31,7 +32,7 @@ RunKey generate_key(const params::Params& p, std::int64_t seed) {
                                    "model.kn", "model.eta_n"};
   // FIRE and the rule of rest it stops on join the key only when chosen: every gas of the
   // dynamics keeps its key (docs/rest.md, "Relaxation by FIRE").
-  if (p.text("relax.method") == "fire")
+  if (fire_method(p))
     keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max", "relax.rule", "relax.force_tol",
                              "relax.P_floor", "relax.t_check"});
   YAML::Node key = p.resolved(keys);
@@ -50,7 +51,7 @@ std::vector<std::string> compress_param_keys(const params::Params& p) {
     keys.insert(keys.end(), {"relax.rule", "relax.force_tol", "relax.P_floor", "relax.t_check",
                              "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi",
                              "compress.fine_above"});
-  if (p.text("relax.method") == "fire") keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max"});
+  if (fire_method(p)) keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max"});
   return keys;
 }
 
