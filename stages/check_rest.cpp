@@ -3,7 +3,8 @@
 // --set relax.method=fire, FIRE iterations instead) and its class (rigid,
 // unjammed, flowing), G_static, static pressure and force ratio are printed before and after,
 // one tab-separated row per state; the summary line says how many kept their class and their
-// G_static to --rtol (docs/rest.md, "Checking a compression"). Reads the store, writes nothing.
+// G_static to --rtol (docs/rest.md, "Checking a compression"). Reads the store, writes nothing
+// (so it has no --out).
 //
 //   build/bin/check_rest --params params/smoke.yaml --in <compress key or file> --time 5000
 //   build/bin/check_rest ... --phi-min 0.83 --phi-max 0.845        (the states in a window)
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
                "stderr; exit 0 when every state kept both, 3 when some did not.", "check_rest"};
   pipeline::StageOptions options;
   pipeline::add_common_options(app, options);
+  app.remove_option(app.get_option("--out"));  // it stores nothing: there is no artifact to copy
   std::string input;
   double time = 5000.0, rtol = 0.01;
   double phi_min = 0.0, phi_max = 1.0;
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in({0.0, 1.0, true, true}));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, input, false);
     const pipeline::CompressInput index = pipeline::compress_input(in);
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);

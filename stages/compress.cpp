@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in({0.0, 1e9, true, true}));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "generate")
       throw pipeline::InputError("--in must be a generate artifact, not " + in.provenance.stage);
@@ -76,19 +76,16 @@ int main(int argc, char** argv) {
       spec.verify_time = p.real("relax.t_verify");
       spec.verify_rtol = p.real("relax.verify_rtol");
       spec.coarse_delta_phi = p.real("compress.coarse_delta_phi");
-      spec.fine_above = p.real("compress.fine_above");
+      if (pipeline::coarse_schedule(p)) spec.fine_above = p.real("compress.fine_above");
     }
-    try {  // the schedule checked before anything is logged, named by its keys
-      protocol::check_schedule(spec);
-    } catch (const std::invalid_argument& e) {
-      throw params::ParamError(options.params_file + ": " + e.what() +
-                               " (compress.coarse_delta_phi, compress.delta_phi)");
-    }
+    // The schedule's rules between keys (a multiple of delta_phi, the rule of rest) were checked
+    // where the params were loaded (params/PipelineRules.cpp), with where each value came from.
 
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     // A checkpoint of this key, if a run of it stopped: refused (exit 2) when it does not verify.
     const std::filesystem::path checkpoint_file =
         store::checkpoint_path(options.root, key.stage, key.key());
+    if (checkpoint_every > 0.0 || time_limit >= 0.0) store::prepare_checkpoint_folder(checkpoint_file);
     std::optional<pipeline::CompressSoFar> so_far;
     store::CheckpointOrigin origin;
     if (const auto c = store::read_checkpoint(checkpoint_file, key.stage, key.key())) {

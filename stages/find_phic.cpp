@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                  "artifact (file or key)");
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +

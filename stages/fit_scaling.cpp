@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   pipeline::add_fit_input_options(app, shear_inputs, phic_inputs, linear_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const pipeline::FitInputs inputs =
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs, linear_inputs);
     const pipeline::RunKey key = pipeline::fit_scaling_key(p, inputs.shear_keys(),

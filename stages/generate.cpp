@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::integer_in(pipeline::range_of("generate.seeds")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const pipeline::RunKey key = pipeline::generate_key(p, seed);
 
     protocol::GenerateSpec spec;

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
        "compress.mu and model.*)"});
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     const linear::StaticOptions solve{p.real("linear.max_residual")};
     if (pipeline::holds_one_state(in))
@@ -121,10 +121,11 @@ int main(int argc, char** argv) {
     pipeline::require_compress(in, in_options.mu_given().has_value(),
                                "its own compress.mu (with model.*)");
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
+    // The input's layout and index are read before the first event, as every stage does.
+    const pipeline::CompressInput compress = pipeline::compress_input(in);
     // The saved states to solve: all of them, or the one --state names (the key says which).
     std::optional<std::size_t> chosen;
     if (in_options.state_given()) {
-      const pipeline::CompressInput compress = pipeline::compress_input(in);
       const pipeline::StateChoice choice = pipeline::parse_state_choice(in_options.state_text);
       chosen = choice.index ? pipeline::saved_state_index(compress, *choice.index)
                             : pipeline::saved_state_at(compress, *choice.phi);
@@ -137,7 +138,6 @@ int main(int argc, char** argv) {
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));
     return pipeline::finish_stage(run, options, p, [&] {
-      const pipeline::CompressInput compress = pipeline::compress_input(in);
       std::vector<std::size_t> states(chosen ? 1 : compress.index.size());
       std::iota(states.begin(), states.end(), chosen.value_or(0));
       const std::size_t n = states.size();

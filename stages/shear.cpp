@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in(pipeline::range_of("find_phic.gamma0")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = params::Params::load(options.params_file, options.sets);
+    const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     // The state, its phi and mu, and the key, which holds the question as asked: --phi (or
     // --state <phi>, the same question), --state <index>, the find_phic artifact and --dphi, or

@@ -82,7 +82,7 @@ add_executable(analysis_tests
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(params_tests params/test_params.cpp params/test_number.cpp)
+add_executable(params_tests params/test_params.cpp params/test_number.cpp params/test_key_rules.cpp)
 target_link_libraries(params_tests PRIVATE fj_params fj_store GTest::gtest_main)
 target_compile_definitions(params_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)

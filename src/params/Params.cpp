@@ -262,6 +262,18 @@ Params Params::parse(const std::string& text, const std::string& source,
       problems.add(source, "missing required key '" + rule.key + "' (" + rule.help + ")");
   }
   problems.throw_if_any();
+
+  // The rules between keys, once every value is known; what they read is not a stage's read.
+  std::vector<KeyFinding> findings;
+  for (const KeyRule& rule : schema.between()) rule(p, findings);
+  p.reads_->keys.clear();
+  for (const KeyFinding& f : findings) {
+    if (f.refused)
+      problems.add(f.where, f.what);
+    else
+      p.warnings_.push_back(f.where + ": " + f.what);
+  }
+  problems.throw_if_any();
   return p;
 }
 

@@ -3,6 +3,8 @@
 // value of the right type and in range, or loading fails with the file, the line, the key and
 // the allowed range, before any work is done. `--set key=value` overrides are checked the same
 // way. Keys the file leaves out take the schema's default; a required key left out is an error.
+// Then the rules between keys (params/PipelineRules.cpp) are checked, each naming where every
+// value it speaks of came from.
 // Strict means: a key given twice, a number written in quotes ("64") and a file that is not a
 // small regular file are refused too, never resolved by a rule of thumb.
 
@@ -62,6 +64,10 @@ class Params {
   // (pipeline::unkeyed_reads).
   std::set<std::string> reads() const;
   const std::string& source() const { return source_; }
+  const Schema& schema() const { return *schema_; }
+  // What the rules between keys (Schema::between) accepted with a word: e.g. a preset's rest
+  // tolerances carried unread when the command line chose the cold rule. The stages print them.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Value {
@@ -84,6 +90,7 @@ class Params {
   std::string source_;
   const Schema* schema_ = nullptr;
   std::map<std::string, Value> values_;
+  std::vector<std::string> warnings_;
   std::shared_ptr<Reads> reads_ = std::make_shared<Reads>();  // shared by copies
 };
 

@@ -205,7 +205,7 @@ const Schema& pipeline_schema() {
        "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
        "figures.fig5.mu)",
        false, true},
-  });
+  }, pipeline_key_rules());
   return schema;
 }
 

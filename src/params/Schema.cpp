@@ -30,7 +30,8 @@ std::string Range::text() const {
   return t;
 }
 
-Schema::Schema(std::vector<Rule> rules) : rules_(std::move(rules)) {
+Schema::Schema(std::vector<Rule> rules, std::vector<KeyRule> between)
+    : rules_(std::move(rules)), between_(std::move(between)) {
   std::sort(rules_.begin(), rules_.end(),
             [](const Rule& a, const Rule& b) { return a.key < b.key; });
   for (std::size_t k = 1; k < rules_.size(); ++k)

@@ -3,11 +3,14 @@
 // allowed range, its default, and what it means. One table for all stages and presets
 // (PipelineSchema.cpp), so that a key has one meaning everywhere.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace fj::params {
+
+class Params;
 
 // kName: [A-Za-z][A-Za-z0-9_-]*, not "store" (it names a folder of the results root and
 // appears in make rules).
@@ -31,19 +34,34 @@ struct Rule {
   bool may_be_empty = false;  // lists: [] is a value (an optional comparison left out)
 };
 
+// What a rule between keys found: `where` is the origin of the value at fault (file:line,
+// "--set key=value", "default"); a finding that is not refused is a warning (Params::warnings).
+struct KeyFinding {
+  std::string where, what;
+  bool refused = true;
+};
+// A rule between keys (a key read only when another has some value, a step that must be a
+// multiple of another): checked by Params once every value is known, wherever params are
+// loaded (plan and every stage alike). Its reads are not a stage's reads.
+using KeyRule = std::function<void(const Params&, std::vector<KeyFinding>&)>;
+
 class Schema {
  public:
-  explicit Schema(std::vector<Rule> rules);
+  explicit Schema(std::vector<Rule> rules, std::vector<KeyRule> between = {});
   const Rule* find(const std::string& key) const;
   const std::vector<Rule>& rules() const { return rules_; }
+  const std::vector<KeyRule>& between() const { return between_; }
   // The known key nearest to `key` by edit distance (for "did you mean").
   std::string closest(const std::string& key) const;
 
  private:
   std::vector<Rule> rules_;
+  std::vector<KeyRule> between_;
 };
 
-// The keys of this pipeline (model, integrator, relax, generate, compress, shear, ...).
+// The keys of this pipeline (model, integrator, relax, generate, compress, shear, ...), with the
+// rules between them (PipelineRules.cpp).
 const Schema& pipeline_schema();
+std::vector<KeyRule> pipeline_key_rules();
 
 }  // namespace fj::params

@@ -31,7 +31,10 @@ int require_layout(const store::Artifact& a, const Layout& want) {
   const char* last = found.data() + found.size();
   if (std::from_chars(found.data() + prefix.size(), last, version).ptr != last)
     throw refuse("'" + found + "'");
-  if (version < want.oldest_readable || version > want.version) throw refuse("'" + found + "'");
+  // One spelling per layout: "compress 01" or "compress 1 " is not "compress 1".
+  if (found != prefix + std::to_string(version) || version < want.oldest_readable ||
+      version > want.version)
+    throw refuse("'" + found + "'");
   return version;
 }
 

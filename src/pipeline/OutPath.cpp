@@ -1,36 +1,16 @@
 #include "pipeline/OutPath.h"
 
-
-
 #include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/AtomicFile.h"
+#include "store/FileKind.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
 
 namespace fs = std::filesystem;
 
-std::string kind_of(fs::file_type t) {
-  switch (t) {
-    case fs::file_type::directory:
-      return "a folder";
-    case fs::file_type::character:
-      return "a character device";
-    case fs::file_type::block:
-      return "a block device";
-    case fs::file_type::fifo:
-      return "a fifo";
-    case fs::file_type::socket:
-      return "a socket";
-    case fs::file_type::symlink:
-      return "a symbolic link";
-    case fs::file_type::not_found:
-      return "nothing (a dangling link)";
-    default:
-      return "not a regular file";
-  }
-}
+using store::kind_of;
 
 namespace {
 

@@ -11,10 +11,6 @@
 
 namespace fj::pipeline {
 
-// What a path that is not a regular file is, for messages: "a folder", "a fifo", ... (a
-// symlink_status type gives "a symbolic link"; a status type of a dangling link, "nothing").
-std::string kind_of(std::filesystem::file_type t);
-
 // Throws InputError (exit 2) naming the path and why; nothing when `out` is empty.
 void check_out_path(const std::string& out, const std::string& key,
                     const std::filesystem::path& root);

@@ -1,5 +1,12 @@
 #include "pipeline/ProductFiles.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <sstream>
 #include <system_error>
 
@@ -7,18 +14,45 @@
 #include "pipeline/InputError.h"
 #include "store/Artifact.h"
 #include "store/AtomicFile.h"
+#include "store/FileKind.h"
 #include "store/Sha256.h"
 
 namespace fj::pipeline {
 
 namespace fs = std::filesystem;
 
-ProductFiles::ProductFiles(fs::path ledger) : ledger_(std::move(ledger)) {
+ProductFiles::Lock::Lock(const fs::path& file) {
+  std::error_code ec;
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  if (!fs::is_directory(folder, ec)) return;
+  // Not through a link, never blocking on a fifo; the lock file is kept (removing it would
+  // let a third writer lock a new file while the second waits on the old one).
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  struct stat st{};
+  if (fd_ < 0 || ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const std::string why = fd_ < 0 ? std::strerror(errno) : "it is not a regular file";
+    if (fd_ >= 0) ::close(fd_);
+    throw InputError(file.string() + ": cannot take the writers' lock (" + why + ")");
+  }
+  while (::flock(fd_, LOCK_EX) != 0)
+    if (errno != EINTR) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      throw InputError(file.string() + ": cannot take the writers' lock (" + why + ")");
+    }
+}
+
+ProductFiles::Lock::~Lock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the lock
+}
+
+ProductFiles::ProductFiles(fs::path ledger)
+    : ledger_(std::move(ledger)), lock_(fs::path(ledger_.string() + ".lock")) {
   std::error_code ec;
   const fs::file_status s = fs::symlink_status(ledger_, ec);
   if (s.type() == fs::file_type::not_found) return;
   if (s.type() != fs::file_type::regular)
-    throw InputError(ledger_.string() + ": the ledger of written files is " + kind_of(s.type()) +
+    throw InputError(ledger_.string() + ": the ledger of written files is " + store::kind_of(s.type()) +
                      ", not a regular file");
   std::istringstream lines(store::read_file(ledger_));
   for (std::string line; std::getline(lines, line);)  // "<64 hex>  <name>"
@@ -49,7 +83,7 @@ void ProductFiles::check_writable(const fs::path& file, const std::string& what)
   if (s.type() == fs::file_type::not_found || owns(file)) return;
   const std::string at = what + " " + file.string() + ": ";
   if (s.type() != fs::file_type::regular)
-    throw InputError(at + "is " + kind_of(s.type()) + "; only a regular file this tool wrote is replaced");
+    throw InputError(at + "is " + store::kind_of(s.type()) + "; only a regular file this tool wrote is replaced");
   throw InputError(at + "exists and is not a file this tool wrote (or it was changed since; " +
                    ledger_.string() + " holds the hashes of what it wrote): refusing to "
                    "overwrite it; remove it or choose another path");

@@ -6,6 +6,9 @@
 // ones the ledger recorded. Anything else (a user's file, a params file, an artifact, a device,
 // a folder, a file edited since) is refused with InputError (exit 2) naming the path, before
 // anything is written. Writes go through a temporary in the same folder (store/AtomicFile.h).
+// One writer of a ledger at a time: from reading the ledger to the last write, a ProductFiles
+// holds an exclusive lock (flock) on <ledger>.lock, so that two renders of one figure at once
+// take turns, and the second replaces what the first wrote instead of refusing it (issue 40).
 
 #include <filesystem>
 #include <functional>
@@ -17,6 +20,8 @@ namespace fj::pipeline {
 
 class ProductFiles {
  public:
+  ProductFiles(const ProductFiles&) = delete;
+  ProductFiles& operator=(const ProductFiles&) = delete;
   // `ledger`: e.g. <out-dir>/data/<product>/.sha256, or .<name>.sha256 beside a single file.
   explicit ProductFiles(std::filesystem::path ledger);
   // The ledger of a file written alone (the report, a LAMMPS data file): .<name>.sha256 beside it.
@@ -45,7 +50,21 @@ class ProductFiles {
                const std::function<void()>& put);
   void save() const;
 
+  // The exclusive lock on <ledger>.lock, held for the object's life (none when the folder does
+  // not exist: nothing can be written there).
+  class Lock {
+   public:
+    explicit Lock(const std::filesystem::path& file);
+    ~Lock();
+    Lock(const Lock&) = delete;
+    Lock& operator=(const Lock&) = delete;
+
+   private:
+    int fd_ = -1;
+  };
+
   std::filesystem::path ledger_;
+  Lock lock_;  // taken before the ledger is read (members are made in this order)
   std::map<std::string, std::set<std::string>> hashes_;  // name -> SHA-256 hex (1, or 2 mid-write)
 };
 

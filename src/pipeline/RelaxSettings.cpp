@@ -16,14 +16,6 @@ void read_fire(const params::Params& p, dem::RelaxSettings& r) {
   r.fire.dt_max = p.real("relax.fire_dt_max");
 }
 
-// FIRE stops on the rule of rest's test: it has no temperature to be cold by.
-void require_rest_rule(const params::Params& p) {
-  if (p.text("relax.rule") == "rest") return;
-  throw params::ParamError("relax.rule = cold (" + p.origin("relax.rule") +
-                           ") with relax.method = fire (" + p.origin("relax.method") +
-                           "): FIRE stops on the rule of rest's force test; set relax.rule: rest");
-}
-
 }  // namespace
 
 bool fire_method(const params::Params& p) { return p.text("relax.method") == "fire"; }
@@ -33,10 +25,8 @@ dem::RelaxSettings compress_relax_settings(const params::Params& p) {
   r.temperature_threshold = p.real("relax.T_th");
   r.min_time = p.real("relax.t_relax_min");
   r.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
-  if (fire_method(p)) {
-    require_rest_rule(p);
-    read_fire(p, r);
-  }
+  // FIRE under the cold rule was refused where the params were loaded (params/PipelineRules.cpp).
+  if (fire_method(p)) read_fire(p, r);
   if (p.text("relax.rule") == "rest") read_rest(p, r);
   return r;
 }
@@ -46,7 +36,6 @@ dem::RelaxSettings generate_relax_settings(const params::Params& p) {
   r.temperature_threshold = p.real("relax.T_th");
   r.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
   if (fire_method(p)) {
-    require_rest_rule(p);
     read_fire(p, r);
     read_rest(p, r);
   }

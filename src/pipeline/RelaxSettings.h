@@ -2,8 +2,8 @@
 // How a stage's params become its relaxation (dem/Relaxation.h, docs/rest.md): the method
 // (relax.method), the rule (relax.rule) and their keys, read in one place for generate, compress
 // and check_rest. Each function reads exactly the keys that the stage's key holds under those
-// choices (pipeline/StageKeys.h), and refuses the combinations the engine cannot run, naming the
-// keys and where their values came from.
+// choices (pipeline/StageKeys.h). The combinations the engine cannot run (FIRE under the cold
+// rule) were refused where the params were loaded (params/PipelineRules.cpp).
 
 #include "dem/Relaxation.h"
 #include "params/Params.h"
@@ -12,8 +12,7 @@ namespace fj::pipeline {
 
 // The compression's relaxation: the cold rule (T_th, t_relax_min) or the rule of rest (with its
 // force_tol, P_floor, t_check), by the dynamics or by FIRE (fire_dt_max). The verification
-// window and the schedule are compress's own (stages/compress.cpp). relax.method = fire with
-// relax.rule = cold is a params::ParamError.
+// window and the schedule are compress's own (stages/compress.cpp).
 dem::RelaxSettings compress_relax_settings(const params::Params& p);
 
 // generate's: the dynamics to T < T_th (the rule is not read: a gas has no network to test), or

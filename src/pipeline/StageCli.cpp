@@ -28,6 +28,12 @@ void add_common_options(CLI::App& app, StageOptions& o) {
                  "also copy the artifact to this path: a new file, or an artifact of the same key");
 }
 
+params::Params load_params(const StageOptions& o) {
+  params::Params p = params::Params::load(o.params_file, o.sets);
+  for (const std::string& w : p.warnings()) std::cerr << "warning: " << w << "\n";
+  return p;
+}
+
 int threads_used(const StageOptions& o) { return o.threads > 0 ? o.threads : omp_get_max_threads(); }
 
 store::ExecutionSettings execution(const StageOptions& o) {

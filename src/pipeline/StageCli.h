@@ -31,6 +31,9 @@ struct StageOptions {
 
 void add_common_options(CLI::App& app, StageOptions& options);
 
+// The params of --params and --set (params::Params::load), with their warnings on stderr.
+params::Params load_params(const StageOptions& options);
+
 // InputError (pipeline/InputError.h): bad input that is not a params error, exit code 2.
 
 

@@ -49,8 +49,9 @@ std::vector<std::string> compress_param_keys(const params::Params& p) {
   // of the cold rule keeps the key it had (docs/rest.md).
   if (p.text("relax.rule") == "rest")
     keys.insert(keys.end(), {"relax.rule", "relax.force_tol", "relax.P_floor", "relax.t_check",
-                             "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi",
-                             "compress.fine_above"});
+                             "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi"});
+  // fine_above shapes only a coarse schedule: without one it is not read, and not keyed.
+  if (coarse_schedule(p)) keys.push_back("compress.fine_above");
   if (fire_method(p)) keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max"});
   return keys;
 }
@@ -66,6 +67,10 @@ RunKey compress_key(const params::Params& p, double mu, const std::string& gener
   YAML::Node key = p.resolved(compress_param_keys(p));
   key["compress"]["mu"] = params::real_value(mu);
   return {"compress", 1, key, {generate}};
+}
+
+bool coarse_schedule(const params::Params& p) {
+  return p.text("relax.rule") == "rest" && p.real("compress.coarse_delta_phi") > 0.0;
 }
 
 bool static_phi_c(const params::Params& p) { return p.text("find_phic.method") == "static"; }

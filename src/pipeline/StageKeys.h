@@ -72,6 +72,10 @@ RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
 // extrapolated): those keys leave the choice out and stay as they were.
 std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node& key_params);
 
+// Whether the compression steps coarsely below its first balanced state (relax.rule = rest and
+// compress.coarse_delta_phi > 0): only then is compress.fine_above read and keyed.
+bool coarse_schedule(const params::Params& p);
+
 // The preset's choices of method (SPEC §7): phi_c and G_lin from the stiffness matrix.
 bool static_phi_c(const params::Params& p);
 bool static_g_lin(const params::Params& p);

@@ -9,6 +9,7 @@
 
 #include "store/AtomicFile.h"
 #include "store/CanonicalParams.h"
+#include "store/FileKind.h"
 #include "store/Hdf5.h"
 #include "store/Sha256.h"
 
@@ -117,7 +118,11 @@ Artifact load_artifact(const fs::path& file) {
   Artifact art;
   art.file = file;
   try {
-    if (!fs::is_regular_file(file)) throw H5Failure("no such file");
+    // Say what is there instead (a folder, a fifo: never opened, which could block).
+    std::error_code ec;
+    const fs::file_type type = fs::status(file, ec).type();
+    if (type == fs::file_type::not_found) throw H5Failure("no such file");
+    if (type != fs::file_type::regular) throw H5Failure("it is " + kind_of(type) + ", not a file");
     if (H5Fis_hdf5(file.c_str()) <= 0) throw H5Failure("not an HDF5 file");
     Hid f(check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open as HDF5"),
           H5Fclose);

@@ -10,6 +10,7 @@
 #include "store/Artifact.h"
 #include "store/BuildInfo.h"
 #include "store/CanonicalParams.h"
+#include "store/Checkpoint.h"
 #include "store/EventLog.h"
 #include "store/Placement.h"
 #include "store/ProvenanceHash.h"
@@ -160,6 +161,26 @@ class Auditor {
                     "a temporary left by an interrupted or failed write (not by this audit); "
                     "nothing reads it: remove it"));
     }
+  }
+
+  // <root>/checkpoints (store/Checkpoint.h): a checkpoint whose artifact is published is left
+  // over (its run removes it when it publishes; a copy put back, or a crash in between); a file
+  // there that is not a checkpoint is not the pipeline's.
+  void check_checkpoints() {
+    const CheckpointFolder folder = list_checkpoints(opt_.root);
+    const fs::path place = opt_.root / "checkpoints";
+    if (folder.not_a_folder)
+      add(warning("unexpected_file", place.string(),
+                  "is " + *folder.not_a_folder + ", not the checkpoints folder: compress refuses "
+                  "to start a run with checkpoints until it is moved away"));
+    for (const auto& f : folder.foreign)
+      add(warning("unexpected_file", f.string(),
+                  "not a checkpoint (<root>/checkpoints/<stage>/<key>.h5): nothing reads it"));
+    for (const auto& c : folder.checkpoints)
+      if (find_artifact(opt_.root, c.key))
+        add(warning("stale_checkpoint", c.file.string(),
+                    "the artifact of its key is in the store, so nothing will resume from it; "
+                    "`make gc` removes it"));
   }
 
   void check_finished_events() {
@@ -492,6 +513,7 @@ AuditReport audit_all(const AuditOptions& options) {
   a.check_runs();
   a.check_store();
   a.check_temporaries();
+  a.check_checkpoints();
   a.check_finished_events();
   a.check_figures();
   a.check_index_file();

@@ -25,6 +25,7 @@ add_custom_target(fj_git_info
 
 add_library(fj_store
   AtomicFile.cpp
+  FileKind.cpp
   Utf8.cpp
   Sha256.cpp
   CanonicalParams.cpp

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "store/Content.h"
 
@@ -34,6 +35,11 @@ struct Checkpoint {
   CheckpointOrigin origin;
 };
 
+// Makes the folder `file` goes in, before the run that will write it: a path on the way that is
+// not a folder (`echo x > <root>/checkpoints`) is an ArtifactError naming it, so that the run is
+// refused at its start and not at its first checkpoint, minutes or hours in.
+void prepare_checkpoint_folder(const std::filesystem::path& file);
+
 // Writes atomically (a crash leaves the previous checkpoint or this one, never a mix).
 void write_checkpoint(const std::filesystem::path& file, const std::string& stage,
                       const std::string& key, const Content& content);
@@ -45,5 +51,21 @@ std::optional<Checkpoint> read_checkpoint(const std::filesystem::path& file,
                                           const std::string& stage, const std::string& key);
 
 void remove_checkpoint(const std::filesystem::path& file);
+
+// What <root>/checkpoints holds, read alike by the audit (a checkpoint whose artifact is
+// published is stale; anything else there is not the pipeline's) and by gc (which removes the
+// stale and the unreferenced, and leaves the rest alone). Temporaries (.tmp-) are left out: the
+// audit reports them as it reports every temporary.
+struct CheckpointFolder {
+  struct Entry {
+    std::filesystem::path file;
+    std::string stage, key;
+  };
+  std::vector<Entry> checkpoints;            // <stage>/<key>.h5, regular files
+  std::vector<std::filesystem::path> foreign;  // any other entry
+  // When <root>/checkpoints exists and is not a folder: what it is ("a regular file", ...).
+  std::optional<std::string> not_a_folder;
+};
+CheckpointFolder list_checkpoints(const std::filesystem::path& root);
 
 }  // namespace fj::store

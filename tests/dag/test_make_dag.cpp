@@ -307,16 +307,32 @@ TEST_F(MakeDag, ChangingOneMuRerunsOnlyWhatDependsOnIt) {
   for (const auto& f : files_under(r.results() / "store"))
     if (old_keys.count(f.stem().string())) old_files.push_back(f);
   ASSERT_EQ(old_files.size(), old_keys.size());
+  // Issue 40: gc said nothing of checkpoints/. One whose artifact is published and one of a key
+  // no plan references are garbage; a file that is not a checkpoint is left alone.
+  std::string published_compress;
+  for (const auto& [k, j] : jobs_after)
+    if (j.stage == "compress") published_compress = k;
+  ASSERT_FALSE(published_compress.empty());
+  const fs::path stale_checkpoint =
+      r.results() / "checkpoints" / "compress" / (published_compress + ".h5");
+  const fs::path orphan_checkpoint =
+      r.results() / "checkpoints" / "compress" / (std::string(64, 'b') + ".h5");
+  const fs::path user_notes = r.results() / "checkpoints" / "compress" / "notes.txt";
+  fs::create_directories(stale_checkpoint.parent_path());
+  for (const auto& f : {stale_checkpoint, orphan_checkpoint, user_notes}) write_text(f, "x");
   {
     SCOPED_TRACE("make gc DRY_RUN=1");
     const std::size_t n3 = events(r).size();
     const Cmd c = make(r, "gc", "DRY_RUN=1");
     ASSERT_EQ(c.rc, 0) << c.out;
     for (const auto& k : old_keys) EXPECT_NE(c.out.find(k.substr(0, 16)), std::string::npos) << c.out;
-    EXPECT_NE(c.out.find("would remove " + std::to_string(old_keys.size()) + " artifact(s)"),
+    EXPECT_NE(c.out.find("would remove " + std::to_string(old_keys.size()) +
+                         " artifact(s) and 2 checkpoint(s)"),
               std::string::npos)
         << c.out;
+    EXPECT_NE(c.out.find("left alone: " + user_notes.string()), std::string::npos) << c.out;
     for (const auto& f : old_files) EXPECT_TRUE(fs::exists(f)) << f;
+    EXPECT_TRUE(fs::exists(stale_checkpoint) && fs::exists(orphan_checkpoint));
     EXPECT_EQ(events(r).size(), n3);
   }
   {
@@ -324,11 +340,15 @@ TEST_F(MakeDag, ChangingOneMuRerunsOnlyWhatDependsOnIt) {
     const std::size_t n4 = events(r).size();
     const Cmd c = make(r, "gc");
     ASSERT_EQ(c.rc, 0) << c.out;
-    EXPECT_NE(c.out.find("removed " + std::to_string(old_keys.size()) + " artifact(s), "),
+    EXPECT_NE(c.out.find("removed " + std::to_string(old_keys.size()) +
+                         " artifact(s) and 2 checkpoint(s), "),
               std::string::npos)
         << c.out;
-    EXPECT_TRUE(std::regex_search(c.out, std::regex("artifact\\(s\\), [0-9.]+ MB"))) << c.out;
+    EXPECT_TRUE(std::regex_search(c.out, std::regex("checkpoint\\(s\\), [0-9.]+ MB"))) << c.out;
     for (const auto& f : old_files) EXPECT_FALSE(fs::exists(f)) << f;
+    EXPECT_FALSE(fs::exists(stale_checkpoint));
+    EXPECT_FALSE(fs::exists(orphan_checkpoint));
+    EXPECT_EQ(read_text(user_notes), "x") << "a file that is not a checkpoint is left alone";
     const auto evs = since(events(r), n4);
     std::set<std::string> collected;
     for (const auto& k : field_of(evs, "collected", "key")) collected.insert(k);

@@ -346,6 +346,30 @@ TEST(PlanProtocol, AtAFiniteSizeNTheComparisonIsThatNsChains) {
   }
 }
 
+// Issue 40: plan accepted a coarse step off the fine grid and a step cap below t_relax_min;
+// make figures then stored generate, and only compress (or its relaxation) stopped, blaming the
+// params file. Plan loads params as every stage does, with the rules between keys.
+TEST(PlanProtocol, PlanRefusesWhatAStageWouldRefuseNamingWhereTheValueCameFrom) {
+  const auto refusal = [](const std::vector<std::string>& sets) {
+    try {
+      plan_with(sets);
+    } catch (const params::ParamError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(refusal({"relax.rule=rest", "compress.coarse_delta_phi=3.0e-3"})
+                .rfind("--set compress.coarse_delta_phi=3.0e-3: compress.coarse_delta_phi = 0.003", 0),
+            0u);
+  EXPECT_EQ(refusal({"relax.rule=rest", "relax.max_steps=1"})
+                .rfind("--set relax.max_steps=1: relax.max_steps = 1 (--set relax.max_steps=1) is "
+                       "fewer than the 2000 steps of relax.t_verify = 100 (default)",
+                       0),
+            0u)
+      << refusal({"relax.rule=rest", "relax.max_steps=1"});
+  EXPECT_EQ(refusal({"relax.force_tol=0.5"}).rfind("--set relax.force_tol=0.5: relax.force_tol is read only", 0), 0u);
+}
+
 TEST(PlanProtocol, AMuOutsideFig5IsRefusedNamingTheKey) {
   try {
     plan_with({"report.t_relax_mu=[0.0]"});

@@ -430,6 +430,35 @@ TEST_F(Render, NeverReplacesOrRemovesAFileItDidNotWrite) {
   fs::remove(png);
 }
 
+// Issue 40: two renders of one figure at once (two users, two Slurm jobs on one store) failed
+// one side in 6 of 12 trials: each read the ledger before the other wrote it, and then refused
+// the other's figure as "not a file this tool wrote". They take turns on the ledger's lock now.
+TEST_F(Render, TwoRendersOfOneFigureAtOnceBothSucceed) {
+  const fs::path manifest = write_manifest(fig1_manifest());
+  std::string cmd = quote(FJ_RENDER_EXE);
+  for (const std::string& a : {std::string("--manifest"), manifest.string(), std::string("--script"),
+                               (fs::path(FJ_FIGURES_DIR) / "fig1.gp").string(),
+                               std::string("--out-dir"), out_dir().string(), std::string("--root"),
+                               s().root.string()}) {
+    cmd += ' ';
+    cmd += quote(a);
+  }
+  const fs::path err1 = s().dir / "render-1.err", err2 = s().dir / "render-2.err";
+  const std::string both = cmd + " >/dev/null 2>" + quote(err1.string()) + " & a=$!; " + cmd +
+                           " >/dev/null 2>" + quote(err2.string()) +
+                           " & b=$!; wait $a; ra=$?; wait $b; rb=$?; echo $ra $rb";
+  const std::size_t events = rendered_events().size();
+  constexpr int kTrials = 8;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const RunResult r = fj::test_support::run_shell(both);
+    EXPECT_EQ(r.out, "0 0\n") << "trial " << trial << ":\n" << read_bytes(err1) << read_bytes(err2);
+  }
+  EXPECT_EQ(rendered_events().size(), events + 2 * 2 * kTrials) << "pdf and png, by each render";
+  EXPECT_TRUE(fs::is_regular_file(out_dir() / "fig1.pdf"));
+  const RunResult again = render(manifest, "fig1");  // the last writer's files are its own
+  EXPECT_EQ(again.rc, 0) << again.err;
+}
+
 TEST_F(Render, MissingKeyExitsTwoAndWritesNoFigure) {
   pipeline::Manifest m = fig1_manifest();
   m.add("shear", "shear", std::string(64, 'a'));

@@ -68,8 +68,10 @@ TEST(KeyedReads, UnderTheRuleOfRestTheRuleAndItsTolerancesAreKeyed) {
   (void)p.real("relax.P_floor");
   EXPECT_TRUE(unkeyed_reads(p, key.params).empty());
   const RunKey generate = generate_key(p, 1);
+  // (compress's key read coarse_delta_phi to know whether fine_above is keyed.)
   EXPECT_EQ(unkeyed_reads(p, generate.params),
-            (std::vector<std::string>{"relax.P_floor", "relax.force_tol", "relax.rule"}))
+            (std::vector<std::string>{"compress.coarse_delta_phi", "relax.P_floor",
+                                      "relax.force_tol", "relax.rule"}))
       << "the rule is not in generate's key";
 }
 
@@ -102,18 +104,28 @@ TEST(KeyedReads, TheRelaxationMethodChangesTheKeysOnlyWhenChosen) {
       << "the dynamics' gas reads no rule";
 }
 
+// Refused where the params are loaded (params/PipelineRules.cpp), by plan and every stage alike.
 TEST(KeyedReads, FireUnderTheColdRuleIsRefusedNamingBothKeysAndWhereTheyCameFrom) {
-  const params::Params p = params::Params::parse(kParams, "t.yaml", {"relax.method=fire"});
-  for (const auto& read : {compress_relax_settings, generate_relax_settings}) {
-    try {
-      (void)read(p);
-      FAIL() << "expected ParamError";
-    } catch (const params::ParamError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("relax.rule = cold (default)"), std::string::npos) << what;
-      EXPECT_NE(what.find("relax.method = fire (--set relax.method=fire)"), std::string::npos) << what;
-    }
+  try {
+    (void)params::Params::parse(kParams, "t.yaml", {"relax.method=fire"});
+    FAIL() << "expected ParamError";
+  } catch (const params::ParamError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("relax.rule = cold (default)"), std::string::npos) << what;
+    EXPECT_NE(what.find("relax.method = fire (--set relax.method=fire)"), std::string::npos) << what;
   }
+}
+
+// Issue 40: under the rule of rest without a coarse schedule, compress.fine_above is not read,
+// yet it was keyed: the same compression under two keys. It is keyed only with a schedule.
+TEST(KeyedReads, FineAboveIsKeyedOnlyWithACoarseSchedule) {
+  const auto keyed = [](const std::vector<std::string>& sets) {
+    const params::Params p = params::Params::parse(kParams, "t.yaml", sets);
+    return compress_key(p, 0.01, kGenerate).params["compress"]["fine_above"].IsDefined();
+  };
+  EXPECT_FALSE(keyed({}));
+  EXPECT_FALSE(keyed({"relax.rule=rest"}));
+  EXPECT_TRUE(keyed({"relax.rule=rest", "compress.coarse_delta_phi=1e-3"}));
 }
 
 TEST(KeyedReads, AStageThatReadsAParamItsKeyLeavesOutPublishesNothing) {

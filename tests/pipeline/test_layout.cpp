@@ -83,6 +83,14 @@ TEST(Layout, AReaderRefusesAnotherVersionOrKindNamingTheFileAndBothLayouts) {
   EXPECT_NE(refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); })
                 .find("'compress one'"),
             std::string::npos);
+  // Issue 40: "compress 01" was read as "compress 1". A layout has one spelling.
+  for (const std::string other : {"compress 01", "compress +1", "compress 1 ", "compress  1"}) {
+    c.set_layout(other);
+    EXPECT_NE(refusal([&] { compress_input(artifact("compress", c, "{compress: {mu: 0.1}}")); })
+                  .find("'" + other + "'"),
+              std::string::npos)
+        << other;
+  }
 }
 
 // A compress checkpoint of layout 1 (or none) holds a cursor whose state dropped the springs

@@ -172,5 +172,25 @@ TEST_F(LinearStage, RefusesWhatItCannotUse) {
   EXPECT_EQ(strict.out, "");
 }
 
+// Issue 40: linear of a whole compression read the input's layout only inside its run (exit 1
+// after a started/failed pair); every stage checks its inputs before its first event.
+TEST_F(LinearStage, ACompressionOfAnotherLayoutIsRefusedBeforeAnyEvent) {
+  store::Artifact a = store::read_artifact(compress_[0]);
+  a.content.set_layout("compress 2");  // a newer writer's, its hash rewritten so that it verifies
+  TempDir other;
+  const fs::path file = other.root() / "store" / "compress" / fs::path(compress_[0]).filename();
+  fs::create_directories(file.parent_path());
+  store::write_artifact(file, a.content, a.provenance);
+  for (const std::vector<std::string>& choice :
+       {std::vector<std::string>{}, std::vector<std::string>{"--state", "0"}}) {
+    std::vector<std::string> args = {"--in", file.string()};
+    args.insert(args.end(), choice.begin(), choice.end());
+    const RunResult r = stage(FJ_LINEAR_EXE, other.root(), args);
+    EXPECT_EQ(r.rc, 2) << r.err;
+    EXPECT_NE(r.err.find("layout 'compress 2'"), std::string::npos) << r.err;
+    EXPECT_TRUE(read_lines(other.root() / "events.jsonl").empty()) << "nothing logged";
+  }
+}
+
 }  // namespace
 }  // namespace fj::stages::test

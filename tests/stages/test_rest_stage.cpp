@@ -2,6 +2,9 @@
 // the rest test of every saved state in the index, the rule's params in the key (and the cold
 // rule's key unchanged by them), and check_rest's table and exit code.
 
+#include <sys/stat.h>
+
+#include <fstream>
 #include <sstream>
 
 #include "StageTestUtil.h"
@@ -30,13 +33,20 @@ TEST(RestStage, TheIndexCarriesTheRestTestAndTheKeyTheRule) {
   ASSERT_EQ(gen.rc, 0) << gen.err;
   const std::vector<std::string> in = {"--in", gen.path(), "--mu", "0.01"};
   const RunResult cold = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  const std::size_t events = read_lines(dir.root() / "events.jsonl").size();
+  // Issue 40: a key of the rule of rest under the cold rule did nothing, silently; refused.
   const RunResult cold_with_tol =
       stage(FJ_COMPRESS_EXE, dir.root(), with(in, {"--set", "relax.force_tol=0.5"}));
+  EXPECT_EQ(cold_with_tol.rc, 2) << cold_with_tol.err;
+  EXPECT_NE(cold_with_tol.err.find("--set relax.force_tol=0.5: relax.force_tol is read only "
+                                   "under relax.rule = rest, and here relax.rule = cold (default)"),
+            std::string::npos)
+      << cold_with_tol.err;
+  EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events) << "refused before any event";
   const RunResult rest = stage(FJ_COMPRESS_EXE, dir.root(), with(in, kRest));
   const RunResult looser =
       stage(FJ_COMPRESS_EXE, dir.root(), with(with(in, kRest), {"--set", "relax.force_tol=1e-2"}));
-  for (const RunResult* r : {&cold, &cold_with_tol, &rest, &looser}) ASSERT_EQ(r->rc, 0) << r->err;
-  EXPECT_EQ(cold.path(), cold_with_tol.path()) << "the cold rule does not read the rule of rest";
+  for (const RunResult* r : {&cold, &rest, &looser}) ASSERT_EQ(r->rc, 0) << r->err;
   EXPECT_NE(cold.path(), rest.path());
   EXPECT_NE(rest.path(), looser.path()) << "force_tol is in the key of the rule of rest";
 
@@ -137,9 +147,13 @@ TEST(RestStage, ACoarseStepOffTheFineGridIsRefusedBeforeAnyEvent) {
                             with({"--in", gen.path(), "--mu", "0.01"},
                                  with(kRest, {"--set", "compress.coarse_delta_phi=2.5e-3"})));
   EXPECT_EQ(r.rc, 2) << r.err;
-  EXPECT_NE(r.err.find("smoke.yaml"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("whole multiple"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("compress.coarse_delta_phi"), std::string::npos) << r.err;
+  // Issue 40: it blamed smoke.yaml; the value came from the command line, and the message says so.
+  EXPECT_NE(r.err.find("--set compress.coarse_delta_phi=2.5e-3: compress.coarse_delta_phi = "
+                       "0.0025 (--set compress.coarse_delta_phi=2.5e-3) must be a whole multiple "
+                       "of compress.delta_phi = 0.002 ("),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("smoke.yaml:"), std::string::npos) << "delta_phi's line: " << r.err;
   EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events);
 }
 
@@ -211,6 +225,70 @@ TEST(RestStage, ACheckpointThatDoesNotVerifyIsRefusedNotIgnored) {
   EXPECT_NE(appended.err.find(own.string()), std::string::npos) << appended.err;
   EXPECT_TRUE(fs::exists(own));
   EXPECT_EQ(read_lines(dir.root() / "events.jsonl").size(), events);
+}
+
+// Issue 40: `echo x > <root>/checkpoints` was found at the first checkpoint, ten minutes in; a
+// folder in a checkpoint's place read "not a readable artifact: no such file". Both are refused
+// before any event, saying what is there.
+TEST(RestStage, ACheckpointPlaceThatIsNotAFileOrFolderIsRefusedBeforeTheRun) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const std::vector<std::string> in = {"--in", gen.path(), "--mu", "0.01"};
+  const fs::path log = dir.root() / "events.jsonl";
+  { std::ofstream(dir.root() / "checkpoints") << "x\n"; }
+  std::size_t events = read_lines(log).size();
+  const RunResult blocked = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  EXPECT_EQ(blocked.rc, 2) << blocked.err;
+  EXPECT_NE(blocked.err.find((dir.root() / "checkpoints").string() +
+                             ": is a regular file, not a folder"),
+            std::string::npos)
+      << blocked.err;
+  EXPECT_EQ(read_lines(log).size(), events) << "refused before any event";
+  const RunResult without = stage(FJ_COMPRESS_EXE, dir.root(), with(in, {"--checkpoint-every", "0"}));
+  ASSERT_EQ(without.rc, 0) << "no checkpoints asked for: nothing to refuse. " << without.err;
+
+  fs::remove(dir.root() / "checkpoints");
+  const fs::path place = store::checkpoint_path(dir.root(), "compress",
+                                                fs::path(without.path()).stem().string());
+  fs::create_directories(place);  // a folder where the checkpoint of this key goes
+  events = read_lines(log).size();
+  const RunResult folder = stage(FJ_COMPRESS_EXE, dir.root(), in);
+  EXPECT_EQ(folder.rc, 2) << folder.err;
+  EXPECT_NE(folder.err.find(place.string() + ": not a readable artifact: it is a folder"),
+            std::string::npos)
+      << folder.err;
+  EXPECT_EQ(read_lines(log).size(), events);
+  EXPECT_TRUE(fs::is_directory(place)) << "left where it is";
+}
+
+// Issue 40: check_rest offered --out ("also copy the artifact") and wrote nothing; a fifo or a
+// folder given as --in read "no such file".
+TEST(RestStage, CheckRestHasNoOutAndSaysWhatItsInputIs) {
+  TempDir dir;
+  const RunResult gen = stage(FJ_GENERATE_EXE, dir.root(), {"--seed", "1"});
+  ASSERT_EQ(gen.rc, 0) << gen.err;
+  const RunResult comp = stage(FJ_COMPRESS_EXE, dir.root(), {"--in", gen.path(), "--mu", "0.01"});
+  ASSERT_EQ(comp.rc, 0) << comp.err;
+  const fs::path copy = dir.root() / "copy.h5";
+  const RunResult out = stage(FJ_CHECK_REST_EXE, dir.root(),
+                              {"--in", comp.path(), "--time", "1", "--out", copy.string()});
+  EXPECT_EQ(out.rc, 2) << out.err;
+  EXPECT_NE(out.err.find("--out"), std::string::npos) << out.err;
+  EXPECT_FALSE(fs::exists(copy));
+  const RunResult help = stage(FJ_CHECK_REST_EXE, dir.root(), {"--help"});
+  EXPECT_EQ(help.out.find("--out"), std::string::npos) << help.out;
+
+  const fs::path fifo = dir.root() / "a-fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  const RunResult from_fifo = stage(FJ_CHECK_REST_EXE, dir.root(), {"--in", fifo.string()});
+  EXPECT_EQ(from_fifo.rc, 2) << from_fifo.err;
+  EXPECT_NE(from_fifo.err.find(fifo.string() + ": not a readable artifact: it is a fifo"),
+            std::string::npos)
+      << from_fifo.err;
+  const RunResult from_folder = stage(FJ_CHECK_REST_EXE, dir.root(), {"--in", dir.root().string()});
+  EXPECT_EQ(from_folder.rc, 2) << from_folder.err;
+  EXPECT_NE(from_folder.err.find("it is a folder, not a file"), std::string::npos) << from_folder.err;
 }
 
 }  // namespace

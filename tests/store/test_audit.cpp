@@ -11,6 +11,7 @@
 #include "store/Artifact.h"
 #include "store/AtomicFile.h"
 #include "store/Audit.h"
+#include "store/Checkpoint.h"
 #include "store/BuildInfo.h"
 #include "store/EventLog.h"
 #include "store/ProvenanceHash.h"
@@ -114,6 +115,38 @@ TEST(Audit, TemporariesLeftOutsideTheStoreAreReported) {
   for (const auto& f : test::findings(report, "temporary_file")) subjects.insert(f["subject"]);
   EXPECT_EQ(subjects, (std::set<std::string>{index_tmp.string(), manifest_tmp.string()}))
       << report.dump(2);
+}
+
+// Issue 40: the audit said nothing about what lies in checkpoints/. A checkpoint whose artifact
+// is published (nothing will resume from it) and a file that is not a checkpoint are reported;
+// a checkpoint of a run not yet finished is not; a checkpoints/ that is a file is.
+TEST(Audit, StaleAndForeignFilesInCheckpointsAreReported) {
+  TempDir a;
+  const std::string done = test::make_artifact(a.path(), "generate", "{seed: 1}");
+  const std::string paused(64, 'a');  // a key with no artifact yet: a run that stopped
+  const fs::path stale = checkpoint_path(a.path(), "compress", done);
+  const fs::path waiting = checkpoint_path(a.path(), "compress", paused);
+  const fs::path notes = a.path() / "checkpoints" / "compress" / "notes.txt";
+  const fs::path stray = a.path() / "checkpoints" / "readme";
+  write_checkpoint(stale, "compress", done, test::state_content(4, 4, 1));
+  write_checkpoint(waiting, "compress", paused, test::state_content(4, 4, 2));
+  test::write_file(notes, "mine");
+  test::write_file(stray, "mine too");
+  int rc = 0;
+  auto report = test::audit_json(a.path(), "--all", &rc);
+  EXPECT_EQ(rc, 0) << "warnings: nothing in the store is wrong";
+  std::set<std::string> stale_subjects, foreign;
+  for (const auto& f : test::findings(report, "stale_checkpoint")) stale_subjects.insert(f["subject"]);
+  for (const auto& f : test::findings(report, "unexpected_file")) foreign.insert(f["subject"]);
+  EXPECT_EQ(stale_subjects, (std::set<std::string>{stale.string()})) << report.dump(2);
+  EXPECT_EQ(foreign, (std::set<std::string>{notes.string(), stray.string()})) << report.dump(2);
+
+  fs::remove_all(a.path() / "checkpoints");
+  test::write_file(a.path() / "checkpoints", "x");
+  report = test::audit_json(a.path(), "--all", &rc);
+  foreign.clear();
+  for (const auto& f : test::findings(report, "unexpected_file")) foreign.insert(f["subject"]);
+  EXPECT_EQ(foreign, (std::set<std::string>{(a.path() / "checkpoints").string()})) << report.dump(2);
 }
 
 TEST(Audit, AFailedSmallFileWriteLeavesNoTemporary) {
