@@ -105,6 +105,18 @@ void max_steps_cover_the_minimum_time(const Params& p, std::vector<KeyFinding>& 
   found.push_back({p.origin("relax.max_steps"), what.str()});
 }
 
+// The compression's span and its fine save window.
+void the_save_grid_is_a_span(const Params& p, std::vector<KeyFinding>& found) {
+  if (!(p.real("compress.phi_max") > p.real("generate.phi_I")))
+    found.push_back({p.origin("compress.phi_max"), shown(p, "compress.phi_max") +
+                                                       " must exceed " + shown(p, "generate.phi_I") +
+                                                       ": the compression starts at phi_I"});
+  const std::vector<double>& fine = p.reals("compress.save_fine");
+  if (fine.size() != 2 || !(fine[0] <= fine[1]))
+    found.push_back({p.origin("compress.save_fine"),
+                     "compress.save_fine must be [lo, hi] with lo <= hi (two values)"});
+}
+
 }  // namespace
 
 std::vector<KeyRule> pipeline_key_rules() {
@@ -120,6 +132,7 @@ std::vector<KeyRule> pipeline_key_rules() {
       fire_needs_the_rule_of_rest,
       coarse_step_on_the_fine_grid,
       max_steps_cover_the_minimum_time,
+      the_save_grid_is_a_span,
   };
 }
 

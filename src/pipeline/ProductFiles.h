@@ -6,9 +6,11 @@
 // ones the ledger recorded. Anything else (a user's file, a params file, an artifact, a device,
 // a folder, a file edited since) is refused with InputError (exit 2) naming the path, before
 // anything is written. Writes go through a temporary in the same folder (store/AtomicFile.h).
-// One writer of a ledger at a time: from reading the ledger to the last write, a ProductFiles
-// holds an exclusive lock (flock) on <ledger>.lock, so that two renders of one figure at once
-// take turns, and the second replaces what the first wrote instead of refusing it (issue 40).
+// One writer of a ledger at a time: each write (and removal) reads the ledger afresh under an
+// exclusive lock (flock) on <ledger>.lock and saves it before letting go, so that two renders of
+// one figure at once take turns, and the second replaces what the first wrote instead of
+// refusing it (issue 40). No lock is held between calls, so two objects of one ledger in one
+// process cannot wait on each other.
 
 #include <filesystem>
 #include <functional>
@@ -20,8 +22,6 @@ namespace fj::pipeline {
 
 class ProductFiles {
  public:
-  ProductFiles(const ProductFiles&) = delete;
-  ProductFiles& operator=(const ProductFiles&) = delete;
   // `ledger`: e.g. <out-dir>/data/<product>/.sha256, or .<name>.sha256 beside a single file.
   explicit ProductFiles(std::filesystem::path ledger);
   // The ledger of a file written alone (the report, a LAMMPS data file): .<name>.sha256 beside it.
@@ -43,29 +43,20 @@ class ProductFiles {
   bool remove_if_owned(const std::filesystem::path& file);
 
  private:
+  using Hashes = std::map<std::string, std::set<std::string>>;  // name -> SHA-256 hex (1, or 2 mid-write)
   std::string name_of(const std::filesystem::path& file) const;  // relative to the ledger
-  // Replaces `file` by `put` (which writes or renames it), its new hash recorded before and
-  // the old one dropped after: a crash in between leaves either file owned.
+  Hashes read_ledger() const;  // as saved now; none when there is no ledger yet
+  void save(const Hashes& hashes) const;
+  bool owns(const std::filesystem::path& file, const Hashes& hashes) const;
+  void check_writable(const std::filesystem::path& file, const std::string& what,
+                      const Hashes& hashes) const;
+  // Under the writers' lock: checks `file` against the ledger as saved now, then replaces it by
+  // `put` (which writes or renames it), its new hash recorded before and the old one dropped
+  // after: a crash in between leaves either file owned.
   void replace(const std::filesystem::path& file, const std::string& new_hash,
-               const std::function<void()>& put);
-  void save() const;
-
-  // The exclusive lock on <ledger>.lock, held for the object's life (none when the folder does
-  // not exist: nothing can be written there).
-  class Lock {
-   public:
-    explicit Lock(const std::filesystem::path& file);
-    ~Lock();
-    Lock(const Lock&) = delete;
-    Lock& operator=(const Lock&) = delete;
-
-   private:
-    int fd_ = -1;
-  };
+               const std::function<void()>& put, const std::string& what);
 
   std::filesystem::path ledger_;
-  Lock lock_;  // taken before the ledger is read (members are made in this order)
-  std::map<std::string, std::set<std::string>> hashes_;  // name -> SHA-256 hex (1, or 2 mid-write)
 };
 
 }  // namespace fj::pipeline

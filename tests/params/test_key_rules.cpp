@@ -130,5 +130,17 @@ TEST(KeyRules, AStepCapBelowTheMinimumRelaxationIsRefusedWithItsCause) {
             std::string::npos);
 }
 
+TEST(KeyRules, TheSaveGridMustBeASpanAboveTheStart) {
+  EXPECT_NE(error_of(kCold, {"generate.phi_I=0.9"})
+                .find("t.yaml:12: compress.phi_max = 0.86 (t.yaml:12) must exceed generate.phi_I = "
+                      "0.9 (--set generate.phi_I=0.9)"),
+            std::string::npos)
+      << error_of(kCold, {"generate.phi_I=0.9"});
+  EXPECT_NE(error_of(kCold, {"compress.save_fine=[0.85, 0.83]"})
+                .find("--set compress.save_fine=[0.85, 0.83]: compress.save_fine must be [lo, hi]"),
+            std::string::npos);
+  EXPECT_NE(error_of(kCold, {"compress.save_fine=[0.85]"}).find("(two values)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fj::params
