@@ -127,14 +127,14 @@ find_phic:
 fit:
   g_lin_method: static
 figures:                    # the states the claims read (see above); shared shears run once
-  fig1: {phi: 0.87, mu: [0.0, 1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]}
+  fig1: {phi: 0.87, mu: [0.0, 1.0e-2], gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 3.0e-3, 1.0e-2, 3.0e-2, 1.0e-1]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [0.0, 1.0e-2]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-8, 1.0e-6, 1.0e-3], cycles: [12, 3, 3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
-  fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-8, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], cycles: [12, 12, 3, 3, 3], phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [5.0e-4, 1.0e-3, 1.0e-2]}
+  fig4: {mu: [1.0e-2, 1.0], gamma0: [1.0e-6, 1.0e-4, 1.0e-3, 1.0e-2], dphi: [1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 1.0]}
   S1: {mu: 1.0, gamma0: 1.0e-6, dphi: [0.01, 0.002], omega: [2.0e-3, 5.0e-3, 1.0e-2, 1.0e-1]}
   S3: {mu: 1.0e-2, phi: 0.87, gamma0: [1.0e-3, 1.0e-6], frictionless_gamma0: 1.0e-6}
-  S4: {mu: 1.0e-2, gamma0: 1.0e-6, phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [2.0e-3, 1.0e-2]}
+  S4: {mu: 1.0e-2, gamma0: 1.0e-7, phi: [0.8446, 0.8447, 0.8449, 0.87], dphi: [5.0e-4, 1.0e-3, 1.0e-2]}
   S8: {mu: [0.01, 1.0]}
 finite_size:                # the report's finite-size table: static phi_c, G_lin, same rule
   N: [500, 1000, 2000]
