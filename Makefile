@@ -14,6 +14,10 @@
 #   make explain      why each stale target is stale
 #   make audit        audit every figure and the report of the preset back to params and code
 #   make audit-all    audit the whole store and event log
+#   make gallery      make figures, then copy the figures, their data tables, the report's
+#                     tables and the report into GALLERY (default figures/gallery-$(PRESET)): what
+#                     a session commits. `ctest -R Galleries` checks every committed gallery
+#                     renders again from its own tables to the same bytes (docs/figures.md)
 #   make gc           remove artifacts no preset's plan references (make gc DRY_RUN=1: list)
 #   make first-stages the generate runs of the preset (PRESET=paper: what this machine can do)
 #   make submit       the figures as one Slurm batch job of CORES tasks
@@ -36,6 +40,7 @@ PRESET        ?= quick
 PARAMS        ?= params/$(PRESET).yaml
 RESULTS       ?= results
 FIGDIR        ?= figures/$(PRESET)
+GALLERY       ?= $(if $(filter quick,$(PRESET)),figures/gallery,figures/gallery-$(PRESET))
 LAUNCH        ?=
 STAGE_THREADS ?= 1
 CORES         ?= $(JOBS)
@@ -63,11 +68,11 @@ fj_text = $(if $(filter file default,$(origin $(1))),$($(1)),$(value $(1)))
 fj_is_plain = $(and $(filter 1,$(words $(2))),$(if $(call fj_strip,$(2),$(1)),,yes))
 fj_require = $(if $(call fj_is_plain,$(2),$(call fj_text,$(1))),,$(error $(1)='$(call fj_text,$(1))' \
   is refused: only [$(3)] may reach make rules and shell commands))
-DAG_GOALS := figures report audit first-stages
+DAG_GOALS := figures report audit first-stages gallery
 PLAN_GOALS := $(DAG_GOALS) cost explain gc audit-all submit
 ifneq ($(filter $(PLAN_GOALS),$(MAKECMDGOALS)),)
 $(call fj_require,PRESET,$(fj_name_chars),A-Za-z0-9_.-)
-$(foreach v,PARAMS RESULTS FIGDIR BUILD_DIR BIN STAGE_THREADS CORES,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
+$(foreach v,PARAMS RESULTS FIGDIR GALLERY BUILD_DIR BIN STAGE_THREADS CORES,$(call fj_require,$(v),$(fj_name_chars) /,A-Za-z0-9_./-))
 $(if $(call fj_text,THROUGHPUT),$(call fj_require,THROUGHPUT,$(fj_name_chars) +,A-Za-z0-9_.+-))
 $(if $(wildcard $(PARAMS)),,$(error PRESET=$(PRESET): there is no params file $(PARAMS); the presets \
   are: $(sort $(basename $(notdir $(wildcard params/*.yaml))))))
@@ -77,7 +82,7 @@ DAG           := $(RESULTS)/$(PRESET)/dag.mk
 PLAN          := $(BIN)/plan --params $(PARAMS) --preset $(PRESET) --root $(RESULTS) --figures $(FIGDIR)
 
 .PHONY: all setup configure build quiet-build plan-ready test bench figures report cost explain audit \
-        audit-all gc first-stages submit clean format FORCE
+        audit-all gc first-stages gallery submit clean format FORCE
 
 all: build
 
@@ -142,6 +147,15 @@ audit-all: build
 # preset but this one, whose plan is PARAMS (a changed copy, say).
 gc: plan-ready
 	@$(PLAN) --gc $(if $(DRY_RUN),--dry-run) $(addprefix --keep-presets ,$(filter-out $(PARAMS) params/$(PRESET).yaml,$(wildcard params/*.yaml)))
+
+# The gallery is replaced whole, through a temporary beside it: never half old, half new.
+gallery: figures
+	@rm -rf $(GALLERY).tmp && mkdir -p $(GALLERY).tmp/data
+	@for f in $(DAG_FIGURES); do n=$$(basename $$f .png); \
+	  cp $$f $(GALLERY).tmp/ && cp -r $(FIGDIR)/data/$$n $(GALLERY).tmp/data/ || exit 1; done
+	@cp -r $(FIGDIR)/data/report $(GALLERY).tmp/data/ && cp $(DAG_REPORT) $(GALLERY).tmp/report.md
+	@rm -rf $(GALLERY) && mv $(GALLERY).tmp $(GALLERY)
+	@echo "gallery of preset $(PRESET) in $(GALLERY)/ (commit it; ctest -R Galleries checks it)"
 
 first-stages: $(filter $(RESULTS)/store/generate/%,$(DAG_ARTIFACTS))
 

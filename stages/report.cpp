@@ -1,15 +1,21 @@
 // report: our numbers beside the paper's, one row per claim of SPEC §6 and per number the paper
 // quotes, each with a verdict (src/report/, docs/report.md). Reads a report manifest (written by
 // `plan`), verifies every input artifact, writes Markdown atomically and records a `rendered`
-// event so that `audit <report.md>` walks back to the inputs.
+// event so that `audit <report.md>` walks back to the inputs. What it read goes out as text
+// tables (--tables-dir, report/ReportTables.h) and the Markdown is rendered from those tables
+// read back, so that `report --from-tables` gives the same page from a gallery alone.
 //
-//   build/bin/report --manifest results/<preset>/manifests/report.txt --out results/<preset>/report.md
+//   build/bin/report --manifest results/<preset>/manifests/report.txt --out results/<preset>/report.md \
+//                    [--tables-dir figures/<preset>/data/report]
+//   build/bin/report --from-tables figures/gallery/data/report --out /tmp/report.md
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "pipeline/CompressArtifact.h"
 #include "pipeline/G0Artifact.h"
@@ -27,6 +33,8 @@
 #include "products/Registry.h"
 #include "report/Claims.h"
 #include "report/Markdown.h"
+#include "report/Report.h"
+#include "report/ReportTables.h"
 #include "store/AtomicFile.h"
 #include "store/StageRun.h"
 
@@ -97,6 +105,34 @@ std::string date_range(std::set<std::string> dates) {
   return *dates.begin() == *dates.rbegin() ? *dates.begin() : *dates.begin() + " to " + *dates.rbegin();
 }
 
+// The report's tables read from a folder (--from-tables): every table report::to_tables writes.
+report::ReportTables read_tables(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir))
+    throw pipeline::InputError("--from-tables " + dir.string() + " is not a folder");
+  report::ReportTables tables;
+  for (const auto& [name, text] : report::to_tables({})) {
+    (void)text;
+    const std::filesystem::path file = dir / (name + ".tsv");
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+      throw pipeline::InputError("--from-tables " + dir.string() + ": no table " + file.filename().string() +
+                                 " (a gallery rendered before its report tables: render it again)");
+    std::ostringstream s;
+    s << in.rdbuf();
+    tables[name] = s.str();
+  }
+  return tables;
+}
+
+// The Markdown of the report, from its tables read back: what --from-tables gives from them.
+std::string text_of(const report::ReportTables& tables) {
+  try {
+    return report::report_text(report::from_tables(tables));
+  } catch (const report::TableError& e) {
+    throw pipeline::InputError(e.what());
+  }
+}
+
 std::string joined(const std::set<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -115,20 +151,47 @@ int main(int argc, char** argv) {
       "(its sections read the groups " + read_groups + "; params fig1.phi, fig3.mu, S1.mu, "
       "S1.gamma0; every other group its product declares, src/products/Report.cpp, is verified), "
       "verifies every input artifact, writes the Markdown to --out atomically and records a "
-      "`rendered` event. Exit 0 ok, 1 runtime failure, 2 bad manifest, missing artifact, a group "
-      "or param the report does not declare or a group holding the wrong stage.",
+      "`rendered` event; with --tables-dir, also what it read as text tables (<table>.tsv), "
+      "from which --from-tables renders the same Markdown without the store (a gallery's "
+      "report under today's rules). Exit 0 ok, 1 runtime failure, 2 bad manifest, missing "
+      "artifact, a group or param the report does not declare, a group holding the wrong stage, "
+      "or a table that is missing or not of today's layout.",
       "report"};
-  std::string manifest_file, out;
+  std::string manifest_file, out, tables_dir, from_tables;
   std::string root = "results";
-  app.add_option("--manifest", manifest_file, "the report manifest (plan writes it)")->required();
+  auto* manifest_option =
+      app.add_option("--manifest", manifest_file, "the report manifest (plan writes it)");
   app.add_option("--out", out, "the Markdown file to write")->required();
   app.add_option("--root", root, "results folder holding the store and the event log")->capture_default_str();
+  auto* tables_option = app.add_option(
+      "--tables-dir", tables_dir, "also write what the report read as text tables into this folder");
+  auto* from_option = app.add_option(
+      "--from-tables", from_tables,
+      "render from the tables of this folder (a gallery's data/report) instead of a manifest: "
+      "no store is read and no event recorded");
+  from_option->excludes(manifest_option)->excludes(tables_option);
+  manifest_option->excludes(from_option);
 
   return pipeline::stage_main(app, argc, argv, [&] {
     // Never over a file report did not write (a params file, an artifact, a device): checked
     // first, before the work, and again when written.
     pipeline::ProductFiles products = pipeline::ProductFiles::beside(out);
     products.check_writable(out, "--out");
+    if (!from_tables.empty()) {
+      products.write(out, text_of(read_tables(from_tables)), "--out");
+      std::cout << out << "\n";
+      return 0;
+    }
+    if (manifest_file.empty()) throw pipeline::InputError("--manifest or --from-tables is required");
+    std::optional<pipeline::ProductFiles> table_files;
+    if (!tables_dir.empty()) {
+      std::filesystem::create_directories(tables_dir);
+      table_files.emplace(std::filesystem::path(tables_dir) / ".sha256");
+      for (const auto& [name, text] : report::to_tables({})) {
+        (void)text;
+        table_files->check_writable(std::filesystem::path(tables_dir) / (name + ".tsv"), "--tables-dir");
+      }
+    }
     pipeline::Manifest m;
     try {
       m = pipeline::Manifest::read(manifest_file);
@@ -272,14 +335,12 @@ int main(int argc, char** argv) {
       std::cerr << "report: verified, not used by any claim: " << joined(unused_groups) << "\n";
     if (!n_particles.empty()) d.methods.n = n_of.at(*n_particles.begin());
     report::Header h{m.preset, date_range(dates), joined(n_particles), joined(commits), m.all_keys().size()};
-    const auto claims = report::all_claims(d);
-    const auto protocol = report::protocol_rows(d);
-    const auto statics = report::static_comparison(d.shears, d.statics);
-    const auto sizes = analysis::finite_size_points(d.finite_size.samples, d.finite_size.fits);
-    const std::string text =
-        report::render(h, claims, protocol, statics, sizes,
-                       report::attribute(claims, d, protocol, statics, sizes),
-                       report::onset_rows(d.statics, d.every_phic(), d.methods.t_relax_min));
+    // Rendered from the tables read back, so that the tables hold all the page rests on.
+    const report::ReportTables tables = report::to_tables({h, std::move(d)});
+    const std::string text = text_of(tables);
+    if (table_files)
+      for (const auto& [name, table] : tables)
+        table_files->write(std::filesystem::path(tables_dir) / (name + ".tsv"), table, "--tables-dir");
     products.write(out, text, "--out");
     store::record_rendered(root, out, m.all_keys());
     std::cout << out << "\n";

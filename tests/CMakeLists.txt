@@ -182,11 +182,19 @@ add_executable(report_tests
   report/test_claims.cpp
   report/test_markdown.cpp
   report/test_report_stage.cpp
+  report/test_report_tables.cpp
 )
 target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
 target_compile_definitions(report_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 fj_uses_stages(report_tests)
 gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
+
+# The committed galleries against today's code: each report rendered again from its own tables,
+# each PNG drawn again from its own data (tests/galleries; seconds).
+add_executable(gallery_tests galleries/test_galleries.cpp)
+target_link_libraries(gallery_tests PRIVATE fj_figures GTest::gtest_main)
+fj_uses_stages(gallery_tests)
+gtest_discover_tests(gallery_tests DISCOVERY_TIMEOUT 60)
 
 # The DAG's promises, kept by make itself on the smoke preset (tests/dag): the suite runs
 # `make -C <project> ... BUILD_DIR=<this build> NO_BUILD=1` on temporary roots and shares one
@@ -238,6 +246,6 @@ target_precompile_headers(dem_tests PRIVATE common/Precompiled.h)
 target_precompile_headers(analysis_tests PRIVATE common/Precompiled.h)
 foreach(t protocol_tests interchange_tests store_tests params_tests pipeline_tests
           state_stage_tests stage_tests static_vs_dynamic_tests figure_tests report_tests dag_tests
-          critical_path_tests slurm_tests linear_tests product_tests)
+          critical_path_tests slurm_tests linear_tests product_tests gallery_tests)
   target_precompile_headers(${t} REUSE_FROM dem_tests)
 endforeach()

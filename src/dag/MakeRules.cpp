@@ -59,8 +59,10 @@ std::string make_rules(const Plan& plan) {
       o << "\t$(LAUNCH) $(BIN)/render --manifest " << manifest << " --script " << p.script.string()
         << " --out-dir " << plan.paths.figures.string() << " --root " << root << " >/dev/null\n\n";
     else
+      // The tables beside the figures' data tables: a gallery commits them all (docs/figures.md).
       o << "\t$(LAUNCH) $(BIN)/report --manifest " << manifest << " --out " << p.output.string()
-        << " --root " << root << " >/dev/null\n\n";
+        << " --root " << root << " --tables-dir " << (plan.paths.figures / "data" / "report").string()
+        << " >/dev/null\n\n";
   }
   return o.str();
 }

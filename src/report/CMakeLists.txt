@@ -21,6 +21,8 @@ add_library(fj_report
   FiniteSizeSection.cpp
   OnsetSection.cpp
   Attribution.cpp
+  Report.cpp
+  ReportTables.cpp
 )
 target_include_directories(fj_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fj_report PUBLIC fj_analysis)

@@ -24,6 +24,11 @@ namespace {
 
 std::string key_of(const std::string& path) { return fs::path(path).stem().string(); }
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 std::string text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
@@ -212,6 +217,44 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   EXPECT_TRUE(rendered);
   const RunResult audit = run(FJ_AUDIT_EXE, {out.string(), "--root", root.string()}, dir.path());
   EXPECT_EQ(audit.rc, 0) << audit.out << audit.err;
+
+  // The tables: the same page from the manifest with --tables-dir, and from the tables alone;
+  // a table of another layout or a missing one is refused, naming it (issue 37).
+  {
+    const fs::path tables = dir / "gallery" / "data" / "report";
+    const fs::path again = root / "smoke" / "report-again.md", from = dir / "from-tables.md";
+    const RunResult rt = run(FJ_REPORT_EXE, {"--manifest", manifest.string(), "--out", again.string(),
+                                             "--root", root.string(), "--tables-dir", tables.string()},
+                             dir.path());
+    ASSERT_EQ(rt.rc, 0) << rt.err;
+    EXPECT_EQ(read_text(again), md);
+    for (const char* t : {"header", "shears", "fig1_shears", "statics", "S5_phic", "scaling", "g0_per_mu"})
+      EXPECT_TRUE(fs::is_regular_file(tables / (std::string(t) + ".tsv"))) << t;
+    const RunResult rf = run(FJ_REPORT_EXE, {"--from-tables", tables.string(), "--out", from.string()},
+                             dir.path());
+    ASSERT_EQ(rf.rc, 0) << rf.err;
+    EXPECT_EQ(read_text(from), md) << "the page from the tables is not the page from the store";
+    // Both sources at once are refused by the command line.
+    EXPECT_NE(run(FJ_REPORT_EXE, {"--from-tables", tables.string(), "--manifest", manifest.string(),
+                                  "--out", from.string()}, dir.path()).rc, 0);
+    // A column renamed (an older layout): exit 2, naming the table and line, nothing written.
+    const fs::path old = dir / "old-tables";
+    fs::copy(tables, old);
+    std::string shears = read_text(old / "shears.tsv");
+    shears.replace(shears.find("G_per_cycle"), 11, "cycles");
+    std::ofstream(old / "shears.tsv") << shears;
+    const fs::path old_out = dir / "old.md";
+    const RunResult ro = run(FJ_REPORT_EXE, {"--from-tables", old.string(), "--out", old_out.string()},
+                             dir.path());
+    EXPECT_EQ(ro.rc, 2) << ro.err;
+    EXPECT_NE(ro.err.find("report table shears.tsv, line 1"), std::string::npos) << ro.err;
+    EXPECT_FALSE(fs::exists(old_out));
+    fs::remove(old / "scaling.tsv");
+    const RunResult rm = run(FJ_REPORT_EXE, {"--from-tables", old.string(), "--out", old_out.string()},
+                             dir.path());
+    EXPECT_EQ(rm.rc, 2) << rm.err;
+    EXPECT_NE(rm.err.find("no table scaling.tsv"), std::string::npos) << rm.err;
+  }
 
   // A missing key: exit 2, nothing written.
   pipeline::Manifest bad = m;
