@@ -183,6 +183,7 @@ add_executable(report_tests
   report/test_markdown.cpp
   report/test_report_stage.cpp
   report/test_report_tables.cpp
+  report/test_combine.cpp
 )
 target_link_libraries(report_tests PRIVATE fj_report fj_pipeline GTest::gtest_main)
 target_compile_definitions(report_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

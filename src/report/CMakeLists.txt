@@ -2,6 +2,7 @@
 # One file per claim rule (Claims.h lists them); every threshold in Thresholds.h.
 add_library(fj_report
   Stats.cpp
+  Combine.cpp
   Verdict.cpp
   Thresholds.cpp
   ClaimSupport.cpp

@@ -7,6 +7,7 @@
 
 #include "analysis/LineFit.h"
 #include "report/ClaimSupport.h"
+#include "report/Combine.h"
 #include "report/Thresholds.h"
 
 namespace fj::report {
@@ -24,12 +25,13 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
   std::map<std::pair<std::string, double>, std::vector<const Shear*>> states;
   for (const auto& s : d.s1) states[{s.sample, std::round(s.phi * 1e9) / 1e9}].push_back(&s);
   const double omega_linear = threshold("omega_linear"), band = threshold("ratio_band");
-  // G'': a least-squares slope per state with >= 3 omegas, combined by inverse variance; the
-  // spread of G over omega < omega_linear per state, judged below ratio_band. The spread is >= 0
-  // by construction: its interval reaching below 0 says its errors exceed it, not that it is
-  // large, so the band has no lower end.
-  double sw = 0.0, sws = 0.0, dof = 0.0;
-  std::size_t left_out = 0;  // G'' <= 0 has no logarithm: left out of the slope, and counted
+  // G'': a least-squares slope per state with >= 3 omegas of converged shears, combined by the
+  // report's one rule (Combine.h); the spread of G over omega < omega_linear per state, judged
+  // below ratio_band. The spread is >= 0 by construction: its interval reaching below 0 says
+  // its errors exceed it, not that it is large, so the band has no lower end.
+  std::vector<Estimate> slopes;
+  std::size_t no_log = 0;       // G'' <= 0 has no logarithm: left out of the slope, and counted
+  std::size_t unconverged = 0;  // G still moving over its last cycles: left out, and counted
   std::string list, spreads;
   std::vector<Verdict> spread_parts;
   std::vector<std::string> spread_names;
@@ -37,21 +39,21 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
     std::vector<double> x, y;
     std::vector<const Shear*> low;
     for (const Shear* s : ss) {
+      if (convergence(s->cycle_g) == Convergence::kNotConverged) {
+        ++unconverged;
+        continue;
+      }
       if (s->omega > 0.0 && s->g_loss > 0.0) {
         x.push_back(std::log(s->omega));
         y.push_back(std::log(s->g_loss));
       } else if (s->omega > 0.0) {
-        ++left_out;
+        ++no_log;
       }
       if (s->omega < omega_linear) low.push_back(s);
     }
     if (x.size() >= 3) {
       const analysis::LineFit l = analysis::fit_line(x, y);
-      // An exact power law has a zero error: floor it so that its weight stays finite.
-      const double e = std::max(l.slope_error, 1e-12);
-      sw += 1.0 / (e * e);
-      sws += l.slope / (e * e);
-      dof += static_cast<double>(l.dof);
+      slopes.push_back({l.slope, l.slope_error, static_cast<double>(l.dof)});
       list += (list.empty() ? "" : ", ") + std::string("phi = ") + fmt(state.second) + ": " +
               fmt_pm(l.slope, l.slope_error);
     }
@@ -71,17 +73,23 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
   std::vector<ClaimRow> rows;
   const auto keys = keys_of(d.s1);
   const double reading = threshold("exponent_reading");
-  if (sw == 0.0) {
-    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ")", "—",
-                            not_resolved("no state with >= 3 omegas"), how, keys, method));
+  std::string out;
+  if (no_log > 0) out += "; left out: " + std::to_string(no_log) + " with G'' <= 0 (no logarithm)";
+  if (unconverged > 0)
+    out += "; left out: " + std::to_string(unconverged) + " not converged (G's last two cycles " +
+           "differ by more than cycle_converged)";
+  const Combined slope = combine(slopes);
+  if (slope.used == 0) {
+    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ", ours)", "—" + out,
+                            not_resolved("no state with >= 3 omegas of converged shears"), how, keys,
+                            method));
   } else {
-    const Estimate slope{sws / sw, 1.0 / std::sqrt(sw), dof};
-    const std::string out =
-        left_out == 0 ? "" : "; left out: " + std::to_string(left_out) + " with G'' <= 0 (no logarithm)";
-    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ")",
-                            fmt_pm(slope) + " (" + list + out + ")", judge(slope, band_pm(1.0, reading)),
-                            how + "; least squares of ln G'' on ln omega per state, inverse-variance "
-                                  "mean; rule: value",
+    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ", ours)",
+                            fmt_pm(slope.estimate) + " (" + list + out + ")",
+                            judge(slope.estimate, band_pm(1.0, reading)),
+                            how + "; least squares of ln G'' on ln omega per state over its "
+                                  "converged shears, combined by the report's rule (" +
+                                  combine_text(slope) + "); rule: value",
                             keys, method));
   }
   rows.push_back(make_row(q2, "independent of omega (spread < " + fmt(band) + ")",

@@ -5,6 +5,7 @@
 
 #include "analysis/LineFit.h"
 #include "report/Stats.h"
+#include "report/Thresholds.h"
 
 namespace fj::report {
 
@@ -22,6 +23,13 @@ ClaimRow absent_row(std::string quantity, std::string paper, const std::string& 
 
 bool same_value(double a, double b) {
   return std::fabs(a - b) <= 1e-9 * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
+
+Convergence convergence(const std::vector<double>& cycle_g) {
+  const double change = last_cycle_change(cycle_g);
+  if (!std::isfinite(change)) return Convergence::kNotKnown;
+  return change <= threshold("cycle_converged") * std::fabs(cycle_g.back()) ? Convergence::kConverged
+                                                                            : Convergence::kNotConverged;
 }
 
 std::string mu_text(double mu) { return "mu = " + fmt(mu); }

@@ -28,6 +28,12 @@ std::vector<std::string> keys_of(const std::vector<T>& rows) {
 }
 
 bool same_value(double a, double b);  // equal to 1e-9 relative
+
+// Whether a shear's G converged: its last two cycles differ by at most cycle_converged of the
+// last (Thresholds.h); not known with fewer than 3 cycles (the first, the start-up, is never
+// compared). The static table says so per shear, and a slope leaves out a shear that did not.
+enum class Convergence { kConverged, kNotConverged, kNotKnown };
+Convergence convergence(const std::vector<double>& cycle_g);
 std::string mu_text(double mu);        // "mu = 0.01"
 
 // G of one (mu, gamma0): the mean over samples; its error the standard error over samples

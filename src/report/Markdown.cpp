@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "report/ClaimSupport.h"
 #include "report/FiniteSizeSection.h"
 #include "report/Thresholds.h"
 
@@ -19,9 +20,12 @@ std::string cycles_text(const std::vector<double>& g) {
 // Whether the dynamic G converged over its cycles (threshold cycle_converged; the start-up
 // cycle is never compared, so two cycles cannot tell).
 std::string converged_text(const std::vector<double>& g) {
-  const double change = last_cycle_change(g);
-  if (!std::isfinite(change)) return "not known (" + std::to_string(g.size()) + " cycles)";
-  return change <= threshold("cycle_converged") * std::fabs(g.back()) ? "yes" : "no";
+  switch (convergence(g)) {
+    case Convergence::kConverged: return "yes";
+    case Convergence::kNotConverged: return "no";
+    case Convergence::kNotKnown: break;
+  }
+  return "not known (" + std::to_string(g.size()) + " cycles)";
 }
 
 const char* status_name(int status) {

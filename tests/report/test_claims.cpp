@@ -12,6 +12,7 @@
 
 #include "analysis/LineFit.h"
 #include "report/Claims.h"
+#include "report/Combine.h"
 #include "report/Thresholds.h"
 #include "report/Verdict.h"
 
@@ -518,6 +519,38 @@ TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
   EXPECT_EQ(outcome(claim6_rows(d), "[6] spread"), N);
 }
 
+// Issue 37: two states 4σ apart (n4000: 1.348 ± 0.091 and 0.972 ± 0.008) were combined by a
+// weighted mean without scaling, and read reproduced; under the report's one rule (Combine.h)
+// the scatter sets the error, at dof n - 1 = 1.
+TEST(Claim6, StatesThatDisagreeAreCombinedByTheOneRule) {
+  ReportData d = claim6(0.95, 0.001, 0.0);
+  ReportData other = claim6(1.05, 0.001, 0.0);
+  for (Shear s : other.s1) {
+    s.phi = 0.86;
+    d.s1.push_back(s);
+  }
+  const auto rows = claim6_rows(d);
+  const ClaimRow& r = find(rows, "[6] slope");
+  EXPECT_EQ(r.verdict.outcome, N) << r.ours << " " << r.verdict.text();
+  EXPECT_NE(r.how.find("error scaled by its square root, dof n-1"), std::string::npos) << r.how;
+  // Each state alone is decided: the combination, not the data, left it open.
+  EXPECT_EQ(outcome(claim6_rows(claim6(0.95, 0.001, 0.0)), "[6] slope"), R);
+}
+
+// Issue 37: S1/S2's omega = 0.1 shear did not converge (G per cycle 0.199, 0.181, 0.169) and
+// still entered the slope.
+TEST(Claim6, AShearThatDidNotConvergeIsLeftOutOfTheSlopeAndCounted) {
+  ReportData d = claim6(1.0, 0.001, 0.0);
+  d.s1.push_back(d.s1.back());
+  d.s1.back().omega = 0.3;
+  d.s1.back().g_loss = 50.0;  // far off the power law: it would move the slope
+  d.s1.back().cycle_g = {0.199, 0.181, 0.169};
+  const auto rows = claim6_rows(d);
+  const ClaimRow& r = find(rows, "[6] slope");
+  EXPECT_NE(r.ours.find("left out: 1 not converged"), std::string::npos) << r.ours;
+  EXPECT_EQ(r.verdict.outcome, R) << r.ours;
+}
+
 // ---- claim 7 -----------------------------------------------------------------------------------
 
 ReportData exponent_data(double a, double error) {
@@ -527,6 +560,19 @@ ReportData exponent_data(double a, double error) {
     r.a_error = error * std::sqrt(5.0);  // five mu: the mean's error is `error`
   }
   return d;
+}
+
+// The same parts give claim 7 the same number as the one rule gives anywhere (Combine.h).
+TEST(Claim7, TheExponentIsCombinedByTheOneRule) {
+  ReportData d = exponent_data(0.5, 0.01);
+  d.g0->per_mu.resize(2);
+  d.g0->per_mu[0].a = 0.468, d.g0->per_mu[0].a_error = 0.049, d.g0->per_mu[0].dof = 3;
+  d.g0->per_mu[1].a = 0.286, d.g0->per_mu[1].a_error = 0.070, d.g0->per_mu[1].dof = 3;
+  const Combined c = combine({{0.468, 0.049, 3}, {0.286, 0.070, 3}});
+  const auto rows = exponent_rows(d);
+  const ClaimRow& r = find(rows, "[7]");
+  EXPECT_EQ(r.ours.rfind(fmt_pm(c.estimate), 0), 0u) << r.ours << " vs " << fmt_pm(c.estimate);
+  EXPECT_NE(r.how.find(combine_text(c)), std::string::npos) << r.how;
 }
 
 TEST(Claim7, ExponentAgainstBothReadingsInOneRow) {
