@@ -80,11 +80,11 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
            "differ by more than cycle_converged)";
   const Combined slope = combine(slopes);
   if (slope.used == 0) {
-    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ", ours)", "—" + out,
+    rows.push_back(make_row(q1, "1 (" + our_reading(band_pm(1.0, reading)) + ")", "—" + out,
                             not_resolved("no state with >= 3 omegas of converged shears"), how, keys,
                             method));
   } else {
-    rows.push_back(make_row(q1, "1 (read as 1 ± " + fmt(reading) + ", ours)",
+    rows.push_back(make_row(q1, "1 (" + our_reading(band_pm(1.0, reading)) + ")",
                             fmt_pm(slope.estimate) + " (" + list + out + ")",
                             judge(slope.estimate, band_pm(1.0, reading)),
                             how + "; least squares of ln G'' on ln omega per state over its "
@@ -92,7 +92,7 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
                                   combine_text(slope) + "); rule: value",
                             keys, method));
   }
-  rows.push_back(make_row(q2, "independent of omega (spread < " + fmt(band) + ")",
+  rows.push_back(make_row(q2, "independent of omega (spread < " + fmt(band) + ", our band)",
                           spreads.empty() ? "—" : "(max - min)/mean: " + spreads,
                           spread_parts.empty() ? not_resolved("no state with >= 2 omegas below " +
                                                               fmt(omega_linear))

@@ -71,12 +71,14 @@ std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::str
                             not_tested("no mu <= " + fmt(small)),
                             group + ": Z0 at the smallest frictional mu", keys, method));
   else
-    rows.push_back(make_row(qa + " (" + mu_text(m.front().mu) + ")", pa + ", read as " + b.text,
+    rows.push_back(make_row(qa + " (" + mu_text(m.front().mu) + ")", pa + ", " + our_reading(b),
                             fmt_pm(m.front().z0), judge(m.front().z0, b),
                             group + ": Z0 at the smallest frictional mu (mean over samples, its "
                                     "standard error); rule: value",
                             m.front().keys, method));
   rows.back().rests_on = {{"Z0"}, {m.empty() ? 0.0 : m.front().mu}};
+  // A trend needs min_trend_mu values, as phi_c's and G0's do: one step is not a trend.
+  const auto min_mu = static_cast<std::size_t>(threshold("min_trend_mu"));
   if (m.size() < 2) {
     rows.push_back(make_row(qb, pb, "—", not_resolved("fewer than 2 frictional mu"), group, keys, method));
   } else {
@@ -91,10 +93,14 @@ std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::str
       names.push_back(fmt(m[i].mu) + " -> " + fmt(m[i + 1].mu));
       list += (list.empty() ? "" : ", ") + names.back() + ": " + fmt_pm(step);
     }
-    rows.push_back(make_row(qb, pb, "steps of Z0: " + list, all_of(parts, names),
+    rows.push_back(make_row(qb, pb, "steps of Z0: " + list,
+                            m.size() < min_mu ? not_resolved(std::to_string(m.size()) + " values of mu (< " +
+                                                             std::to_string(min_mu) + ")")
+                                              : all_of(parts, names),
                             group + ": Z0(mu_i+1) - Z0(mu_i) over consecutive frictional mu, errors "
-                                    "in quadrature; rule: every step's 2σ interval below 0 "
-                                    "(deviates when a step rises beyond its interval)",
+                                    "in quadrature; rule: at least min_trend_mu values of mu, and "
+                                    "every step's 2σ interval below 0 (deviates when a step rises "
+                                    "beyond its interval)",
                             keys, method));
   }
   rows.back().rests_on = {{"Z0"}, {}, true};
@@ -124,7 +130,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
         " (" + std::to_string(m.samples) + (m.samples == 1 ? " sample)" : " samples)");
     if (same_value(m.mu, 0.01)) {
       const Band b = band_pm(0.84, phi_reading);
-      rows.push_back(make_row("[3,5] phi_c(" + mu_text(m.mu) + ")", "~0.84 (read as " + b.text + ")",
+      rows.push_back(make_row("[3,5] phi_c(" + mu_text(m.mu) + ")", "~0.84 (" + our_reading(b) + ")",
                               fmt_pm(m.phi_c) + n, judge(m.phi_c, b), how + "; rule: value",
                               m.keys, method));
     } else {
@@ -136,7 +142,7 @@ std::vector<ClaimRow> phic_rows(const ReportData& d) {
     const bool frictionless = m.mu == 0.0;
     const Band zb = band_pm(4.0, z_reading);
     rows.push_back(make_row("[5] Z0(" + mu_text(m.mu) + ")",
-                            frictionless ? "4 (isostatic, frictionless; read as " + zb.text + ")"
+                            frictionless ? "4 (isostatic, frictionless; " + our_reading(zb) + ")"
                                          : "not quoted (Fig S7 only)",
                             fmt_pm(m.z0) + n,
                             frictionless ? judge(m.z0, zb) : no_paper_value("trend: see claim 5"),

@@ -232,7 +232,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const double systematic = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * std::fabs(hi - lo) : 0.0;
   const Estimate exponent{slope, std::hypot(err, systematic), n >= 3 ? static_cast<double>(n - 2) : NAN};
   const double reading = threshold("exponent_reading");
-  rows.push_back(make_row(qc + " = " + fmt(at_paper->first), "~1 (read as 1 ± " + fmt(reading) + ")",
+  rows.push_back(make_row(qc + " = " + fmt(at_paper->first), "~1 (" + our_reading(band_pm(1.0, reading)) + ")",
                           fmt_pm(exponent) + " (" + std::to_string(n) + " states" + window_note + ")",
                           n < 3 ? not_resolved("fewer than 3 states above phi_c")
                                 : on_branch(largest, judge(exponent, band_pm(1.0, reading))),

@@ -11,10 +11,85 @@
 
 namespace fj::report {
 
+namespace {
+
+const std::string kLargeQuantity = "[1] G(mu>0)/G(mu=0) falls toward 1 as gamma0 grows (nonlinear regime)";
+const std::string kLargePaper = "almost identical in the nonlinear regime (no gamma0 given)";
+
+// Claim 1 at large gamma0, as the paper says it: the ratio to mu = 0 falls toward 1 as gamma0
+// grows into the nonlinear regime (the paper names no gamma0, so there is no test point of
+// ours). Per mu > 0, over the gamma0 the two share: it must fall (largest against smallest
+// gamma0); it reaches 1 ± ratio_band (our band) at the largest gamma0 measured: reproduced;
+// outside the band while its last step still falls beyond its errors: not resolved (the grid
+// ends before the ratio settles); outside it and no longer falling, or never falling: deviates.
+// Judged only when the largest gamma0 is in mu = 0's nonlinear regime (G below linear_fraction
+// of its smallest-gamma0 value). The row names the frequency: omega moves G there.
+ClaimRow large_amplitude_row(const Grid& grid, const Methods& methods, const std::string& how0,
+                             const std::vector<std::string>& keys, const std::string& method) {
+  const double band = threshold("ratio_band");
+  const std::string paper = kLargePaper + ": falls to ~1 (" + our_reading(band_pm(1.0, band)) + ")";
+  const std::string how =
+      how0 + "; per mu > 0 the ratio at every gamma0 shared with mu = 0; rule: it falls (largest "
+             "against smallest gamma0, 2σ), and at the largest gamma0 lies within 1 ± ratio_band "
+             "(reproduced), outside it while the last step still falls beyond 2σ (not resolved), "
+             "or outside it and no longer falling (deviates); judged when the largest gamma0 is "
+             "in mu = 0's nonlinear regime (G < linear_fraction of its smallest-gamma0 value)";
+  const auto& fl = grid.at(0.0);
+  const double g_small = fl.begin()->first, g_large = fl.rbegin()->first;
+  const std::string at_omega =
+      std::isfinite(methods.omega) ? " at omega = " + fmt(methods.omega) : std::string();
+  const double linear = threshold("linear_fraction");
+  if (fl.size() < 2 || !(fl.at(g_large).value < linear * fl.at(g_small).value))
+    return make_row(kLargeQuantity, paper, "—",
+                    not_tested("the largest gamma0 " + fmt(g_large) + " is in mu = 0's linear regime"),
+                    how, keys, method);
+  std::vector<Verdict> parts;
+  std::vector<std::string> names;
+  std::string list;
+  for (const auto& [mu, cells] : grid) {
+    if (mu == 0.0) continue;
+    std::vector<std::pair<double, Estimate>> r;  // gamma0 -> ratio, ascending
+    for (const auto& [gamma0, g] : cells)
+      if (fl.count(gamma0)) r.emplace_back(gamma0, ratio(g, fl.at(gamma0)));
+    if (r.size() < 2) continue;
+    const auto difference = [](const Estimate& a, const Estimate& b) {
+      return Estimate{a.value - b.value, std::hypot(a.error, b.error), std::min(a.dof, b.dof)};
+    };
+    const Estimate& last = r.back().second;
+    const Estimate fall = difference(last, r.front().second);
+    const Estimate step = difference(last, r[r.size() - 2].second);
+    const Verdict falls = judge(fall, band_below(0.0)), at_end = judge(last, band_pm(1.0, band));
+    const Verdict still_falling = judge(step, band_below(0.0));
+    std::string seq;
+    for (const auto& [gamma0, e] : r) seq += (seq.empty() ? "" : ", ") + fmt(e.value) + " (" + fmt(gamma0) + ")";
+    list += (list.empty() ? "" : "; ") + mu_text(mu) + at_omega + ": " + seq + "; at the largest gamma0 " +
+            fmt(r.back().first) + ": " + fmt_pm(last) + ", last step " + fmt_pm(step);
+    names.push_back(mu_text(mu));
+    if (falls.outcome == Outcome::kDeviates)
+      parts.push_back(deviates("rises from " + fmt(r.front().first) + " to " + fmt(r.back().first)));
+    else if (falls.outcome != Outcome::kReproduced)
+      parts.push_back(not_resolved("no fall resolved: " + falls.detail));
+    else if (at_end.outcome == Outcome::kReproduced)
+      parts.push_back(reproduced("falls to " + at_end.detail));
+    else if (at_end.outcome == Outcome::kDeviates && still_falling.outcome == Outcome::kReproduced)
+      parts.push_back(not_resolved("still falling at the largest gamma0 " + fmt(r.back().first) +
+                                   " (" + at_end.detail + "): the grid ends before the ratio settles"));
+    else if (at_end.outcome == Outcome::kDeviates)
+      parts.push_back(deviates("no longer falling outside the band: " + at_end.detail));
+    else
+      parts.push_back(not_resolved(at_end.detail));
+  }
+  if (parts.empty())
+    return make_row(kLargeQuantity, paper, "—", not_resolved("no mu > 0 with 2 gamma0 shared with mu = 0"),
+                    how, keys, method);
+  return make_row(kLargeQuantity, paper, list, all_of(parts, names), how, keys, method);
+}
+
+}  // namespace
+
 std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   const std::string qa = "[1] G(mu>0)/G(mu=0), linear regime (smallest gamma0)";
   const std::string qb = "[1] spread of G over mu > 0, linear regime";
-  const std::string qc = "[1] G(mu>0)/G(mu=0) at the largest gamma0";
   const double band = threshold("ratio_band");
   const std::string how0 = "fig1.shear at phi = " +
                            (d.fig1_phi ? fmt(*d.fig1_phi) : std::string("any")) +
@@ -25,7 +100,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   if (sh.empty())
     return {absent_row(qa, "> 1 for every mu > 0", "fig1.shear", how0),
             absent_row(qb, "nearly independent of mu", "fig1.shear", how0),
-            absent_row(qc, "~1", "fig1.shear", how0)};
+            absent_row(kLargeQuantity, kLargePaper, "fig1.shear", how0)};
   const Grid grid = grid_of(sh);
   const auto keys = keys_of(sh);
   if (!grid.count(0.0) || grid.size() < 2) {
@@ -33,10 +108,10 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
                                         : not_resolved("no mu > 0 shears");
     return {make_row(qa, "> 1 for every mu > 0", "—", v, how0, keys, method),
             make_row(qb, "nearly independent of mu", "—", v, how0, keys, method),
-            make_row(qc, "~1", "—", v, how0, keys, method)};
+            make_row(kLargeQuantity, kLargePaper, "—", v, how0, keys, method)};
   }
   const auto& fl = grid.at(0.0);
-  const double g_small = fl.begin()->first, g_large = fl.rbegin()->first;
+  const double g_small = fl.begin()->first;
 
   // A ratio to mu = 0 per mu > 0 at one gamma0, judged against `b`, all of them together.
   auto per_mu = [&](double gamma0, const Band& b, std::vector<Estimate>* g_values) {
@@ -75,7 +150,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
     const Estimate spread{(hi->value - lo->value) / m,
                           std::sqrt(hi->error * hi->error + lo->error * lo->error) / m,
                           std::min(hi->dof, lo->dof)};
-    rows.push_back(make_row(qb, "nearly independent of mu (spread < " + fmt(band) + ")",
+    rows.push_back(make_row(qb, "nearly independent of mu (spread < " + fmt(band) + ", our band)",
                             "(max - min)/mean = " + fmt_pm(spread) + " over " +
                                 std::to_string(g_lin_regime.size()) + " mu",
                             judge(spread, band_below(band)),
@@ -84,18 +159,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
                             keys, method));
   }
 
-  // At the paper's largest gamma0 only: below it (1e-3 at mu = 0.01 is gamma0/gamma_c ~ 10) the
-  // ratio is mid-crossover, and a verdict there would not be the paper's.
-  const auto [vc, lc] = per_mu(g_large, band_pm(1.0, band), nullptr);
-  const double paper_large = threshold("large_gamma0");
-  const bool tested = g_large >= paper_large * (1 - 1e-9);
-  rows.push_back(make_row(qc + " = " + fmt(g_large), "~1 (read as 1 ± " + fmt(band) + ") at gamma0 = " + fmt(paper_large),
-                          lc.empty() ? "—" : lc,
-                          !tested ? not_tested("largest gamma0 " + fmt(g_large) +
-                                                 " < the paper's " + fmt(paper_large))
-                          : lc.empty() ? not_resolved("no mu > 0 at gamma0 = " + fmt(g_large)) : vc,
-                          how0 + "; rule: every ratio's 2σ interval within 1 ± ratio_band", keys,
-                          method));
+  rows.push_back(large_amplitude_row(grid, d.methods, how0, keys, method));
   return rows;
 }
 

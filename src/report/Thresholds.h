@@ -30,9 +30,6 @@ inline constexpr Threshold kThresholds[] = {
     {"small_mu_loop", 1e-6,
      "the paper's two-branch loop is at mu = 1e-6: judged at mu <= this, not tested otherwise "
      "(at 1e-5 the loop is mid-crossover)"},
-    {"large_gamma0", 1e-2,
-     "claim 1's 'G(mu > 0) ~ G(mu = 0) at large gamma0' is at the paper's largest gamma0: judged "
-     "when the fig1 grid reaches this, not tested otherwise"},
     {"loop_first_branch", 0.2, "loop: first branch over gamma <= this times gamma_max"},
     {"loop_second_branch", 0.6, "loop: second branch over gamma >= this times gamma_max"},
     {"min_loop_points", 5, "loop: fewest points on a branch"},

@@ -85,7 +85,8 @@ Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>
   if (parts.empty()) return not_resolved("nothing to judge");
   std::string deviating, open;
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    const std::string name = k < names.size() ? names[k] : std::to_string(k);
+    std::string name = k < names.size() ? names[k] : std::to_string(k);
+    if (!parts[k].detail.empty()) name += " (" + parts[k].detail + ")";
     if (parts[k].outcome == Outcome::kDeviates) deviating += (deviating.empty() ? "" : ", ") + name;
     if (parts[k].outcome == Outcome::kNotResolved) open += (open.empty() ? "" : ", ") + name;
   }
@@ -93,5 +94,7 @@ Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>
   if (!open.empty()) return not_resolved("at " + open);
   return reproduced("every part: " + std::to_string(parts.size()));
 }
+
+std::string our_reading(const Band& b) { return "read as " + b.text + ", our band (the paper gives none)"; }
 
 }  // namespace fj::report

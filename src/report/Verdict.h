@@ -51,10 +51,16 @@ Band band_pm(double centre, double half_width);  // [c - h, c + h], "c ± h"
 Band band_above(double lo);                      // (lo, inf), "> lo"
 Band band_below(double hi);                      // (-inf, hi), "< hi"
 
+// A band the paper does not give, read by us from its words ("~0.84", "~1", "proportional"):
+// "read as 0.84 ± 0.005, our band (the paper gives none)", so that a reader sees which verdicts
+// rest on our reading (issue 37).
+std::string our_reading(const Band& b);
+
 // The value rule.
 Verdict judge(const Estimate& ours, const Band& paper);
 // Several parts of one quantity (one per mu, say): deviates when any part deviates, reproduced
-// when every part is reproduced, otherwise not resolved; the details of the deciding parts.
+// when every part is reproduced, otherwise not resolved; the deciding parts named, each with its
+// own detail.
 Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>& names);
 
 // "1.02 ± 0.03" with two significant digits of the error; "1.02" when the error is not finite

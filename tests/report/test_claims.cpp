@@ -129,22 +129,47 @@ TEST(Claim1, SpreadOverMuBelowTenPercent) {
   EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.0, 0.001)), "[1] spread"), R);
 }
 
-TEST(Claim1, RatioAtLargeAmplitudeNearOne) {
-  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.0, 0.01)), "[1] G(mu>0)/G(mu=0) at the largest"), R);
-  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.5, 0.01)), "[1] G(mu>0)/G(mu=0) at the largest"), D);
-  EXPECT_EQ(outcome(claim1_rows(claim1(7.0, 0.01, 0.0, 1.1, 0.05)), "[1] G(mu>0)/G(mu=0) at the largest"), N);
+// fig1 at phi = 0.87 over gamma0 = 1e-7, 1e-4, 1e-3, 1e-2: mu = 0 linear, then falling (G 0.1,
+// 0.1, 0.08, 0.05, or 0.1 throughout when `frictionless_linear`), and mu = 0.01 at the given
+// ratios to it, each with the relative error `error`.
+ReportData claim1_amplitudes(const std::vector<double>& ratios, double error,
+                             bool frictionless_linear = false) {
+  ReportData d;
+  d.fig1_phi = 0.87;
+  const std::vector<double> gamma0{1e-7, 1e-4, 1e-3, 1e-2};
+  const std::vector<double> g0{0.1, 0.1, frictionless_linear ? 0.1 : 0.08, frictionless_linear ? 0.1 : 0.05};
+  for (std::size_t i = 0; i < gamma0.size(); ++i) {
+    d.fig1.push_back(shear(0.0, 0.87, gamma0[i], g0[i], 1e-7));
+    d.fig1.push_back(shear(0.01, 0.87, gamma0[i], g0[i] * ratios[i], g0[i] * ratios[i] * error));
+  }
+  return d;
 }
 
-// Issue 21: a grid that stops at 1e-3 (gamma0/gamma_c ~ 10 at mu = 0.01) is mid-crossover; the
-// ratio there was judged "deviates". Not the paper's point: not tested.
-TEST(Claim1, LargeAmplitudeNotTestedBelowThePapersLargestGamma0) {
-  ReportData d = claim1(7.0, 0.01, 0.0, 1.5, 0.01);
-  for (auto& s : d.fig1)
-    if (s.gamma0 > 1e-3) s.gamma0 = 1e-3;
+// Issue 37: the row tested the ratio at our test point 1e-2 against 1 ± 0.1 and read "deviates"
+// while the ratio was still falling (6.86 ... 1.88, 1.47). It tests what the paper says now.
+TEST(Claim1, AtLargeAmplitudeTheRatioFallsTowardOne) {
+  const std::string q = "[1] G(mu>0)/G(mu=0) falls toward 1";
+  auto verdict = [&](const ReportData& d) {
+    const auto rows = claim1_rows(d);
+    return find(rows, q).verdict;
+  };
+  EXPECT_EQ(verdict(claim1_amplitudes({7, 5, 2, 1.02}, 0.01)).outcome, R);
+  const Verdict falling = verdict(claim1_amplitudes({6.9, 5.0, 1.9, 1.47}, 0.01));
+  EXPECT_EQ(falling.outcome, N) << falling.text();
+  EXPECT_NE(falling.detail.find("still falling at the largest gamma0 0.01"), std::string::npos) << falling.text();
+  const Verdict settled = verdict(claim1_amplitudes({7, 3, 1.5, 1.5}, 0.01));
+  EXPECT_EQ(settled.outcome, D) << settled.text();
+  EXPECT_NE(settled.detail.find("no longer falling"), std::string::npos) << settled.text();
+  EXPECT_EQ(verdict(claim1_amplitudes({1.0, 1.5, 2.0, 3.0}, 0.01)).outcome, D);
+  // mu = 0 still linear at the largest gamma0: not the nonlinear regime, not tested.
+  const Verdict linear = verdict(claim1_amplitudes({7, 5, 2, 1.02}, 0.01, true));
+  EXPECT_EQ(linear.outcome, N);
+  EXPECT_NE(linear.detail.find("not tested at this preset"), std::string::npos) << linear.text();
+  // The row names the frequency the ratios were measured at.
+  ReportData d = claim1_amplitudes({7, 5, 2, 1.02}, 0.01);
+  d.methods.omega = 2e-3;
   const auto rows = claim1_rows(d);
-  const ClaimRow& r = find(rows, "[1] G(mu>0)/G(mu=0) at the largest");
-  EXPECT_EQ(r.verdict.outcome, N);
-  EXPECT_NE(r.verdict.detail.find("not tested at this preset"), std::string::npos) << r.verdict.text();
+  EXPECT_NE(find(rows, q).ours.find("mu = 0.01 at omega = 0.002: "), std::string::npos) << find(rows, q).ours;
 }
 
 // ---- claim 2 -----------------------------------------------------------------------------------
@@ -472,6 +497,20 @@ TEST(Claim5, Z0FallsFromFourMonotonically) {
   const ClaimRow& r = find(big_rows, "[5] Z0 as mu -> 0");
   EXPECT_EQ(r.verdict.outcome, N);
   EXPECT_NE(r.verdict.detail.find("not tested at this preset"), std::string::npos) << r.verdict.detail;
+}
+
+// Issue 37: "Z0 falls monotonically" read reproduced on one step (two mu), where "phi_c falls"
+// and "G0 falls" ask for min_trend_mu values.
+TEST(Claim5, Z0FallingIsATrendOfAtLeastThreeMu) {
+  const auto flat = [](double) { return 0.83; };
+  const auto falling = [](double mu) { return 3.1 - 0.2 * std::log(mu); };
+  ReportData two = phic_data(flat, 0.001, falling);
+  std::erase_if(two.s5, [](const Phic& f) { return std::fabs(f.mu - 0.01) > 1e-12 && std::fabs(f.mu - 1.0) > 1e-12; });
+  const auto rows = phic_rows(two);
+  const ClaimRow& r = find(rows, "[5] Z0 falls monotonically");
+  EXPECT_EQ(r.verdict.outcome, N) << r.ours;
+  EXPECT_NE(r.verdict.detail.find("2 values of mu (< 3)"), std::string::npos) << r.verdict.detail;
+  EXPECT_NE(r.ours.find("steps of Z0: 0.01 -> 1: "), std::string::npos) << r.ours;
 }
 
 // ---- claim 6 -----------------------------------------------------------------------------------

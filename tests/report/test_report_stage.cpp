@@ -182,8 +182,8 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
   // the large-amplitude ratio at 1e-4 is not the paper's 1e-2, so not tested; an unconverged fit.
   EXPECT_EQ(verdict_of(md, "| [3,5] phi_c(mu = 0.01)").rfind("reproduced", 0), 0u) << md;
   EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0), linear regime").rfind("reproduced", 0), 0u) << md;
-  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0").rfind("not resolved (not tested at this preset", 0), 0u)
-      << verdict_of(md, "| [1] G(mu>0)/G(mu=0) at the largest gamma0");
+  EXPECT_EQ(verdict_of(md, "| [1] G(mu>0)/G(mu=0) falls toward 1").rfind("not resolved (not tested at this preset", 0), 0u)
+      << verdict_of(md, "| [1] G(mu>0)/G(mu=0) falls toward 1");
   EXPECT_EQ(verdict_of(md, "| [4] scaling exponent b1"), "not resolved (fit not converged)");
   EXPECT_NE(md.find("not run in this preset: no fig5.g0"), std::string::npos);
   EXPECT_NE(md.find("not run in this preset: no S1.shear"), std::string::npos);
