@@ -1,5 +1,7 @@
 // Claim 3 (SPEC §6): at gamma0 = 1e-6, G jumps at phi_c ~ 0.84 (mu = 0.01); at larger gamma0 the
-// jump shrinks and G ~ (phi - phi_c). Data: fig3.shear (G at fig3.mu, per gamma0 and phi) and
+// jump shrinks and G ~ (phi - phi_c). The jump is judged at the paper's gamma0 (jump_gamma0),
+// and at a smaller fig3 gamma0 beside it, with their difference: 1e-6 may not be in the linear
+// regime at phi_c, and the two rows then say so. Data: fig3.shear (G at fig3.mu, per gamma0 and phi) and
 // fig3.phic (each sample's own phi_c: pipeline::phi_c_of, SamplePhiC.h).
 //
 // The jump is tested against the continuous alternative (analysis/JumpTest.h): at the smallest
@@ -17,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "analysis/JumpTest.h"
 #include "analysis/LineFit.h"
@@ -112,7 +115,7 @@ Jump jump_of(const Sweep& w) {
 }  // namespace
 
 std::vector<ClaimRow> claim3_rows(const ReportData& d) {
-  const std::string qa = "[3] jump of G at phi_c, smallest gamma0";
+  const std::string qa = "[3] jump of G at phi_c";
   const std::string qb = "[3] the jump shrinks at larger gamma0";
   const std::string qc = "[3] exponent of G ~ (phi - phi_c) at the paper's gamma0";
   const std::string how =
@@ -125,7 +128,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   if (sh.empty() || d.fig3_phic.empty()) {
     const std::string g = sh.empty() ? "fig3.shear" : "fig3.phic";
     return {absent_row(qa, "discontinuous at phi_c ~ 0.84 (gamma0 = 1e-6)", g, how),
-            absent_row(qb, "J(largest gamma0) < J(smallest)", g, how), absent_row(qc, "~1", g, how)};
+            absent_row(qb, "J(largest gamma0) < J(1e-6)", g, how), absent_row(qc, "~1", g, how)};
   }
   std::vector<std::string> keys = keys_of(sh);
   for (const auto& f : d.fig3_phic) keys.push_back(f.key);
@@ -145,50 +148,81 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const std::string window_note = window.empty() ? "" : "; " + window;
 
   const double limit = threshold("jump_delta_chi2");
+  const std::string rule = "; rule: the continuous model rejected by jump_delta_chi2 and J's 2σ "
+                           "interval above 0";
+  auto jump_verdict = [&](const Jump& j) {
+    const Verdict positive = judge(j.relative, band_above(0.0));
+    const std::string alt = "continuous (phi - phi_0)^" + fmt(j.fit.beta) + ": excess chi2 " +
+                            fmt(j.fit.delta);
+    if (j.fit.delta < -limit || positive.outcome == Outcome::kDeviates)
+      return deviates(j.fit.delta < -limit ? alt + ", the jump model is the one rejected"
+                                           : "J: " + positive.detail);
+    if (j.fit.delta > limit && positive.outcome == Outcome::kReproduced)
+      return reproduced(alt + " > " + fmt(limit) + ", rejected; J: " + positive.detail);
+    return not_resolved(j.fit.delta <= limit ? alt + " <= " + fmt(limit) + ": fits as well"
+                                             : "J: " + positive.detail);
+  };
+  auto jump_text = [&](const Jump& j) {
+    return "J/G(top) = " + fmt_pm(j.relative) + " (G = J + A dphi^" + fmt(j.fit.exponent) + ", " +
+           std::to_string(j.fit.n) + " states" + window_note + ")";
+  };
+  const std::string paper_jump = "discontinuous (a finite step) at gamma0 = 1e-6";
+  const double jump_gamma0 = threshold("jump_gamma0");
+  const auto at_jump = std::find_if(sweeps.begin(), sweeps.end(),
+                                    [&](const auto& s) { return same_value(s.first, jump_gamma0); });
+  std::optional<Jump> jp;  // at the paper's gamma0
+  if (at_jump == sweeps.end()) {
+    rows.push_back(make_row(qa + " at the paper's gamma0 = " + fmt(jump_gamma0), paper_jump, "—",
+                            not_tested("no fig3 shears at gamma0 = " + fmt(jump_gamma0)), how, keys, method));
+  } else {
+    jp = jump_of(at_jump->second);
+    rows.push_back(make_row(qa + " at the paper's gamma0 = " + fmt(jump_gamma0), paper_jump, jp->ok ? jump_text(*jp) : "—",
+                            jp->ok ? on_branch(at_jump->second, jump_verdict(*jp)) : not_resolved(jp->problem),
+                            how + rule, keys, method));
+  }
+  // A smaller gamma0 beside it: the same rule, and the two J compared.
   const auto& [g_small, w_small] = *sweeps.begin();
   const Jump js = jump_of(w_small);
-  if (!js.ok) {
-    rows.push_back(make_row(qa + " = " + fmt(g_small), "discontinuous (a finite step)", "—",
-                            not_resolved(js.problem), how, keys, method));
-  } else {
-    const Verdict positive = judge(js.relative, band_above(0.0));
-    Verdict v;
-    const std::string alt = "continuous (phi - phi_0)^" + fmt(js.fit.beta) + ": excess chi2 " +
-                            fmt(js.fit.delta);
-    if (js.fit.delta < -limit || positive.outcome == Outcome::kDeviates)
-      v = deviates(js.fit.delta < -limit ? alt + ", the jump model is the one rejected"
-                                         : "J: " + positive.detail);
-    else if (js.fit.delta > limit && positive.outcome == Outcome::kReproduced)
-      v = reproduced(alt + " > " + fmt(limit) + ", rejected; J: " + positive.detail);
-    else
-      v = not_resolved(js.fit.delta <= limit ? alt + " <= " + fmt(limit) + ": fits as well"
-                                             : "J: " + positive.detail);
-    rows.push_back(make_row(qa + " = " + fmt(g_small), "discontinuous (a finite step)",
-                            "J/G(top) = " + fmt_pm(js.relative) + " (G = J + A dphi^" +
-                                fmt(js.fit.exponent) + ", " + std::to_string(js.fit.n) + " states" +
-                                window_note + ")",
-                            on_branch(w_small, v), how + "; rule: the continuous model rejected by jump_delta_chi2 and "
-                                     "J's 2σ interval above 0",
-                            keys, method));
+  if (g_small < jump_gamma0 * (1 - 1e-9)) {
+    std::string beside;
+    if (js.ok && jp && jp->ok) {
+      const Estimate diff{jp->relative.value - js.relative.value,
+                          std::hypot(jp->relative.error, js.relative.error),
+                          std::min(jp->relative.dof, js.relative.dof)};
+      const Verdict agree = judge(diff, band_pm(0.0, 0.0));
+      beside = "; beside " + fmt(jump_gamma0) + ": J/G(top) there minus here = " + fmt_pm(diff) +
+               (agree.outcome == Outcome::kDeviates
+                    ? ": they differ, so gamma0 = " + fmt(jump_gamma0) + " is not in the linear regime at phi_c"
+                    : ": not resolved apart");
+    }
+    rows.push_back(make_row(qa + " at the smallest gamma0 = " + fmt(g_small) + " (below the paper's)",
+                            paper_jump + " (linear limit)", js.ok ? jump_text(js) + beside : "—",
+                            js.ok ? on_branch(w_small, jump_verdict(js)) : not_resolved(js.problem),
+                            how + rule, keys, method));
   }
 
+  // The jump shrinks: J at the largest gamma0 against J at the paper's gamma0 (the smallest
+  // when the preset has not the paper's).
+  const Jump& j_ref = jp && jp->ok ? *jp : js;
+  const double g_ref = jp && jp->ok ? jump_gamma0 : g_small;
+  const Sweep& w_ref = jp && jp->ok ? at_jump->second : w_small;
   if (sweeps.size() < 2) {
-    rows.push_back(make_row(qb, "J(largest gamma0) < J(smallest)", "—",
+    rows.push_back(make_row(qb, "J(largest gamma0) < J(1e-6)", "—",
                             not_resolved("one gamma0 only"), how, keys, method));
   } else {
     const auto& [g_large, w_large] = *sweeps.rbegin();
     const Jump jl = jump_of(w_large);
-    if (!js.ok || !jl.ok) {
-      rows.push_back(make_row(qb, "J(largest gamma0) < J(smallest)", "—",
-                              not_resolved(!js.ok ? js.problem : jl.problem), how, keys, method));
+    if (!j_ref.ok || !jl.ok) {
+      rows.push_back(make_row(qb, "J(largest gamma0) < J(1e-6)", "—",
+                              not_resolved(!j_ref.ok ? j_ref.problem : jl.problem), how, keys, method));
     } else {
-      const Estimate diff{jl.relative.value - js.relative.value,
-                          std::hypot(jl.relative.error, js.relative.error),
-                          std::min(jl.relative.dof, js.relative.dof)};
-      rows.push_back(make_row(qb, "J(largest gamma0) < J(smallest)",
+      const Estimate diff{jl.relative.value - j_ref.relative.value,
+                          std::hypot(jl.relative.error, j_ref.relative.error),
+                          std::min(jl.relative.dof, j_ref.relative.dof)};
+      rows.push_back(make_row(qb, "J(largest gamma0) < J(1e-6)",
                               "J/G(top) at " + fmt(g_large) + ": " + fmt_pm(jl.relative) + " vs at " +
-                                  fmt(g_small) + ": " + fmt_pm(js.relative) + window_note,
-                              on_branch(w_large.in_window() ? w_large : w_small, judge(diff, band_below(0.0))),
+                                  fmt(g_ref) + ": " + fmt_pm(j_ref.relative) + window_note,
+                              on_branch(w_large.in_window() ? w_large : w_ref, judge(diff, band_below(0.0))),
                               how + "; rule: the difference's 2σ interval below 0", keys, method));
     }
   }

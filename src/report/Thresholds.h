@@ -39,6 +39,9 @@ inline constexpr Threshold kThresholds[] = {
      "'Z0 from 4 as mu -> 0' is judged at the smallest frictional mu when it is at most this "
      "(the smallest mu of the paper's Figs S6-S7)"},
     {"exponent_reading", 0.1, "'G ~ dphi', 'G'' ~ omega', 'a ~ 1/2' read as exponents ± 0.1"},
+    {"jump_gamma0", 1e-6,
+     "claim 3: the jump at phi_c is the paper's at gamma0 = 1e-6 (its Fig 3): judged there, not "
+     "tested when fig3 has no shears at it; a smaller fig3 gamma0 is judged beside it"},
     {"jump_exponent_gamma0", 1e-3,
      "claim 3: the exponent of G ~ (phi - phi_c) is the paper's at gamma0 = 1e-3: judged there, "
      "not tested when fig3 has no shears at it"},

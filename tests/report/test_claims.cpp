@@ -274,11 +274,37 @@ ReportData claim3(const std::function<double(double)>& model, double noise, doub
 TEST(Claim3, JumpAgainstTheContinuousAlternative) {
   const auto step = [](double x) { return 0.2 + 2.0 * std::sqrt(x); };
   const auto convex = [](double x) { return 400.0 * (x + 5e-4) * (x + 5e-4); };
-  EXPECT_EQ(outcome(claim3_rows(claim3(step, 1e-3)), "[3] jump"), R);
-  EXPECT_EQ(outcome(claim3_rows(claim3(convex, 1e-3)), "[3] jump"), D)
-      << find(claim3_rows(claim3(convex, 1e-3)), "[3] jump").verdict.text();
-  EXPECT_EQ(outcome(claim3_rows(claim3(step, 0.3)), "[3] jump"), N)
-      << find(claim3_rows(claim3(step, 0.3)), "[3] jump").verdict.text();
+  EXPECT_EQ(outcome(claim3_rows(claim3(step, 1e-3, 1e-3, 1e-6)), "[3] jump"), R);
+  EXPECT_EQ(outcome(claim3_rows(claim3(convex, 1e-3, 1e-3, 1e-6)), "[3] jump"), D);
+  EXPECT_EQ(outcome(claim3_rows(claim3(step, 0.3, 1e-3, 1e-6)), "[3] jump"), N);
+}
+
+// Issue 37: the jump was judged at the preset's smallest gamma0 (1e-8), not at the paper's 1e-6
+// (tex 285-287, Fig 3). It is judged at 1e-6 now, with a smaller gamma0 judged beside it and
+// the two compared; without 1e-6 it is not tested.
+TEST(Claim3, TheJumpIsJudgedAtThePapersGamma0WithTheSmallestBesideIt) {
+  const auto step = [](double x) { return 0.2 + 2.0 * std::sqrt(x); };
+  // At 1e-6 the step is smaller than at 1e-8 (1e-6 not linear at phi_c): both jumps resolved,
+  // and their difference stated.
+  ReportData d = claim3(step, 1e-3, 1e-3, 1e-6);
+  for (Shear s : claim3([](double x) { return 0.6 + 2.0 * std::sqrt(x); }, 1e-3, 1e-3, 1e-8).fig3)
+    d.fig3.push_back(s);
+  const auto rows = claim3_rows(d);
+  const ClaimRow& paper = find(rows, "[3] jump of G at phi_c at the paper's gamma0 = 1e-06");
+  EXPECT_EQ(paper.verdict.outcome, R) << paper.verdict.text();
+  const ClaimRow& small = find(rows, "[3] jump of G at phi_c at the smallest gamma0 = 1e-08 (below the paper's)");
+  EXPECT_EQ(small.verdict.outcome, R) << small.verdict.text();
+  EXPECT_NE(small.ours.find("they differ, so gamma0 = 1e-06 is not in the linear regime at phi_c"),
+            std::string::npos) << small.ours;
+  EXPECT_NE(find(rows, "[3] the jump shrinks").ours.find("vs at 1e-06"), std::string::npos)
+      << find(rows, "[3] the jump shrinks").ours;
+  // Only 1e-8 and 1e-3: the paper's jump is not tested; 1e-8 still judged.
+  ReportData no_paper = claim3(step, 1e-3, 1e-3, 1e-8);
+  const auto rows2 = claim3_rows(no_paper);
+  const ClaimRow& absent = find(rows2, "[3] jump of G at phi_c at the paper's");
+  EXPECT_EQ(absent.verdict.outcome, N);
+  EXPECT_NE(absent.verdict.detail.find("not tested at this preset"), std::string::npos) << absent.verdict.text();
+  EXPECT_EQ(outcome(rows2, "[3] jump of G at phi_c at the smallest"), R);
 }
 
 // The static method's saved states of sample s1 on a 1e-3 grid from 0.835: G_static above G_th
@@ -299,10 +325,10 @@ void add_statics(ReportData& d, const std::vector<double>& below) {
 // are not on one branch and every claim-3 row is not resolved, naming the window.
 TEST(Claim3, NonMonotoneOnsetIsNotOneBranch) {
   const auto step = [](double x) { return 0.2 + 2.0 * std::sqrt(x); };
-  ReportData one = claim3(step, 1e-3);
+  ReportData one = claim3(step, 1e-3, 1e-3, 1e-6);
   add_statics(one, {});
   EXPECT_EQ(outcome(claim3_rows(one), "[3] jump"), R) << find(claim3_rows(one), "[3] jump").verdict.text();
-  ReportData alternating = claim3(step, 1e-3);
+  ReportData alternating = claim3(step, 1e-3, 1e-3, 1e-6);
   add_statics(alternating, {0.842, 0.845});
   const auto rows = claim3_rows(alternating);
   EXPECT_EQ(outcome(rows, "[3] jump"), N);
