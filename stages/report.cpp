@@ -294,6 +294,9 @@ int main(int argc, char** argv) {
           const auto k = static_cast<std::size_t>(r.sample);
           s.point_sample.push_back(k < f.samples.size() ? f.samples[k] : std::string());
           s.point_phi.push_back(r.phi);
+          s.point_dphi.push_back(r.dphi);
+          s.point_gamma0.push_back(r.gamma0);
+          s.point_f.push_back(r.g_over_g_lin);
           s.point_mu.push_back(r.mu);
           s.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));
           s.point_g_frictionless.push_back(r.g_frictionless);

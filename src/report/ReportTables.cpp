@@ -256,14 +256,15 @@ const std::vector<Column<Scaling>>& scaling_columns() {
 
 // One point of the fit, as the parallel lists of Scaling hold it.
 struct ScalingPoint {
-  double mu = 0, reason = 0, g_frictionless = 0, phi = 0;
+  double mu = 0, reason = 0, g_frictionless = 0, phi = 0, dphi = 0, gamma0 = 0, f = 0;
   std::string sample;
 };
 const std::vector<Column<ScalingPoint>>& scaling_point_columns() {
   static const std::vector<Column<ScalingPoint>> c{
       text("sample", &ScalingPoint::sample), real("mu", &ScalingPoint::mu),
-      real("phi", &ScalingPoint::phi), real("reason", &ScalingPoint::reason),
-      real("G_frictionless", &ScalingPoint::g_frictionless)};
+      real("phi", &ScalingPoint::phi), real("dphi", &ScalingPoint::dphi),
+      real("gamma0", &ScalingPoint::gamma0), real("G_over_G_lin", &ScalingPoint::f),
+      real("reason", &ScalingPoint::reason), real("G_frictionless", &ScalingPoint::g_frictionless)};
   return c;
 }
 
@@ -346,7 +347,8 @@ ReportTables to_tables(const ReportInput& in) {
     const Scaling& s = *d.scaling;
     for (std::size_t i = 0; i < s.point_mu.size(); ++i)
       points.push_back({s.point_mu[i], s.point_reason.at(i), s.point_g_frictionless.at(i),
-                        s.point_phi.at(i), s.point_sample.at(i)});
+                        s.point_phi.at(i), s.point_dphi.at(i), s.point_gamma0.at(i), s.point_f.at(i),
+                        s.point_sample.at(i)});
   }
   t["scaling_points"] = table_text(scaling_point_columns(), points);
   std::optional<G0Key> g0_key;
@@ -390,6 +392,9 @@ ReportInput from_tables(const ReportTables& t) {
       d.scaling->point_reason.push_back(p.reason);
       d.scaling->point_g_frictionless.push_back(p.g_frictionless);
       d.scaling->point_phi.push_back(p.phi);
+      d.scaling->point_dphi.push_back(p.dphi);
+      d.scaling->point_gamma0.push_back(p.gamma0);
+      d.scaling->point_f.push_back(p.f);
       d.scaling->point_sample.push_back(p.sample);
     }
   const std::optional<G0Key> g0_key = optional_row(t, "g0", g0_key_columns());

@@ -64,7 +64,8 @@ struct Scaling {
   double used = 0, points = 0, reduced_chi2 = 0;
   std::vector<double> point_mu, point_reason, point_g_frictionless;  // reason 1: second plateau
   std::vector<std::string> point_sample;  // compress key of each point
-  std::vector<double> point_phi;
+  std::vector<double> point_phi, point_dphi, point_gamma0;
+  std::vector<double> point_f;  // G / G_lin of each point
 };
 
 // One row of a fit_g0_dz artifact's per_mu table (errors include phi_c's).

@@ -49,6 +49,9 @@ inline constexpr Threshold kThresholds[] = {
      "claim 3: the continuous G = A (phi - phi_0)^beta is rejected when its chi2 exceeds the "
      "jump model's by more than this (and the jump model when the reverse holds), in units of "
      "the better model's reduced chi2"},
+    {"crossover_f", 0.5,
+     "claim 4: a mu's crossover is covered when its fit points have G/G_lin on both sides of "
+     "this (F's midpoint)"},
     {"min_scaling_points", 10, "the scaling fit is judged only over at least this many points"},
     {"min_trend_mu", 3, "a trend in mu is judged only over at least this many values of mu"},
     {"proportionality_resolution", 0.10,

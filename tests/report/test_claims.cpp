@@ -356,12 +356,29 @@ TEST(Claim3, ExponentAtTheLargestAmplitude) {
 
 // ---- claim 4 -----------------------------------------------------------------------------------
 
+// A point of the fit: its mu, phi - phi_c, gamma0 and G/G_lin (used, sample s1).
+void add_point(Scaling& s, double mu, double dphi, double gamma0, double f, double reason = 0.0) {
+  s.point_mu.push_back(mu), s.point_g_frictionless.push_back(NAN), s.point_sample.push_back("s1");
+  s.point_phi.push_back(0.84 + dphi), s.point_dphi.push_back(dphi), s.point_gamma0.push_back(gamma0);
+  s.point_f.push_back(f), s.point_reason.push_back(reason);
+}
+
+// The paper's fit: each of its dphi at two gamma0, one on each side of the crossover, per mu.
+void add_papers_points(Scaling& s, double mu) {
+  for (double dphi : {1e-4, 2e-4, 5e-4, 1e-3, 1e-2}) {
+    add_point(s, mu, dphi, 1e-6, 0.95);
+    add_point(s, mu, dphi, 1e-3, 0.2);
+  }
+}
+
 ReportData scaling_data(double b1, double b1_error, bool converged, double used = 50) {
   ReportData d;
   Scaling s;
   s.key = key(1);
   s.b1 = b1, s.b1_error = b1_error, s.b2 = 0.9, s.b2_error = 0.01, s.a0 = -1.13, s.a0_error = 0.1;
   s.c = 1.13, s.c_error = 0.01, s.converged = converged, s.used = used, s.points = 60;
+  add_papers_points(s, 0.01);
+  add_papers_points(s, 1.0);
   d.scaling = s;
   return d;
 }
@@ -374,6 +391,38 @@ TEST(Claim4, ScalingExponentsAgainstThePaper) {
   EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, true, 9)), "[4] scaling exponent b1"), N);
 }
 
+// Issue 37: n4000 fit at dphi = 2e-3 and 1e-2 only, with mu = 1 barely past the crossover (2 of
+// its 12 points below 0.9), and read "deviates". Not the paper's fit: not resolved, saying why
+// and what the value rule gives on it.
+TEST(Claim4, AFitOnAnotherGridIsNotThePapers) {
+  ReportData d = scaling_data(1.20, 0.01, true);
+  ASSERT_EQ(outcome(scaling_rows(d), "[4] scaling exponent b1"), D);
+  Scaling& s = *d.scaling;
+  s.point_mu.clear(), s.point_g_frictionless.clear(), s.point_sample.clear(), s.point_phi.clear();
+  s.point_dphi.clear(), s.point_gamma0.clear(), s.point_f.clear(), s.point_reason.clear();
+  for (double dphi : {2e-3, 1e-2}) {
+    add_point(s, 0.01, dphi, 1e-6, 0.95), add_point(s, 0.01, dphi, 1e-3, 0.2);
+    add_point(s, 1.0, dphi, 1e-6, 0.99), add_point(s, 1.0, dphi, 1e-3, 0.85);
+  }
+  auto rows = scaling_rows(d);
+  const ClaimRow& r = find(rows, "[4] scaling exponent b1");
+  EXPECT_EQ(r.verdict.outcome, N);
+  EXPECT_NE(r.verdict.detail.find("not the paper's fit: mu = 0.01: phi - phi_c = 0.002, 0.01 (paper 0.0001, "
+                                  "0.0002, 0.0005, 0.001, 0.01); mu = 1: phi - phi_c = 0.002, 0.01 (paper "
+                                  "0.0001, 0.0002, 0.0005, 0.001, 0.01), the crossover not covered (G/G_lin "
+                                  ">= 0.5 at every point); on this fit: deviates"),
+            std::string::npos)
+      << r.verdict.detail;
+  // The paper's grid, with mu = 1 still on the plateau side: not the paper's fit either.
+  d = scaling_data(1.20, 0.01, true);
+  for (std::size_t i = 0; i < d.scaling->point_mu.size(); ++i)
+    if (d.scaling->point_mu[i] == 1.0) d.scaling->point_f[i] = 0.9;
+  rows = scaling_rows(d);
+  EXPECT_EQ(outcome(rows, "[4] scaling exponent b1"), N);
+  EXPECT_NE(find(rows, "[4] scaling exponent b1").verdict.detail.find("mu = 1: the crossover not covered"),
+            std::string::npos) << find(rows, "[4] scaling exponent b1").verdict.detail;
+}
+
 // Issue 21: the scaling fit used states inside an onset window unflagged, and what it left out
 // (G <= 0) vanished from the row.
 TEST(Claim4, StatesInAnOnsetWindowAndPointsLeftOutAreStated) {
@@ -381,12 +430,16 @@ TEST(Claim4, StatesInAnOnsetWindowAndPointsLeftOutAreStated) {
   Scaling& s = *d.scaling;
   s.points = 4;
   s.used = 50;  // as the fit says; the points table below is a part of it
+  s.point_mu.clear(), s.point_g_frictionless.clear(), s.point_sample.clear(), s.point_phi.clear();
+  s.point_dphi.clear(), s.point_gamma0.clear(), s.point_f.clear(), s.point_reason.clear();
   for (double phi : {0.841, 0.843, 0.850, 0.860}) {
-    s.point_mu.push_back(0.01), s.point_g_frictionless.push_back(NAN);
-    s.point_sample.push_back("s1"), s.point_phi.push_back(phi), s.point_reason.push_back(0.0);
+    add_point(s, 0.01, 1e-4, 1e-6, 0.95);
+    s.point_phi.back() = phi;
   }
-  s.point_mu.push_back(0.01), s.point_g_frictionless.push_back(NAN);
-  s.point_sample.push_back("s1"), s.point_phi.push_back(0.845), s.point_reason.push_back(4.0);
+  add_papers_points(s, 0.01);  // the grid's points, at a state outside the window below
+  for (std::size_t i = 4; i < s.point_phi.size(); ++i) s.point_phi[i] = 0.850;
+  add_point(s, 0.01, 5e-3, 1e-6, 0.95, 4.0);
+  s.point_phi.back() = 0.845;
   // One branch: G_static above G_th from 0.84 on.
   d.s5 = {{key(7), "s1", 0.01, 0.84, 3.8, 100, 1e-3 / std::sqrt(12.0), 1e-3}};
   for (int i = 0; i <= 30; ++i) {

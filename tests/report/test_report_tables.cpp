@@ -53,6 +53,7 @@ ReportInput sample_input() {
   s.key = "scaling", s.b1 = 1.2, s.b1_error = 0.06, s.converged = true, s.used = 2, s.points = 2;
   s.point_mu = {0.01, 1.0}, s.point_reason = {0, 1}, s.point_g_frictionless = {NAN, 0.2};
   s.point_sample = {"sample-a", "sample-b"}, s.point_phi = {0.8457, 0.8357};
+  s.point_dphi = {1e-3, 2e-4}, s.point_gamma0 = {1e-6, 1e-3}, s.point_f = {0.98, 0.31};
   d.scaling = s;
   G0Dz g;
   g.key = "g0";
