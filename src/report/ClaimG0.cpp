@@ -4,12 +4,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "analysis/LineFit.h"
 #include "report/ClaimSupport.h"
+#include "report/Stats.h"
 #include "report/Thresholds.h"
 
 namespace fj::report {
+
+namespace {
+
+// G0 as the static limit at phi_c, per mu > 0 (issue 37): each sample's G_static at its own
+// phi_c (find_phic's first balanced state above G_th), the mean over samples; its error the
+// larger of their standard error (dof samples - 1) and the change of G_static over the first
+// save step above phi_c / sqrt 12 (phi_c is known to a step, and G there to that change).
+struct StaticG0 {
+  double mu = 0;
+  Estimate g0;
+  std::size_t samples = 0;
+  std::vector<std::string> keys;
+};
+
+std::vector<StaticG0> static_g0(const std::vector<Phic>& phic, const std::vector<StaticState>& statics) {
+  std::map<double, std::vector<std::pair<double, double>>> by_mu;  // mu -> (G at phi_c, step change)
+  std::map<double, std::vector<std::string>> keys;
+  for (const Phic& f : phic) {
+    if (f.mu <= 0.0) continue;
+    const StaticState* at = nullptr;
+    const StaticState* next = nullptr;
+    for (const StaticState& st : statics) {
+      if (st.sample != f.sample) continue;
+      if (std::fabs(st.phi - f.phi_c) <= 1e-9) at = &st;
+      else if (st.phi > f.phi_c && (!next || st.phi < next->phi)) next = &st;
+    }
+    if (!at) continue;
+    by_mu[f.mu].emplace_back(at->g, next ? std::fabs(next->g - at->g) : NAN);
+    keys[f.mu].push_back(at->key);
+  }
+  std::vector<StaticG0> out;
+  for (const auto& [mu, v] : by_mu) {
+    std::vector<double> g;
+    double step = 0.0;
+    for (const auto& [gi, si] : v) {
+      g.push_back(gi);
+      if (std::isfinite(si)) step = std::max(step, si);
+    }
+    const double se = g.size() > 1 ? standard_error(g) : 0.0, grid = step / std::sqrt(12.0);
+    out.push_back({mu, {mean(g), std::max(se, grid), se > grid ? static_cast<double>(g.size() - 1) : INFINITY},
+                   g.size(), keys[mu]});
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
   const std::string howg = "fit_g0_dz per_mu: G0 of each converged fit G_lin = G0 + A dphi^a";
@@ -38,6 +86,40 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
                           fitted.empty() ? not_resolved("no converged G0 fit") : all_of(parts, names),
                           howg + "; rule: every G0's 2σ interval (t, the fit's dof) above 0", k,
                           method));
+
+  // (1') the same from the static limit at phi_c, and where it and the fit disagree: the fit's
+  // free exponent trades G0 against a.
+  {
+    const std::string q = "[5] G0(mu) > 0, as the static limit at phi_c";
+    const std::vector<Phic>& phic = d.s5.empty() ? d.fig3_phic : d.s5;
+    const std::vector<StaticG0> st = static_g0(phic, d.statics);
+    std::vector<Verdict> sparts;
+    std::vector<std::string> snames, skeys;
+    std::string slist, disagree;
+    for (const StaticG0& x : st) {
+      sparts.push_back(judge(x.g0, band_above(0.0)));
+      snames.push_back(mu_text(x.mu));
+      skeys.insert(skeys.end(), x.keys.begin(), x.keys.end());
+      slist += (slist.empty() ? "" : ", ") + mu_text(x.mu) + ": " + fmt_pm(x.g0) + " (" +
+               std::to_string(x.samples) + (x.samples == 1 ? " sample)" : " samples)");
+      for (const G0Row* r : fitted)
+        if (same_value(r->mu, x.mu)) {
+          const Estimate diff{r->g0 - x.g0.value, std::hypot(r->g0_error, x.g0.error),
+                              std::min(r->dof > 0 ? r->dof : INFINITY, x.g0.dof)};
+          if (judge(diff, band_pm(0.0, 0.0)).outcome == Outcome::kDeviates)
+            disagree += (disagree.empty() ? "" : ", ") + mu_text(x.mu) + ": fit minus static " + fmt_pm(diff);
+        }
+    }
+    rows.push_back(make_row(
+        q, "> 0 for every mu", slist.empty() ? "—" : slist + (disagree.empty() ? "; the fit's G0 agrees within 2σ"
+                                                                              : "; the fit's G0 disagrees: " + disagree),
+        st.empty() ? not_resolved("no balanced state at a sample's phi_c in static.linear") : all_of(sparts, snames),
+        "static.linear at each sample's phi_c (" + std::string(d.s5.empty() ? "fig3.phic" : "S5.phic") +
+            "): G_static of the first balanced state above G_th, mean over samples; error the larger "
+            "of the standard error and G_static's change over the first save step / sqrt 12; rule: "
+            "every 2σ interval above 0; beside it, the fit's G0 minus this (2σ)",
+        skeys, method));
+  }
 
   // (2) the weighted trend of G0 against ln mu.
   std::vector<double> mu, g0, err;

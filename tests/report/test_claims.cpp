@@ -544,6 +544,31 @@ TEST(Claim5, PhiCAtMu001AndItsGridError) {
   EXPECT_NE(r.ours.find("±"), std::string::npos) << r.ours << ": phi_c is never exact";
 }
 
+// Issue 37: G0 + A dphi^a with a free trades G0 against a: G0(mu = 1) read -0.054 ± 0.056 while
+// G_static at phi_c(1) is 0.018. G0 is reported as the static limit at phi_c too, and the row
+// says where the two disagree.
+TEST(Claim5, G0AlsoAsTheStaticLimitAtPhiC) {
+  ReportData d = g0_data([](double mu) { return mu < 0.5 ? 0.3 : -0.054; }, 0.01, [](double) { return 3.5; });
+  int k = 100;
+  for (double mu : {0.01, 1.0})
+    for (const char* sample : {"a", "b"}) {
+      const std::string name = std::string(sample) + fmt(mu);
+      d.s5.push_back({key(k++), name, mu, 0.84, 3.5, 1, 1e-4 / std::sqrt(12.0), 1e-3});
+      const double g = mu < 0.5 ? 0.30 : 0.018;
+      d.statics.push_back({key(k), name, mu, 0.8399, 0.0, 0.0, 0, 1});
+      d.statics.push_back({key(k), name, mu, 0.84, g + (sample[0] == 'a' ? 1e-4 : -1e-4), g, 0, 0});
+      d.statics.push_back({key(k), name, mu, 0.8401, g + 1e-3, g, 0, 0});
+    }
+  const auto rows = claim5_g0_rows(d);
+  const ClaimRow& r = find(rows, "[5] G0(mu) > 0, as the static limit at phi_c");
+  EXPECT_EQ(r.verdict.outcome, R) << r.ours << " " << r.verdict.text();
+  EXPECT_NE(r.ours.find("mu = 1: 0.018"), std::string::npos) << r.ours;
+  EXPECT_NE(r.ours.find("the fit's G0 disagrees: mu = 1: fit minus static -0.072"), std::string::npos) << r.ours;
+  EXPECT_EQ(r.ours.find("mu = 0.01: fit minus"), std::string::npos) << r.ours;
+  // The fit's own row stays what the fit says.
+  EXPECT_EQ(outcome(rows, "[5] G0(mu) > 0"), D);
+}
+
 TEST(Claim5, PhiCAndZ0FallWithMu) {
   const auto falling = [](double mu) { return 0.82 - 0.005 * std::log(mu); };
   const auto rising = [](double mu) { return 0.82 + 0.005 * std::log(mu); };
