@@ -35,6 +35,7 @@ bool same(double a, double b) { return std::fabs(a - b) <= 1e-12 * std::max(std:
 Evidence size_evidence(const RestsOn& b, const std::vector<analysis::SizePoint>& sizes) {
   if (sizes.empty()) return {"not run in this preset (finite_size.N is empty)", false};
   Evidence e;
+  std::size_t judged = 0, unjudged = 0;  // changes with an error, and without one
   std::set<double> table_mus;
   for (const auto& p : sizes) table_mus.insert(p.mu);
   std::vector<double> mus = b.mus;
@@ -47,13 +48,19 @@ Evidence size_evidence(const RestsOn& b, const std::vector<analysis::SizePoint>&
       if (!c) continue;
       append(e.text, q + "(mu = " + fmt(mu) + ") " +
                          (std::isfinite(c->sigmas) ? fmt(c->sigmas) + "σ" : std::string("no error")));
+      ++(std::isfinite(c->sigmas) ? judged : unjudged);
       e.points = e.points || c->moves;
     }
   if (e.text.empty())
     return {b.sizes.empty() ? "not in the table (G at a fixed phi: no shears at other N)"
                             : "not in the table (no finite-size row at this mu)",
             false};
-  e.text += e.points ? ": still moves with N" : ": within errors";
+  // One verdict that says what was judged: a change without an error is neither within errors
+  // nor beyond them.
+  if (e.points) e.text += ": still moves with N";
+  else if (judged == 0) e.text += ": not judged (one sample per N: no error)";
+  else if (unjudged > 0) e.text += ": within errors where judged (" + std::to_string(unjudged) + " without an error)";
+  else e.text += ": within errors";
   return e;
 }
 

@@ -63,6 +63,20 @@ TEST(Attribution, NamesWhatTheTablesShow) {
 
 // Issue 21: two samples per protocol are one degree of freedom; a 10σ shift is inside the 2σ
 // interval (Student-t, 13.97σ), where "above two spreads" read it as a dependence.
+// Issue 37: with one sample per N the cell read "phi_c(mu = 0.01) no error; ...: within errors",
+// two things at once. A change without an error is not judged, and the cell says so.
+TEST(Attribution, AFiniteSizeChangeWithoutAnErrorIsNotJudged) {
+  analysis::SizePoint a = at(2000, 0.834), b = at(4000, 0.835);
+  a.samples = b.samples = 1;
+  a.phi_c_error = b.phi_c_error = NAN;
+  const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)", {{"phi_c"}, {0.01}})};
+  const auto rows = attribute(claims, ReportData{}, {}, {}, {a, b});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_NE(rows.front().finite_size.text.find("no error: not judged (one sample per N: no error)"), std::string::npos)
+      << rows.front().finite_size.text;
+  EXPECT_EQ(rows.front().finite_size.text.find("within errors"), std::string::npos) << rows.front().finite_size.text;
+}
+
 TEST(Attribution, TwoSamplesPerProtocolAreOneDegreeOfFreedom) {
   const std::vector<ClaimRow> claims = {deviating("[3,5] phi_c(mu = 0.01)", {{"phi_c"}, {0.01}})};
   const auto rows = attribute(claims, ReportData{}, {trelax(5, 0.834, 0.01, 2), trelax(20, 0.836, 0.01, 2)},
