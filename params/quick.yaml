@@ -1,6 +1,6 @@
-# quick: the default of `make figures`. `make -j2 figures` from an empty results/ must finish in
-# 20 minutes on a 2-core machine and show SPEC §6 claims 1, 3, 5 and 6. The paper's protocol
-# (params/paper.yaml) on a smaller system, with these deviations and their reasons:
+# quick: the default of `make figures`: every figure and the report from an empty results/ in
+# ~15-25 min on 2 cores (README gives the last measured run), deciding SPEC §6 claims 1, 3, 5
+# and 6 on a small system. The paper's protocol (params/paper.yaml) with these deviations:
 #
 # - N = 500 (paper 4000): every stage is ~8x cheaper; phi_c shifts and the sample spread grows
 #   (finite size), which the report shows as the spread over the two samples.
@@ -19,7 +19,10 @@
 #   |G| up to 2e-2 at gamma0 = 1e-7 (measured, seed 1: phi_c(mu = 1) came out as the noise-made
 #   0.77), far above G_th. G_lin stays the paper's gamma0 -> 0 extrapolation of the shears; the
 #   report's static-vs-dynamic table compares the two methods state by state.
-# - Figure grids are thinned (fewer mu, gamma0 and phi values than the paper; see figures:).
+# - Figure grids are thinned (fewer mu and phi values than the paper; see figures:): Fig 1 to
+#   gamma0 = 0.1 (claim 1's ratio into the nonlinear regime), Fig 3 at the paper's four gamma0
+#   (12 cycles at 1e-6, where the jump is judged), Fig 4 at dphi = 2e-3, 1e-2 (delta_phi = 5e-4
+#   cannot reach the paper's 1e-4, 2e-4: the report says "not the paper's fit").
 preset: quick
 model:
   tangential_rule: frozen
@@ -53,9 +56,9 @@ fit:
   plateau_rtol: 0.05
   max_frictionless_ratio: 0.9
 figures:
-  fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 0.0], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2]}
+  fig1: {phi: 0.87, mu: [1.0e-2, 1.0e-4, 0.0], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 3.0e-2, 1.0e-1]}
   fig2: {phi: 0.87, gamma0: 1.0e-6, mu: [1.0e-4, 0.0]}
-  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-4], phi: [0.82, 0.825, 0.83, 0.835, 0.84, 0.845, 0.85, 0.86, 0.87]}
+  fig3: {mu: 1.0e-2, gamma0: [1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], cycles: [12, 3, 3, 3], phi: [0.82, 0.825, 0.83, 0.835, 0.84, 0.845, 0.85, 0.86, 0.87]}
   fig4: {mu: [1.0e-2, 1.0e-1], gamma0: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3], dphi: [2.0e-3, 1.0e-2]}
   fig5: {mu: [0.01, 0.03, 0.1, 0.3, 1.0], dphi: [1.0e-3, 2.0e-3, 5.0e-3, 1.0e-2, 2.0e-2], gamma0: [1.0e-7, 2.0e-7, 5.0e-7]}
   S1: {mu: 1.0, gamma0: 1.0e-7, dphi: [0.03, 0.003], omega: [1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]}
