@@ -472,6 +472,33 @@ TEST_F(MakeDag, AuditOfEveryProductPasses) {
   EXPECT_EQ(all.rc, 0) << all.out;
 }
 
+// Issue 37: `make gallery` copies what a session commits, whole: every figure's PNG and data,
+// the report and its tables; the report rendered again from the gallery's tables alone is the
+// committed one, and a second `make gallery` of an unchanged root runs no stage.
+TEST_F(MakeDag, GalleryHoldsWhatRendersItAgain) {
+  TempDir tmp;
+  const Root r = copy_root(*base_, tmp);
+  const fs::path gallery = tmp / "gallery";
+  const std::size_t n = events(r).size();
+  const Cmd c = make(r, "gallery", "GALLERY=" + quote(gallery.string()));
+  ASSERT_EQ(c.rc, 0) << c.out;
+  EXPECT_EQ(events(r).size(), n) << "a made root runs nothing for its gallery: " << c.out;
+  EXPECT_EQ(read_text(gallery / "report.md"), read_text(r.report()));
+  std::size_t pngs = 0;
+  for (const auto& e : fs::directory_iterator(gallery))
+    if (e.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_TRUE(fs::is_directory(gallery / "data" / e.path().stem())) << e.path();
+    }
+  EXPECT_EQ(pngs, 14u);
+  EXPECT_FALSE(fs::exists(tmp / "gallery.tmp"));
+  const fs::path again = tmp / "again.md";
+  const Cmd from = shell(quote(FJ_REPORT_EXE) + " --from-tables " + quote((gallery / "data" / "report").string()) +
+                         " --out " + quote(again.string()));
+  ASSERT_EQ(from.rc, 0) << from.out;
+  EXPECT_EQ(read_text(again), read_text(gallery / "report.md"));
+}
+
 // The static method (issue 10) chosen by the preset: find_phic reads each compression's linear
 // artifact instead of running shears, fit_g0_dz takes no shear at all, every product is made,
 // the audit passes, and a second make runs nothing.

@@ -728,6 +728,27 @@ TEST(Claim7, ExponentAgainstBothReadingsInOneRow) {
   EXPECT_NE(v.detail.find("supplement ± 0.1: reproduced"), std::string::npos) << v.detail;
 }
 
+// Issue 37: "phi_c ~ 0.84" read as ± 0.005, claim 1's ± 0.1 and claim 3's exponent ± 0.1 are our
+// readings; the paper column says so, and the paper's own bands (b1's ± 0.02) do not.
+TEST(Claims, BandsThePaperDoesNotGiveAreMarkedOurs) {
+  const auto flat = [](double) { return 0.83; };
+  const auto z = [](double) { return 3.5; };
+  const auto ours = [](const std::vector<ClaimRow>& rows, const std::string& start) {
+    return find(rows, start).paper.find("our band (the paper gives none)") != std::string::npos;
+  };
+  const auto phic = phic_rows(phic_data(flat, 0.001, z));
+  EXPECT_TRUE(ours(phic, "[3,5] phi_c(mu = 0.01)")) << find(phic, "[3,5] phi_c(mu = 0.01)").paper;
+  const auto c1 = claim1_rows(claim1_amplitudes({7, 5, 2, 1.02}, 0.01));
+  EXPECT_TRUE(ours(c1, "[1] G(mu>0)/G(mu=0) falls toward 1"));
+  EXPECT_NE(find(c1, "[1] spread").paper.find("our band"), std::string::npos);
+  const auto c3 = claim3_rows(claim3([](double x) { return 10.0 * x; }, 1e-3, 1e-5));
+  EXPECT_TRUE(ours(c3, "[3] exponent"));
+  const auto c6 = claim6_rows(claim6(1.0, 0.001, 0.0));
+  EXPECT_TRUE(ours(c6, "[6] slope"));
+  const auto c4 = scaling_rows(scaling_data(1.0, 0.005, true));
+  EXPECT_FALSE(ours(c4, "[4] scaling exponent b1")) << "the paper gives 1.00 ± 0.02";
+}
+
 // ---- the rest ----------------------------------------------------------------------------------
 
 TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {
