@@ -139,7 +139,7 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   // The relative spread (max - min)/mean over mu > 0, with the errors of max and min; judged
   // below ratio_band only (it is >= 0 by construction, as claim 6's spread over omega).
   if (g_lin_regime.size() < 2) {
-    rows.push_back(make_row(qb, "nearly independent of mu", "—",
+    rows.push_back(make_row(qb, "nearly independent of mu (spread < " + fmt(band) + ", our band)", "—",
                             not_resolved("fewer than 2 mu > 0"), how0, keys, method));
   } else {
     const auto by_value = [](const Estimate& a, const Estimate& b) { return a.value < b.value; };
