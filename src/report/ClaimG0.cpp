@@ -96,6 +96,7 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
     std::vector<Verdict> sparts;
     std::vector<std::string> snames, skeys;
     std::string slist, disagree;
+    std::size_t compared = 0;
     for (const StaticG0& x : st) {
       sparts.push_back(judge(x.g0, band_above(0.0)));
       snames.push_back(mu_text(x.mu));
@@ -104,6 +105,7 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
                std::to_string(x.samples) + (x.samples == 1 ? " sample)" : " samples)");
       for (const G0Row* r : fitted)
         if (same_value(r->mu, x.mu)) {
+          ++compared;
           const Estimate diff{r->g0 - x.g0.value, std::hypot(r->g0_error, x.g0.error),
                               std::min(r->dof > 0 ? r->dof : INFINITY, x.g0.dof)};
           if (judge(diff, band_pm(0.0, 0.0)).outcome == Outcome::kDeviates)
@@ -111,8 +113,11 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
         }
     }
     rows.push_back(make_row(
-        q, "> 0 for every mu", slist.empty() ? "—" : slist + (disagree.empty() ? "; the fit's G0 agrees within 2σ"
-                                                                              : "; the fit's G0 disagrees: " + disagree),
+        q, "> 0 for every mu",
+        slist.empty() ? "—"
+                      : slist + (compared == 0        ? "; no converged fit to compare"
+                                 : disagree.empty() ? "; the fit's G0 agrees within 2σ"
+                                                    : "; the fit's G0 disagrees: " + disagree),
         st.empty() ? not_resolved("no balanced state at a sample's phi_c in static.linear") : all_of(sparts, snames),
         "static.linear at each sample's phi_c (" + std::string(d.s5.empty() ? "fig3.phic" : "S5.phic") +
             "): G_static of the first balanced state above G_th, mean over samples; error the larger "

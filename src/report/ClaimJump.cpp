@@ -234,7 +234,8 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const auto at_paper = std::find_if(sweeps.begin(), sweeps.end(),
                                      [&](const auto& s) { return same_value(s.first, paper_gamma0); });
   if (at_paper == sweeps.end()) {
-    rows.push_back(make_row(qc + " = " + fmt(paper_gamma0), "~1", "—",
+    rows.push_back(make_row(qc + " = " + fmt(paper_gamma0),
+                            "~1 (" + our_reading(band_pm(1.0, threshold("exponent_reading"))) + ")", "—",
                             not_tested("no fig3 shears at gamma0 = " +
                                          fmt(paper_gamma0) + " (largest " + fmt(sweeps.rbegin()->first) + ")"),
                             how, keys, method));

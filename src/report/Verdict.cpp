@@ -95,6 +95,6 @@ Verdict all_of(const std::vector<Verdict>& parts, const std::vector<std::string>
   return reproduced("every part: " + std::to_string(parts.size()));
 }
 
-std::string our_reading(const Band& b) { return "read as " + b.text + ", our band (the paper gives none)"; }
+std::string our_reading(const Band& b) { return "read as " + b.text + ", our band: the paper gives none"; }
 
 }  // namespace fj::report

@@ -52,7 +52,7 @@ Band band_above(double lo);                      // (lo, inf), "> lo"
 Band band_below(double hi);                      // (-inf, hi), "< hi"
 
 // A band the paper does not give, read by us from its words ("~0.84", "~1", "proportional"):
-// "read as 0.84 ± 0.005, our band (the paper gives none)", so that a reader sees which verdicts
+// "read as 0.84 ± 0.005, our band: the paper gives none", so that a reader sees which verdicts
 // rest on our reading (issue 37).
 std::string our_reading(const Band& b);
 

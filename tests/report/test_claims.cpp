@@ -734,7 +734,7 @@ TEST(Claims, BandsThePaperDoesNotGiveAreMarkedOurs) {
   const auto flat = [](double) { return 0.83; };
   const auto z = [](double) { return 3.5; };
   const auto ours = [](const std::vector<ClaimRow>& rows, const std::string& start) {
-    return find(rows, start).paper.find("our band (the paper gives none)") != std::string::npos;
+    return find(rows, start).paper.find("our band: the paper gives none") != std::string::npos;
   };
   const auto phic = phic_rows(phic_data(flat, 0.001, z));
   EXPECT_TRUE(ours(phic, "[3,5] phi_c(mu = 0.01)")) << find(phic, "[3,5] phi_c(mu = 0.01)").paper;
