@@ -92,4 +92,10 @@ std::vector<double> shear_cycle_g(const store::Artifact& a) {
   return store::get_table(a.content, kCycles).column("G");
 }
 
+std::vector<double> shear_cycle_g_or_none(const store::Artifact& a) {
+  require_shear(a);
+  if (!a.content.has(std::string(kCycles) + "/G")) return {};
+  return shear_cycle_g(a);
+}
+
 }  // namespace fj::pipeline

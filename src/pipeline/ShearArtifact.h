@@ -61,5 +61,8 @@ struct ShearLoop {
 ShearLoop shear_loop(const store::Artifact& a);
 // G of every complete cycle, in order (the last is ShearInput::g).
 std::vector<double> shear_cycle_g(const store::Artifact& a);
+// The same, or empty when the artifact holds no cycles (a synthetic shear of put_shear_moduli
+// alone): the figures' table builders then take its convergence as not known.
+std::vector<double> shear_cycle_g_or_none(const store::Artifact& a);
 
 }  // namespace fj::pipeline

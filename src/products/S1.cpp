@@ -1,11 +1,14 @@
 // S1: G and G'' against omega at one (mu, gamma0), a series per phi - phi_c (descending); and
 // G_static of each series' state (the omega -> 0 limit) at the ends of its omega range. S2 plots
-// the same tables (S2.cpp).
+// the same tables (S2.cpp). converged: whether the shear's G converged over its cycles (its last
+// two cycles' G differ by at most cycle_converged = 0.05 of the last; the first cycle, the
+// start-up, is never compared): 1, 0, NaN when not known (fewer than 3 cycles); the report's rule.
 #include <algorithm>
 #include <cmath>
 
 #include "figures/TableRows.h"
 #include "products/ProductSpec.h"
+#include "report/ClaimSupport.h"
 
 namespace fj::products {
 
@@ -17,7 +20,17 @@ using figures::key_number;
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   in.param("mu");
   in.param("gamma0");
-  const auto s = figures::shears(in, "shear");
+  const auto arts = in.group("shear", "shear");
+  std::vector<pipeline::ShearInput> s;
+  std::vector<double> converged;
+  for (const auto* a : arts) {
+    s.push_back(pipeline::shear_input(*a));
+    switch (report::convergence(pipeline::shear_cycle_g_or_none(*a))) {
+      case report::Convergence::kConverged: converged.push_back(1.0); break;
+      case report::Convergence::kNotConverged: converged.push_back(0.0); break;
+      case report::Convergence::kNotKnown: converged.push_back(figures::kNaN); break;
+    }
+  }
   const auto phic = figures::phics(in, "phic", true);
   const auto statics = figures::linears(in, "linear");
   DataTable st("static", {"omega", "G_static", "G_stuck", "dphi", "phi", "key"}, true);
@@ -30,7 +43,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
       levels.push_back(d);
   }
   std::sort(levels.rbegin(), levels.rend());
-  DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key"}, true);
+  DataTable t("G", {"omega", "G", "G_loss", "dphi", "phi", "phi_c", "mu", "gamma0", "key", "converged"}, true);
   for (double level : levels) {
     t.add_series("φ − φ_c = " + key_number(level));
     std::vector<std::size_t> rows;
@@ -40,7 +53,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                      [&](std::size_t a, std::size_t b) { return s[a].omega < s[b].omega; });
     for (std::size_t k : rows)
       t.add_row({s[k].omega, s[k].g, s[k].g_loss, dphi_of[k], s[k].phi, s[k].phi - dphi_of[k],
-                 s[k].mu, s[k].gamma0, s[k].key});
+                 s[k].mu, s[k].gamma0, s[k].key, converged[k]});
     st.add_series("G_{static}, φ − φ_c = " + key_number(level));
     const pipeline::LinearInput* l =
         rows.empty() ? nullptr : figures::linear_of(statics, s[rows[0]].sample);

@@ -29,6 +29,7 @@
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/ScalingArtifact.h"
 #include "pipeline/ShearArtifact.h"
+#include "report/Rows.h"
 #include "store/Artifact.h"
 #include "store/StorePaths.h"
 
@@ -350,8 +351,8 @@ TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
   std::ifstream table(out_dir() / "data" / "fig1" / "G.dat");
   std::string line;
   ASSERT_TRUE(std::getline(table, line));
-  EXPECT_EQ(line, "# gamma0 G G_loss mu phi key");
-  std::map<std::string, double> g_of;
+  EXPECT_EQ(line, "# gamma0 G G_error G_loss mu phi key");
+  std::map<std::string, double> g_of, error_of;
   std::size_t titles = 0;
   while (std::getline(table, line)) {
     if (line.empty()) continue;
@@ -361,9 +362,10 @@ TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
     }
     std::istringstream row(line);
     double gamma0, g, g_loss, mu, phi;
-    std::string key;
-    ASSERT_TRUE(row >> gamma0 >> g >> g_loss >> mu >> phi >> key) << line;
+    std::string key, g_error;  // G_error may be NaN, which >> does not read as a double
+    ASSERT_TRUE(row >> gamma0 >> g >> g_error >> g_loss >> mu >> phi >> key) << line;
     EXPECT_TRUE(g_of.emplace(key, g).second) << "two rows for " << key;
+    error_of[key] = std::strtod(g_error.c_str(), nullptr);
   }
   EXPECT_EQ(titles, 2u);  // mu = 0.01 and mu = 0
   ASSERT_EQ(g_of.size(), s().fixed_phi.size());
@@ -373,6 +375,12 @@ TEST_F(Render, Fig1WritesFiguresTableEventsAndPassesTheAudit) {
     const double g = pipeline::shear_input(store::read_artifact(*f)).g;
     ASSERT_TRUE(g_of.count(k)) << k;
     EXPECT_EQ(g_of[k], g) << k;  // bit for bit: %.17g round-trips
+    // G_error: the shear's last-cycle change of its per-cycle G (NaN with fewer than 3 cycles)
+    const double e = report::last_cycle_change(pipeline::shear_cycle_g(store::read_artifact(*f)));
+    if (std::isnan(e))
+      EXPECT_TRUE(std::isnan(error_of[k])) << k;
+    else
+      EXPECT_EQ(error_of[k], e) << k;
   }
 
   // Two `rendered` events, one per file, each with the manifest's keys.
