@@ -12,6 +12,7 @@
 #   the pressure floor, docs/rest.md) is below G_th as find_phic takes it: drawn as G = 0 (marked
 #   on the axis, counted in the key apart), whatever its stiffness matrix gave.
 load scriptdir.'/style.gp'
+eval canvas(1, 1.35)
 @logy
 F = datadir.'/G.dat'
 S = datadir.'/static.dat'
@@ -49,7 +50,10 @@ rulenote(n) = n > 0 ? sprintf("%d state%s the rule of rest classed unjammed (G_{
 
 set xlabel "packing fraction φ"
 set ylabel "storage modulus G / k_n"
-set key bottom right
+# The key off the data: below the plot, one column at a fixed place on a taller canvas (gnuplot's
+# estimate of the long entries' width misplaces @keyout's columns).
+set bmargin at screen 0.30
+set key at screen 0.08, screen 0.01 left bottom vertical Left reverse samplen 2 font f14
 plot for [i=0:B_blocks-1] F index i using 1:(pos($2)) with points lt i+1 title columnheader(1), \
      for [i=0:B_blocks-1] S index i using 1:(pos(gs($2, $7))) with lines lw 1.5 lt i+1 title columnheader(1), \
      for [i=0:B_blocks-1] F index i using 1:(cutat($2)) axes x1y2 @cutmark lt i+1 notitle, \

@@ -80,3 +80,18 @@ nodata = 'set label 99 "no data to plot" at graph 0.5, graph 0.5 center front'
 # power of ten given in the label: pow10(m) is the power of ten at or below |m|.
 pow10(m) = (m > 0 ? 10**floor(log10(m) + 1e-9) : 1)
 exp10(m) = (m > 0 ? int(floor(log10(m) + 1e-9)) : 0)
+
+# A wider or taller canvas than one column (several panels, a key beside the plot): w and h scale
+# the sizes above; `eval canvas(1.5, 1)` re-sets the terminal and the output (linetypes stay).
+canvas(w, h) = terminal eq 'pdf' ? \
+  sprintf("set terminal pdfcairo enhanced color size %.3fin,%.3fin font 'Helvetica,9' linewidth 1.2 pointscale 0.45; set output outfile", 4 * w, 3 * h) : \
+  terminal eq 'svg' ? \
+  sprintf("set terminal svg enhanced size %d,%d font 'Helvetica,16' linewidth 2; set output outfile", int(800 * w), int(600 * h)) : \
+  sprintf("set terminal pngcairo enhanced color size %d,%d font 'Helvetica,16' linewidth 2; set output outfile", int(800 * w), int(600 * h))
+
+# Log axes in whole decades that hold the data off the frame: the data's log10 range [l, h]
+# padded by 5% of its span (at least 0.05 decade) and widened to whole decades (a point on a
+# decade is never on the frame).
+decpad(l, h) = (h - l) * 0.05 > 0.05 ? (h - l) * 0.05 : 0.05
+declo(l, h) = 10**floor(l - decpad(l, h))
+dechi(l, h) = 10**ceil(h + decpad(l, h))
