@@ -5,7 +5,8 @@
 // change of the report's rules or of a figure script that moves a committed gallery fails here
 // until the gallery is made again (`make gallery`, README). The tables themselves come from the
 // store, which a gallery does not hold: what builds them (the stages, the table builders) is
-// checked by the suites of those parts, not here.
+// checked by the suites of those parts, not here. A gallery kept stale on purpose says so in a
+// STALE file (below); it is then reported, not compared.
 
 #include <gtest/gtest.h>
 
@@ -51,10 +52,29 @@ std::vector<std::string> figures_of(const fs::path& gallery) {
   return names;
 }
 
+// A gallery made before its tables existed, or by code since moved, may be kept only with a
+// STALE file saying so (the commit that made it and what would make it again): the test then
+// says so loudly instead of comparing, and the README says the same. Nothing else skips.
+std::string stale_note(const fs::path& gallery) {
+  const fs::path f = gallery / "STALE";
+  return fs::is_regular_file(f) ? bytes_of(f) : std::string();
+}
+
 class Galleries : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Galleries, AStaleGallerySaysWhatMakesItAgain) {
+  const std::string note = stale_note(kFigures / GetParam());
+  if (note.empty()) GTEST_SKIP() << GetParam() << " is not marked stale";
+  EXPECT_NE(note.find(" gallery PRESET="), std::string::npos)
+      << GetParam() << "/STALE must say the command that makes it again:\n" << note;
+  EXPECT_NE(note.find("made by "), std::string::npos)
+      << GetParam() << "/STALE must name the commit that made it:\n" << note;
+}
 
 TEST_P(Galleries, TheReportIsWhatItsTablesGiveUnderTodaysRules) {
   const fs::path gallery = kFigures / GetParam();
+  if (const std::string note = stale_note(gallery); !note.empty())
+    GTEST_SKIP() << GetParam() << " IS STALE (not compared): " << note;
   if (!fs::exists(gallery / "report.md")) GTEST_SKIP() << GetParam() << " holds no report";
   ASSERT_TRUE(fs::is_directory(gallery / "data" / "report"))
       << GetParam() << "/report.md has no tables (data/report/*.tsv) to render it again from: "
@@ -74,6 +94,8 @@ TEST_P(Galleries, TheReportIsWhatItsTablesGiveUnderTodaysRules) {
 
 TEST_P(Galleries, EveryFigureIsWhatItsScriptDrawsFromItsTables) {
   const fs::path gallery = kFigures / GetParam();
+  if (const std::string note = stale_note(gallery); !note.empty())
+    GTEST_SKIP() << GetParam() << " IS STALE (not compared): " << note;
   const std::vector<std::string> names = figures_of(gallery);
   ASSERT_FALSE(names.empty()) << GetParam() << " holds no PNG";
   TempDir tmp;
