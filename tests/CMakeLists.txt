@@ -77,7 +77,7 @@ add_executable(analysis_tests
   analysis/test_line_fit.cpp
   analysis/test_jamming_point.cpp
   analysis/test_finite_size.cpp
-  analysis/test_jump_test.cpp
+  analysis/test_jump_fit.cpp
 )
 target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)

@@ -6,7 +6,7 @@ add_library(fj_analysis
   ScalingFit.cpp
   G0Fit.cpp
   LineFit.cpp
-  JumpTest.cpp
+  JumpFit.cpp
   OnsetWindow.cpp
   JammingPoint.cpp
   FiniteSize.cpp

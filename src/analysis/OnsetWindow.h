@@ -3,7 +3,7 @@
 // phi with G > G_th; a packing relaxed for a finite time per step can lose rigidity again on
 // further compression, so that states above and below G_th alternate up to the state from which
 // every saved state is above it. The onset window [first, steady) is that stretch: empty
-// (first == steady) when G(phi) is a step, the assumption of the jump test (JumpTest.h).
+// (first == steady) when G(phi) is a step, the assumption of the jump fit (JumpFit.h).
 
 #include <cmath>
 #include <cstddef>

@@ -4,12 +4,12 @@
 // regime at phi_c, and the two rows then say so. Data: fig3.shear (G at fig3.mu, per gamma0 and phi) and
 // fig3.phic (each sample's own phi_c: pipeline::phi_c_of, SamplePhiC.h).
 //
-// The jump is tested against the continuous alternative (analysis/JumpTest.h): at the smallest
+// The jump is tested against the continuous alternative (analysis/JumpFit.h): at the smallest
 // gamma0, G = J + A dphi^a against G = A (phi - phi_0)^beta with the onset phi_0 anywhere between
 // the last unjammed state and phi_c. Reproduced when the continuous model is rejected (its chi2
 // exceeds the jump model's by more than jump_delta_chi2) and J's 2σ interval is above 0;
 // deviates when the jump model is the one rejected, or J's interval is below 0; not resolved
-// otherwise ("a continuous model fits as well"). J >= 0 (JumpTest.h).
+// otherwise ("a continuous model fits as well"). J >= 0 (JumpFit.h).
 //
 // Both models, and the exponent, assume one branch of G(phi) from phi_c on. With the static
 // method each sample's saved states show whether that holds (analysis/OnsetWindow.h): where
@@ -21,7 +21,7 @@
 #include <map>
 #include <optional>
 
-#include "analysis/JumpTest.h"
+#include "analysis/JumpFit.h"
 #include "analysis/LineFit.h"
 #include "analysis/OnsetWindow.h"
 #include "report/ClaimSupport.h"
@@ -83,7 +83,7 @@ std::map<double, Sweep> sweeps_of(const std::vector<Shear>& sh, const std::vecto
 }
 
 struct Jump {
-  analysis::JumpTestResult fit;
+  analysis::JumpFitResult fit;
   Estimate relative;  // J / G_top
   bool ok = false;
   std::string problem;
@@ -104,7 +104,7 @@ Jump jump_of(const Sweep& w) {
     e.push_back(p.error);
     errors = errors && std::isfinite(p.error) && p.error > 0.0;
   }
-  j.fit = analysis::jump_test(x, y, errors ? std::span<const double>(e) : std::span<const double>(),
+  j.fit = analysis::fit_jump(x, y, errors ? std::span<const double>(e) : std::span<const double>(),
                               w.gap);
   j.relative = {j.fit.jump / w.g_top, j.fit.jump_error / std::fabs(w.g_top),
                 errors ? INFINITY : static_cast<double>(j.fit.dof)};

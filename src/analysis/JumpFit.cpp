@@ -1,4 +1,4 @@
-#include "analysis/JumpTest.h"
+#include "analysis/JumpFit.h"
 
 #include <cmath>
 #include <limits>
@@ -33,9 +33,9 @@ double linear_fit(const std::vector<double>& t, std::span<const double> y,
 
 }  // namespace
 
-JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g,
-                         std::span<const double> errors, double gap) {
-  const std::string what = "jump_test: ";
+JumpFitResult fit_jump(std::span<const double> dphi, std::span<const double> g,
+                       std::span<const double> errors, double gap) {
+  const std::string what = "fit_jump: ";
   const std::size_t n = dphi.size();
   if (g.size() != n || (!errors.empty() && errors.size() != n))
     throw std::invalid_argument(what + "dphi, G and errors differ in length");
@@ -54,7 +54,7 @@ JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g
       sigma[i] = errors[i];
     }
   }
-  JumpTestResult r;
+  JumpFitResult r;
   r.n = n;
   r.dof = n - 3;
   r.chi2_jump = r.chi2_continuous = kInf;

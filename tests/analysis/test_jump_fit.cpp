@@ -1,4 +1,4 @@
-// The jump test (analysis/JumpTest.h) and the onset window (analysis/OnsetWindow.h) on synthetic
+// The jump fit (analysis/JumpFit.h) and the onset window (analysis/OnsetWindow.h) on synthetic
 // G(phi) whose answer is known.
 
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis/JumpTest.h"
+#include "analysis/JumpFit.h"
 #include "analysis/OnsetWindow.h"
 
 namespace fj::analysis {
@@ -15,13 +15,13 @@ namespace {
 // dphi of the N = 4000 Fig 3 grid above phi_c = 0.8337 (0.835 ... 0.87).
 const std::vector<double> kDphi = {0.0013, 0.0063, 0.0113, 0.0163, 0.0363};
 
-TEST(JumpTest, FindsAStep) {
+TEST(JumpFit, FindsAStep) {
   std::vector<double> g, e;
   for (double d : kDphi) {
     g.push_back(0.3 + 0.5 * std::sqrt(d));
     e.push_back(0.003);
   }
-  const JumpTestResult r = jump_test(kDphi, g, e, 0.0004);
+  const JumpFitResult r = fit_jump(kDphi, g, e, 0.0004);
   EXPECT_NEAR(r.jump, 0.3, 0.02);
   EXPECT_LT(r.jump_error, 0.05);
   EXPECT_GT(r.delta, 4.0);  // the continuous alternative rejected
@@ -31,22 +31,22 @@ TEST(JumpTest, FindsAStep) {
 // the best "jump" is a -> 0.05 with J far below 0 (J/G(top) = -5.6 was reported); a packing's
 // G cannot step down at its onset, so J stays on its bound 0 and the continuous model, onset at
 // phi_c, fits as well.
-TEST(JumpTest, JumpIsNeverNegative) {
+TEST(JumpFit, JumpIsNeverNegative) {
   const std::vector<double> g = {0.00035, 0.33, 0.39, 0.43, 0.50};
   std::vector<double> e(g.size(), 0.005);
-  const JumpTestResult r = jump_test(kDphi, g, e, 0.0004);
+  const JumpFitResult r = fit_jump(kDphi, g, e, 0.0004);
   EXPECT_GE(r.jump, 0.0);
   EXPECT_EQ(r.jump, 0.0);
   EXPECT_LE(r.delta, 4.0);  // not a rejection of the continuous model
 }
 
-TEST(JumpTest, ContinuousOnsetIsNotAJump) {
+TEST(JumpFit, ContinuousOnsetIsNotAJump) {
   std::vector<double> g, e;
   for (double d : kDphi) {
     g.push_back(2.0 * (d + 0.0002));
     e.push_back(0.0005);
   }
-  const JumpTestResult r = jump_test(kDphi, g, e, 0.0004);
+  const JumpFitResult r = fit_jump(kDphi, g, e, 0.0004);
   EXPECT_NEAR(r.jump, 0.0, 2.0 * r.jump_error + 1e-12);
   EXPECT_LT(r.delta, 4.0);
 }

@@ -22,7 +22,7 @@
 
 namespace fj::analysis {
 
-struct JumpTestResult {
+struct JumpFitResult {
   double jump = 0.0, jump_error = 0.0;  // J and its standard error (at the best a)
   double exponent = 0.0;                // a of the jump model
   double chi2_jump = 0.0, chi2_continuous = 0.0;
@@ -34,7 +34,7 @@ struct JumpTestResult {
 // `dphi` >= 0 (at least one = 0 is typical: the state at phi_c), `g` finite, `errors` empty or
 // all > 0; `gap` = phi_c - (the last unjammed phi) > 0. Needs >= 4 points. Throws
 // std::invalid_argument naming the offending value.
-JumpTestResult jump_test(std::span<const double> dphi, std::span<const double> g,
-                         std::span<const double> errors, double gap);
+JumpFitResult fit_jump(std::span<const double> dphi, std::span<const double> g,
+                       std::span<const double> errors, double gap);
 
 }  // namespace fj::analysis
