@@ -18,16 +18,19 @@ double analytic_restitution(double m_reduced, double kn, double eta_n) {
   return std::exp(-std::numbers::pi * g / std::sqrt(w0sq - g * g));
 }
 
-// Two large disks approaching along x at relative speed v, from a gap of one step's travel.
-double measured_restitution(double dt, double v) {
+// Two equal disks of diameter d approaching along x at relative speed v, from a gap of one
+// step's travel, under `law`; their restitution coefficient measured after three contact times.
+double measured_restitution(double dt, double v, double d = 1.0, const ContactLaw& law = {}) {
   SystemState s;
-  s.particles.add(-0.5 - v * dt, 0.0, 1.0);
-  s.particles.add(+0.5 + v * dt, 0.0, 1.0);
-  s.particles.px = {+0.5 * v, -0.5 * v};  // masses are 1
+  s.particles.add(-0.5 * d - v * dt, 0.0, d);
+  s.particles.add(+0.5 * d + v * dt, 0.0, d);
+  const double m = s.particles.mass[0], m_reduced = 0.5 * m;
+  s.particles.px = {+0.5 * v * m, -0.5 * v * m};
   s.box.L = 20.0;
   s.dt = dt;
-  Simulation sim(s, ContactLaw{}, ShearProtocol{}, {dt, 0.3, 1});
-  const double contact_time = std::numbers::pi;  // pi / omega_d with omega_d = 1 here
+  Simulation sim(s, law, ShearProtocol{}, {dt, 0.3, 1});
+  const double g = law.eta_n / (2.0 * m_reduced), w0sq = law.kn / m_reduced;
+  const double contact_time = std::numbers::pi / std::sqrt(w0sq - g * g);
   const auto steps = static_cast<std::uint64_t>(3.0 * contact_time / dt);
   bool touched = false;
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -62,9 +65,19 @@ double integrated_restitution(double m_reduced, double kn, double eta_n) {
   return NAN;
 }
 
-TEST(Restitution, TheAnalyticFormulaAgreesWithAnIndependentIntegration) {
+// The engine against an independent integration of the pair's equation of motion (and the
+// formula against both), for a lighter pair on a stiffer, less damped spring: two disks of mass
+// 1/2 (m* = 1/4), k_n = 2, eta_n = 1/2, so g = 1, w0^2 = 8 and e = exp(-pi / sqrt 7) = 0.305.
+TEST(Restitution, TheEngineMatchesAnIndependentIntegrationOfAnotherPair) {
+  ContactLaw law;
+  law.kn = 2.0;
+  law.eta_n = 0.5;
+  const double d = std::sqrt(0.5);  // mass pi rho d^2 / 4 = d^2 = 1/2 (SPEC §1)
+  const double integrated = integrated_restitution(0.25, law.kn, law.eta_n);
+  EXPECT_NEAR(analytic_restitution(0.25, law.kn, law.eta_n), integrated, 1e-6);
+  const double e = measured_restitution(1e-3, 1e-3, d, law);
+  EXPECT_NEAR(e / integrated, 1.0, 0.01) << "engine e = " << e << ", integrated " << integrated;
   EXPECT_NEAR(analytic_restitution(0.5, 1.0, 1.0), integrated_restitution(0.5, 1.0, 1.0), 1e-6);
-  EXPECT_NEAR(analytic_restitution(0.25, 2.0, 0.5), integrated_restitution(0.25, 2.0, 0.5), 1e-6);
   EXPECT_NEAR(analytic_restitution(0.5, 1.0, 1.0), 0.043, 0.0005);  // the value the paper quotes
 }
 

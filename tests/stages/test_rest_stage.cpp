@@ -15,6 +15,7 @@
 #include "pipeline/PhicArtifact.h"
 #include "pipeline/StageKeys.h"
 #include "store/Artifact.h"
+#include "store/Sha256.h"
 #include "store/Checkpoint.h"
 
 namespace fj::stages::test {
@@ -105,19 +106,22 @@ TEST(RestStage, FindPhicOfARestCompressionIsVersionTwoAndNeverARuleUnjammedState
     const store::Artifact a = store::read_artifact(f.path());
     const store::Artifact compress = store::read_artifact(c.path());
     EXPECT_EQ(a.provenance.algorithm_version, under_rest ? 2 : 1);
-    const params::Params p = params::Params::load(
-        FJ_SMOKE_PARAMS, under_rest ? std::vector<std::string>{"relax.rule=rest", "relax.t_verify=20"}
-                                    : std::vector<std::string>{});
-    EXPECT_EQ(a.provenance.key,
-              pipeline::find_phic_key(p, compress.provenance.key, "", under_rest ? "rest" : "cold")
-                  .key())
-        << "the key plan predicts";
+    // The key, read off its own text by hand (not by the stage's key function, which plan shares:
+    // MakeDag's rules check that the two agree): the hash of the text, which names the stage,
+    // the version (2 under the rule: it reads the compression's classes) and the compression.
+    const std::string& text = a.provenance.key_text;
+    EXPECT_EQ(store::Sha256::of(text), a.provenance.key);
+    EXPECT_NE(text.find("stage \"find_phic\"\nalgorithm_version " + std::string(under_rest ? "2" : "1") + "\n"),
+              std::string::npos) << text;
+    EXPECT_NE(text.find("inputs [\"" + compress.provenance.key + "\"]"), std::string::npos) << text;
     const pipeline::PhicResult phic = pipeline::phic_result(a);
     const pipeline::CompressInput ci = pipeline::compress_input(compress);
     ASSERT_LT(phic.index, ci.index.size());
-    EXPECT_FALSE(pipeline::unjammed_by_rule(ci, phic.index)) << "phi_c " << phic.phi_c;
+    // By the rule's own definition, not by the function the stage uses: under the rule a state
+    // is unjammed when it relaxed to a static pressure below relax.P_floor (1e-8).
     if (under_rest) {
       EXPECT_EQ(ci.index[phic.index].rest_class, 1.0) << "phi_c is a balanced state";
+      EXPECT_GE(ci.index[phic.index].static_pressure, 1e-8) << "phi_c " << phic.phi_c;
     }
     // The linear artifact carries each state's class from the index (the report and Fig S4
     // read it there): the states below phi_c under the rule are unjammed by it, none under cold.
@@ -129,7 +133,8 @@ TEST(RestStage, FindPhicOfARestCompressionIsVersionTwoAndNeverARuleUnjammedState
     ASSERT_EQ(l.states.size(), ci.index.size());
     std::size_t unjammed = 0;
     for (std::size_t k = 0; k < l.states.size(); ++k) {
-      EXPECT_EQ(l.states[k].unjammed_by_rule, pipeline::unjammed_by_rule(ci, k)) << k;
+      EXPECT_EQ(l.states[k].unjammed_by_rule, under_rest && ci.index[k].static_pressure < 1e-8)
+          << k << ": P = " << ci.index[k].static_pressure;
       unjammed += l.states[k].unjammed_by_rule;
     }
     if (under_rest) EXPECT_GT(unjammed, 0u) << "the smoke compression starts below phi_c";
