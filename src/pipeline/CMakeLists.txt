@@ -1,4 +1,4 @@
-add_library(fj_pipeline StageCli.cpp RelaxSettings.cpp OutPath.cpp PlainPath.cpp ProductFiles.cpp NumberOption.cpp ShearSettings.cpp FitInputs.cpp
+add_library(fj_pipeline StageCli.cpp ContactLawParams.cpp RelaxSettings.cpp OutPath.cpp PlainPath.cpp ProductFiles.cpp NumberOption.cpp ShearSettings.cpp FitInputs.cpp
   Manifest.cpp StageKeys.cpp RecordedParams.cpp StateInput.cpp GenerateArtifact.cpp
   CompressArtifact.cpp CompressCheckpoint.cpp RelaxationPerStep.cpp LinearArtifact.cpp
   ShearArtifact.cpp ShearMeasurement.cpp JammingScan.cpp PhicArtifact.cpp GLinTable.cpp ScalingArtifact.cpp G0Artifact.cpp

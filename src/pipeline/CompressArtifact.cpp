@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "params/Number.h"
+#include "pipeline/ContactLawParams.h"
 #include "pipeline/RecordedParams.h"
 #include "pipeline/InputError.h"
 #include "pipeline/StageKeys.h"
@@ -118,22 +119,15 @@ dem::SystemState compress_state(const store::Artifact& a, std::size_t k) {
 }
 
 dem::ContactLaw contact_law_of(const store::Artifact& a) {
-  const std::optional<double> kn = recorded_real(a, "model.kn"), kt = recorded_real(a, "model.kt"),
-                              eta_n = recorded_real(a, "model.eta_n"),
-                              eta_t = recorded_real(a, "model.eta_t"),
-                              mu = recorded_real(a, "compress.mu");
-  const std::optional<std::string> rule = recorded_text(a, "model.tangential_rule");
-  if (a.provenance.stage != "compress" || !kn || !kt || !eta_n || !eta_t || !mu || !rule)
+  bool recorded = a.provenance.stage == "compress" && recorded_real(a, "compress.mu") &&
+                  recorded_text(a, kTangentialRuleKey);
+  for (const auto& [key, field] : kContactLawReals) recorded = recorded && recorded_real(a, key);
+  if (!recorded)
     throw InputError(a.file.string() + " is not a compress artifact with model.* and compress.mu "
                      "in its parameters");
-  dem::ContactLaw law;
-  law.kn = *kn;
-  law.kt = *kt;
-  law.eta_n = *eta_n;
-  law.eta_t = *eta_t;
-  law.mu = *mu;
-  law.rule = *rule == "rescale" ? dem::TangentialRule::kRescale : dem::TangentialRule::kFrozen;
-  return law;
+  return contact_law_from([&](const std::string& k) { return required_real(a, k); },
+                          [&](const std::string& k) { return required_text(a, k); },
+                          required_real(a, "compress.mu"));
 }
 
 dem::ContactLaw law_of_compress_input(const store::Artifact& a, const params::Params& p) {
@@ -157,18 +151,12 @@ dem::ContactLaw law_of_compress_input(const store::Artifact& a, const params::Pa
     std::snprintf(s, sizeof s, "%.17g", v);
     return std::string(s);
   };
-  const std::pair<const char*, double dem::ContactLaw::*> reals[] = {
-      {"model.kn", &dem::ContactLaw::kn}, {"model.kt", &dem::ContactLaw::kt},
-      {"model.eta_n", &dem::ContactLaw::eta_n}, {"model.eta_t", &dem::ContactLaw::eta_t}};
-  for (const auto& [key, field] : reals) {
+  for (const auto& [key, field] : kContactLawReals) {
     const double given = params::parse_real(asked(key)).value();
     if (given != own.*field) refuse(key, text(given), text(own.*field));
   }
-  const auto rule_name = [](dem::TangentialRule r) {
-    return std::string(r == dem::TangentialRule::kRescale ? "rescale" : "frozen");
-  };
-  if (asked("model.tangential_rule") != rule_name(own.rule))
-    refuse("model.tangential_rule", asked("model.tangential_rule"), rule_name(own.rule));
+  if (asked(kTangentialRuleKey) != tangential_rule_text(own.rule))
+    refuse(kTangentialRuleKey, asked(kTangentialRuleKey), tangential_rule_text(own.rule));
   return own;
 }
 

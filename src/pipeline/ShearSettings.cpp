@@ -1,5 +1,6 @@
 #include "pipeline/ShearSettings.h"
 
+#include "pipeline/ContactLawParams.h"
 #include "pipeline/StageCli.h"
 
 #include <algorithm>
@@ -9,10 +10,12 @@
 namespace fj::pipeline {
 
 const std::vector<std::string>& shear_param_keys() {
-  static const std::vector<std::string> keys = {
-      "shear.omega",   "shear.cycles", "shear.samples_per_cycle",
-      "integrator.dt", "model.kn",     "model.kt",
-      "model.eta_n",   "model.eta_t",  "model.tangential_rule"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"shear.omega", "shear.cycles", "shear.samples_per_cycle",
+                                  "integrator.dt"};
+    for (const std::string& law : contact_law_keys()) k.push_back(law);
+    return k;
+  }();
   return keys;
 }
 

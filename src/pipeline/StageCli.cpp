@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "pipeline/ContactLawParams.h"
 #include "pipeline/NumberOption.h"
 #include "pipeline/OutPath.h"
 #include "pipeline/StageKeys.h"
@@ -47,15 +48,8 @@ store::ExecutionSettings execution(const StageOptions& o) {
 }
 
 dem::ContactLaw contact_law(const params::Params& p, double mu) {
-  dem::ContactLaw law;
-  law.kn = p.real("model.kn");
-  law.kt = p.real("model.kt");
-  law.eta_n = p.real("model.eta_n");
-  law.eta_t = p.real("model.eta_t");
-  law.mu = mu;
-  law.rule = p.text("model.tangential_rule") == "rescale" ? dem::TangentialRule::kRescale
-                                                         : dem::TangentialRule::kFrozen;
-  return law;
+  return contact_law_from([&](const std::string& k) { return p.real(k); },
+                          [&](const std::string& k) { return p.text(k); }, mu);
 }
 
 dem::IntegratorSettings integrator(const params::Params& p, const StageOptions& o) {

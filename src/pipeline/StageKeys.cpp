@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/ContactLawParams.h"
 #include "pipeline/RelaxSettings.h"
 #include "pipeline/ShearSettings.h"
 #include "store/CanonicalParams.h"
@@ -43,8 +44,8 @@ RunKey generate_key(const params::Params& p, std::int64_t seed) {
 std::vector<std::string> compress_param_keys(const params::Params& p) {
   std::vector<std::string> keys = {"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
                                    "compress.save_fine", "relax.T_th", "relax.t_relax_min",
-                                   "integrator.dt", "model.kn", "model.kt", "model.eta_n",
-                                   "model.eta_t", "model.tangential_rule"};
+                                   "integrator.dt"};
+  for (const std::string& k : contact_law_keys()) keys.push_back(k);
   // The rule of rest and its schedule join the key only when chosen, so that every compression
   // of the cold rule keeps the key it had (docs/rest.md).
   if (p.text("relax.rule") == "rest")
@@ -149,8 +150,9 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
   // Unlike a compression, the state records no law: model.* and mu join the key.
   // integrator.dt: the force of a moving contact is the spring after this step (ContactLaw.h),
   // so the pressure measured of a state with velocities depends on it.
-  YAML::Node key = p.resolved({"linear.max_residual", "model.kn", "model.kt", "model.eta_n",
-                               "model.eta_t", "model.tangential_rule", "integrator.dt"});
+  std::vector<std::string> keys = {"linear.max_residual", "integrator.dt"};
+  for (const std::string& k : contact_law_keys()) keys.push_back(k);
+  YAML::Node key = p.resolved(keys);
   key["linear"]["mu"] = params::real_value(mu);
   return {"linear", kLinearVersion, key, {state}};
 }
