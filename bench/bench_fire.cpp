@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
   dem::RelaxSettings r;
   r.method = dem::RelaxMethod::kFire;
   r.mechanical_rest = true;
-  r.force_tolerance = force_tol;
-  r.pressure_floor = floor;
+  r.criteria.force_tolerance = force_tol;
+  r.criteria.pressure_floor = floor;
   r.max_steps = 100'000'000;
   r.fire.dt_max = dt_max;
   r.fire.alpha_start = alpha;

@@ -20,15 +20,15 @@ namespace {
   if (settings.method == RelaxMethod::kFire)
     msg << "mechanical rest within " << settings.max_steps << " FIRE iterations";
   else
-    msg << "T < " << settings.temperature_threshold
+    msg << "T < " << settings.criteria.temperature_threshold
         << (settings.mechanical_rest ? " and mechanical rest" : "") << " within "
         << settings.max_steps << " steps (t = "
         << static_cast<double>(settings.max_steps) * sim.settings().dt << ")";
   msg << ": T = " << temperature << " at the last step";
   if (settings.mechanical_rest)
     msg << ", static force ratio " << last.force_ratio << " (tolerance "
-        << settings.force_tolerance << "), P = " << last.pressure << " (floor "
-        << settings.pressure_floor << ")";
+        << settings.criteria.force_tolerance << "), P = " << last.pressure << " (floor "
+        << settings.criteria.pressure_floor << ")";
   throw RelaxationError(msg.str());
 }
 
@@ -45,7 +45,7 @@ RelaxResult relax_by_fire(Simulation& sim, const RelaxSettings& settings) {
   const std::uint64_t min_steps = steps_of(settings.min_time, dt);
   const std::uint64_t check = steps_of(settings.check_interval, dt);
   const std::uint64_t cap = settings.max_steps;
-  const RestCriteria rest_criteria = criteria(settings);
+  const RestCriteria& rest_criteria = settings.criteria;
   sim.halt();
   FireState state = fire_start(settings.fire, dt);
   std::uint64_t k = 0, reported = 0;
@@ -76,7 +76,7 @@ RelaxResult relax_by_dynamics(Simulation& sim, const RelaxSettings& settings) {
       static_cast<std::uint64_t>(std::max(1.0, std::ceil(settings.min_time / dt)));
   const std::uint64_t cap = settings.max_steps;
   const std::uint64_t chunk = settings.report_every ? settings.report_every : cap;
-  const double threshold = settings.temperature_threshold;
+  const double threshold = settings.criteria.temperature_threshold;
   auto cold = [n, threshold](const StepSample& m) { return temperature(m, n) < threshold; };
   auto report = [&](std::uint64_t k) {
     if (settings.progress && settings.report_every) settings.progress(k, temperature(sim.sample(), n));
@@ -88,7 +88,7 @@ RelaxResult relax_by_dynamics(Simulation& sim, const RelaxSettings& settings) {
     k += todo;
     report(k);
   }
-  const RestCriteria rest_criteria = criteria(settings);
+  const RestCriteria& rest_criteria = settings.criteria;
   const auto check_steps =
       static_cast<std::uint64_t>(std::max(1.0, std::ceil(settings.check_interval / dt)));
   auto result = [&](const RestMeasure& m) {

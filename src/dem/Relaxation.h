@@ -31,15 +31,14 @@ const char* to_string(RelaxMethod m);  // "dynamics", "fire": the values of rela
 
 struct RelaxSettings {
   RelaxMethod method = RelaxMethod::kDynamics;
-  FireParameters fire;                  // kFire
-  double temperature_threshold = 1e-8;  // T_th, in k_n d0^2
-  double min_time = 0.0;                // t_relax_min: relax at least this long (SPEC §4)
+  FireParameters fire;    // kFire
+  // T_th (cold: T < T_th), and the rule of rest's force_tolerance and pressure_floor (Rest.h).
+  RestCriteria criteria;
+  double min_time = 0.0;  // t_relax_min: relax at least this long (SPEC §4)
   // The rule of rest (Rest.h, docs/rest.md): when set, cold is not enough; the relaxation goes on
-  // until the state is balanced (static force ratio <= force_tolerance) or unjammed (P below
-  // pressure_floor), tested every check_interval once T < T_th.
+  // until the state is balanced (static force ratio <= criteria.force_tolerance) or unjammed (P
+  // below criteria.pressure_floor), tested every check_interval once T < T_th.
   bool mechanical_rest = false;
-  double force_tolerance = 1e-3;
-  double pressure_floor = 1e-8;
   double check_interval = 1.0;  // tau
   std::uint64_t max_steps = 100'000'000;
   std::uint64_t report_every = 0;       // steps between progress calls; 0: never
@@ -51,12 +50,9 @@ struct RelaxResult {
   std::uint64_t steps;
   double temperature;
   RestMeasure rest;     // of the final state (measured under either rule)
-  RestClass rest_class;  // of the final state, under criteria()
+  RestClass rest_class;  // of the final state, under the settings' criteria
 };
 
-inline RestCriteria criteria(const RelaxSettings& s) {
-  return {s.temperature_threshold, s.force_tolerance, s.pressure_floor};
-}
 
 class RelaxationError : public std::runtime_error {
  public:

@@ -6,8 +6,8 @@ namespace {
 
 void read_rest(const params::Params& p, dem::RelaxSettings& r) {
   r.mechanical_rest = true;
-  r.force_tolerance = p.real("relax.force_tol");
-  r.pressure_floor = p.real("relax.P_floor");
+  r.criteria.force_tolerance = p.real("relax.force_tol");
+  r.criteria.pressure_floor = p.real("relax.P_floor");
   r.check_interval = p.real("relax.t_check");
 }
 
@@ -22,7 +22,7 @@ bool fire_method(const params::Params& p) { return p.text("relax.method") == "fi
 
 dem::RelaxSettings compress_relax_settings(const params::Params& p) {
   dem::RelaxSettings r;
-  r.temperature_threshold = p.real("relax.T_th");
+  r.criteria.temperature_threshold = p.real("relax.T_th");
   r.min_time = p.real("relax.t_relax_min");
   r.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
   // FIRE under the cold rule was refused where the params were loaded (params/PipelineRules.cpp).
@@ -33,7 +33,7 @@ dem::RelaxSettings compress_relax_settings(const params::Params& p) {
 
 dem::RelaxSettings generate_relax_settings(const params::Params& p) {
   dem::RelaxSettings r;
-  r.temperature_threshold = p.real("relax.T_th");
+  r.criteria.temperature_threshold = p.real("relax.T_th");
   r.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
   if (fire_method(p)) {
     read_fire(p, r);

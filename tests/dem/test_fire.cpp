@@ -20,8 +20,8 @@ RelaxSettings fire_rule(double tolerance, double floor = 1e-8) {
   RelaxSettings r;
   r.method = RelaxMethod::kFire;
   r.mechanical_rest = true;
-  r.force_tolerance = tolerance;
-  r.pressure_floor = floor;
+  r.criteria.force_tolerance = tolerance;
+  r.criteria.pressure_floor = floor;
   r.max_steps = 2'000'000;
   return r;
 }

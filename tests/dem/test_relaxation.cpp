@@ -15,7 +15,7 @@ namespace {
 TEST(Relaxation, FromRandomPlacementAtPhiIReachesTheThresholdWithoutOverlaps) {
   Simulation sim(random_placement(100, 0.75, 4), ContactLaw{}, ShearProtocol{}, {0.05, 0.3, 1});
   RelaxSettings settings;
-  settings.temperature_threshold = 1e-8;
+  settings.criteria.temperature_threshold = 1e-8;
   settings.max_steps = 2'000'000;
   const RelaxResult r = relax(sim, settings);
   EXPECT_LT(r.temperature, 1e-8);

@@ -53,7 +53,7 @@ double engine_force_ratio(Simulation& sim) {
 RelaxSettings rest_rule(double tolerance) {
   RelaxSettings r;
   r.mechanical_rest = true;
-  r.force_tolerance = tolerance;
+  r.criteria.force_tolerance = tolerance;
   r.max_steps = 2'000'000;
   return r;
 }
@@ -98,7 +98,7 @@ TEST(Rest, CreepingPackingAfterAnAffineStepIsNotAtRest) {
   EXPECT_EQ(classify(creeping, defaults), RestClass::kMoving);
   // The rule of rest goes on until the forces balance.
   RelaxSettings settings = rest_rule(1e-3);
-  settings.temperature_threshold = 1e-6;
+  settings.criteria.temperature_threshold = 1e-6;
   const RelaxResult r = relax(sim, settings);
   EXPECT_EQ(r.rest_class, RestClass::kBalanced);
   EXPECT_LE(r.rest.force_ratio, 1e-3);

@@ -23,7 +23,7 @@ GenerateSpec small_generate(std::uint64_t seed) {
   g.n = 64;
   g.phi_initial = 0.75;
   g.seed = seed;
-  g.relax.temperature_threshold = 1e-8;
+  g.relax.criteria.temperature_threshold = 1e-8;
   g.relax.max_steps = 2'000'000;
   g.integrator.threads = 1;
   return g;
@@ -91,7 +91,7 @@ CompressSpec rest_spec(double mu) {
   spec.delta_phi = 1e-3;
   spec.relax.min_time = 1.0;
   spec.relax.mechanical_rest = true;
-  spec.relax.force_tolerance = 1e-2;
+  spec.relax.criteria.force_tolerance = 1e-2;
   spec.relax.max_steps = 2'000'000;
   spec.verify_time = 20.0;
   spec.verify_rtol = 1e-3;
@@ -129,7 +129,7 @@ TEST(Compress, RuleOfRestSavesStatesThatAreBalancedOrUnjammedAndVerified) {
     // The record is the saved state's own: measured again, it says the same.
     const dem::RestMeasure again = dem::measure_rest(s.state, spec.law);
     EXPECT_EQ(again.force_ratio, s.rest.rest.force_ratio);
-    EXPECT_EQ(dem::classify(again, dem::criteria(spec.relax)), s.rest.rest_class);
+    EXPECT_EQ(dem::classify(again, spec.relax.criteria), s.rest.rest_class);
     EXPECT_NE(s.rest.rest_class, dem::RestClass::kMoving) << "phi = " << s.phi;
     if (s.rest.rest_class == dem::RestClass::kBalanced) {
       ++balanced;
@@ -139,7 +139,7 @@ TEST(Compress, RuleOfRestSavesStatesThatAreBalancedOrUnjammedAndVerified) {
       EXPECT_GE(s.rest.relax_time, spec.verify_time);
     } else {
       ++unjammed;
-      EXPECT_LT(s.rest.rest.pressure, spec.relax.pressure_floor);
+      EXPECT_LT(s.rest.rest.pressure, spec.relax.criteria.pressure_floor);
     }
   }
   EXPECT_GT(balanced, 0u) << "0.87 is above phi_c of 64 disks";
@@ -301,7 +301,7 @@ TEST(Compress, ResumedInAContactNetworkBelowPhiCItSavesBitwiseWhatTheWholeRunSav
   spec.law.mu = 1.0;
   spec.delta_phi = 1e-3;
   spec.relax.min_time = 2.0;
-  spec.relax.temperature_threshold = 1e-5;
+  spec.relax.criteria.temperature_threshold = 1e-5;
   spec.relax.max_steps = 2'000'000;
   spec.integrator.threads = 1;
   for (int k = 0; k <= 100; ++k) spec.save.push_back(0.75 + 1e-3 * k);  // every step, 0.75-0.85
@@ -372,7 +372,7 @@ TEST(RestCheck, AStateAtRestKeepsItsClassAndGAndACreepingOneDoesNot) {
   dem::Simulation sim(dem::random_placement(100, 0.87, 4), law, dem::ShearProtocol{}, integrator);
   dem::RelaxSettings tight;
   tight.mechanical_rest = true;
-  tight.force_tolerance = 1e-6;
+  tight.criteria.force_tolerance = 1e-6;
   tight.max_steps = 2'000'000;
   dem::relax(sim, tight);
   const RestCheck rest = check_rest(sim.state(), law, integrator, 200.0);

@@ -28,7 +28,7 @@ dem::SystemState in_process(double kn, double eta_n) {
   spec.kn = kn;
   spec.eta_n = eta_n;
   spec.integrator = {p.real("integrator.dt"), p.real("integrator.skin"), 1};
-  spec.relax.temperature_threshold = p.real("relax.T_th");
+  spec.relax.criteria.temperature_threshold = p.real("relax.T_th");
   spec.relax.max_steps = static_cast<std::uint64_t>(p.integer("relax.max_steps"));
   return protocol::generate(spec);
 }
