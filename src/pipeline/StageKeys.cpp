@@ -106,37 +106,36 @@ RunKey find_phic_key(const params::Params& p, const std::string& compress,
   return {"find_phic", version, p.resolved(keys), {compress}};
 }
 
+namespace {
+
+// A shear's key: its params, where its state stands (one field of shear: its phi, its phi -
+// phi_c, a saved state's index, or a bare state's mu), gamma0, and its inputs.
+RunKey shear_key(const params::Params& p, const char* where, const YAML::Node& at, double gamma0,
+                 std::vector<std::string> inputs) {
+  YAML::Node key = p.resolved(shear_param_keys());
+  key["shear"][where] = at;
+  key["shear"]["gamma0"] = params::real_value(gamma0);
+  return {"shear", 1, key, std::move(inputs)};
+}
+
+}  // namespace
+
 RunKey shear_key_at_phi(const params::Params& p, const std::string& compress, double phi,
                         double gamma0) {
-  YAML::Node key = p.resolved(shear_param_keys());
-  key["shear"]["phi"] = params::real_value(phi);
-  key["shear"]["gamma0"] = params::real_value(gamma0);
-  return {"shear", 1, key, {compress}};
+  return shear_key(p, "phi", params::real_value(phi), gamma0, {compress});
 }
-
 RunKey shear_key_at_dphi(const params::Params& p, const std::string& compress,
                          const std::string& find_phic, double dphi, double gamma0) {
-  YAML::Node key = p.resolved(shear_param_keys());
-  key["shear"]["dphi"] = params::real_value(dphi);
-  key["shear"]["gamma0"] = params::real_value(gamma0);
-  return {"shear", 1, key, {compress, find_phic}};
+  return shear_key(p, "dphi", params::real_value(dphi), gamma0, {compress, find_phic});
 }
-
 RunKey shear_key_of_saved_state(const params::Params& p, const std::string& compress,
                                 std::size_t index, double gamma0) {
-  YAML::Node key = p.resolved(shear_param_keys());
-  key["shear"]["state"] = std::to_string(index);
-  key["shear"]["gamma0"] = params::real_value(gamma0);
-  return {"shear", 1, key, {compress}};
+  return shear_key(p, "state", YAML::Node(std::to_string(index)), gamma0, {compress});
 }
-
 RunKey shear_key_of_state(const params::Params& p, const std::string& state, double mu,
                           double gamma0) {
   // The state's artifact records no law: mu joins the key (model.* is in shear_param_keys).
-  YAML::Node key = p.resolved(shear_param_keys());
-  key["shear"]["mu"] = params::real_value(mu);
-  key["shear"]["gamma0"] = params::real_value(gamma0);
-  return {"shear", 1, key, {state}};
+  return shear_key(p, "mu", params::real_value(mu), gamma0, {state});
 }
 
 RunKey linear_key_of_saved_state(const params::Params& p, const std::string& compress,
