@@ -13,8 +13,8 @@
 
 #include "dem/Relaxation.h"
 #include "params/Params.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/InputArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/paths/InputArtifact.h"
 #include "store/Artifact.h"
 
 using namespace fj;

@@ -12,10 +12,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/NumberOption.h"
-#include "pipeline/RelaxSettings.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/NumberOption.h"
+#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/StageCli.h"
 #include "protocol/RestCheck.h"
 
 using namespace fj;

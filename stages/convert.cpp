@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "interchange/LammpsData.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/ProductFiles.h"
-#include "pipeline/ShearArtifact.h"
-#include "pipeline/GenerateArtifact.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/files/ProductFiles.h"
+#include "pipeline/artifacts/ShearArtifact.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/cli/StageCli.h"
 #include "store/Sha256.h"
 #include "store/StateIO.h"
 

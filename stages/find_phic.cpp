@@ -2,7 +2,7 @@
 // artifact whose G exceeds find_phic.G_th. With find_phic.method = dynamic (the paper's), G at
 // gamma0 = find_phic.gamma0 by a coarse-then-fine scan of the saved states
 // (analysis/JammingPoint.h), each G from a shear run in process (the same run as the shear stage,
-// pipeline/ShearSettings.h); with static, G_static of every state from the compression's linear
+// pipeline/cli/ShearSettings.h); with static, G_static of every state from the compression's linear
 // artifact (SPEC §7: the limit gamma0, omega -> 0, free of kinetic noise). Stores phi_c, Z0 and
 // every phi tried.
 //
@@ -19,15 +19,15 @@
 #include "analysis/Format.h"
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/JammingScan.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ShearMeasurement.h"
-#include "pipeline/ShearSettings.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/runs/JammingScan.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/runs/ShearMeasurement.h"
+#include "pipeline/cli/ShearSettings.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 #include "protocol/ShearRun.h"
 
 using namespace fj;

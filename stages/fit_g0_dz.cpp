@@ -14,11 +14,11 @@
 #include "analysis/Format.h"
 #include "analysis/G0Fit.h"
 #include "analysis/LineFit.h"
-#include "pipeline/FitInputs.h"
-#include "pipeline/G0Artifact.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/artifacts/FitInputs.h"
+#include "pipeline/artifacts/G0Artifact.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 
 using namespace fj;
 

@@ -11,11 +11,11 @@
 
 #include "analysis/Format.h"
 #include "analysis/ScalingFit.h"
-#include "pipeline/FitInputs.h"
-#include "pipeline/ScalingArtifact.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/artifacts/FitInputs.h"
+#include "pipeline/artifacts/ScalingArtifact.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 
 using namespace fj;
 

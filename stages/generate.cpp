@@ -4,12 +4,12 @@
 
 #include <cstdio>
 
-#include "pipeline/GenerateArtifact.h"
-#include "pipeline/NumberOption.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/RelaxSettings.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/cli/NumberOption.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 #include "protocol/Generate.h"
 
 using namespace fj;

@@ -19,14 +19,14 @@
 #include "analysis/Format.h"
 #include "dem/Observables.h"
 #include "linear/StaticResponse.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/JammingScan.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/NumberOption.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
-#include "pipeline/StateInput.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/runs/JammingScan.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/NumberOption.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
+#include "pipeline/cli/StateInput.h"
 
 using namespace fj;
 

@@ -19,9 +19,9 @@
 #include "dag/MakeRules.h"
 #include "dag/Plan.h"
 #include "dag/Staleness.h"
-#include "pipeline/NumberOption.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/cli/NumberOption.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 #include "store/AtomicFile.h"
 
 using namespace fj;

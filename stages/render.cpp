@@ -11,7 +11,7 @@
 #include <iostream>
 
 #include "figures/Render.h"
-#include "pipeline/StageCli.h"
+#include "pipeline/cli/StageCli.h"
 #include "products/ManifestCheck.h"
 #include "products/Registry.h"
 

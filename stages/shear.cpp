@@ -11,16 +11,16 @@
 #include <optional>
 
 #include "analysis/Moduli.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/NumberOption.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ShearArtifact.h"
-#include "pipeline/ShearMeasurement.h"
-#include "pipeline/ShearSettings.h"
-#include "pipeline/OutPath.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
-#include "pipeline/StateInput.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/NumberOption.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
+#include "pipeline/runs/ShearMeasurement.h"
+#include "pipeline/cli/ShearSettings.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
+#include "pipeline/cli/StateInput.h"
 #include "protocol/ShearRun.h"
 
 using namespace fj;

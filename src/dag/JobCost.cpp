@@ -8,8 +8,8 @@
 #include "dem/RandomPlacement.h"
 #include "dem/Relaxation.h"
 #include "dem/Simulation.h"
-#include "pipeline/RelaxSettings.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/StageKeys.h"
 
 namespace fj::dag {
 

@@ -7,9 +7,9 @@
 
 #include "analysis/Format.h"
 #include "dag/JobCost.h"
-#include "pipeline/PlainPath.h"
-#include "pipeline/RelaxSettings.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/paths/PlainPath.h"
+#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/StageKeys.h"
 #include "products/ManifestWriter.h"
 #include "products/Registry.h"
 #include "store/CanonicalParams.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The plan of a preset: every artifact the figures and the report need (one Job per artifact,
-// named by its key, computed without running anything: pipeline/StageKeys.h) and every product
+// named by its key, computed without running anything: pipeline/cli/StageKeys.h) and every product
 // (a figure or the report, with the manifest of its inputs). `plan` turns it into make rules
 // (MakeRules.h), a cost (Cost.h), reasons for staleness (Staleness.h) and the list of keys that
 // garbage collection keeps (Collect.h). docs/dag.md explains the whole.
@@ -13,7 +13,7 @@
 
 #include "dag/Job.h"
 #include "params/Params.h"
-#include "pipeline/Manifest.h"
+#include "pipeline/files/Manifest.h"
 
 namespace fj::dag {
 

@@ -1,7 +1,7 @@
 #include "figures/FigureInputs.h"
 
-#include "pipeline/InputArtifact.h"
-#include "pipeline/InputError.h"
+#include "pipeline/paths/InputArtifact.h"
+#include "pipeline/cli/InputError.h"
 
 namespace fj::figures {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/Manifest.h"
+#include "pipeline/files/Manifest.h"
 #include "store/Artifact.h"
 
 namespace fj::figures {

@@ -1,6 +1,6 @@
 #include "figures/Gnuplot.h"
 
-#include "pipeline/PlainPath.h"
+#include "pipeline/paths/PlainPath.h"
 
 #include <cerrno>
 #include <cstring>

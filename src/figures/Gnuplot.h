@@ -23,7 +23,7 @@ class GnuplotError : public std::runtime_error {
 };
 
 // Runs gnuplot and waits; returns its stderr (warnings) when it exits 0; throws GnuplotError
-// otherwise, std::invalid_argument for a path that is not plain (pipeline/PlainPath.h).
+// otherwise, std::invalid_argument for a path that is not plain (pipeline/paths/PlainPath.h).
 std::string run_gnuplot(const GnuplotJob& job);
 
 }  // namespace fj::figures

@@ -7,10 +7,10 @@
 
 #include "figures/FigureInputs.h"
 #include "figures/Gnuplot.h"
-#include "pipeline/Manifest.h"
-#include "pipeline/PlainPath.h"
-#include "pipeline/ProductFiles.h"
-#include "pipeline/InputError.h"
+#include "pipeline/files/Manifest.h"
+#include "pipeline/paths/PlainPath.h"
+#include "pipeline/files/ProductFiles.h"
+#include "pipeline/cli/InputError.h"
 #include "store/AtomicFile.h"
 #include "store/StageRun.h"
 
@@ -54,7 +54,7 @@ RenderResult render(const RenderOptions& o, const TablesFor& tables_for) {
   const std::vector<DataTable> tables = tables_of(inputs);
 
   RenderResult result;
-  // Only files this render wrote before are replaced or removed (pipeline/ProductFiles.h):
+  // Only files this render wrote before are replaced or removed (pipeline/files/ProductFiles.h):
   // everything is checked before anything is written.
   const fs::path datadir = o.out_dir / "data" / manifest.product;
   fs::create_directories(datadir);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "figures/TableBuilder.h"
-#include "pipeline/Manifest.h"
+#include "pipeline/files/Manifest.h"
 
 namespace fj::figures {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pipeline/InputError.h"
-#include "pipeline/SamplePhiC.h"
+#include "pipeline/cli/InputError.h"
+#include "pipeline/artifacts/SamplePhiC.h"
 
 namespace fj::figures {
 

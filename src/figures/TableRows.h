@@ -12,10 +12,10 @@
 
 #include "figures/DataTable.h"
 #include "figures/FigureInputs.h"
-#include "pipeline/G0Artifact.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/G0Artifact.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 
 namespace fj::figures {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "figures/TableRows.h"
-#include "pipeline/ScalingArtifact.h"
+#include "pipeline/artifacts/ScalingArtifact.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

@@ -7,8 +7,8 @@
 
 #include "analysis/FiniteSize.h"
 #include "figures/TableRows.h"
-#include "pipeline/InputError.h"
-#include "pipeline/Manifest.h"
+#include "pipeline/cli/InputError.h"
+#include "pipeline/files/Manifest.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

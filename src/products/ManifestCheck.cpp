@@ -1,6 +1,6 @@
 #include "products/ManifestCheck.h"
 
-#include "pipeline/InputError.h"
+#include "pipeline/cli/InputError.h"
 #include "products/Registry.h"
 
 namespace fj::products {

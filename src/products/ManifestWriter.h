@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "pipeline/Manifest.h"
+#include "pipeline/files/Manifest.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

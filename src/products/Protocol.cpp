@@ -8,9 +8,9 @@
 #include <tuple>
 
 #include "figures/TableRows.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/InputError.h"
-#include "pipeline/RelaxationPerStep.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/InputError.h"
+#include "pipeline/artifacts/RelaxationPerStep.h"
 #include "products/ProductSpec.h"
 #include "report/Stats.h"
 

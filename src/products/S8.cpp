@@ -2,8 +2,8 @@
 #include <algorithm>
 
 #include "figures/TableRows.h"
-#include "pipeline/GLinTable.h"
-#include "pipeline/InputError.h"
+#include "pipeline/artifacts/GLinTable.h"
+#include "pipeline/cli/InputError.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

@@ -54,7 +54,7 @@ enum class CompressPhase { kSearch = 0, kFine = 1, kAbove = 2 };
 
 // Where a compression stands after a step: everything it needs to go on exactly as if it had not
 // stopped (a Simulation made from a state continues bitwise: tests/dem, NeighbourList). The
-// compress stage's checkpoint holds one (pipeline/CompressCheckpoint.h).
+// compress stage's checkpoint holds one (pipeline/paths/CompressCheckpoint.h).
 struct CompressCursor {
   long k = 0;  // grid steps done: the state is at phi_I + k Delta phi
   CompressPhase phase = CompressPhase::kFine;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/SamplePhiC.h"
+#include "pipeline/artifacts/SamplePhiC.h"
 #include "report/Claims.h"
 #include "report/Rows.h"
 #include "report/Verdict.h"
@@ -48,7 +48,7 @@ Estimate ratio(const Estimate& a, const Estimate& b);
 // The shears at one phi (all when no phi is given).
 std::vector<Shear> at_phi(const std::vector<Shear>& shears, const std::optional<double>& phi);
 
-// phi_c of a state's sample: pipeline::phi_c_of (pipeline/SamplePhiC.h) over report::Phic rows,
+// phi_c of a state's sample: pipeline::phi_c_of (pipeline/artifacts/SamplePhiC.h) over report::Phic rows,
 // the one rule the fits and the figures use too (docs/report.md).
 using PhiC = pipeline::SamplePhiC;
 using pipeline::phi_c_of;

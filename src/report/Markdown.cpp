@@ -83,7 +83,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
        "wholly outside, **not resolved** otherwise (with the σ that would decide). Claim numbers "
        "in brackets are those of SPEC §6; the last column says where our protocol differs from "
        "the paper's.\n\n";
-  s << "phi_c of a state (pipeline/SamplePhiC.h, the rule the fits and the figures use too): its "
+  s << "phi_c of a state (pipeline/artifacts/SamplePhiC.h, the rule the fits and the figures use too): its "
        "sample's own find_phic, with the error the save grid's step there / sqrt 12; when that "
        "is not at hand, the mean over the find_phic of its mu, with the larger of their standard "
        "error and the grid's.\n\n";

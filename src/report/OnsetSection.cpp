@@ -153,7 +153,7 @@ std::string onset_section(const std::vector<OnsetRow>& rows) {
        "A state the rule of rest classed unjammed (it relaxed until P < relax.P_floor) counts as "
        "below G_th, as find_phic takes it, so phi_c here is find_phic's; the last column counts "
        "such states whose G_static was above G_th all the same (a tenuous network stopped at the "
-       "floor, not at rest: pipeline/JammingScan.h). The widest window: "
+       "floor, not at rest: pipeline/runs/JammingScan.h). The widest window: "
     << (std::isfinite(width(widest->window)) ? fmt(width(widest->window)) : std::string("never closed"))
     << " at mu = " << fmt(widest->mu) << " (sample " << short_key(widest->sample) << ").\n";
   return s.str();

@@ -39,7 +39,7 @@ struct StaticState {
   double mu = 0.0, phi = 0.0, g = 0.0, g_stuck = 0.0, sliding = 0.0;
   int status = 0;  // linear::ResponseStatus: 0 rigid, 1 unjammed, 3 flowing
   // The rule of rest classed the saved state unjammed (P below relax.P_floor): below phi_c
-  // whatever its G, as find_phic takes it (pipeline/JammingScan.h).
+  // whatever its G, as find_phic takes it (pipeline/runs/JammingScan.h).
   bool unjammed_by_rule = false;
 };
 
@@ -51,7 +51,7 @@ struct Phic {
   double g_th = NAN;         // find_phic.G_th (phi_c: the first saved phi with G > G_th)
   std::string rule = "cold";  // CompressInput::rule_label() of the compression
   double disks = NAN;         // its N (generate.N of its chain); NaN: not read
-  // tau relaxed per compression step just below phi_c (pipeline/RelaxationPerStep.h); NaN: none
+  // tau relaxed per compression step just below phi_c (pipeline/artifacts/RelaxationPerStep.h); NaN: none
   double relax_per_step = NAN;
 };
 

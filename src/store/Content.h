@@ -59,7 +59,7 @@ class Content {
   // of SPEC §1 ("d0", "tau", "k_n", "m0 d0/tau", "1" for a pure number): its attribute `unit`.
   void set_unit(const std::string& path, const std::string& unit);
 
-  // The layout of the data, "<kind> <version>" (pipeline/Layout.h): which writer wrote them and
+  // The layout of the data, "<kind> <version>" (pipeline/artifacts/Layout.h): which writer wrote them and
   // so how they are read. Stored as the root attribute `layout`; empty in files written before
   // layouts were recorded.
   void set_layout(std::string layout) { layout_ = std::move(layout); }

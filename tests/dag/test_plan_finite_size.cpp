@@ -10,8 +10,8 @@
 
 #include "dag/Plan.h"
 #include "params/Params.h"
-#include "pipeline/Manifest.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/files/Manifest.h"
+#include "pipeline/cli/StageKeys.h"
 
 namespace fj::dag {
 namespace {

@@ -9,17 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/StageKeys.h"
 #include "store/Table.h"
-#include "pipeline/G0Artifact.h"
-#include "pipeline/GLinTable.h"
-#include "pipeline/GenerateArtifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/RecordedParams.h"
-#include "pipeline/ScalingArtifact.h"
-#include "pipeline/ShearArtifact.h"
-#include "pipeline/InputError.h"
+#include "pipeline/artifacts/G0Artifact.h"
+#include "pipeline/artifacts/GLinTable.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/RecordedParams.h"
+#include "pipeline/artifacts/ScalingArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
+#include "pipeline/cli/InputError.h"
 #include "store/Artifact.h"
 #include "store/CanonicalParams.h"
 

@@ -1,5 +1,5 @@
 // find_phic's scan under the rule of rest: a state the rule classed unjammed is below phi_c
-// whatever its G, and is not sheared (pipeline/JammingScan.h). The rows are those of the N = 4000
+// whatever its G, and is not sheared (pipeline/runs/JammingScan.h). The rows are those of the N = 4000
 // mu = 0.01 compression of docs/rest.md in kind: floor states whose stiffness matrix finds a
 // tenuous network (G above G_th) just below the first balanced state.
 
@@ -8,7 +8,7 @@
 #include <set>
 
 #include "dem/Rest.h"
-#include "pipeline/JammingScan.h"
+#include "pipeline/runs/JammingScan.h"
 
 namespace fj::pipeline {
 namespace {

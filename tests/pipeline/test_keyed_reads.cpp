@@ -9,9 +9,9 @@
 
 #include "common/TempDir.h"
 #include "params/Params.h"
-#include "pipeline/RelaxSettings.h"
-#include "pipeline/StageCli.h"
-#include "pipeline/StageKeys.h"
+#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/StageCli.h"
+#include "pipeline/cli/StageKeys.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {

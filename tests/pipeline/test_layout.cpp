@@ -1,4 +1,4 @@
-// Every artifact says its layout (pipeline/Layout.h, docs/store.md "Layouts"): each writer stamps
+// Every artifact says its layout (pipeline/artifacts/Layout.h, docs/store.md "Layouts"): each writer stamps
 // its kind and version, each reader refuses another naming the file and both layouts, and a file
 // written before layouts were recorded reads as version 1 of its kind.
 
@@ -8,13 +8,13 @@
 #include <functional>
 #include <string>
 
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/CompressCheckpoint.h"
-#include "pipeline/GenerateArtifact.h"
-#include "pipeline/InputError.h"
-#include "pipeline/Layout.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/paths/CompressCheckpoint.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/cli/InputError.h"
+#include "pipeline/artifacts/Layout.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 #include "store/FitResult.h"
 #include "store/Table.h"
 

@@ -1,9 +1,9 @@
-// The one check of every numeric command-line option (pipeline/NumberOption.h): the params rule
+// The one check of every numeric command-line option (pipeline/cli/NumberOption.h): the params rule
 // for what a number is, and a stated range.
 
 #include <gtest/gtest.h>
 
-#include "pipeline/NumberOption.h"
+#include "pipeline/cli/NumberOption.h"
 
 namespace fj::pipeline {
 namespace {

@@ -1,9 +1,9 @@
-// The one plain-path rule (pipeline/PlainPath.h): what a gnuplot command and a make rule may hold
+// The one plain-path rule (pipeline/paths/PlainPath.h): what a gnuplot command and a make rule may hold
 // unquoted, and, for make targets, no ".." (a/../b and b would be two targets).
 
 #include <gtest/gtest.h>
 
-#include "pipeline/PlainPath.h"
+#include "pipeline/paths/PlainPath.h"
 
 namespace fj::pipeline {
 namespace {

@@ -1,4 +1,4 @@
-// The writer of the files made for people (pipeline/ProductFiles.h): what it may replace, and
+// The writer of the files made for people (pipeline/files/ProductFiles.h): what it may replace, and
 // that a crash between recording a new file and putting it in place leaves either file its own.
 
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "common/TempDir.h"
-#include "pipeline/ProductFiles.h"
-#include "pipeline/InputError.h"
+#include "pipeline/files/ProductFiles.h"
+#include "pipeline/cli/InputError.h"
 #include "store/AtomicFile.h"
 #include "store/Sha256.h"
 

@@ -1,4 +1,4 @@
-// The relaxation per compression step below phi_c (pipeline/RelaxationPerStep.h), which the
+// The relaxation per compression step below phi_c (pipeline/artifacts/RelaxationPerStep.h), which the
 // protocol figure and the report's protocol table read, on compress indexes made by hand: the
 // mean relax_time over [phi_c - 0.005, phi_c), else over every state below phi_c, else NaN.
 
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "pipeline/RelaxationPerStep.h"
+#include "pipeline/artifacts/RelaxationPerStep.h"
 
 namespace fj::pipeline {
 namespace {

@@ -1,12 +1,12 @@
-// The one rule for the phi_c of a sample (pipeline/SamplePhiC.h): its own find_phic, else the
+// The one rule for the phi_c of a sample (pipeline/artifacts/SamplePhiC.h): its own find_phic, else the
 // mean over the find_phic artifacts of its mu (flagged), else none.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/SamplePhiC.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/SamplePhiC.h"
 
 namespace fj::pipeline {
 namespace {

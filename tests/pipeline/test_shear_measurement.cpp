@@ -1,4 +1,4 @@
-// "Shear a state and take the reported cycle's G" (pipeline/ShearMeasurement.h), the one rule the
+// "Shear a state and take the reported cycle's G" (pipeline/runs/ShearMeasurement.h), the one rule the
 // shear stage and find_phic's dynamic method share: its G is the in-phase projection of the
 // stress over the last cycle, computed here independently from the record.
 
@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "dem/Packings.h"
-#include "pipeline/ShearMeasurement.h"
+#include "pipeline/runs/ShearMeasurement.h"
 
 namespace fj::pipeline {
 namespace {

@@ -8,8 +8,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "pipeline/InputError.h"
-#include "pipeline/Manifest.h"
+#include "pipeline/cli/InputError.h"
+#include "pipeline/files/Manifest.h"
 #include "products/ManifestCheck.h"
 #include "products/ManifestWriter.h"
 #include "products/Registry.h"

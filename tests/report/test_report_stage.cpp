@@ -12,10 +12,10 @@
 #include <fstream>
 
 #include "../stages/StageTestUtil.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/Manifest.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/RelaxationPerStep.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/files/Manifest.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/RelaxationPerStep.h"
 #include "report/Verdict.h"
 #include "store/Artifact.h"
 

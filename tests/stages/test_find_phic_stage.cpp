@@ -6,9 +6,9 @@
 #include <set>
 
 #include "StageTestUtil.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {

@@ -3,7 +3,7 @@
 
 #include "StageTestUtil.h"
 #include "params/Params.h"
-#include "pipeline/GenerateArtifact.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
 #include "protocol/Generate.h"
 #include "store/Artifact.h"
 

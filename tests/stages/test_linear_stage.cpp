@@ -7,11 +7,11 @@
 
 #include "StageTestUtil.h"
 #include "linear/StaticResponse.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/GLinTable.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/InputError.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/artifacts/GLinTable.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/cli/InputError.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {

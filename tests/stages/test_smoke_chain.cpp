@@ -15,10 +15,10 @@
 #include <sstream>
 
 #include "StageTestUtil.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/G0Artifact.h"
-#include "pipeline/PhicArtifact.h"
-#include "pipeline/ScalingArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/artifacts/G0Artifact.h"
+#include "pipeline/artifacts/PhicArtifact.h"
+#include "pipeline/artifacts/ScalingArtifact.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {
@@ -50,7 +50,7 @@ void expect_pinned_numbers(const fs::path& root) {
     } else if (it->second.second != sh.second) {
       ADD_FAILURE() << "stage " << sh.first << "'s numbers changed under key " << key
                     << " (content hash " << sh.second << ", pinned " << it->second.second
-                    << "): bump its algorithm version in src/pipeline/StageKeys.cpp (and say why "
+                    << "): bump its algorithm version in src/pipeline/cli/StageKeys.cpp (and say why "
                     << "in the commit), then pin the new key";
     }
   }

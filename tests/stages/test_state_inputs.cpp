@@ -9,9 +9,9 @@
 
 #include "StageTestUtil.h"
 #include "common/Lammps.h"
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {

@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "pipeline/CompressArtifact.h"
-#include "pipeline/GenerateArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 #include "store/Artifact.h"
 #include "store/StateIO.h"
 #include "store/Table.h"

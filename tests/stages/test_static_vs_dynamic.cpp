@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "StageTestUtil.h"
-#include "pipeline/LinearArtifact.h"
-#include "pipeline/ShearArtifact.h"
+#include "pipeline/artifacts/LinearArtifact.h"
+#include "pipeline/artifacts/ShearArtifact.h"
 #include "store/Artifact.h"
 
 namespace fj::stages::test {
