@@ -22,6 +22,7 @@
 #include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/StageCli.h"
+#include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
 #include "protocol/Compress.h"
 #include "protocol/Progress.h"
@@ -158,10 +159,8 @@ int main(int argc, char** argv) {
       protocol::compress(
           start, spec,
           [&](double phi, const dem::SystemState& s, const protocol::SavedRest& rest) {
-            const dem::Coordination z = dem::coordination(s, mu > 0.0);
-            dem::Simulation probe(s, spec.law, dem::ShearProtocol{}, spec.integrator);
-            const double pressure = dem::stress(probe.measure(), s.box.L).pressure();
-            pipeline::CompressRow row{phi, z.without_rattlers, z.raw, pressure};
+            const pipeline::StateMeasurement m = pipeline::measure_state(s, spec.law, spec.integrator);
+            pipeline::CompressRow row{phi, m.z, m.z_raw, m.pressure};
             row.rest_class = static_cast<double>(rest.rest_class);
             row.force_ratio = rest.rest.force_ratio;
             row.temperature = rest.rest.temperature;

@@ -25,6 +25,7 @@
 #include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/StageCli.h"
+#include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
 #include "pipeline/cli/StateInput.h"
 
@@ -65,19 +66,16 @@ int single_state_response(const store::Artifact& in, const params::Params& p,
   store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                       pipeline::execution(options));
   return pipeline::finish_stage(run, options, p, [&] {
-    // A LAMMPS data file carries no contacts: the engine finds the overlapping pairs (fresh,
-    // stuck, delta = 0; a generate state keeps its own). z and the pressure are measured as
-    // the compress stage measures a saved state's.
-    dem::Simulation probe(given, law, dem::ShearProtocol{}, pipeline::integrator(p, options));
-    const double pressure = dem::stress(probe.measure(), given.box.L).pressure();
-    const dem::SystemState s = probe.state();
-    const dem::Coordination z = dem::coordination(s, law.frictional());
+    // z and the pressure as the compress stage measures a saved state's (the engine finds the
+    // overlapping pairs of a LAMMPS state first).
+    const pipeline::StateMeasurement m = pipeline::measure_state(given, law, pipeline::integrator(p, options));
+    const dem::SystemState& s = m.state;
     std::vector<pipeline::LinearRow> rows(1);
     pipeline::LinearRow& row = rows[0];
     row.phi = s.packing_fraction();
-    row.z = z.without_rattlers;
-    row.z_raw = z.raw;
-    row.pressure = pressure;
+    row.z = m.z;
+    row.z_raw = m.z_raw;
+    row.pressure = m.pressure;
     row.result = linear::static_response(s, law, solve);
     print_row(row, 1, 1);
     require_solved(rows);
