@@ -70,6 +70,19 @@ class Builder {
     return k;
   }
 
+  // A fit's job (fit_scaling, fit_g0_dz): its shears, phi_c and linear artifacts as --in, --phic
+  // and --linear, under the key its stage computes.
+  std::string add_fit(const char* stage, const std::vector<std::string>& shears,
+                      const std::vector<std::string>& phic, const std::vector<std::string>& linear,
+                      const pipeline::RunKey& key) {
+    Job j{stage, "", {}, {}, {}, stage, 0.0, ""};
+    for (const auto& k : shears) j.args.insert(j.args.end(), {"--in", k});
+    for (const auto& k : phic) j.args.insert(j.args.end(), {"--phic", k});
+    for (const auto& k : linear) j.args.insert(j.args.end(), {"--linear", k});
+    j.inputs = key.inputs;
+    return add(j, key);
+  }
+
   void require_mu(double mu, const std::string& key) {
     const auto& mus = p_.reals("compress.mu");
     if (std::none_of(mus.begin(), mus.end(), [&](double m) { return m == mu; }))
@@ -325,16 +338,9 @@ Plan Builder::build() {
         for (double g0 : p_.reals("figures.fig4.gamma0"))
           scaling_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
     }
-  {
-    Job j{"fit_scaling", "", {}, {}, {}, "fit_scaling", 0.0, ""};
-    for (const auto& k : scaling_shears) j.args.insert(j.args.end(), {"--in", k});
-    for (const auto& k : scaling_phic) j.args.insert(j.args.end(), {"--phic", k});
-    for (const auto& k : scaling_linear) j.args.insert(j.args.end(), {"--linear", k});
-    const auto key = pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic, scaling_linear);
-    j.inputs = key.inputs;
-    const std::string fit = add(j, key);
-    product("fig4").add("scaling", fit);
-  }
+  product("fig4").add("scaling",
+                      add_fit("fit_scaling", scaling_shears, scaling_phic, scaling_linear,
+                              pipeline::fit_scaling_key(p_, scaling_shears, scaling_phic, scaling_linear)));
   // Figs 5, S6, S8: G_lin = G0 + A dphi^a per mu, then G0 vs Z0 - 3.
   std::vector<double> g0_mus = mus("figures.fig5.mu");
   for (double mu : mus("figures.S8.mu"))
@@ -352,16 +358,8 @@ Plan Builder::build() {
         for (double g0 : p_.reals("figures.fig5.gamma0"))
           g0_shears.push_back(shear_at_dphi(mu, s, dphi, g0));
     }
-  std::string g0_fit;
-  {
-    Job j{"fit_g0_dz", "", {}, {}, {}, "fit_g0_dz", 0.0, ""};
-    for (const auto& k : g0_shears) j.args.insert(j.args.end(), {"--in", k});
-    for (const auto& k : g0_phic) j.args.insert(j.args.end(), {"--phic", k});
-    for (const auto& k : g0_linear) j.args.insert(j.args.end(), {"--linear", k});
-    const auto key = pipeline::fit_g0_dz_key(p_, g0_shears, g0_phic, g0_linear);
-    j.inputs = key.inputs;
-    g0_fit = add(j, key);
-  }
+  const std::string g0_fit = add_fit("fit_g0_dz", g0_shears, g0_phic, g0_linear,
+                                     pipeline::fit_g0_dz_key(p_, g0_shears, g0_phic, g0_linear));
   product("fig5").add("g0", g0_fit);
   for (const char* name : {"S1", "S2"}) {  // G and G'' vs omega
     const double mu = p_.real("figures.S1.mu"), g0 = p_.real("figures.S1.gamma0");
