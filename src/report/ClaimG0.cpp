@@ -106,8 +106,8 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
       for (const G0Row* r : fitted)
         if (same_value(r->mu, x.mu)) {
           ++compared;
-          const Estimate diff{r->g0 - x.g0.value, std::hypot(r->g0_error, x.g0.error),
-                              std::min(r->dof > 0 ? r->dof : INFINITY, x.g0.dof)};
+          const Estimate diff =
+              difference({r->g0, r->g0_error, r->dof > 0 ? r->dof : INFINITY}, x.g0);
           if (judge(diff, band_pm(0.0, 0.0)).outcome == Outcome::kDeviates)
             disagree += (disagree.empty() ? "" : ", ") + mu_text(x.mu) + ": fit minus static " + fmt_pm(diff);
         }

@@ -88,7 +88,7 @@ std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::str
     for (std::size_t i = 0; i + 1 < m.size(); ++i) {
       const Estimate& a = m[i].z0;
       const Estimate& c = m[i + 1].z0;
-      const Estimate step{c.value - a.value, std::hypot(a.error, c.error), std::min(a.dof, c.dof)};
+      const Estimate step = difference(c, a);
       parts.push_back(judge(step, band_below(0.0)));
       names.push_back(fmt(m[i].mu) + " -> " + fmt(m[i + 1].mu));
       list += (list.empty() ? "" : ", ") + names.back() + ": " + fmt_pm(step);

@@ -186,9 +186,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   if (g_small < jump_gamma0 * (1 - 1e-9)) {
     std::string beside;
     if (js.ok && jp && jp->ok) {
-      const Estimate diff{jp->relative.value - js.relative.value,
-                          std::hypot(jp->relative.error, js.relative.error),
-                          std::min(jp->relative.dof, js.relative.dof)};
+      const Estimate diff = difference(jp->relative, js.relative);
       const Verdict agree = judge(diff, band_pm(0.0, 0.0));
       beside = "; beside " + fmt(jump_gamma0) + ": J/G(top) there minus here = " + fmt_pm(diff) +
                (agree.outcome == Outcome::kDeviates
@@ -216,9 +214,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
       rows.push_back(make_row(qb, "J(largest gamma0) < J(1e-6)", "—",
                               not_resolved(!j_ref.ok ? j_ref.problem : jl.problem), how, keys, method));
     } else {
-      const Estimate diff{jl.relative.value - j_ref.relative.value,
-                          std::hypot(jl.relative.error, j_ref.relative.error),
-                          std::min(jl.relative.dof, j_ref.relative.dof)};
+      const Estimate diff = difference(jl.relative, j_ref.relative);
       rows.push_back(make_row(qb, "J(largest gamma0) < J(1e-6)",
                               "J/G(top) at " + fmt(g_large) + ": " + fmt_pm(jl.relative) + " vs at " +
                                   fmt(g_ref) + ": " + fmt_pm(j_ref.relative) + window_note,

@@ -52,9 +52,6 @@ ClaimRow large_amplitude_row(const Grid& grid, const Methods& methods, const std
     for (const auto& [gamma0, g] : cells)
       if (fl.count(gamma0)) r.emplace_back(gamma0, ratio(g, fl.at(gamma0)));
     if (r.size() < 2) continue;
-    const auto difference = [](const Estimate& a, const Estimate& b) {
-      return Estimate{a.value - b.value, std::hypot(a.error, b.error), std::min(a.dof, b.dof)};
-    };
     const Estimate& last = r.back().second;
     const Estimate fall = difference(last, r.front().second);
     const Estimate step = difference(last, r[r.size() - 2].second);

@@ -70,6 +70,10 @@ Estimate ratio(const Estimate& a, const Estimate& b) {
   return r;
 }
 
+Estimate difference(const Estimate& a, const Estimate& b) {
+  return {a.value - b.value, std::hypot(a.error, b.error), std::min(a.dof, b.dof)};
+}
+
 std::vector<Shear> at_phi(const std::vector<Shear>& shears, const std::optional<double>& phi) {
   if (!phi) return shears;
   std::vector<Shear> out;

@@ -44,6 +44,8 @@ Grid grid_of(const std::vector<Shear>& shears);
 
 // a / b with the relative errors added in quadrature; dof the smaller of the two.
 Estimate ratio(const Estimate& a, const Estimate& b);
+// a - b with the errors added in quadrature; dof the smaller of the two.
+Estimate difference(const Estimate& a, const Estimate& b);
 
 // The shears at one phi (all when no phi is given).
 std::vector<Shear> at_phi(const std::vector<Shear>& shears, const std::optional<double>& phi);
