@@ -110,8 +110,7 @@ report::ReportTables read_tables(const std::filesystem::path& dir) {
   if (!std::filesystem::is_directory(dir))
     throw pipeline::InputError("--from-tables " + dir.string() + " is not a folder");
   report::ReportTables tables;
-  for (const auto& [name, text] : report::to_tables({})) {
-    (void)text;
+  for (const std::string& name : report::table_names()) {
     const std::filesystem::path file = dir / (name + ".tsv");
     std::ifstream in(file, std::ios::binary);
     if (!in)
@@ -187,10 +186,8 @@ int main(int argc, char** argv) {
     if (!tables_dir.empty()) {
       std::filesystem::create_directories(tables_dir);
       table_files.emplace(std::filesystem::path(tables_dir) / ".sha256");
-      for (const auto& [name, text] : report::to_tables({})) {
-        (void)text;
+      for (const std::string& name : report::table_names())
         table_files->check_writable(std::filesystem::path(tables_dir) / (name + ".tsv"), "--tables-dir");
-      }
     }
     pipeline::Manifest m;
     try {

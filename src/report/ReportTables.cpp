@@ -362,6 +362,15 @@ ReportTables to_tables(const ReportInput& in) {
   return t;
 }
 
+const std::vector<std::string>& table_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, text] : to_tables({})) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
 ReportInput from_tables(const ReportTables& t) {
   ReportInput in;
   in.header = single_row(t, "header", header_columns());

@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "report/Report.h"
 
@@ -28,6 +29,8 @@ class TableError : public std::runtime_error {
 using ReportTables = std::map<std::string, std::string>;
 
 ReportTables to_tables(const ReportInput& in);
+// The names of the tables to_tables writes (without .tsv): what a tables folder must hold.
+const std::vector<std::string>& table_names();
 // Throws TableError for a missing table, a header that is not today's, a row of the wrong
 // width, or a field that does not parse.
 ReportInput from_tables(const ReportTables& tables);
