@@ -18,6 +18,13 @@ std::vector<ShearInput> shears(const FigureInputs& in, const std::string& group)
   return out;
 }
 
+std::vector<std::vector<double>> shear_cycles(const FigureInputs& in, const std::string& group) {
+  std::vector<std::vector<double>> out;
+  for (const store::Artifact* a : in.group(group, "shear"))
+    out.push_back(pipeline::shear_cycle_g_or_none(*a));
+  return out;
+}
+
 std::vector<PhicInput> phics(const FigureInputs& in, const std::string& group, bool required) {
   std::vector<PhicInput> out;
   for (const store::Artifact* a : in.group(group, "find_phic", required))

@@ -23,6 +23,9 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The artifacts of a group read through their schemas (FigureInputs::group checks the stage).
 std::vector<pipeline::ShearInput> shears(const FigureInputs& in, const std::string& group);
+// G of every cycle of each shear of the group, in the order of shears(); empty for a shear that
+// holds no cycles (a synthetic one: its convergence is then not known).
+std::vector<std::vector<double>> shear_cycles(const FigureInputs& in, const std::string& group);
 std::vector<pipeline::PhicInput> phics(const FigureInputs& in, const std::string& group,
                                        bool required);
 std::vector<pipeline::LinearInput> linears(const FigureInputs& in, const std::string& group);

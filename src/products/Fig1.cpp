@@ -1,6 +1,8 @@
 // fig1: G and G'' against gamma0 at one phi, a series per mu (descending, the frictionless last);
 // G_error is the shear's last-cycle change |G_n - G_n-1| of its per-cycle G (NaN with fewer than
 // 3 cycles: report::last_cycle_change, the report's error of a shear's G).
+#include <map>
+
 #include "figures/TableRows.h"
 #include "products/ProductSpec.h"
 #include "report/Rows.h"
@@ -14,18 +16,10 @@ using pipeline::ShearInput;
 
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   in.param("phi");
-  const auto arts = in.group("shear", "shear");
-  std::vector<ShearInput> s;
-  std::vector<double> error_of;  // by position in s
-  for (const auto* a : arts) {
-    s.push_back(pipeline::shear_input(*a));
-    error_of.push_back(report::last_cycle_change(pipeline::shear_cycle_g_or_none(*a)));
-  }
-  auto error = [&](const ShearInput& r) {
-    for (std::size_t k = 0; k < s.size(); ++k)
-      if (s[k].key == r.key) return error_of[k];
-    return figures::kNaN;
-  };
+  const auto s = figures::shears(in, "shear");
+  const auto cycles = figures::shear_cycles(in, "shear");
+  std::map<std::string, double> error;  // by shear key
+  for (std::size_t k = 0; k < s.size(); ++k) error[s[k].key] = report::last_cycle_change(cycles[k]);
   DataTable t("G", {"gamma0", "G", "G_error", "G_loss", "mu", "phi", "key"}, true);
   std::vector<double> mus;
   for (const auto& r : s) mus.push_back(r.mu);
@@ -33,7 +27,7 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
     t.add_series(figures::mu_title(mu));
     const auto rows = figures::rows_where(
         s, [&](const auto& r) { return figures::same(r.mu, mu); }, &ShearInput::gamma0);
-    for (const auto& r : rows) t.add_row({r.gamma0, r.g, error(r), r.g_loss, r.mu, r.phi, r.key});
+    for (const auto& r : rows) t.add_row({r.gamma0, r.g, error.at(r.key), r.g_loss, r.mu, r.phi, r.key});
   }
   return {t};
 }

@@ -20,12 +20,10 @@ using figures::key_number;
 std::vector<DataTable> tables(const figures::FigureInputs& in) {
   in.param("mu");
   in.param("gamma0");
-  const auto arts = in.group("shear", "shear");
-  std::vector<pipeline::ShearInput> s;
+  const auto s = figures::shears(in, "shear");
   std::vector<double> converged;
-  for (const auto* a : arts) {
-    s.push_back(pipeline::shear_input(*a));
-    switch (report::convergence(pipeline::shear_cycle_g_or_none(*a))) {
+  for (const std::vector<double>& cycles : figures::shear_cycles(in, "shear")) {
+    switch (report::convergence(cycles)) {
       case report::Convergence::kConverged: converged.push_back(1.0); break;
       case report::Convergence::kNotConverged: converged.push_back(0.0); break;
       case report::Convergence::kNotKnown: converged.push_back(figures::kNaN); break;
