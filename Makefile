@@ -15,7 +15,8 @@
 #   make audit        audit every figure and the report of the preset back to params and code
 #   make audit-all    audit the whole store and event log
 #   make gallery      make figures, then copy the figures, their data tables, the report's
-#                     tables and the report into GALLERY (default figures/gallery-$(PRESET)): what
+#                     tables and the report into GALLERY (figures/gallery for quick, else
+#                     figures/gallery-$(PRESET)): what
 #                     a session commits. `ctest -R Galleries` checks every committed gallery
 #                     renders again from its own tables to the same bytes (docs/figures.md)
 #   make gc           remove artifacts no preset's plan references (make gc DRY_RUN=1: list)
