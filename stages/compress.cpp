@@ -16,11 +16,11 @@
 
 #include "dem/Observables.h"
 #include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/CompressSettings.h"
 #include "pipeline/paths/CompressCheckpoint.h"
 #include "pipeline/artifacts/GenerateArtifact.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/paths/OutPath.h"
-#include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
@@ -67,20 +67,8 @@ int main(int argc, char** argv) {
 
     const pipeline::RunKey key = pipeline::compress_key(p, mu, in.provenance.key);
 
-    protocol::CompressSpec spec;
-    spec.law = pipeline::contact_law(p, mu);
-    spec.delta_phi = p.real("compress.delta_phi");
-    spec.save = grid;
-    spec.integrator = pipeline::integrator(p, options);
-    spec.relax = pipeline::compress_relax_settings(p);  // the method and the rule, docs/rest.md
-    if (p.text("relax.rule") == "rest") {
-      spec.verify_time = p.real("relax.t_verify");
-      spec.verify_rtol = p.real("relax.verify_rtol");
-      spec.coarse_delta_phi = p.real("compress.coarse_delta_phi");
-      if (pipeline::coarse_schedule(p)) spec.fine_above = p.real("compress.fine_above");
-    }
-    // The schedule's rules between keys (a multiple of delta_phi, the rule of rest) were checked
-    // where the params were loaded (params/PipelineRules.cpp), with where each value came from.
+    const protocol::CompressSpec spec =
+        pipeline::compress_spec(p, mu, grid, pipeline::integrator(p, options));
 
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     // A checkpoint of this key, if a run of it stopped: refused (exit 2) when it does not verify.

@@ -2,12 +2,11 @@
 //
 //   build/bin/generate --params params/smoke.yaml --seed 1
 
-#include <cstdio>
 
 #include "pipeline/artifacts/GenerateArtifact.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/paths/OutPath.h"
-#include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/GenerateSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
 #include "protocol/Generate.h"
@@ -30,20 +29,8 @@ int main(int argc, char** argv) {
     const params::Params p = pipeline::load_params(options);
     const pipeline::RunKey key = pipeline::generate_key(p, seed);
 
-    protocol::GenerateSpec spec;
-    spec.n = static_cast<std::size_t>(p.integer("generate.N"));
-    spec.phi_initial = p.real("generate.phi_I");
-    spec.seed = static_cast<std::uint64_t>(seed);
-    spec.kn = p.real("model.kn");  // the law the key records
-    spec.eta_n = p.real("model.eta_n");
-    spec.integrator = pipeline::integrator(p, options);
-    spec.relax = pipeline::generate_relax_settings(p);  // dynamics, or FIRE: docs/rest.md
-    spec.relax.report_every = 100000;
-    const char* measure = pipeline::fire_method(p) ? "force ratio" : "T";
-    spec.relax.progress = [measure](std::uint64_t step, double value) {
-      std::fprintf(stderr, "[generate] step %llu, %s = %.3e\n",
-                   static_cast<unsigned long long>(step), measure, value);
-    };
+    const protocol::GenerateSpec spec =
+        pipeline::generate_spec(p, seed, pipeline::integrator(p, options));
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,
                         pipeline::execution(options));

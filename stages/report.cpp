@@ -42,13 +42,6 @@ using namespace fj;
 
 namespace {
 
-// Whether a report section reads the group (products/Report.cpp declares which).
-bool read_by_sections(const std::string& group) {
-  for (const std::string& g : products::product("report").read_by_sections)
-    if (products::matches(g, group)) return true;
-  return false;
-}
-
 class Reader {
  public:
   explicit Reader(std::filesystem::path root) : root_(std::move(root)) {}
@@ -91,13 +84,11 @@ std::vector<report::G0Row> g0_rows(const pipeline::G0Output& g0) {
   return rows;
 }
 
-// The N of a finite-size group, finite_size.N<n>.phic or finite_size.N<n>.g0; none otherwise.
-std::optional<std::int64_t> finite_size_n(const std::string& group) {
-  const std::string prefix = "finite_size.";
-  if (group.rfind(prefix, 0) != 0) return std::nullopt;
-  const auto n = pipeline::finite_size_of_group(group.substr(prefix.size()));
-  if (!n) throw pipeline::InputError("group " + group + " is not finite_size.N<number>.phic or .g0");
-  return n;
+// The N of a finite-size group (N<n>.phic, N<n>.g0: products/FiniteSize.cpp).
+std::int64_t finite_size_n(const std::string& group) {
+  const auto n = pipeline::finite_size_of_group(group);
+  if (!n) throw pipeline::InputError("group " + group + " is not N<number>.phic or .g0");
+  return *n;
 }
 
 std::string date_range(std::set<std::string> dates) {
@@ -141,14 +132,12 @@ std::string joined(const std::set<std::string>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string read_groups;
-  for (const std::string& g : products::product("report").read_by_sections)
-    read_groups += (read_groups.empty() ? "" : ", ") + g;
+  const std::string read_groups = products::report_groups_read();
   CLI::App app{
       "report: the paper's claims (SPEC §6) and numbers beside ours, with verdicts (reproduced, "
       "deviates, not resolved at this size; rules in docs/report.md). Reads a report manifest "
-      "(its sections read the groups " + read_groups + "; params fig1.phi, fig3.mu, S1.mu, "
-      "S1.gamma0; every other group its product declares, src/products/Report.cpp, is verified), "
+      "(its sections read the groups " + read_groups + " and the params their products route "
+      "to them; every other group a product declares, src/products/, is verified), "
       "verifies every input artifact, writes the Markdown to --out atomically and records a "
       "`rendered` event; with --tables-dir, also what it read as text tables (<table>.tsv), "
       "from which --from-tables renders the same Markdown without the store (a gallery's "
@@ -203,14 +192,16 @@ int main(int argc, char** argv) {
       n_particles.insert(report::fmt(n));
       n_of.emplace(report::fmt(n), n);
     };
-    auto opt = [&](const std::string& name) -> std::optional<double> {
-      if (!m.has_param(name)) return std::nullopt;
-      return m.param(name);
-    };
-    d.fig1_phi = opt("fig1.phi");
-    d.fig3_mu = opt("fig3.mu");
-    d.s1_mu = opt("S1.mu");
-    d.s1_gamma0 = opt("S1.gamma0");
+    for (const auto& [name, value] : m.params) {
+      const auto feeds = products::report_param(name);
+      if (!feeds) continue;
+      switch (*feeds) {
+        case products::ReportParam::linear_regime_phi: d.fig1_phi = value; break;
+        case products::ReportParam::jump_mu: d.fig3_mu = value; break;
+        case products::ReportParam::omega_mu: d.s1_mu = value; break;
+        case products::ReportParam::omega_gamma0: d.s1_gamma0 = value; break;
+      }
+    }
 
     // Every input verified before anything is written: a bad input writes nothing. The manifest
     // holds only what the report declares (src/products/Report.cpp), each group its one stage.
@@ -221,104 +212,132 @@ int main(int argc, char** argv) {
       if (a.provenance.stage != in.stage)
         throw pipeline::InputError("manifest " + manifest_file + ": " + in.key + " in group " + in.group +
                                    " is a " + a.provenance.stage + " artifact, not " + in.stage);
-      if (!read_by_sections(in.group)) unused_groups.insert(in.group);
       dates.insert(a.provenance.end_time.substr(0, 10));
       commits.insert(a.provenance.git_commit.substr(0, 12) + (a.provenance.git_dirty ? " (dirty)" : ""));
 
-      const std::string& g = in.group;
-      if (const auto n = finite_size_n(g)) {  // another N: only the finite-size table reads it
-        if (in.stage == "find_phic") {
-          const pipeline::PhicInput p = pipeline::phic_input(a);
-          d.finite_size.samples.push_back({*n, p.mu, p.phi_c});
-        } else if (in.stage == "fit_g0_dz") {
-          for (const report::G0Row& r : g0_rows(pipeline::g0_output(a)))
-            d.finite_size.fits.push_back({*n, r.mu, r.z0, r.z0_error, r.g0, r.g0_error, r.a,
-                                          r.a_error, r.converged, r.samples, r.dof});
+      // Each group routed by the product that declares it (src/products/); a group no section
+      // reads is verified only, but every shear joins the static-vs-dynamic table.
+      using products::ReportSection;
+      const std::optional<products::ReportFeed> feed = products::report_feed(in.group);
+      const std::optional<ReportSection> section =
+          feed ? std::optional<ReportSection>(feed->section) : std::nullopt;
+      if (in.stage == "shear") {
+        const report::Shear s = shear_row(a, section == ReportSection::loop_shears);
+        if (shear_keys.insert(in.key).second) d.shears.push_back(s);
+        if (section == ReportSection::linear_regime_shears) {
+          d.methods.omega = s.omega;
+          d.fig1.push_back(s);
+        } else if (section == ReportSection::loop_shears) {
+          d.fig2.push_back(s);
+        } else if (section == ReportSection::jump_shears) {
+          d.fig3.push_back(s);
+        } else if (section == ReportSection::omega_shears) {
+          d.s1.push_back(s);
         }
+      }
+      if (!section) {
+        unused_groups.insert(in.group);
         continue;
       }
-      if (in.stage == "shear") {
-        report::Shear s = shear_row(a, g == "fig2.shear");
-        if (g == "fig1.shear") d.methods.omega = s.omega;
-        if (shear_keys.insert(in.key).second) d.shears.push_back(s);
-        if (g == "fig1.shear") d.fig1.push_back(s);
-        else if (g == "fig2.shear") d.fig2.push_back(s);
-        else if (g == "fig3.shear") d.fig3.push_back(s);
-        else if (g == "S1.shear") d.s1.push_back(s);
-      } else if (in.stage == "find_phic") {
-        const pipeline::PhicInput p = pipeline::phic_input(a);
-        // t_relax_min is a compress parameter; N a generate parameter, one step further up.
-        const pipeline::CompressInput compress = pipeline::compress_input(reader.get(p.sample));
-        const double t_relax = compress.t_relax_min;
-        const double n = reader.particles_under(p.sample);
-        // The protocol table's and figure's chains may be at another N (report.t_relax_N) or
-        // protocol: not the preset's.
-        const bool protocol_chain = g == "trelax.phic" || g.rfind("protocol.", 0) == 0;
-        if (std::isfinite(n) && !protocol_chain) add_n(n);
-        const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
-                               p.z0,      t_relax,     p.phi_c_error, p.g_th,
-                               compress.rule_label(), n,
-                               pipeline::relaxation_per_step(compress.index, p.phi_c)};
-        // How phi_c was found (the figures' own compressions, not the t_relax variants).
-        if (!protocol_chain) {
+      switch (*section) {
+        case ReportSection::finite_size_phic: {  // another N: only the finite-size table reads it
+          const pipeline::PhicInput p = pipeline::phic_input(a);
+          d.finite_size.samples.push_back({finite_size_n(feed->group), p.mu, p.phi_c});
+          break;
+        }
+        case ReportSection::finite_size_g0:
+          for (const report::G0Row& r : g0_rows(pipeline::g0_output(a)))
+            d.finite_size.fits.push_back({finite_size_n(feed->group), r.mu, r.z0, r.z0_error, r.g0,
+                                          r.g0_error, r.a, r.a_error, r.converged, r.samples, r.dof});
+          break;
+        case ReportSection::jump_phic:
+        case ReportSection::omega_phic:
+        case ReportSection::mu_phic:
+        case ReportSection::protocol_phic: {
+          const pipeline::PhicInput p = pipeline::phic_input(a);
+          // t_relax_min is a compress parameter; N a generate parameter, one step further up.
+          const pipeline::CompressInput compress = pipeline::compress_input(reader.get(p.sample));
+          const double t_relax = compress.t_relax_min;
+          const double n = reader.particles_under(p.sample);
+          const report::Phic row{p.key,     p.sample,    p.mu,   p.phi_c,
+                                 p.z0,      t_relax,     p.phi_c_error, p.g_th,
+                                 compress.rule_label(), n,
+                                 pipeline::relaxation_per_step(compress.index, p.phi_c)};
+          if (*section == ReportSection::protocol_phic) {  // maybe another N or protocol
+            d.trelax.push_back(row);
+            break;
+          }
+          // How phi_c was found and at which N (the figures' own compressions).
+          if (std::isfinite(n)) add_n(n);
           d.methods.phi_c = p.method;
           d.methods.phi_c_gamma0 = p.method_gamma0;
           d.methods.t_relax_min = t_relax;
           d.methods.delta_phi = compress.delta_phi;
+          if (*section == ReportSection::jump_phic) d.fig3_phic.push_back(row);
+          else if (*section == ReportSection::omega_phic) d.s1_phic.push_back(row);
+          else d.s5.push_back(row);
+          break;
         }
-        if (g == "fig3.phic") d.fig3_phic.push_back(row);
-        else if (g == "S1.phic") d.s1_phic.push_back(row);
-        else if (g == "S5.phic") d.s5.push_back(row);
-        else if (g == "trelax.phic") d.trelax.push_back(row);
-      } else if (in.stage == "linear" && g == "static.linear") {
-        const pipeline::LinearInput l = pipeline::linear_input(a);
-        for (const auto& st : l.states)
-          d.statics.push_back({l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
-                               static_cast<int>(st.status), st.unjammed_by_rule});
-      } else if (in.stage == "fit_scaling" && g == "fig4.scaling") {
-        const pipeline::ScalingOutput f = pipeline::scaling_output(a);
-        report::Scaling s;
-        s.key = f.key;
-        s.b1 = f.b1.value, s.b1_error = f.b1.error;
-        s.b2 = f.b2.value, s.b2_error = f.b2.error;
-        s.a0 = f.a0.value, s.a0_error = f.a0.error;
-        s.c = f.c.value, s.c_error = f.c.error;
-        s.converged = f.converged;
-        s.used = f.used;
-        s.points = f.points;
-        s.reduced_chi2 = f.reduced_chi2;
-        for (const pipeline::ScalingRow& r : f.rows) {
-          const auto k = static_cast<std::size_t>(r.sample);
-          s.point_sample.push_back(k < f.samples.size() ? f.samples[k] : std::string());
-          s.point_phi.push_back(r.phi);
-          s.point_dphi.push_back(r.dphi);
-          s.point_gamma0.push_back(r.gamma0);
-          s.point_f.push_back(r.g_over_g_lin);
-          s.point_mu.push_back(r.mu);
-          s.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));
-          s.point_g_frictionless.push_back(r.g_frictionless);
+        case ReportSection::statics: {
+          const pipeline::LinearInput l = pipeline::linear_input(a);
+          for (const auto& st : l.states)
+            d.statics.push_back({l.key, l.sample, l.mu, st.phi, st.g, st.g_stuck, st.sliding,
+                                 static_cast<int>(st.status), st.unjammed_by_rule});
+          break;
         }
-        d.scaling = s;
-        // Fig 4's shears join the static-vs-dynamic table (and the method's median of claim 4).
-        for (const std::string& k : a.provenance.input_keys) {
-          const store::Artifact& in_shear = reader.get(k);
-          if (in_shear.provenance.stage == "shear" && shear_keys.insert(k).second)
-            d.shears.push_back(shear_row(in_shear, false));
+        case ReportSection::scaling: {
+          const pipeline::ScalingOutput f = pipeline::scaling_output(a);
+          report::Scaling sc;
+          sc.key = f.key;
+          sc.b1 = f.b1.value, sc.b1_error = f.b1.error;
+          sc.b2 = f.b2.value, sc.b2_error = f.b2.error;
+          sc.a0 = f.a0.value, sc.a0_error = f.a0.error;
+          sc.c = f.c.value, sc.c_error = f.c.error;
+          sc.converged = f.converged;
+          sc.used = f.used;
+          sc.points = f.points;
+          sc.reduced_chi2 = f.reduced_chi2;
+          for (const pipeline::ScalingRow& r : f.rows) {
+            const auto k = static_cast<std::size_t>(r.sample);
+            sc.point_sample.push_back(k < f.samples.size() ? f.samples[k] : std::string());
+            sc.point_phi.push_back(r.phi);
+            sc.point_dphi.push_back(r.dphi);
+            sc.point_gamma0.push_back(r.gamma0);
+            sc.point_f.push_back(r.g_over_g_lin);
+            sc.point_mu.push_back(r.mu);
+            sc.point_reason.push_back(static_cast<double>(static_cast<int>(r.reason)));
+            sc.point_g_frictionless.push_back(r.g_frictionless);
+          }
+          d.scaling = sc;
+          // The fit's shears join the static-vs-dynamic table (and the method's median of claim 4).
+          for (const std::string& k : a.provenance.input_keys) {
+            const store::Artifact& in_shear = reader.get(k);
+            if (in_shear.provenance.stage == "shear" && shear_keys.insert(k).second)
+              d.shears.push_back(shear_row(in_shear, false));
+          }
+          break;
         }
-      } else if (in.stage == "fit_g0_dz" && g == "fig5.g0") {
-        const pipeline::G0Output g0 = pipeline::g0_output(a);
-        report::G0Dz z;
-        z.key = g0.key;
-        z.per_mu = g0_rows(g0);
-        const pipeline::GLinTable t = pipeline::g_lin_table_of(a);
-        for (const pipeline::GLinRow& r : t.rows) {
-          const auto k = static_cast<std::size_t>(r.sample);
-          if (r.used == 1.0 && k < t.samples.size()) z.used.push_back({t.samples[k], r.mu, r.phi});
+        case ReportSection::g0: {
+          const pipeline::G0Output g0 = pipeline::g0_output(a);
+          report::G0Dz z;
+          z.key = g0.key;
+          z.per_mu = g0_rows(g0);
+          const pipeline::GLinTable t = pipeline::g_lin_table_of(a);
+          for (const pipeline::GLinRow& r : t.rows) {
+            const auto k = static_cast<std::size_t>(r.sample);
+            if (r.used == 1.0 && k < t.samples.size()) z.used.push_back({t.samples[k], r.mu, r.phi});
+          }
+          z.line = {g0.line.slope, g0.line.slope_error, g0.line.intercept, g0.line.intercept_error,
+                    static_cast<double>(g0.line.dof), static_cast<double>(g0.line.n)};
+          d.methods.g_lin = g0.g_lin_method;
+          d.g0 = z;
+          break;
         }
-        z.line = {g0.line.slope, g0.line.slope_error, g0.line.intercept, g0.line.intercept_error,
-                  static_cast<double>(g0.line.dof), static_cast<double>(g0.line.n)};
-        d.methods.g_lin = g0.g_lin_method;
-        d.g0 = z;
+        case ReportSection::linear_regime_shears:
+        case ReportSection::loop_shears:
+        case ReportSection::jump_shears:
+        case ReportSection::omega_shears:
+          break;  // read above, with every shear
       }
     }
     // Shears also name N: their compress input's generate input.

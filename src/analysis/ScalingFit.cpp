@@ -163,4 +163,38 @@ ScalingFitResult fit_scaling(std::span<const ScalingPoint> points,
   return result;
 }
 
+ScalingFitWithPhiC fit_scaling_with_phi_c(std::span<const ScalingPoint> points,
+                                          std::span<const double> phi_c_errors,
+                                          const ScalingFitOptions& options) {
+  if (phi_c_errors.size() != points.size())
+    throw std::invalid_argument("fit_scaling_with_phi_c: " + std::to_string(phi_c_errors.size()) +
+                                " phi_c errors for " + std::to_string(points.size()) + " points");
+  ScalingFitWithPhiC out{fit_scaling(points, options), {}};
+  ScalingFitResult& fit = out.fit;
+  std::vector<ScalingFitResult> moved;
+  for (double sign : {-1.0, 1.0}) {
+    std::vector<ScalingPoint> shifted(points.begin(), points.end());
+    bool positive = true;
+    for (std::size_t k = 0; k < shifted.size(); ++k) {
+      shifted[k].dphi += sign * phi_c_errors[k];
+      positive = positive && shifted[k].dphi > 0.0;
+    }
+    if (!positive) continue;
+    ScalingFitResult f = fit_scaling(shifted, options);
+    if (f.converged) moved.push_back(std::move(f));
+  }
+  const auto part = [&](double ScalingParams::*member) {
+    if (!fit.converged || moved.empty()) return 0.0;
+    const double lo = moved.front().params.*member, hi = moved.back().params.*member;
+    return moved.size() == 2 ? 0.5 * std::fabs(hi - lo) : std::fabs(lo - fit.params.*member);
+  };
+  out.phi_c_errors = {part(&ScalingParams::b1), part(&ScalingParams::b2), part(&ScalingParams::a0),
+                      part(&ScalingParams::a1)};
+  fit.std_errors.b1 = std::hypot(fit.std_errors.b1, out.phi_c_errors.b1);
+  fit.std_errors.b2 = std::hypot(fit.std_errors.b2, out.phi_c_errors.b2);
+  fit.std_errors.a0 = std::hypot(fit.std_errors.a0, out.phi_c_errors.a0);
+  fit.std_errors.a1 = std::hypot(fit.std_errors.a1, out.phi_c_errors.a1);
+  return out;
+}
+
 }  // namespace fj::analysis

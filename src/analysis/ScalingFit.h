@@ -97,4 +97,16 @@ std::string second_plateau_reason(const ScalingPoint& p, const SecondPlateauRule
 [[nodiscard]] ScalingFitResult fit_scaling(std::span<const ScalingPoint> points,
                                            const ScalingFitOptions& options = {});
 
+// The fit with phi_c's error: the fit again with every dphi moved by -/+ its point's phi_c
+// error (phi_c_errors, one per point); half the change of each parameter (all of it when one
+// side leaves dphi > 0 or does not converge) joins its standard error in quadrature, and is
+// also given alone. As fit_g0_with_phi_c (G0Fit.h) for the other fit.
+struct ScalingFitWithPhiC {
+  ScalingFitResult fit;
+  ScalingParams phi_c_errors;  // zero when the fit did not converge or neither side could move
+};
+[[nodiscard]] ScalingFitWithPhiC fit_scaling_with_phi_c(std::span<const ScalingPoint> points,
+                                                        std::span<const double> phi_c_errors,
+                                                        const ScalingFitOptions& options = {});
+
 }  // namespace fj::analysis

@@ -8,6 +8,7 @@
 #include "dem/RandomPlacement.h"
 #include "dem/Relaxation.h"
 #include "dem/Simulation.h"
+#include "pipeline/cli/CompressSettings.h"
 #include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/StageKeys.h"
 

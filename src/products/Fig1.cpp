@@ -4,6 +4,8 @@
 #include <map>
 
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 #include "report/Rows.h"
 
@@ -32,6 +34,16 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t};
 }
 
+// Shears at one saved phi of the first sample, per mu and gamma0.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double phi = p.real("figures.fig1.phi");
+  jobs.require_saved_phi(phi, "figures.fig1.phi");
+  f.param("phi", phi);
+  for (double mu : jobs.mus("figures.fig1.mu"))
+    for (double g0 : p.reals("figures.fig1.gamma0")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0, {}));
+}
+
 }  // namespace
 
 const ProductSpec& fig1_product() {
@@ -41,6 +53,9 @@ const ProductSpec& fig1_product() {
       .groups = {{"shear", "shear", "shears at a saved phi of the first sample, per mu and gamma0"}},
       .params = {"phi"},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"shear", ReportSection::linear_regime_shears}},
+      .report_params = {{"phi", ReportParam::linear_regime_phi}},
   };
   return spec;
 }

@@ -1,5 +1,7 @@
 // fig2: stress-strain loops at one (phi, gamma0), a series per mu.
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -26,6 +28,16 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t};
 }
 
+// Shears at one saved phi and one gamma0 of the first sample, per mu.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double phi = p.real("figures.fig2.phi"), g0 = p.real("figures.fig2.gamma0");
+  jobs.require_saved_phi(phi, "figures.fig2.phi");
+  f.param("phi", phi);
+  f.param("gamma0", g0);
+  for (double mu : jobs.mus("figures.fig2.mu")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0, {}));
+}
+
 }  // namespace
 
 const ProductSpec& fig2_product() {
@@ -35,6 +47,8 @@ const ProductSpec& fig2_product() {
       .groups = {{"shear", "shear", "shears at a saved phi of the first sample, one gamma0, per mu"}},
       .params = {"phi", "gamma0"},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"shear", ReportSection::loop_shears}},
   };
   return spec;
 }

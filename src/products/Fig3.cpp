@@ -1,5 +1,7 @@
 // fig3: G against phi at one mu, a series per gamma0 (ascending), and phi_c.
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -25,6 +27,39 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t, figures::phic_rows(phic)};
 }
 
+// figures.fig3.cycles: [] or one count per figures.fig3.gamma0. A count equal to shear.cycles is
+// no override, so that shear keeps the key it shares with Figs 4 and S4.
+std::vector<ShearProtocol> protocols(const JobPlanner& jobs) {
+  const params::Params& p = jobs.params();
+  const auto& g0s = p.reals("figures.fig3.gamma0");
+  const auto cycles = p.integers("figures.fig3.cycles");
+  if (!cycles.empty() && cycles.size() != g0s.size())
+    throw jobs.error("figures.fig3.cycles",
+                     std::to_string(cycles.size()) + " counts for " + std::to_string(g0s.size()) +
+                         " amplitudes; give one per figures.fig3.gamma0, in its order, or [] "
+                         "(shear.cycles for every one)");
+  std::vector<ShearProtocol> out(g0s.size());
+  for (std::size_t i = 0; i < cycles.size(); ++i)
+    if (cycles[i] != p.integer("shear.cycles")) out[i].cycles = cycles[i];
+  return out;
+}
+
+// Shears of the first sample at saved phi and at its phi_c + dphi, per gamma0, and its phi_c.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double mu = p.real("figures.fig3.mu");
+  jobs.require_mu(mu, "figures.fig3.mu");
+  f.param("mu", mu);
+  const auto& g0s = p.reals("figures.fig3.gamma0");
+  const auto cycles = protocols(jobs);
+  for (std::size_t i = 0; i < g0s.size(); ++i) {
+    for (double phi : jobs.phis("figures.fig3.phi")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0s[i], cycles[i]));
+    for (double dphi : p.reals("figures.fig3.dphi"))
+      f.add("shear", jobs.shear_at_dphi(mu, 0, dphi, g0s[i], cycles[i]));
+  }
+  f.add("phic", jobs.find_phic(mu, 0, {}));
+}
+
 }  // namespace
 
 const ProductSpec& fig3_product() {
@@ -35,6 +70,9 @@ const ProductSpec& fig3_product() {
                  {"phic", "find_phic", "the first sample's find_phic"}},
       .params = {"mu"},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"shear", ReportSection::jump_shears}, {"phic", ReportSection::jump_phic}},
+      .report_params = {{"mu", ReportParam::jump_mu}},
   };
   return spec;
 }

@@ -6,6 +6,9 @@
 
 #include "figures/TableRows.h"
 #include "pipeline/artifacts/ScalingArtifact.h"
+#include "pipeline/cli/StageKeys.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -65,6 +68,22 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                       {"used", f.used},   {"points", f.points}})};
 }
 
+// One fit_scaling over the shears at phi_c + dphi of every sample and mu (with the static G_lin,
+// the samples' linear artifacts too).
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const bool static_g_lin = pipeline::static_g_lin(p);
+  std::vector<std::string> shears, phic, linear;
+  for (double mu : jobs.mus("figures.fig4.mu"))
+    for (std::size_t s = 0; s < jobs.samples(); ++s) {
+      phic.push_back(jobs.find_phic(mu, s, {}));
+      if (static_g_lin) linear.push_back(jobs.linear(mu, s, {}));
+      for (double dphi : p.reals("figures.fig4.dphi"))
+        for (double g0 : p.reals("figures.fig4.gamma0")) shears.push_back(jobs.shear_at_dphi(mu, s, dphi, g0, {}));
+    }
+  f.add("scaling", jobs.fit_scaling(shears, phic, linear));
+}
+
 }  // namespace
 
 const ProductSpec& fig4_product() {
@@ -74,6 +93,8 @@ const ProductSpec& fig4_product() {
       .groups = {{"scaling", "fit_scaling",
                   "one fit_scaling over shears at phi_c + dphi of every sample"}},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"scaling", ReportSection::scaling}},
   };
   return spec;
 }

@@ -1,5 +1,8 @@
 // fig5: G0 against mu (every per_mu row; the script plots the converged ones).
 #include "figures/TableRows.h"
+#include "products/G0Fit.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -17,6 +20,8 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                })};
 }
 
+void plan(JobPlanner& jobs, ManifestWriter& f) { f.add("g0", g0_fit(jobs)); }
+
 }  // namespace
 
 const ProductSpec& fig5_product() {
@@ -25,6 +30,8 @@ const ProductSpec& fig5_product() {
       .description = "G0 against mu",
       .groups = {{"g0", "fit_g0_dz", "one fit_g0_dz over every sample of figures.fig5.mu"}},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"g0", ReportSection::g0}},
   };
   return spec;
 }

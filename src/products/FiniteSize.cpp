@@ -9,6 +9,11 @@
 #include "figures/TableRows.h"
 #include "pipeline/cli/InputError.h"
 #include "pipeline/files/Manifest.h"
+#include "analysis/Format.h"
+#include "pipeline/cli/StageKeys.h"
+#include "products/G0Fit.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -71,6 +76,45 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t};
 }
 
+bool made(const params::Params& p) { return !p.integers("finite_size.N").empty(); }
+
+// phi_c, Z0, G0 and a at each other N by the preset's protocol, static phi_c and G_lin (no
+// shear), over every sample; the preset's own N is Fig 5's fit.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  if (!pipeline::static_phi_c(p) || !pipeline::static_g_lin(p))
+    throw jobs.error("finite_size.N",
+                     "the finite-size chains use the static method; set find_phic.method and "
+                     "fit.g_lin_method to static");
+  for (std::int64_t n : p.integers("finite_size.N"))
+    if (n == jobs.disks())
+      throw jobs.error("finite_size.N", "N = " + std::to_string(n) +
+                                            " is the preset's generate.N, whose chains the figures "
+                                            "have already");
+  const std::string own = "N" + std::to_string(jobs.disks());
+  f.add(own + ".g0", g0_fit(jobs));
+  for (double mu : jobs.mus("finite_size.mu"))
+    for (std::size_t s = 0; s < jobs.samples(); ++s) f.add(own + ".phic", jobs.find_phic(mu, s, {}));
+  const std::vector<double> g0_mus = g0_fit_mus(jobs);
+  for (std::int64_t n : p.integers("finite_size.N")) {
+    const Chain v{{}, n, {}};
+    std::vector<std::string> phic, lin;
+    for (double mu : jobs.mus("finite_size.mu")) {
+      if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end())
+        throw jobs.error("finite_size.mu", "mu = " + analysis::fmt_g(mu) +
+                                               " is not in figures.fig5.mu, so the preset's own N "
+                                               "has no G0 there");
+      for (std::size_t s = 0; s < samples_at_other_n(jobs); ++s) {
+        phic.push_back(jobs.find_phic(mu, s, v));
+        lin.push_back(jobs.linear(mu, s, v));
+      }
+    }
+    const std::string size = "N" + std::to_string(n);
+    f.add(size + ".g0", jobs.fit_g0_dz({}, phic, lin, v));
+    for (const auto& k : phic) f.add(size + ".phic", k);
+  }
+}
+
 }  // namespace
 
 const ProductSpec& finite_size_product() {
@@ -80,6 +124,10 @@ const ProductSpec& finite_size_product() {
       .groups = {{"N<n>.g0", "fit_g0_dz", "the fit_g0_dz of the chains at N = <n>"},
                  {"N<n>.phic", "find_phic", "the find_phic of the chains at N = <n>"}},
       .tables = tables,
+      .made = made,
+      .plan = plan,
+      .report_sections = {{"N<n>.phic", ReportSection::finite_size_phic},
+                          {"N<n>.g0", ReportSection::finite_size_g0}},
   };
   return spec;
 }

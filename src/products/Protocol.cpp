@@ -11,6 +11,9 @@
 #include "pipeline/artifacts/CompressArtifact.h"
 #include "pipeline/cli/InputError.h"
 #include "pipeline/artifacts/RelaxationPerStep.h"
+#include "products/ProtocolChains.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 #include "report/Stats.h"
 
@@ -108,6 +111,23 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {points, rows};
 }
 
+// The preset's own chains (S5's, or at report.t_relax_N that N's), then the protocol variants,
+// each find_phic with its compression, whose index holds the tau relaxed per step.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const ProtocolChains pc = protocol_chains(jobs);
+  const auto add_chain = [&](const std::string& group, double mu, std::size_t s, const Chain& v) {
+    f.add(group, jobs.find_phic(mu, s, v));
+    f.add("compress", jobs.compress(mu, s, v));
+  };
+  if (!pc.disks)
+    for (double mu : jobs.mus("figures.fig5.mu"))
+      for (std::size_t s = 0; s < jobs.samples(); ++s) add_chain("phic", mu, s, {});
+  for (std::size_t k = 0; k < pc.chains.size(); ++k)
+    for (double mu : pc.mus)
+      for (std::size_t s = 0; s < pc.samples; ++s)
+        add_chain(pc.disks && k == 0 ? "phic" : "trelax.phic", mu, s, pc.chains[k]);
+}
+
 }  // namespace
 
 const ProductSpec& protocol_product() {
@@ -125,6 +145,7 @@ const ProductSpec& protocol_product() {
                   "the compression of every find_phic of both groups: its rule and the tau "
                   "relaxed at each saved state"}},
       .tables = tables,
+      .plan = plan,
   };
   return spec;
 }

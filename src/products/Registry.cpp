@@ -28,8 +28,8 @@ const std::vector<const ProductSpec*>& all_products() {
   static const std::vector<const ProductSpec*> list = {
       &fig1_product(), &fig2_product(), &fig3_product(), &fig4_product(), &fig5_product(),
       &s1_product(),   &s2_product(),   &s3_product(),   &s4_product(),   &s5_product(),
-      &s6_product(),   &s7_product(),   &s8_product(),   &finite_size_product(),
-      &protocol_product(), &report_product(),
+      &s6_product(),   &s7_product(),   &s8_product(),   &protocol_product(),
+      &finite_size_product(), &report_product(),
   };
   return list;
 }
@@ -71,6 +71,50 @@ bool declares_param(const ProductSpec& spec, const std::string& name) {
         return true;
     }
   return false;
+}
+
+namespace {
+
+// The report's feeds under their names in its manifest: a figure's "<figure>.<group>", the
+// report's own under theirs.
+template <class Feed, class Visit>
+void each_feed(const std::vector<Feed> ProductSpec::*list, Visit visit) {
+  for (const ProductSpec* p : all_products()) {
+    if (!p->figure() && !p->carries_figures) continue;
+    const std::string prefix = p->carries_figures ? "" : p->name + ".";
+    for (const Feed& f : p->*list) visit(*p, prefix, f);
+  }
+}
+
+}  // namespace
+
+std::optional<ReportFeed> report_feed(const std::string& group) {
+  std::optional<ReportFeed> found;
+  each_feed(&ProductSpec::report_sections,
+            [&](const ProductSpec& p, const std::string& prefix, const SectionFeed& f) {
+              if (found || group.compare(0, prefix.size(), prefix) != 0) return;
+              const std::string inner = group.substr(prefix.size());
+              if (matches(f.group, inner)) found = ReportFeed{f.section, p.name, inner};
+            });
+  return found;
+}
+
+std::optional<ReportParam> report_param(const std::string& name) {
+  std::optional<ReportParam> found;
+  each_feed(&ProductSpec::report_params,
+            [&](const ProductSpec&, const std::string& prefix, const ParamFeed& f) {
+              if (!found && name == prefix + f.param) found = f.feeds;
+            });
+  return found;
+}
+
+std::string report_groups_read() {
+  std::string names;
+  each_feed(&ProductSpec::report_sections,
+            [&](const ProductSpec&, const std::string& prefix, const SectionFeed& f) {
+              names += (names.empty() ? "" : ", ") + prefix + f.group;
+            });
+  return names;
 }
 
 std::string figure_names() {

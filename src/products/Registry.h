@@ -1,7 +1,8 @@
 #pragma once
 // Every product, in one explicit list (Registry.cpp): to add a figure, write its file
-// src/products/<Name>.cpp (its ProductSpec and table builder), add one line to the list, and
-// write figures/<name>.gp; then give plan (src/dag/Plan.cpp) the jobs its groups hold.
+// src/products/<Name>.cpp (its ProductSpec: groups, params, plan, table builder, the report
+// sections it feeds), add one line to the list, and write figures/<name>.gp. plan asks the
+// products for their jobs in the list's order, and the report routes groups through them.
 
 #include <optional>
 #include <string>
@@ -25,6 +26,18 @@ const ProductSpec& product(const std::string& name);
 std::optional<GroupSpec> declared_group(const ProductSpec& spec, const std::string& group);
 // Whether `spec` declares the param (for the report: "<figure>.<param>" too).
 bool declares_param(const ProductSpec& spec, const std::string& name);
+
+// A group of the report's manifest that a report section reads: the section, the product it is
+// carried from and its group there ("fig1", "shear"; the report's own: "report", "trelax.phic").
+struct ReportFeed {
+  ReportSection section;
+  std::string product, group;
+};
+std::optional<ReportFeed> report_feed(const std::string& group);
+// The report's data a param of the report's manifest ("fig1.phi") gives; nullopt: none.
+std::optional<ReportParam> report_param(const std::string& name);
+// "fig1.shear, fig2.shear, ...": the groups report sections read, for --help.
+std::string report_groups_read();
 
 // "fig1 fig2 ...": the names of the figure products, for --help.
 std::string figure_names();

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 #include "report/ClaimSupport.h"
 
@@ -63,6 +65,21 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t, st};
 }
 
+// Shears of the first sample at phi_c + dphi, per omega, its phi_c, and its static response (the
+// omega -> 0 line). S2 draws the same (S2.cpp).
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double mu = p.real("figures.S1.mu"), g0 = p.real("figures.S1.gamma0");
+  jobs.require_mu(mu, "figures.S1.mu");
+  f.param("mu", mu);
+  f.param("gamma0", g0);
+  for (double dphi : p.reals("figures.S1.dphi"))
+    for (double omega : p.reals("figures.S1.omega"))
+      f.add("shear", jobs.shear_at_dphi(mu, 0, dphi, g0, {omega, {}}));
+  f.add("phic", jobs.find_phic(mu, 0, {}));
+  f.add("linear", jobs.linear(mu, 0, {}));
+}
+
 }  // namespace
 
 const ProductSpec& s1_product() {
@@ -74,6 +91,9 @@ const ProductSpec& s1_product() {
                  {"linear", "linear", "the first sample's static response: the omega -> 0 line"}},
       .params = {"mu", "gamma0"},
       .tables = tables,
+      .plan = plan,
+      .report_sections = {{"shear", ReportSection::omega_shears}, {"phic", ReportSection::omega_phic}},
+      .report_params = {{"mu", ReportParam::omega_mu}, {"gamma0", ReportParam::omega_gamma0}},
   };
   return spec;
 }

@@ -1,5 +1,7 @@
 // S3: loops at one (mu, phi), a series per gamma0 (descending), and the frictionless loop(s).
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -32,6 +34,21 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {loops("loop", arts, ""), loops("frictionless", fl, "μ = 0, ")};
 }
 
+// Shears of the first sample at one saved phi at small mu, and one frictionless (none when its
+// gamma0 is 0).
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double mu = p.real("figures.S3.mu"), phi = p.real("figures.S3.phi");
+  const double frictionless_g0 = p.real("figures.S3.frictionless_gamma0");
+  jobs.require_mu(mu, "figures.S3.mu");
+  if (frictionless_g0 > 0.0) jobs.require_mu(0.0, "figures.S3.frictionless_gamma0");
+  jobs.require_saved_phi(phi, "figures.S3.phi");
+  f.param("mu", mu);
+  f.param("phi", phi);
+  for (double g0 : p.reals("figures.S3.gamma0")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0, {}));
+  if (frictionless_g0 > 0.0) f.add("frictionless", jobs.shear_at_phi(0.0, 0, phi, frictionless_g0, {}));
+}
+
 }  // namespace
 
 const ProductSpec& s3_product() {
@@ -42,6 +59,7 @@ const ProductSpec& s3_product() {
                  {"frictionless", "shear", "the mu = 0 shear at the same phi (may be empty)"}},
       .params = {"mu", "phi"},
       .tables = tables,
+      .plan = plan,
   };
   return spec;
 }

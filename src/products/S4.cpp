@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "figures/TableRows.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -72,6 +74,22 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
   return {t, pc, st};
 }
 
+// Shears over saved phi and phi_c + dphi of two samples (the one there is, in a preset of one
+// seed), each sample's phi_c and static response (G_static of every saved state).
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  const params::Params& p = jobs.params();
+  const double mu = p.real("figures.S4.mu"), g0 = p.real("figures.S4.gamma0");
+  jobs.require_mu(mu, "figures.S4.mu");
+  f.param("mu", mu);
+  f.param("gamma0", g0);
+  for (std::size_t s = 0; s < std::min<std::size_t>(2, jobs.samples()); ++s) {
+    for (double phi : jobs.phis("figures.S4.phi")) f.add("shear", jobs.shear_at_phi(mu, s, phi, g0, {}));
+    for (double dphi : p.reals("figures.S4.dphi")) f.add("shear", jobs.shear_at_dphi(mu, s, dphi, g0, {}));
+    f.add("phic", jobs.find_phic(mu, s, {}));
+    f.add("linear", jobs.linear(mu, s, {}));
+  }
+}
+
 }  // namespace
 
 const ProductSpec& s4_product() {
@@ -83,6 +101,7 @@ const ProductSpec& s4_product() {
                  {"linear", "linear", "each sample's static response"}},
       .params = {"mu", "gamma0"},
       .tables = tables,
+      .plan = plan,
   };
   return spec;
 }

@@ -1,6 +1,9 @@
 // S6: G0 against Z0 - Z_iso, and fit_g0_dz's line G0 = c + s (Z0 - Z_iso), the one the report
 // judges.
 #include "figures/TableRows.h"
+#include "products/G0Fit.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -24,6 +27,8 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                     {"n", static_cast<double>(g.line.n)}})};
 }
 
+void plan(JobPlanner& jobs, ManifestWriter& f) { f.add("g0", g0_fit(jobs)); }
+
 }  // namespace
 
 const ProductSpec& s6_product() {
@@ -32,6 +37,7 @@ const ProductSpec& s6_product() {
       .description = "G0 against Z0 - 3, and the line G0 = c + s (Z0 - 3) the report judges",
       .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
       .tables = tables,
+      .plan = plan,
   };
   return spec;
 }

@@ -4,6 +4,9 @@
 #include "figures/TableRows.h"
 #include "pipeline/artifacts/GLinTable.h"
 #include "pipeline/cli/InputError.h"
+#include "products/G0Fit.h"
+#include "products/JobPlanner.h"
+#include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -40,6 +43,12 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                   })};
 }
 
+// Fig 5's fit, with the series of figures.S8.mu.
+void plan(JobPlanner& jobs, ManifestWriter& f) {
+  for (double mu : jobs.params().reals("figures.S8.mu")) f.param("mu", mu);
+  f.add("g0", g0_fit(jobs));
+}
+
 }  // namespace
 
 const ProductSpec& s8_product() {
@@ -49,6 +58,7 @@ const ProductSpec& s8_product() {
       .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
       .params = {"mu"},  // repeated: the series
       .tables = tables,
+      .plan = plan,
   };
   return spec;
 }

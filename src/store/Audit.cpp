@@ -13,7 +13,7 @@
 #include "store/Checkpoint.h"
 #include "store/EventLog.h"
 #include "store/Placement.h"
-#include "store/ProvenanceHash.h"
+#include "store/ProvenanceCheck.h"
 #include "store/Sha256.h"
 #include "store/StoreIndex.h"
 #include "store/StorePaths.h"
@@ -23,17 +23,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-Finding error(std::string check, std::string subject, std::string message) {
-  return {Severity::kError, std::move(check), std::move(subject), std::move(message)};
-}
-Finding warning(std::string check, std::string subject, std::string message) {
-  return {Severity::kWarning, std::move(check), std::move(subject), std::move(message)};
-}
-
-std::string short_hash(const std::string& h) {
-  return h.size() > 12 ? h.substr(0, 12) : h;
-}
 
 // The params line of a key text, i.e. the canonical parameters.
 std::string params_of_key_text(const std::string& text) {
@@ -50,7 +39,7 @@ bool pid_alive(std::int64_t pid) {
 
 class Auditor {
  public:
-  explicit Auditor(const AuditOptions& o) : opt_(o) {
+  explicit Auditor(const AuditOptions& o) : opt_(o), executables_(o.bin_dir) {
     report_.log_lines = 0;
     lines_ = EventLog(log_path(opt_.root)).read(&torn_);
     index_ = StoreIndex::project(lines_);
@@ -71,7 +60,7 @@ class Auditor {
 
   void check_chain() {
     if (auto brk = fj::store::check_chain(lines_, torn_))
-      add(error("log_chain", subject_line(brk->line), "chain broken at " + brk->problem));
+      add(Finding::error("log_chain", subject_line(brk->line), "chain broken at " + brk->problem));
   }
 
   void check_runs() {
@@ -84,15 +73,15 @@ class Auditor {
         open[run] = line.number;
       } else if (type == "finished" || type == "failed") {
         if (open.erase(run) == 0)
-          add(error("orphan_end", subject_line(line.number),
+          add(Finding::error("orphan_end", subject_line(line.number),
                     "a `" + type + "` event of run " + run + " that has no `started`"));
       } else if (type == "repaired") {
-        add(warning("log_repaired", subject_line(line.number),
+        add(Finding::warning("log_repaired", subject_line(line.number),
                     "audit --repair cut a torn last line of " +
                         std::to_string(e.value("removed_bytes", std::uint64_t{0})) +
                         " bytes here (its text is kept in this event)"));
       } else if (type != "rendered" && type != "collected") {
-        add(error("unknown_event", subject_line(line.number), "unknown event type '" + type + "'"));
+        add(Finding::error("unknown_event", subject_line(line.number), "unknown event type '" + type + "'"));
       }
     }
     for (const auto& [run, number] : open) {
@@ -104,15 +93,15 @@ class Auditor {
           e.value("host", "?") + (placement.under_slurm() ? ", " + placement.text() : "") + ")";
       const auto done = last_finished_by_key_.find(e.value("key", ""));
       if (e.value("host", "") == host_name() && pid_alive(e.value("pid", std::int64_t{0})))
-        add(warning("running", subject_line(number), "started and still running: " + what));
+        add(Finding::warning("running", subject_line(number), "started and still running: " + what));
       else if (done != last_finished_by_key_.end() && done->second > number)
         // A killed run that a later run of the same key completed (make figures, interrupted
         // and rerun): history, not damage.
-        add(warning("interrupted_then_completed", subject_line(number),
+        add(Finding::warning("interrupted_then_completed", subject_line(number),
                     "interrupted, and completed by the run finished at line " +
                         std::to_string(done->second) + ": " + what));
       else
-        add(error("interrupted_run", subject_line(number),
+        add(Finding::error("interrupted_run", subject_line(number),
                   "started but never finished or failed (an interrupted run): " + what));
     }
   }
@@ -121,25 +110,25 @@ class Auditor {
     std::error_code ec;
     for (const auto& stage : fs::directory_iterator(store_dir(opt_.root), ec)) {
       if (!stage.is_directory()) {
-        add(warning("unexpected_file", stage.path().string(), "not a stage folder"));
+        add(Finding::warning("unexpected_file", stage.path().string(), "not a stage folder"));
         continue;
       }
       for (const auto& entry : fs::directory_iterator(stage.path())) {
         const fs::path& p = entry.path();
         if (is_temporary_name(p)) {
-          add(warning("temporary_file", p.string(),
+          add(Finding::warning("temporary_file", p.string(),
                       "left by an interrupted write; the next write of that key removes it"));
         } else if (p.extension() == ".h5" && entry.is_symlink() && !entry.is_regular_file()) {
-          add(error("artifact_symlink", p.string(), symlink_message(p)));
+          add(Finding::error("artifact_symlink", p.string(), symlink_message(p)));
         } else if (p.extension() == ".h5" && entry.is_regular_file()) {
           const auto& c = check_artifact(p);
           for (const auto& f : c.findings) add(f);
           if (c.artifact)
             for (const auto& k : c.artifact->provenance.input_keys)
               if (!find_artifact(opt_.root, k))
-                add(error("input_missing", p.string(), "its input " + k + " is missing"));
+                add(Finding::error("input_missing", p.string(), "its input " + k + " is missing"));
         } else {
-          add(warning("unexpected_file", p.string(), "not an artifact"));
+          add(Finding::warning("unexpected_file", p.string(), "not an artifact"));
         }
       }
     }
@@ -157,7 +146,7 @@ class Auditor {
         continue;
       }
       if (it->path().filename().string().find(".tmp-") != std::string::npos)
-        add(warning("temporary_file", it->path().string(),
+        add(Finding::warning("temporary_file", it->path().string(),
                     "a temporary left by an interrupted or failed write (not by this audit); "
                     "nothing reads it: remove it"));
     }
@@ -170,15 +159,15 @@ class Auditor {
     const CheckpointFolder folder = list_checkpoints(opt_.root);
     const fs::path place = opt_.root / "checkpoints";
     if (folder.not_a_folder)
-      add(warning("unexpected_file", place.string(),
+      add(Finding::warning("unexpected_file", place.string(),
                   "is " + *folder.not_a_folder + ", not the checkpoints folder: compress refuses "
                   "to start a run with checkpoints until it is moved away"));
     for (const auto& f : folder.foreign)
-      add(warning("unexpected_file", f.string(),
+      add(Finding::warning("unexpected_file", f.string(),
                   "not a checkpoint (<root>/checkpoints/<stage>/<key>.h5): nothing reads it"));
     for (const auto& c : folder.checkpoints)
       if (find_artifact(opt_.root, c.key))
-        add(warning("stale_checkpoint", c.file.string(),
+        add(Finding::warning("stale_checkpoint", c.file.string(),
                     "the artifact of its key is in the store, so nothing will resume from it; "
                     "`make gc` removes it"));
   }
@@ -187,7 +176,7 @@ class Auditor {
     for (const auto& [key, entry] : index_.entries()) {
       const fs::path p = opt_.root / entry.path;
       if (!fs::is_regular_file(p))
-        add(error("artifact_missing", p.string(),
+        add(Finding::error("artifact_missing", p.string(),
                   "the `finished` event at line " + std::to_string(entry.line) +
                       " records this artifact, but the file is gone"));
     }
@@ -204,10 +193,10 @@ class Auditor {
     if (!fs::exists(p)) return;
     try {
       if (StoreIndex::load_json(p) != index_.to_json())
-        add(warning("index_stale", p.string(),
+        add(Finding::warning("index_stale", p.string(),
                     "differs from the projection of the log; run audit --rebuild-index"));
     } catch (const std::exception& e) {
-      add(warning("index_stale", p.string(), std::string("unreadable: ") + e.what()));
+      add(Finding::warning("index_stale", p.string(), std::string("unreadable: ") + e.what()));
     }
   }
 
@@ -221,7 +210,7 @@ class Auditor {
       if (fs::equivalent(resolve_figure(opt_.root, recorded), figure, ec)) number = n;
     }
     if (number == 0) {
-      node.findings.push_back(error("figure_unrecorded", figure.string(),
+      node.findings.push_back(Finding::error("figure_unrecorded", figure.string(),
                                     "no `rendered` event in the log records this figure"));
       return node;
     }
@@ -283,7 +272,7 @@ class Auditor {
       std::string msg = "no artifact with this key in " + store_dir(opt_.root).string();
       if (const auto* entry = index_.find(key))
         msg += " (its `finished` event is at line " + std::to_string(entry->line) + ")";
-      node.findings.push_back(error("artifact_missing", key, msg));
+      node.findings.push_back(Finding::error("artifact_missing", key, msg));
       // The log still says what it was: show that, and keep walking.
       auto it = started_by_key_.find(key);
       if (it != started_by_key_.end()) {
@@ -324,6 +313,10 @@ class Auditor {
            ", not an artifact file (the store holds files, never links)";
   }
 
+  std::optional<LoggedEvent> event_at(std::size_t number) const {
+    return LoggedEvent{&*lines_[number - 1].event, number};
+  }
+
   std::string subject_line(std::size_t number) const {
     return log_path(opt_.root).string() + ":" + std::to_string(number);
   }
@@ -335,124 +328,57 @@ class Auditor {
     ++report_.artifacts_checked;
     const std::string s = file.string();
     // lstat: an artifact replaced by a link verifies through it, but the store holds files.
-    if (fs::is_symlink(file)) c.findings.push_back(error("artifact_symlink", s, symlink_message(file)));
+    if (fs::is_symlink(file)) c.findings.push_back(Finding::error("artifact_symlink", s, symlink_message(file)));
     try {
       c.artifact = load_artifact(file);
     } catch (const std::exception& e) {
-      c.findings.push_back(error("artifact_invalid", s, e.what()));
+      c.findings.push_back(Finding::error("artifact_invalid", s, e.what()));
       return c;
     }
     const Provenance& p = c.artifact->provenance;
     for (const auto& problem : verify_artifact(*c.artifact)) {
       const bool hash = problem.rfind("content hash mismatch", 0) == 0 ||
                         problem.find("after the HDF5 end of file") != std::string::npos;
-      c.findings.push_back(error(hash ? "artifact_modified" : "artifact_invalid", s, problem));
+      c.findings.push_back(Finding::error(hash ? "artifact_modified" : "artifact_invalid", s, problem));
     }
     if (file.parent_path().filename() != p.stage)
-      c.findings.push_back(error(
+      c.findings.push_back(Finding::error(
           "artifact_invalid", s,
           "in folder " + file.parent_path().filename().string() + " but made by stage " + p.stage));
     const IndexEntry* entry = index_.find(p.key);
     if (entry == nullptr) {
-      c.findings.push_back(error("artifact_unlogged", s,
+      c.findings.push_back(Finding::error("artifact_unlogged", s,
                                  "no `finished` event in the log made this artifact (copied in "
                                  "by hand, or its event was lost)"));
     } else {
       if (entry->content_hash != p.content_hash)
-        c.findings.push_back(error(
+        c.findings.push_back(Finding::error(
             "artifact_differs_from_log", s,
             "its content hash " + short_hash(p.content_hash) + " is not the one recorded at line " +
                 std::to_string(entry->line) + " (" + short_hash(entry->content_hash) + ")"));
       if (entry->content_hashes.size() > 1)
-        c.findings.push_back(warning("not_reproducible", s,
+        c.findings.push_back(Finding::warning("not_reproducible", s,
                                      "its key was made " +
                                          std::to_string(entry->content_hashes.size()) +
                                          " times with different content"));
     }
-    if (entry != nullptr) check_provenance(p, s, c.findings);
+    if (entry != nullptr) {
+      const auto started = started_by_run_.find(p.run);
+      const auto finished = finished_by_run_.find(p.run);
+      for (auto& f : provenance_against_run(
+               p, s, started == started_by_run_.end() ? std::nullopt : event_at(started->second),
+               finished == finished_by_run_.end() ? std::nullopt : event_at(finished->second)))
+        c.findings.push_back(std::move(f));
+    }
     if (opt_.head_commit && p.git_commit != *opt_.head_commit)
-      c.findings.push_back(warning(
+      c.findings.push_back(Finding::warning(
           "other_commit", s, "made by commit " + p.git_commit + ", HEAD is " + *opt_.head_commit));
     if (p.git_dirty)
       c.findings.push_back(
-          warning("dirty_tree", s,
+          Finding::warning("dirty_tree", s,
                   "made from a work tree with uncommitted changes (commit " + p.git_commit + ")"));
-    check_executable(p, s, c.findings);
+    if (auto f = executables_.check(p, s)) c.findings.push_back(std::move(*f));
     return c;
-  }
-
-  // The provenance of a logged artifact against the events of its own run: the facts its
-  // `started` event holds, and the provenance hash its `finished` event recorded (which covers
-  // what the log does not repeat: compiler, flags, build type, threads, times).
-  void check_provenance(const Provenance& p, const std::string& s, std::vector<Finding>& out) {
-    const auto started = started_by_run_.find(p.run);
-    if (started == started_by_run_.end()) {
-      out.push_back(error("provenance_differs_from_log", s,
-                          "its run id " + p.run + " is in no `started` event of the log (the " +
-                              "artifact's provenance was edited)"));
-      return;
-    }
-    const json& e = *lines_[started->second - 1].event;
-    std::vector<std::string> differ;
-    auto same = [&](const char* field, bool equal) {
-      if (!equal) differ.push_back(field);
-    };
-    same("key", e.value("key", "") == p.key);
-    same("stage", e.value("stage", "") == p.stage);
-    same("algorithm_version", e.value("algorithm_version", std::int64_t{-1}) == p.algorithm_version);
-    same("parameters", e.value("parameters", "") == p.parameters);
-    same("input_keys", e.value("input_keys", std::vector<std::string>{}) == p.input_keys);
-    same("execution", e.value("execution", "") == p.execution);
-    same("git_commit", e.value("git_commit", "") == p.git_commit);
-    same("git_dirty", e.contains("git_dirty") && e["git_dirty"].is_boolean() &&
-                          e["git_dirty"].get<bool>() == p.git_dirty);
-    same("executable", same_executable(e.value("executable", ""), p.executable));
-    same("executable_sha256", e.value("executable_sha256", "") == p.executable_sha256);
-    same("host", e.value("host", "") == p.host);
-    same("slurm", Placement::from_json(e.value("slurm", json::object())) == p.placement);
-    std::string where = "the `started` event at line " + std::to_string(started->second);
-    const auto finished = finished_by_run_.find(p.run);
-    if (finished != finished_by_run_.end()) {
-      const json& f = *lines_[finished->second - 1].event;
-      if (f.contains("provenance_sha256") && f["provenance_sha256"] != provenance_hash(p)) {
-        if (differ.empty()) differ.push_back("compiler, flags, build type, threads or times");
-        where += " and the provenance hash of the `finished` event at line " +
-                 std::to_string(finished->second);
-      }
-    }
-    if (differ.empty()) return;
-    std::string fields;
-    for (const auto& d : differ) fields += (fields.empty() ? "" : ", ") + d;
-    out.push_back(error("provenance_differs_from_log", s,
-                        "its provenance (" + fields + ") disagrees with " + where +
-                            " of its run " + p.run + " (edited after it was written)"));
-  }
-
-  void check_executable(const Provenance& p, const std::string& s, std::vector<Finding>& out) {
-    const std::string name = fs::path(p.executable).filename().string();
-    if (opt_.bin_dir.empty()) {
-      out.push_back(warning("executable_unknown", s, "no build folder given to compare " + name));
-      return;
-    }
-    const fs::path current = opt_.bin_dir / name;
-    auto it = exe_hashes_.find(current.string());
-    if (it == exe_hashes_.end()) {
-      std::string h;
-      try {
-        h = Sha256::of_file(current);
-      } catch (const std::exception&) {
-      }
-      it = exe_hashes_.emplace(current.string(), h).first;
-    }
-    if (it->second.empty())
-      out.push_back(warning("executable_unknown", s,
-                            "made by " + name + ", which is not in the current build (" +
-                                opt_.bin_dir.string() + ")"));
-    else if (it->second != p.executable_sha256)
-      out.push_back(warning("executable_changed", s,
-                            "made by an executable " + name + " whose SHA-256 (" +
-                                short_hash(p.executable_sha256) + ") differs from the current " +
-                                "build's (" + short_hash(it->second) + ")"));
   }
 
   std::vector<Finding> figure_findings(std::size_t number) {
@@ -461,7 +387,7 @@ class Auditor {
     const fs::path figure = resolve_figure(opt_.root, e.value("figure", ""));
     const std::string s = figure.string();
     if (!fs::is_regular_file(figure)) {
-      out.push_back(error("figure_missing", s,
+      out.push_back(Finding::error("figure_missing", s,
                           "rendered at line " + std::to_string(number) + " but the file is gone"));
     } else {
       const std::string recorded = e.value("figure_sha256", "");
@@ -472,7 +398,7 @@ class Auditor {
         actual = ex.what();
       }
       if (actual != recorded)
-        out.push_back(error("figure_modified", s,
+        out.push_back(Finding::error("figure_modified", s,
                             "its SHA-256 " + short_hash(actual) + " is not the " +
                                 short_hash(recorded) + " recorded when it was rendered (line " +
                                 std::to_string(number) + ")"));
@@ -481,11 +407,11 @@ class Auditor {
       if (!find_artifact(opt_.root, k)) {
         const auto c = collected_.find(k);
         if (c != collected_.end())
-          out.push_back(warning("input_collected", s,
+          out.push_back(Finding::warning("input_collected", s,
                                 "its input " + k + " was removed by gc (line " +
                                     std::to_string(c->second) + "); re-render to rebuild it"));
         else
-          out.push_back(error("input_missing", s, "its input " + k + " is missing"));
+          out.push_back(Finding::error("input_missing", s, "its input " + k + " is missing"));
       }
     return out;
   }
@@ -502,7 +428,7 @@ class Auditor {
   std::map<std::string, std::size_t> started_by_run_;        // run -> line of its `started`
   std::map<std::string, std::size_t> finished_by_run_;       // run -> line of its `finished`
   std::map<std::string, ArtifactCheck> artifacts_;
-  std::map<std::string, std::string> exe_hashes_;
+  ExecutableCheck executables_;
 };
 
 }  // namespace

@@ -17,7 +17,17 @@ struct Finding {
   std::string check;    // stable name, e.g. "artifact_modified" (see docs/store.md)
   std::string subject;  // the file, key or log line concerned
   std::string message;  // one sentence for people
+
+  static Finding error(std::string check, std::string subject, std::string message) {
+    return {Severity::kError, std::move(check), std::move(subject), std::move(message)};
+  }
+  static Finding warning(std::string check, std::string subject, std::string message) {
+    return {Severity::kWarning, std::move(check), std::move(subject), std::move(message)};
+  }
 };
+
+// The first 12 hex digits of a hash, for messages.
+inline std::string short_hash(const std::string& h) { return h.size() > 12 ? h.substr(0, 12) : h; }
 
 struct LineageNode {
   std::string kind;  // "figure" or "artifact"

@@ -41,6 +41,7 @@ add_library(fj_store
   StageRun.cpp
   Checkpoint.cpp
   Audit.cpp
+  ProvenanceCheck.cpp
   AuditReport.cpp
   BuildInfo.cpp
   Placement.cpp

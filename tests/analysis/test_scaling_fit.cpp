@@ -238,5 +238,44 @@ TEST(ScalingFunction, IsTheHandWrittenFormula) {
   EXPECT_NEAR(scaling_variable(p, q), 1e-5 / (std::pow(0.01, 1.0) * std::pow(2e-3, 0.9)), 1e-12);
 }
 
+// phi_c's error by the fit moved both ways, against the two moved fits made here by hand: half
+// their difference joins each standard error in quadrature; with one side past phi_c (an error
+// as large as the smallest dphi), the other side's whole change.
+TEST(ScalingFitWithPhiC, HalfTheChangeOfTheTwoMovedFitsJoinsEachError) {
+  const auto points = paper_grid(0.01, 7);
+  const ScalingFitResult plain = fit_scaling(points);
+  ASSERT_TRUE(plain.converged);
+  const std::vector<double> none(points.size(), 0.0);
+  const ScalingFitWithPhiC same = fit_scaling_with_phi_c(points, none);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(param(same.phi_c_errors, k), 0.0) << kNames[k];
+    EXPECT_EQ(param(same.fit.std_errors, k), param(plain.std_errors, k)) << kNames[k];
+  }
+  const auto moved_by = [&](double shift) {
+    auto p = points;
+    for (auto& q : p) q.dphi += shift;
+    return fit_scaling(p);
+  };
+  const std::vector<double> small(points.size(), 2e-5);
+  const ScalingFitWithPhiC both = fit_scaling_with_phi_c(points, small);
+  const ScalingFitResult lo = moved_by(-2e-5), hi = moved_by(2e-5);
+  ASSERT_TRUE(lo.converged && hi.converged);
+  for (int k = 0; k < 4; ++k) {
+    const double part = 0.5 * std::abs(param(hi.params, k) - param(lo.params, k));
+    EXPECT_DOUBLE_EQ(param(both.phi_c_errors, k), part) << kNames[k];
+    EXPECT_DOUBLE_EQ(param(both.fit.std_errors, k), std::hypot(param(plain.std_errors, k), part))
+        << kNames[k];
+  }
+  EXPECT_GT(both.phi_c_errors.b2, 0.0);  // b2 is the exponent of dphi: it must move
+  const std::vector<double> large(points.size(), 1e-4);  // the smallest dphi: -1e-4 takes it to 0
+  const ScalingFitWithPhiC one = fit_scaling_with_phi_c(points, large);
+  const ScalingFitResult up = moved_by(1e-4);
+  ASSERT_TRUE(up.converged);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_DOUBLE_EQ(param(one.phi_c_errors, k), std::abs(param(up.params, k) - param(plain.params, k)))
+        << kNames[k];
+  EXPECT_THROW((void)fit_scaling_with_phi_c(points, std::vector<double>(3, 0.0)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fj::analysis

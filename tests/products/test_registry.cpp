@@ -74,13 +74,39 @@ TEST(ProductRegistry, EveryGroupNamesAStageThatExists) {
 
 TEST(ProductRegistry, TheReportReadsOnlyGroupsItDeclares) {
   const ProductSpec& report = product("report");
-  ASSERT_FALSE(report.read_by_sections.empty());
-  for (const std::string& g : report.read_by_sections) {
-    const std::string instance = g.find("<n>") == std::string::npos
-                                     ? g
-                                     : g.substr(0, g.find("<n>")) + "500" + g.substr(g.find("<n>") + 3);
-    EXPECT_TRUE(declared_group(report, instance)) << g;
-  }
+  // Every group a product routes to a report section is one the report's manifest may hold,
+  // and the route is found again under its name in the report's manifest.
+  std::size_t feeds = 0;
+  for (const ProductSpec* p : all_products())
+    for (const SectionFeed& f : p->report_sections) {
+      ++feeds;
+      const std::string g = f.group.find("<n>") == std::string::npos
+                                ? f.group
+                                : f.group.substr(0, f.group.find("<n>")) + "500" +
+                                      f.group.substr(f.group.find("<n>") + 3);
+      const std::string carried = p->carries_figures ? g : p->name + "." + g;
+      EXPECT_TRUE(declared_group(report, carried)) << carried;
+      ASSERT_TRUE(report_feed(carried)) << carried;
+      EXPECT_EQ(report_feed(carried)->section, f.section) << carried;
+      EXPECT_EQ(report_feed(carried)->product, p->name) << carried;
+      EXPECT_EQ(report_feed(carried)->group, g) << carried;
+    }
+  EXPECT_EQ(feeds, 13u);  // one per section: ProductSpec.h's ReportSection
+  // By hand: the routes a reader of stages/report.cpp expects.
+  EXPECT_EQ(report_feed("fig1.shear")->section, ReportSection::linear_regime_shears);
+  EXPECT_EQ(report_feed("S1.shear")->section, ReportSection::omega_shears);
+  EXPECT_EQ(report_feed("finite_size.N1000.g0")->section, ReportSection::finite_size_g0);
+  EXPECT_EQ(report_feed("finite_size.N1000.g0")->group, "N1000.g0");
+  EXPECT_EQ(report_feed("trelax.phic")->section, ReportSection::protocol_phic);
+  EXPECT_EQ(report_feed("trelax.phic")->product, "report");
+  // S2 holds S1's artifacts; S7 S5's; S6 and S8 Fig 5's: each is read once, from the first.
+  for (const char* unread : {"S2.shear", "S7.phic", "S6.g0", "S8.g0", "S4.shear", "protocol.trelax.phic",
+                             "protocol.phic", "fig1.phic", "finite_size.N.g0"})
+    EXPECT_FALSE(report_feed(unread)) << unread;
+  EXPECT_EQ(report_param("fig1.phi"), ReportParam::linear_regime_phi);
+  EXPECT_EQ(report_param("S1.gamma0"), ReportParam::omega_gamma0);
+  EXPECT_FALSE(report_param("S2.gamma0"));
+  EXPECT_FALSE(report_param("fig2.phi"));
   // A figure's group under its name, with the figure's stage.
   EXPECT_EQ(declared_group(report, "fig4.scaling")->stage, "fit_scaling");
   EXPECT_EQ(declared_group(report, "finite_size.N1000.g0")->stage, "fit_g0_dz");

@@ -20,6 +20,17 @@ void read_fire(const params::Params& p, dem::RelaxSettings& r) {
 
 bool fire_method(const params::Params& p) { return p.text("relax.method") == "fire"; }
 
+const std::vector<std::string>& rest_rule_keys() {  // read_rest, and the choice of the rule
+  static const std::vector<std::string> keys = {"relax.rule", "relax.force_tol", "relax.P_floor",
+                                                "relax.t_check"};
+  return keys;
+}
+
+const std::vector<std::string>& fire_method_keys() {  // read_fire, and the choice of the method
+  static const std::vector<std::string> keys = {"relax.method", "relax.fire_dt_max"};
+  return keys;
+}
+
 dem::RelaxSettings compress_relax_settings(const params::Params& p) {
   dem::RelaxSettings r;
   r.criteria.temperature_threshold = p.real("relax.T_th");

@@ -5,6 +5,9 @@
 // choices (pipeline/cli/StageKeys.h). The combinations the engine cannot run (FIRE under the cold
 // rule) were refused where the params were loaded (params/PipelineRules.cpp).
 
+#include <string>
+#include <vector>
+
 #include "dem/Relaxation.h"
 #include "params/Params.h"
 
@@ -25,5 +28,10 @@ dem::RelaxSettings generate_relax_settings(const params::Params& p);
 dem::RelaxSettings window_relax_settings(const params::Params& p);
 
 bool fire_method(const params::Params& p);  // relax.method = fire
+
+// The keys the rule of rest reads (relax.rule, force_tol, P_floor, t_check) and FIRE's
+// (relax.method, fire_dt_max): a stage's key holds them when it relaxes by them.
+const std::vector<std::string>& rest_rule_keys();
+const std::vector<std::string>& fire_method_keys();
 
 }  // namespace fj::pipeline

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/cli/CompressSettings.h"
 #include "pipeline/cli/ContactLawParams.h"
+#include "pipeline/cli/GenerateSettings.h"
 #include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/ShearSettings.h"
 #include "store/CanonicalParams.h"
@@ -29,32 +31,9 @@ std::vector<std::string> concat(std::vector<std::string> a, const std::vector<st
 std::string RunKey::key() const { return store::compute_key(stage, version, params, inputs); }
 
 RunKey generate_key(const params::Params& p, std::int64_t seed) {
-  std::vector<std::string> keys = {"generate.N", "generate.phi_I", "relax.T_th", "integrator.dt",
-                                   "model.kn", "model.eta_n"};
-  // FIRE and the rule of rest it stops on join the key only when chosen: every gas of the
-  // dynamics keeps its key (docs/rest.md, "Relaxation by FIRE").
-  if (fire_method(p))
-    keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max", "relax.rule", "relax.force_tol",
-                             "relax.P_floor", "relax.t_check"});
-  YAML::Node key = p.resolved(keys);
+  YAML::Node key = p.resolved(generate_param_keys(p));
   key["generate"]["seed"] = std::to_string(seed);
   return {"generate", 1, key, {}};
-}
-
-std::vector<std::string> compress_param_keys(const params::Params& p) {
-  std::vector<std::string> keys = {"compress.delta_phi", "compress.phi_max", "compress.save_coarse",
-                                   "compress.save_fine", "relax.T_th", "relax.t_relax_min",
-                                   "integrator.dt"};
-  for (const std::string& k : contact_law_keys()) keys.push_back(k);
-  // The rule of rest and its schedule join the key only when chosen, so that every compression
-  // of the cold rule keeps the key it had (docs/rest.md).
-  if (p.text("relax.rule") == "rest")
-    keys.insert(keys.end(), {"relax.rule", "relax.force_tol", "relax.P_floor", "relax.t_check",
-                             "relax.t_verify", "relax.verify_rtol", "compress.coarse_delta_phi"});
-  // fine_above shapes only a coarse schedule: without one it is not read, and not keyed.
-  if (coarse_schedule(p)) keys.push_back("compress.fine_above");
-  if (fire_method(p)) keys.insert(keys.end(), {"relax.method", "relax.fire_dt_max"});
-  return keys;
 }
 
 std::string rule_label(bool rest, double force_tol, double p_floor, bool fire) {
@@ -68,10 +47,6 @@ RunKey compress_key(const params::Params& p, double mu, const std::string& gener
   YAML::Node key = p.resolved(compress_param_keys(p));
   key["compress"]["mu"] = params::real_value(mu);
   return {"compress", 1, key, {generate}};
-}
-
-bool coarse_schedule(const params::Params& p) {
-  return p.text("relax.rule") == "rest" && p.real("compress.coarse_delta_phi") > 0.0;
 }
 
 bool static_phi_c(const params::Params& p) { return p.text("find_phic.method") == "static"; }
@@ -233,23 +208,6 @@ std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node
     if (!keyed(k)) out.push_back(k);
   }
   return out;
-}
-
-std::vector<double> save_grid(double phi_i, const params::Params& p) {
-  const double dphi = p.real("compress.delta_phi"), phi_max = p.real("compress.phi_max");
-  const auto& fine = p.reals("compress.save_fine");
-  if (fine.size() != 2 || !(fine[0] <= fine[1]))
-    throw params::ParamError("compress.save_fine must be [lo, hi] with lo <= hi");
-  if (!(phi_max > phi_i)) throw params::ParamError("compress.phi_max must exceed generate.phi_I");
-  const long last = std::lround((phi_max - phi_i) / dphi);
-  const long coarse = std::max(1L, std::lround(p.real("compress.save_coarse") / dphi));
-  std::vector<double> grid;
-  for (long k = 0; k <= last; ++k) {
-    const double phi = phi_i + static_cast<double>(k) * dphi;
-    if (k % coarse == 0 || k == last || (phi >= fine[0] - 1e-12 && phi <= fine[1] + 1e-12))
-      grid.push_back(phi);
-  }
-  return grid;
 }
 
 }  // namespace fj::pipeline

@@ -25,12 +25,11 @@ struct RunKey {
 };
 
 RunKey generate_key(const params::Params& p, std::int64_t seed);
-// The params a compression reads: those of the cold rule, and the rule of rest's when chosen.
-std::vector<std::string> compress_param_keys(const params::Params& p);
 // How a relaxation rule is named wherever it is shown (report tables, plan jobs, the protocol
 // figure): "cold", "rest <force_tol>/<P_floor>" (docs/rest.md), or under relax.method = fire
 // "fire <force_tol>/<P_floor>" (FIRE needs the rule of rest).
 std::string rule_label(bool rest, double force_tol, double p_floor, bool fire = false);
+// The compression's key: compress_param_keys (pipeline/cli/CompressSettings.h) and mu.
 RunKey compress_key(const params::Params& p, double mu, const std::string& generate);
 // The static linear response of every saved state of a compress artifact (SPEC §7).
 RunKey linear_key(const params::Params& p, const std::string& compress);
@@ -72,16 +71,8 @@ RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
 // extrapolated): those keys leave the choice out and stay as they were.
 std::vector<std::string> unkeyed_reads(const params::Params& p, const YAML::Node& key_params);
 
-// Whether the compression steps coarsely below its first balanced state (relax.rule = rest and
-// compress.coarse_delta_phi > 0): only then is compress.fine_above read and keyed.
-bool coarse_schedule(const params::Params& p);
-
 // The preset's choices of method (SPEC §7): phi_c and G_lin from the stiffness matrix.
 bool static_phi_c(const params::Params& p);
 bool static_g_lin(const params::Params& p);
-
-// The compress stage's save grid: every compress.save_coarse in phi from phi_I, every step in
-// compress.save_fine = [lo, hi], and phi_max. ParamError when the keys are inconsistent.
-std::vector<double> save_grid(double phi_initial, const params::Params& p);
 
 }  // namespace fj::pipeline

@@ -1,0 +1,33 @@
+#include "products/G0Fit.h"
+
+#include <algorithm>
+
+#include "pipeline/cli/StageKeys.h"
+
+namespace fj::products {
+
+std::vector<double> g0_fit_mus(JobPlanner& jobs) {
+  std::vector<double> mus = jobs.mus("figures.fig5.mu");
+  for (double mu : jobs.mus("figures.S8.mu"))
+    if (std::find(mus.begin(), mus.end(), mu) == mus.end()) mus.push_back(mu);
+  return mus;
+}
+
+std::string g0_fit(JobPlanner& jobs) {
+  const params::Params& p = jobs.params();
+  const bool static_g_lin = pipeline::static_g_lin(p);
+  std::vector<std::string> shears, phic, linear;
+  for (double mu : g0_fit_mus(jobs))
+    for (std::size_t s = 0; s < jobs.samples(); ++s) {
+      phic.push_back(jobs.find_phic(mu, s, {}));
+      if (static_g_lin) {
+        linear.push_back(jobs.linear(mu, s, {}));
+        continue;
+      }
+      for (double dphi : p.reals("figures.fig5.dphi"))
+        for (double g0 : p.reals("figures.fig5.gamma0")) shears.push_back(jobs.shear_at_dphi(mu, s, dphi, g0, {}));
+    }
+  return jobs.fit_g0_dz(shears, phic, linear, {});
+}
+
+}  // namespace fj::products
