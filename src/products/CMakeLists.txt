@@ -8,6 +8,7 @@ add_library(fj_products
   FiniteSize.cpp
   Protocol.cpp
   Report.cpp
+  ReportReader.cpp
   Chain.cpp
   G0Fit.cpp
   ProtocolChains.cpp
