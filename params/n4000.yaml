@@ -12,7 +12,7 @@
 # - mu = 0, 0.01, 1 (paper: twelve): each more mu is two compressions (~0.5 CPU h each); the
 #   paper's mu sweep is issue 41. Two seeds at N = 4000 (mu = 0: seed 1, for the figures at
 #   phi = 0.87), so per-mu means have dof 1.
-# - Figure grids: Fig 1 at six gamma0 to 0.1; Fig 3 at the paper's gamma0 and 1e-8 on states
+# - Figure grids: Fig 1 at eight gamma0 to 0.1; Fig 3 at the paper's gamma0 and 1e-8 on states
 #   from the last unjammed one to 0.87; Fig 4 at the paper's dphi grid with gamma0 up to 1e-2 (the
 #   crossover at both mu); S1 omega 2e-3 to 0.1 (1e-4, 1e-5: 0.4 and 4 CPU h a point).
 # - finite_size at N = 500, 1000, 2000 (seed 1): the report's finite-size table.
