@@ -15,6 +15,7 @@
 #include "pipeline/artifacts/CompressArtifact.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/LinearSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "protocol/RestCheck.h"
 
@@ -49,8 +50,7 @@ int main(int argc, char** argv) {
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);
     const dem::IntegratorSettings integrator = pipeline::integrator(p, options);
     const dem::RelaxSettings relax = pipeline::window_relax_settings(p);  // the window's method
-    linear::StaticOptions solve;
-    solve.max_residual = p.real("linear.max_residual");
+    const linear::StaticOptions solve = pipeline::static_options(p);
 
     std::vector<std::size_t> chosen;
     for (std::size_t k = 0; k < index.index.size(); ++k)

@@ -26,6 +26,7 @@
 #include "pipeline/runs/ShearMeasurement.h"
 #include "pipeline/cli/ShearSettings.h"
 #include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/FindPhicSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
 #include "protocol/ShearRun.h"
@@ -81,9 +82,9 @@ int main(int argc, char** argv) {
     pipeline::law_of_compress_input(in, p);  // the params' model.* must be the compression's
     const std::vector<double> grid = compress.phis();
     const double mu = compress.mu;
-    const bool by_static = pipeline::static_phi_c(p);
-    const double gamma0 = by_static ? 0.0 : p.real("find_phic.gamma0");
-    const double g_th = p.real("find_phic.G_th");
+    const pipeline::JammingSearch search = pipeline::jamming_search(p);
+    const bool by_static = search.by_static;
+    const double gamma0 = search.gamma0, g_th = search.g_threshold;
     std::optional<pipeline::LinearInput> statics;
     if (by_static != !linear_input.empty())
       throw pipeline::InputError(by_static ? "find_phic.method = static needs --linear"

@@ -9,6 +9,7 @@
 #include "pipeline/artifacts/FitInputs.h"
 #include "pipeline/artifacts/ScalingArtifact.h"
 #include "pipeline/paths/OutPath.h"
+#include "pipeline/cli/ScalingFitSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
 #include "pipeline/runs/ScalingCollapse.h"
@@ -44,9 +45,7 @@ int main(int argc, char** argv) {
 
     const pipeline::ScalingCandidates candidates = pipeline::scaling_candidates(sweeps, inputs);
 
-    analysis::ScalingFitOptions fit_options;
-    fit_options.second_plateau.plateau_rtol = p.real("fit.plateau_rtol");
-    fit_options.second_plateau.max_frictionless_ratio = p.real("fit.max_frictionless_ratio");
+    const analysis::ScalingFitOptions fit_options = pipeline::scaling_fit_options(p);
 
     pipeline::check_out_path(options.out, key.key(), options.root);  // before anything is logged
     store::StageRun run(options.root, key.stage, key.version, key.params, key.inputs,

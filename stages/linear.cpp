@@ -24,6 +24,7 @@
 #include "pipeline/artifacts/LinearArtifact.h"
 #include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/NumberOption.h"
+#include "pipeline/cli/LinearSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
   return pipeline::stage_main(app, argc, argv, [&] {
     const params::Params p = pipeline::load_params(options);
     const store::Artifact in = pipeline::read_input(options.root, in_options.input);
-    const linear::StaticOptions solve{p.real("linear.max_residual")};
+    const linear::StaticOptions solve = pipeline::static_options(p);
     if (pipeline::holds_one_state(in))
       return single_state_response(in, p, options, solve, in_options);
     pipeline::require_compress(in, in_options.mu_given().has_value(),

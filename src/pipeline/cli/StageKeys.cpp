@@ -6,8 +6,11 @@
 
 #include "pipeline/cli/CompressSettings.h"
 #include "pipeline/cli/ContactLawParams.h"
+#include "pipeline/cli/FindPhicSettings.h"
 #include "pipeline/cli/GenerateSettings.h"
+#include "pipeline/cli/LinearSettings.h"
 #include "pipeline/cli/RelaxSettings.h"
+#include "pipeline/cli/ScalingFitSettings.h"
 #include "pipeline/cli/ShearSettings.h"
 #include "store/CanonicalParams.h"
 
@@ -60,7 +63,7 @@ constexpr int kLinearVersion = 3;
 }  // namespace
 
 RunKey linear_key(const params::Params& p, const std::string& compress) {
-  return {"linear", kLinearVersion, p.resolved({"linear.max_residual"}), {compress}};
+  return {"linear", kLinearVersion, p.resolved(linear_param_keys()), {compress}};
 }
 
 RunKey find_phic_key(const params::Params& p, const std::string& compress,
@@ -73,12 +76,9 @@ RunKey find_phic_key(const params::Params& p, const std::string& compress,
     if (linear.empty())
       throw params::ParamError("find_phic.method = static needs the linear artifact of the "
                                "compression");
-    return {"find_phic", version, p.resolved({"find_phic.method", "find_phic.G_th"}),
-            {compress, linear}};
+    return {"find_phic", version, p.resolved(find_phic_param_keys(p)), {compress, linear}};
   }
-  std::vector<std::string> keys = shear_param_keys();
-  keys.insert(keys.end(), {"find_phic.gamma0", "find_phic.G_th"});
-  return {"find_phic", version, p.resolved(keys), {compress}};
+  return {"find_phic", version, p.resolved(find_phic_param_keys(p)), {compress}};
 }
 
 namespace {
@@ -115,7 +115,7 @@ RunKey shear_key_of_state(const params::Params& p, const std::string& state, dou
 
 RunKey linear_key_of_saved_state(const params::Params& p, const std::string& compress,
                                  std::size_t index) {
-  YAML::Node key = p.resolved({"linear.max_residual"});
+  YAML::Node key = p.resolved(linear_param_keys());
   key["linear"]["state"] = std::to_string(index);
   return {"linear", kLinearVersion, key, {compress}};
 }
@@ -124,7 +124,8 @@ RunKey linear_key_of_state(const params::Params& p, const std::string& state, do
   // Unlike a compression, the state records no law: model.* and mu join the key.
   // integrator.dt: the force of a moving contact is the spring after this step (ContactLaw.h),
   // so the pressure measured of a state with velocities depends on it.
-  std::vector<std::string> keys = {"linear.max_residual", "integrator.dt"};
+  std::vector<std::string> keys = linear_param_keys();
+  keys.push_back("integrator.dt");
   for (const std::string& k : contact_law_keys()) keys.push_back(k);
   YAML::Node key = p.resolved(keys);
   key["linear"]["mu"] = params::real_value(mu);
@@ -170,8 +171,7 @@ RunKey fit_key(const params::Params& p, const std::string& stage, int version,
 
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
                        std::vector<std::string> find_phic, std::vector<std::string> linear) {
-  return fit_key(p, "fit_scaling", kScalingVersion,
-                 {"fit.plateau_rtol", "fit.max_frictionless_ratio"}, {},
+  return fit_key(p, "fit_scaling", kScalingVersion, scaling_fit_param_keys(), {},
                  std::move(shears), std::move(find_phic), std::move(linear));
 }
 
