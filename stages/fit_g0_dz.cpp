@@ -38,11 +38,7 @@ int main(int argc, char** argv) {
         options.root, shear_inputs, phic_inputs, linear_inputs, !by_static);
     const pipeline::RunKey key = pipeline::fit_g0_dz_key(p, inputs.shear_keys(),
                                                          inputs.phic_keys(), inputs.linear_keys());
-    // Static: the states at phi_c + figures.fig5.dphi of every sample, no shears needed.
-    const std::vector<pipeline::Sweep> sweeps =
-        by_static && inputs.shears.empty()
-            ? pipeline::static_sweeps(inputs, p.reals("figures.fig5.dphi"))
-            : pipeline::make_sweeps(inputs, pipeline::linear_limit_options(p));
+    const std::vector<pipeline::Sweep> sweeps = pipeline::g0_dz_sweeps(inputs, p);
 
     const pipeline::G0DzStates states = pipeline::group_g0_states(sweeps, inputs);
 

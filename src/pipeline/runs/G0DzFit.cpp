@@ -7,6 +7,7 @@
 #include "analysis/Format.h"
 #include "analysis/G0Fit.h"
 #include "pipeline/cli/InputError.h"
+#include "pipeline/cli/StageKeys.h"
 
 namespace fj::pipeline {
 
@@ -40,6 +41,11 @@ MuG0Fit fit_with_phi_c(const std::vector<Sweep>& sweeps, const std::vector<std::
 }
 
 }  // namespace
+
+std::vector<Sweep> g0_dz_sweeps(const FitInputs& inputs, const params::Params& p) {
+  if (static_g_lin(p) && inputs.shears.empty()) return static_sweeps(inputs, p.reals("figures.fig5.dphi"));
+  return make_sweeps(inputs, linear_limit_options(p));
+}
 
 G0DzStates group_g0_states(const std::vector<Sweep>& sweeps, const FitInputs& inputs) {
   G0DzStates out;
