@@ -71,6 +71,25 @@ std::string left_out(const Scaling& s) {
   return out;
 }
 
+// How many of the points the fit used come from a shear that did not converge (its last two
+// cycles differ by more than cycle_converged: report::convergence), the shear found among the
+// report's shears by its state, gamma0 and the preset's omega. The fit keeps them: counted, so
+// that the row says on what it rests.
+std::size_t unconverged_points(const Scaling& s, const ReportData& d) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < s.point_f.size(); ++k) {
+    if (k >= s.point_reason.size() || s.point_reason[k] != 0.0) continue;  // 0: used
+    for (const Shear& sh : d.shears)
+      if (sh.sample == s.point_sample[k] && same_value(sh.mu, s.point_mu[k]) &&
+          same_value(sh.phi, s.point_phi[k]) && same_value(sh.gamma0, s.point_gamma0[k]) &&
+          same_value(sh.omega, d.methods.omega)) {
+        if (convergence(sh.cycle_g) == Convergence::kNotConverged) ++n;
+        break;
+      }
+  }
+  return n;
+}
+
 }  // namespace
 
 std::vector<ClaimRow> scaling_rows(const ReportData& d) {
@@ -83,7 +102,8 @@ std::vector<ClaimRow> scaling_rows(const ReportData& d) {
   const std::string how =
       "fit_scaling (Levenberg-Marquardt of G/G_lin = 1/(1 + exp(A0 + A1 ln x)), second plateau "
       "excluded; errors: the fit's, with phi_c's error propagated); rule: value, on the paper's "
-      "fit (its dphi grid for every mu, the crossover covered: crossover_f)";
+      "fit (its dphi grid for every mu, the crossover covered: crossover_f); a point whose shear "
+      "did not converge (cycle_converged) is kept by the fit and counted";
   const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kGLinMethod | kCompression);
   const double min_points = threshold("min_scaling_points");
   std::vector<ClaimRow> rows;
@@ -106,9 +126,14 @@ std::vector<ClaimRow> scaling_rows(const ReportData& d) {
     if (const std::string other = not_the_papers_fit(s); !other.empty() && s.converged && s.used >= min_points)
       verdict = not_resolved("not the paper's fit: " + other + "; on this fit: " + verdict.text());
     const std::string out = left_out(s);
+    const std::size_t moving = unconverged_points(s, d);
     rows.push_back(make_row(q, band.text,
                             fmt_pm(v, e) + " (" + fmt(s.used) + " of " + fmt(s.points) + " points" +
-                                (out.empty() ? "" : "; left out: " + out) + ")",
+                                (out.empty() ? "" : "; left out: " + out) +
+                                (moving == 0 ? ""
+                                             : "; " + std::to_string(moving) +
+                                                   " of them from shears not converged, kept") +
+                                ")",
                             verdict,
                             how + "; " + fmt(s.used) + " of " + fmt(s.points) +
                                 " points used, reduced chi2 " + fmt(s.reduced_chi2),

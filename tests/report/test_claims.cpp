@@ -391,6 +391,25 @@ TEST(Claim4, ScalingExponentsAgainstThePaper) {
   EXPECT_EQ(outcome(scaling_rows(scaling_data(1.00, 0.005, true, 9)), "[4] scaling exponent b1"), N);
 }
 
+// The n4000 gallery: 18 of the fit's 80 points are three-cycle shears still moving. The fit keeps
+// them, and the row says how many, finding each point's shear by its state, gamma0 and omega;
+// the verdict does not change.
+TEST(Claim4, PointsFromShearsNotConvergedAreCountedInTheRow) {
+  ReportData d = scaling_data(1.20, 0.01, true);
+  d.methods.omega = 2e-3;
+  const Scaling& s = *d.scaling;
+  // The first point's shear moves 20% over its last cycle, the second's 1%; the third's
+  // unconverged shear is at another omega (S1's), so it is not that point's.
+  d.shears.push_back(shear(s.point_mu[0], s.point_phi[0], s.point_gamma0[0], 0.5, 0.1, "s1", 2e-3));
+  d.shears.push_back(shear(s.point_mu[1], s.point_phi[1], s.point_gamma0[1], 0.5, 0.005, "s1", 2e-3));
+  d.shears.push_back(shear(s.point_mu[2], s.point_phi[2], s.point_gamma0[2], 0.5, 0.1, "s1", 0.1));
+  const ClaimRow& r = find(scaling_rows(d), "[4] scaling exponent b1");
+  EXPECT_EQ(r.verdict.outcome, D);
+  EXPECT_NE(r.ours.find("; 1 of them from shears not converged, kept)"), std::string::npos) << r.ours;
+  d.shears.front().cycle_g.back() = d.shears.front().cycle_g[1];  // now converged
+  EXPECT_EQ(find(scaling_rows(d), "[4] scaling exponent b1").ours.find("not converged"), std::string::npos);
+}
+
 // Issue 37: n4000 fit at dphi = 2e-3 and 1e-2 only, with mu = 1 barely past the crossover (2 of
 // its 12 points below 0.9), and read "deviates". Not the paper's fit: not resolved, saying why
 // and what the value rule gives on it.
