@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <set>
 
 #include "analysis/Format.h"
 #include "dag/JobCost.h"
 #include "pipeline/cli/CompressSettings.h"
 #include "pipeline/paths/PlainPath.h"
-#include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/StageKeys.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
