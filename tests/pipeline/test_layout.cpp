@@ -93,6 +93,30 @@ TEST(Layout, AReaderRefusesAnotherVersionOrKindNamingTheFileAndBothLayouts) {
   }
 }
 
+// find_phic and shear artifacts are made from one compression: another stage, no input or more
+// than two inputs is refused naming the file, its stage and its input count, before the layout.
+TEST(Layout, AKindMadeFromACompressionNeedsItsCompressArtifactAsFirstInput) {
+  store::Content c;
+  for (const char* stage : {"find_phic", "shear"}) {
+    const auto read = [&](const store::Artifact& a) {
+      return refusal([&] {
+        if (std::string(stage) == "shear") (void)shear_input(a);
+        else (void)phic_input(a);
+      });
+    };
+    store::Artifact other = artifact("linear", c);
+    other.file = std::string("store/") + stage + "/k.h5";
+    EXPECT_EQ(read(other), other.file.string() + " is not a " + stage +
+                               " artifact with its compress artifact as first input (stage linear, 1 inputs)");
+    store::Artifact none = artifact(stage, c);
+    none.provenance.input_keys.clear();
+    EXPECT_NE(read(none).find("(stage " + std::string(stage) + ", 0 inputs)"), std::string::npos) << read(none);
+    store::Artifact three = artifact(stage, c);
+    three.provenance.input_keys = {"a", "b", "c"};
+    EXPECT_NE(read(three).find(", 3 inputs)"), std::string::npos) << read(three);
+  }
+}
+
 // A compress checkpoint of layout 1 (or none) holds a cursor whose state dropped the springs
 // of pairs just come apart: it cannot go on bitwise, so it is refused, saying what to do.
 TEST(Layout, ACompressCheckpointOfAnOlderCursorIsRefused) {

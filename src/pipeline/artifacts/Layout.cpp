@@ -38,4 +38,13 @@ int require_layout(const store::Artifact& a, const Layout& want) {
   return version;
 }
 
+int require_layout_of_compress_child(const store::Artifact& a, const Layout& want) {
+  if (a.provenance.stage != want.kind || a.provenance.input_keys.empty() ||
+      a.provenance.input_keys.size() > 2)
+    throw InputError(a.file.string() + " is not a " + want.kind + " artifact with its compress " +
+                     "artifact as first input (stage " + a.provenance.stage + ", " +
+                     std::to_string(a.provenance.input_keys.size()) + " inputs)");
+  return require_layout(a, want);
+}
+
 }  // namespace fj::pipeline

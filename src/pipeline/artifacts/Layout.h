@@ -29,4 +29,9 @@ void set_layout(store::Content& content, const Layout& layout);
 // the version is outside [oldest_readable, version].
 int require_layout(const store::Artifact& artifact, const Layout& layout);
 
+// The same for a kind made from one compression (find_phic, shear): first, `artifact` must be of
+// the layout's kind with its compress artifact as first input and at most one more (find_phic's
+// linear, a shear's find_phic); InputError naming the file, its stage and inputs otherwise.
+int require_layout_of_compress_child(const store::Artifact& artifact, const Layout& layout);
+
 }  // namespace fj::pipeline

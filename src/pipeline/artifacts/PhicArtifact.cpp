@@ -15,14 +15,7 @@ namespace {
 const char* const kScalars = "fit/scalars";
 const char* const kTrials = "trials";
 
-int require_phic(const store::Artifact& a) {
-  if (a.provenance.stage != "find_phic" || a.provenance.input_keys.empty() ||
-      a.provenance.input_keys.size() > 2)
-    throw InputError(a.file.string() + " is not a find_phic artifact with its compress artifact "
-                     "as first input (stage " + a.provenance.stage + ", " +
-                     std::to_string(a.provenance.input_keys.size()) + " inputs)");
-  return require_layout(a, kPhicLayout);
-}
+int require_phic(const store::Artifact& a) { return require_layout_of_compress_child(a, kPhicLayout); }
 
 // G_th: the key's param (NaN when an artifact made by hand records none); layout 1 stored it
 // again among the scalars.

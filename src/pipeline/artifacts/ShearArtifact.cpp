@@ -18,14 +18,7 @@ const char* const kCycles = "observables/cycles";
 const char* const kLoop = "observables/loop";
 const char* const kModuli = "results/moduli";
 
-void require_shear(const store::Artifact& a) {
-  if (a.provenance.stage != "shear" || a.provenance.input_keys.empty() ||
-      a.provenance.input_keys.size() > 2)
-    throw InputError(a.file.string() + " is not a shear artifact with its compress artifact as "
-                     "first input (stage " + a.provenance.stage + ", " +
-                     std::to_string(a.provenance.input_keys.size()) + " inputs)");
-  require_layout(a, kShearLayout);
-}
+void require_shear(const store::Artifact& a) { require_layout_of_compress_child(a, kShearLayout); }
 
 }  // namespace
 
