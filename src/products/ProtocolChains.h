@@ -1,7 +1,7 @@
 #pragma once
 // The protocol table's chains (the report's trelax.phic, the protocol figure): the relaxation
 // times and rules beside the preset's, at the preset's N or at report.t_relax_N, over
-// report.t_relax_mu and their samples. Read from the params once, for both products.
+// report.t_relax_mu and their samples. Both products read them here, so that they agree.
 
 #include <optional>
 #include <vector>

@@ -243,6 +243,12 @@ double frictionless_g(const FitInputs& inputs, double phi, double gamma0) {
   return n > 0 ? sum / static_cast<double>(n) : NAN;
 }
 
+void require_phi_c(const Sweep& sw, const FitInputs& inputs) {
+  if (!sw.has_phi_c)
+    throw InputError("no find_phic artifact with mu = " + analysis::fmt_g(sw.mu) +
+                     " among --phic, needed by " + inputs.shears[sw.shears.front()].file.string());
+}
+
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p) {
   analysis::LinearLimitOptions lin;
   if (static_g_lin(p)) return lin;  // G_static extrapolates nothing: not read, not in the key

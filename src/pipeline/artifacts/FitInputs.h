@@ -61,6 +61,10 @@ struct Sweep {
   double dphi() const { return phi - phi_c; }
 };
 
+// Throws InputError when no find_phic of the sweep's mu is among the inputs, naming the mu and
+// the sweep's first shear: a fit needs phi_c for every state it reads.
+void require_phi_c(const Sweep& sweep, const FitInputs& inputs);
+
 // G_lin's extrapolation settings from fit.gamma0_min and fit.lin_points (the defaults, unread,
 // under fit.g_lin_method = static, which extrapolates nothing).
 analysis::LinearLimitOptions linear_limit_options(const params::Params& p);

@@ -52,9 +52,7 @@ G0DzStates group_g0_states(const std::vector<Sweep>& sweeps, const FitInputs& in
   out.used.assign(sweeps.size(), 0.0);
   for (std::size_t w = 0; w < sweeps.size(); ++w) {
     const Sweep& sw = sweeps[w];
-    if (!sw.has_phi_c)
-      throw InputError("no find_phic artifact with mu = " + fmt_g(sw.mu) + " among --phic, needed by " +
-                       inputs.shears[sw.shears.front()].file.string());
+    require_phi_c(sw, inputs);
     G0MuStates& g = out.by_mu[sw.mu];
     if (sw.has_g_lin && sw.dphi() > 0.0) {
       g.sweeps.push_back(w);

@@ -18,9 +18,7 @@ ScalingCandidates scaling_candidates(const std::vector<Sweep>& sweeps, const Fit
   for (std::size_t w = 0; w < sweeps.size(); ++w) {
     const Sweep& sw = sweeps[w];
     if (sw.mu == 0.0) continue;
-    if (!sw.has_phi_c)
-      throw InputError("no find_phic artifact with mu = " + fmt_g(sw.mu) + " among --phic, needed by " +
-                       inputs.shears[sw.shears.front()].file.string());
+    require_phi_c(sw, inputs);
     if (!sw.phi_c_own) averaged_mu.insert(sw.mu);
     for (std::size_t k : sw.shears) {
       const ShearInput& s = inputs.shears[k];
