@@ -9,4 +9,4 @@ add_executable(bench_linear bench_linear.cpp)
 target_link_libraries(bench_linear PRIVATE fj_linear fj_dag CLI11::CLI11)
 # FIRE's iterations per compression step of a saved packing (docs/rest.md).
 add_executable(bench_fire bench_fire.cpp)
-target_link_libraries(bench_fire PRIVATE fj_pipeline CLI11::CLI11)
+target_link_libraries(bench_fire PRIVATE fj_pipeline fj_products CLI11::CLI11)

@@ -7,7 +7,6 @@
 //   build/bin/bench_fire --params results/x.yaml --in <compress artifact> --phi 0.786
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 
@@ -15,6 +14,7 @@
 #include "params/Params.h"
 #include "pipeline/artifacts/CompressArtifact.h"
 #include "pipeline/paths/InputArtifact.h"
+#include "products/Registry.h"
 #include "store/Artifact.h"
 
 using namespace fj;
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "OpenMP threads");
   CLI11_PARSE(app, argc, argv);
 
-  const params::Params p = params::Params::load(params_file, {});
+  const params::Params p = params::Params::load(params_file, {}, products::pipeline_schema());
   const store::Artifact a = store::read_artifact(input);
   const pipeline::CompressInput index = pipeline::compress_input(a);
   const std::size_t k = index.nearest(phi);

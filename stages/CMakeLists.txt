@@ -6,9 +6,9 @@ target_link_libraries(audit PRIVATE fj_store CLI11::CLI11)
 foreach(stage generate compress linear shear find_phic fit_scaling fit_g0_dz convert report
               check_rest)
   add_executable(${stage} ${stage}.cpp)
-  target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange fj_report)
+  # fj_products: the schema of a preset holds the keys the products own (and the report's reading)
+  target_link_libraries(${stage} PRIVATE fj_pipeline fj_interchange fj_report fj_products)
 endforeach()
-target_link_libraries(report PRIVATE fj_products)  # the report's declaration (src/products/)
 
 # The DAG of a preset (docs/dag.md).
 add_executable(plan plan.cpp)

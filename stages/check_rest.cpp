@@ -13,10 +13,11 @@
 #include <vector>
 
 #include "pipeline/artifacts/CompressArtifact.h"
+#include "pipeline/cli/LinearSettings.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/RelaxSettings.h"
-#include "pipeline/cli/LinearSettings.h"
 #include "pipeline/cli/StageCli.h"
+#include "products/Registry.h"
 #include "protocol/RestCheck.h"
 
 using namespace fj;
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in({0.0, 1.0, true, true}));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const store::Artifact in = pipeline::read_input(options.root, input, false);
     const pipeline::CompressInput index = pipeline::compress_input(in);
     const dem::ContactLaw law = pipeline::law_of_compress_input(in, p);

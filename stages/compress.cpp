@@ -16,14 +16,15 @@
 
 #include "dem/Observables.h"
 #include "pipeline/artifacts/CompressArtifact.h"
-#include "pipeline/cli/CompressSettings.h"
-#include "pipeline/paths/CompressCheckpoint.h"
 #include "pipeline/artifacts/GenerateArtifact.h"
+#include "pipeline/cli/CompressSettings.h"
 #include "pipeline/cli/NumberOption.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/StageCli.h"
-#include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/paths/CompressCheckpoint.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/runs/StateMeasurement.h"
+#include "products/Registry.h"
 #include "protocol/Compress.h"
 #include "protocol/Progress.h"
 #include "store/Checkpoint.h"
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in({0.0, 1e9, true, true}));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "generate")
       throw pipeline::InputError("--in must be a generate artifact, not " + in.provenance.stage);
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
     // A checkpoint of this key, if a run of it stopped: refused (exit 2) when it does not verify.
     const std::filesystem::path checkpoint_file =
         store::checkpoint_path(options.root, key.stage, key.key());
-    if (checkpoint_every > 0.0 || time_limit >= 0.0) store::prepare_checkpoint_folder(checkpoint_file);
+    if (checkpoint_every > 0.0 || time_limit >= 0.0)
+      store::prepare_checkpoint_folder(checkpoint_file);
     std::optional<pipeline::CompressSoFar> so_far;
     store::CheckpointOrigin origin;
     if (const auto c = store::read_checkpoint(checkpoint_file, key.stage, key.key())) {

@@ -20,15 +20,16 @@
 #include "analysis/JammingPoint.h"
 #include "analysis/Moduli.h"
 #include "pipeline/artifacts/CompressArtifact.h"
-#include "pipeline/runs/JammingScan.h"
 #include "pipeline/artifacts/LinearArtifact.h"
 #include "pipeline/artifacts/PhicArtifact.h"
-#include "pipeline/runs/ShearMeasurement.h"
-#include "pipeline/cli/ShearSettings.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/FindPhicSettings.h"
+#include "pipeline/cli/ShearSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/runs/JammingScan.h"
+#include "pipeline/runs/ShearMeasurement.h"
+#include "products/Registry.h"
 #include "protocol/ShearRun.h"
 
 using namespace fj;
@@ -73,7 +74,7 @@ int main(int argc, char** argv) {
                  "artifact (file or key)");
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const store::Artifact in = pipeline::read_input(options.root, input);
     if (in.provenance.stage != "compress")
       throw pipeline::InputError("--in must be a compress artifact, not " + in.provenance.stage +

@@ -8,10 +8,11 @@
 
 #include "pipeline/artifacts/FitInputs.h"
 #include "pipeline/artifacts/G0Artifact.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/paths/OutPath.h"
 #include "pipeline/runs/G0DzFit.h"
+#include "products/Registry.h"
 
 using namespace fj;
 
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   pipeline::add_fit_input_options(app, shear_inputs, phic_inputs, linear_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const bool by_static = pipeline::static_g_lin(p);
     const pipeline::FitInputs inputs = pipeline::read_fit_inputs(
         options.root, shear_inputs, phic_inputs, linear_inputs, !by_static);

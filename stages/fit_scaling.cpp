@@ -8,11 +8,12 @@
 #include "analysis/ScalingFit.h"
 #include "pipeline/artifacts/FitInputs.h"
 #include "pipeline/artifacts/ScalingArtifact.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/ScalingFitSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/paths/OutPath.h"
 #include "pipeline/runs/ScalingCollapse.h"
+#include "products/Registry.h"
 
 using namespace fj;
 
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
   pipeline::add_fit_input_options(app, shear_inputs, phic_inputs, linear_inputs);
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const pipeline::FitInputs inputs =
         pipeline::read_fit_inputs(options.root, shear_inputs, phic_inputs, linear_inputs);
     const pipeline::RunKey key = pipeline::fit_scaling_key(p, inputs.shear_keys(),

@@ -2,13 +2,13 @@
 //
 //   build/bin/generate --params params/smoke.yaml --seed 1
 
-
 #include "pipeline/artifacts/GenerateArtifact.h"
-#include "pipeline/cli/NumberOption.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/GenerateSettings.h"
+#include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/paths/OutPath.h"
+#include "products/Registry.h"
 #include "protocol/Generate.h"
 
 using namespace fj;
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::integer_in(pipeline::range_of("generate.seeds")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const pipeline::RunKey key = pipeline::generate_key(p, seed);
 
     const protocol::GenerateSpec spec =

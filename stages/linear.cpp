@@ -20,15 +20,16 @@
 #include "dem/Observables.h"
 #include "linear/StaticResponse.h"
 #include "pipeline/artifacts/CompressArtifact.h"
-#include "pipeline/runs/JammingScan.h"
 #include "pipeline/artifacts/LinearArtifact.h"
-#include "pipeline/paths/OutPath.h"
-#include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/LinearSettings.h"
+#include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/StageCli.h"
-#include "pipeline/runs/StateMeasurement.h"
 #include "pipeline/cli/StageKeys.h"
 #include "pipeline/cli/StateInput.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/runs/JammingScan.h"
+#include "pipeline/runs/StateMeasurement.h"
+#include "products/Registry.h"
 
 using namespace fj;
 
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
        "compress.mu and model.*)"});
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     const linear::StaticOptions solve = pipeline::static_options(p);
     if (pipeline::holds_one_state(in))

@@ -10,6 +10,8 @@
 //
 //   build/bin/plan --params params/quick.yaml --write --cost
 
+#include "dag/Plan.h"
+
 #include <cstdio>
 #include <set>
 
@@ -17,11 +19,11 @@
 #include "dag/Cost.h"
 #include "dag/CriticalPath.h"
 #include "dag/MakeRules.h"
-#include "dag/Plan.h"
 #include "dag/Staleness.h"
 #include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "products/Registry.h"
 #include "store/AtomicFile.h"
 
 using namespace fj;
@@ -107,7 +109,8 @@ int main(int argc, char** argv) {
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
       std::fputs(dag::wall_clock_report(plan, throughput, cores).c_str(), stdout);
       // What the static method (SPEC §7) would save this preset.
-      const params::Params q = params::Params::load(paths.params, paths.sets);
+      const params::Params q =
+          params::Params::load(paths.params, paths.sets, products::pipeline_schema());
       if (!pipeline::static_phi_c(q) || !pipeline::static_g_lin(q)) {
         dag::PlanPaths alt = paths;
         alt.sets.insert(alt.sets.end(), {"find_phic.method=static", "fit.g_lin_method=static"});

@@ -11,16 +11,18 @@
 #include <optional>
 
 #include "analysis/Moduli.h"
+#include "params/Ranges.h"
 #include "pipeline/artifacts/CompressArtifact.h"
-#include "pipeline/cli/NumberOption.h"
 #include "pipeline/artifacts/PhicArtifact.h"
 #include "pipeline/artifacts/ShearArtifact.h"
-#include "pipeline/runs/ShearMeasurement.h"
+#include "pipeline/cli/NumberOption.h"
 #include "pipeline/cli/ShearSettings.h"
-#include "pipeline/paths/OutPath.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
 #include "pipeline/cli/StateInput.h"
+#include "pipeline/paths/OutPath.h"
+#include "pipeline/runs/ShearMeasurement.h"
+#include "products/Registry.h"
 #include "protocol/ShearRun.h"
 
 using namespace fj;
@@ -49,8 +51,8 @@ int main(int argc, char** argv) {
   auto* phic_opt = app.add_option("--phic", phic_input,
                                   "a find_phic artifact of the same compression: shear at its "
                                   "phi_c + --dphi instead of at --phi");
-  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic (as figures.*.dphi)")
-                       ->check(pipeline::real_in(pipeline::range_of("figures.fig4.dphi")));
+  auto* dphi_opt = app.add_option("--dphi", dphi, "phi - phi_c, with --phic")
+                       ->check(pipeline::real_in(params::distance_to_jamming()));
   auto* state_opt = in_options.state;
   phi_opt->excludes(phic_opt);
   state_opt->excludes(phi_opt)->excludes(phic_opt);
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
       ->check(pipeline::real_in(pipeline::range_of("find_phic.gamma0")));
 
   return pipeline::stage_main(app, argc, argv, [&] {
-    const params::Params p = pipeline::load_params(options);
+    const params::Params p = pipeline::load_params(options, products::pipeline_schema());
     const store::Artifact in = pipeline::read_input(options.root, in_options.input);
     // The state, its phi and mu, and the key, which holds the question as asked: --phi (or
     // --state <phi>, the same question), --state <index>, the find_phic artifact and --dphi, or
@@ -83,8 +85,10 @@ int main(int argc, char** argv) {
       std::optional<std::size_t> index;
       if (state_opt->count()) {
         const pipeline::StateChoice choice = pipeline::parse_state_choice(in_options.state_text);
-        if (choice.index) index = pipeline::saved_state_index(compress, *choice.index);
-        else phi = *choice.phi;
+        if (choice.index)
+          index = pipeline::saved_state_index(compress, *choice.index);
+        else
+          phi = *choice.phi;
       }
       std::string phic_key;
       if (!phic_input.empty()) {

@@ -83,7 +83,8 @@ target_link_libraries(analysis_tests PRIVATE fj_analysis GTest::gtest_main)
 gtest_discover_tests(analysis_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(params_tests params/test_params.cpp params/test_number.cpp params/test_key_rules.cpp)
-target_link_libraries(params_tests PRIVATE fj_params fj_store GTest::gtest_main)
+# fj_products: presets hold the keys the products own (products::pipeline_schema)
+target_link_libraries(params_tests PRIVATE fj_params fj_products fj_store GTest::gtest_main)
 target_compile_definitions(params_tests PRIVATE FJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(params_tests DISCOVERY_TIMEOUT 60)
 
@@ -100,7 +101,7 @@ add_executable(pipeline_tests
   pipeline/test_layout.cpp
   pipeline/test_relaxation_per_step.cpp
 )
-target_link_libraries(pipeline_tests PRIVATE fj_pipeline GTest::gtest_main)
+target_link_libraries(pipeline_tests PRIVATE fj_pipeline fj_products GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
 # The stages run by hand, as a user would, on the smoke preset; shear and linear on any state
@@ -146,7 +147,7 @@ add_executable(stage_tests
   stages/test_stage_store_faults.cpp
   stages/test_rest_stage.cpp
 )
-target_link_libraries(stage_tests PRIVATE fj_pipeline GTest::gtest_main)
+target_link_libraries(stage_tests PRIVATE fj_pipeline fj_products GTest::gtest_main)
 fj_uses_stages(stage_tests)
 gtest_discover_tests(stage_tests DISCOVERY_TIMEOUT 60)
 

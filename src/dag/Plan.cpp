@@ -34,7 +34,7 @@ class Builder final : public products::JobPlanner {
   using ShearProtocol = products::ShearProtocol;
 
   explicit Builder(const PlanPaths& paths)
-      : paths_(paths), p_(Params::load(paths.params, paths.sets)) {
+      : paths_(paths), p_(Params::load(paths.params, paths.sets, products::pipeline_schema())) {
     plan_.paths = paths;
     plan_.preset = p_.text("preset");
     plan_.disks = static_cast<std::size_t>(p_.integer("generate.N"));
@@ -197,8 +197,10 @@ class Builder final : public products::JobPlanner {
     std::string id;
     for (const auto& s : sets) id += s + "\n";
     auto it = variants_.find(id);
-    if (it == variants_.end())
-      it = variants_.emplace(id, Params::load(paths_.params, stage_sets(paths_.sets, sets))).first;
+    if (it == variants_.end()) {
+      Params q = Params::load(paths_.params, stage_sets(paths_.sets, sets), products::pipeline_schema());
+      it = variants_.emplace(id, std::move(q)).first;
+    }
     return it->second;
   }
 

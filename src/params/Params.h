@@ -41,12 +41,12 @@ class Params {
   // A params file is a page of keys; anything larger is refused unread (and anything that is not
   // a regular file: /dev/zero, a FIFO).
   static constexpr std::uintmax_t kMaxFileBytes = 1 << 20;  // the message says "1 MiB"
-  static Params load(const std::filesystem::path& file, const std::vector<std::string>& overrides = {},
-                     const Schema& schema = pipeline_schema());
+  // `schema`: the pipeline's is products::pipeline_schema() (the stages' keys and the products').
+  static Params load(const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                     const Schema& schema);
   // The same from text; `source` names it in messages.
   static Params parse(const std::string& text, const std::string& source,
-                      const std::vector<std::string>& overrides = {},
-                      const Schema& schema = pipeline_schema());
+                      const std::vector<std::string>& overrides, const Schema& schema);
 
   double real(const std::string& key) const;
   std::int64_t integer(const std::string& key) const;

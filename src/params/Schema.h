@@ -1,7 +1,8 @@
 #pragma once
 // The rules a params file is checked against: every key the pipeline knows, its type, its
-// allowed range, its default, and what it means. One table for all stages and presets
-// (PipelineSchema.cpp), so that a key has one meaning everywhere.
+// allowed range, its default, and what it means. One table for all stages and presets, so that a
+// key has one meaning everywhere: the stages' keys (PipelineSchema.cpp) joined with the keys each
+// product owns in its own file (products::pipeline_schema()).
 
 #include <functional>
 #include <optional>
@@ -59,9 +60,10 @@ class Schema {
   std::vector<KeyRule> between_;
 };
 
-// The keys of this pipeline (model, integrator, relax, generate, compress, shear, ...), with the
-// rules between them (PipelineRules.cpp).
-const Schema& pipeline_schema();
+// The keys the stages read (model, integrator, relax, generate, compress, shear, linear, fit, ...)
+// and the rules between keys (PipelineRules.cpp). A params file is checked against these and the
+// products' keys together: products::pipeline_schema().
+std::vector<Rule> stage_rules();
 std::vector<KeyRule> pipeline_key_rules();
 
 }  // namespace fj::params

@@ -6,6 +6,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 #include "report/Rows.h"
 
@@ -44,6 +45,18 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
     for (double g0 : p.reals("figures.fig1.gamma0")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0, {}));
 }
 
+// The preset keys of Fig 1.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.fig1.phi", Kind::kReal, packing_fraction(), {}, "0.87", "Fig 1: G vs gamma0 at this phi"},
+      {"figures.fig1.mu", Kind::kRealList, at_least(0), {}, "[1.0e-2, 1.0e-3, 1.0e-4, 1.0e-5, 0.0]", "Fig 1: friction values"},
+      {"figures.fig1.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-8, 3.0e-8, 1.0e-7, 3.0e-7, 1.0e-6, 3.0e-6, 1.0e-5, 3.0e-5, 1.0e-4, 3.0e-4, 1.0e-3, 3.0e-3, 1.0e-2]", "Fig 1: amplitudes"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& fig1_product() {
@@ -52,6 +65,7 @@ const ProductSpec& fig1_product() {
       .description = "G and G'' against gamma0 at one phi, per mu",
       .groups = {{"shear", "shear", "shears at a saved phi of the first sample, per mu and gamma0"}},
       .params = {"phi"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"shear", ReportSection::linear_regime_shears}},

@@ -2,6 +2,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -38,6 +39,18 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   for (double mu : jobs.mus("figures.fig2.mu")) f.add("shear", jobs.shear_at_phi(mu, 0, phi, g0, {}));
 }
 
+// The preset keys of Fig 2.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.fig2.phi", Kind::kReal, packing_fraction(), {}, "0.87", "Fig 2: loops at this phi"},
+      {"figures.fig2.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-6", "Fig 2: amplitude"},
+      {"figures.fig2.mu", Kind::kRealList, at_least(0), {}, "[1.0e-4, 1.0e-5, 1.0e-6, 0.0]", "Fig 2: friction values"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& fig2_product() {
@@ -46,6 +59,7 @@ const ProductSpec& fig2_product() {
       .description = "stress-strain loops at one phi and gamma0, per mu",
       .groups = {{"shear", "shear", "shears at a saved phi of the first sample, one gamma0, per mu"}},
       .params = {"phi", "gamma0"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"shear", ReportSection::loop_shears}},

@@ -2,6 +2,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -60,6 +61,28 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   f.add("phic", jobs.find_phic(mu, 0, {}));
 }
 
+// The preset keys of Fig 3.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.fig3.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig 3: G vs phi at this mu"},
+      {"figures.fig3.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 3: amplitudes"},
+      {"figures.fig3.phi", Kind::kRealList, packing_fraction(), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
+       "Fig 3: packing fractions (saved states of the compression)"},
+      {"figures.fig3.dphi", Kind::kRealList, distance_to_jamming(), {}, "[]",
+       "Fig 3: more states, at phi_c + dphi of the sample (the shears of Fig 4 at the same "
+       "dphi, run once; []: none)",
+       false, true},
+      {"figures.fig3.cycles", Kind::kIntegerList, closed(1, 1000), {}, "[]",
+       "Fig 3: shear.cycles of the shears at each figures.fig3.gamma0, one count per amplitude "
+       "in its order (near phi_c the first cycles at a small amplitude are the start-up; []: "
+       "shear.cycles for every one)",
+       false, true},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& fig3_product() {
@@ -69,6 +92,7 @@ const ProductSpec& fig3_product() {
       .groups = {{"shear", "shear", "shears over figures.fig3.phi and phi_c + figures.fig3.dphi of the first sample, per gamma0"},
                  {"phic", "find_phic", "the first sample's find_phic"}},
       .params = {"mu"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"shear", ReportSection::jump_shears}, {"phic", ReportSection::jump_phic}},

@@ -9,6 +9,7 @@
 #include "pipeline/cli/StageKeys.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -84,6 +85,19 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   f.add("scaling", jobs.fit_scaling(shears, phic, linear));
 }
 
+// The preset keys of Fig 4.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.fig4.mu", Kind::kRealList, above(0), {}, "[1.0e-3, 1.0e-2, 1.0e-1]", "Fig 4: friction values"},
+      {"figures.fig4.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3]", "Fig 4: amplitudes"},
+      {"figures.fig4.dphi", Kind::kRealList, distance_to_jamming(), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
+       "Fig 4 (and S8): phi - phi_c values"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& fig4_product() {
@@ -92,6 +106,7 @@ const ProductSpec& fig4_product() {
       .description = "G/G_lin against the scaling variable, and the scaling fit",
       .groups = {{"scaling", "fit_scaling",
                   "one fit_scaling over shears at phi_c + dphi of every sample"}},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"scaling", ReportSection::scaling}},

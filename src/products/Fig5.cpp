@@ -3,6 +3,7 @@
 #include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -22,6 +23,21 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
 
 void plan(JobPlanner& jobs, ManifestWriter& f) { f.add("g0", g0_fit(jobs)); }
 
+// The preset keys of Fig 5 (read by Figs S5-S8 and the finite-size table too).
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.fig5.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]",
+       "Figs 5, S5, S6, S7: friction values"},
+      {"figures.fig5.dphi", Kind::kRealList, distance_to_jamming(), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
+       "Figs 5, S6, S8: phi - phi_c of the states whose G_lin enters G_lin = G0 + A dphi^a"},
+      {"figures.fig5.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
+       "Figs 5, S6, S8: amplitudes sheared at each state to extrapolate G_lin (>= fit.gamma0_min)"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& fig5_product() {
@@ -29,6 +45,7 @@ const ProductSpec& fig5_product() {
       .name = "fig5",
       .description = "G0 against mu",
       .groups = {{"g0", "fit_g0_dz", "one fit_g0_dz over every sample of figures.fig5.mu"}},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"g0", ReportSection::g0}},

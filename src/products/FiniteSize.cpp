@@ -14,6 +14,7 @@
 #include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -115,6 +116,25 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   }
 }
 
+// The preset keys of the finite-size table (the same protocol at other N).
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"finite_size.N", Kind::kIntegerList, closed(4, 1e7), {}, "[]",
+       "other numbers of disks (even) whose phi_c, Z0, G0 and a the report sets beside the "
+       "preset's, by the static method ([]: none)",
+       true, true},
+      {"finite_size.mu", Kind::kRealList, above(0), {}, "[0.01, 0.1, 1.0]",
+       "friction values of the finite-size chains (each in compress.mu and figures.fig5.mu)"},
+      {"finite_size.samples", Kind::kInteger, closed(0, 1e6), {}, "0",
+       "samples of the finite-size chains (and of the protocol table at report.t_relax_N): the "
+       "first this many of generate.seeds (0: every seed), where more seeds at the preset's N "
+       "would cost their chains at every other N too"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& finite_size_product() {
@@ -123,6 +143,7 @@ const ProductSpec& finite_size_product() {
       .description = "phi_c, Z0, G0 and a against 1/sqrt(N), per mu",
       .groups = {{"N<n>.g0", "fit_g0_dz", "the fit_g0_dz of the chains at N = <n>"},
                  {"N<n>.phic", "find_phic", "the find_phic of the chains at N = <n>"}},
+      .keys = keys(),
       .tables = tables,
       .made = made,
       .plan = plan,

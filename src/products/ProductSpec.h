@@ -69,6 +69,9 @@ struct ProductSpec {
   std::string description;
   std::vector<GroupSpec> groups = {};
   std::vector<std::string> params = {};  // param names its manifest may carry (a list: repeated)
+  // The preset keys it owns (figures.<name>.* or <name>.*: which runs it needs, the paper's
+  // values the defaults), joined to the stages' keys by pipeline_schema() (Registry.h).
+  std::vector<params::Rule> keys = {};
   figures::TableBuilder tables = nullptr;  // figures only
   // Whether a preset makes the product (null: every preset), and the jobs of its groups.
   bool (*made)(const params::Params& p) = nullptr;

@@ -34,6 +34,25 @@ const std::vector<const ProductSpec*>& all_products() {
   return list;
 }
 
+params::Schema schema_of(const std::vector<const ProductSpec*>& products) {
+  std::vector<params::Rule> rules = params::stage_rules();
+  for (const ProductSpec* p : products) {
+    const std::string own = p->name + ".", figure = "figures." + own;
+    for (const params::Rule& r : p->keys) {
+      if (r.key.compare(0, own.size(), own) != 0 && r.key.compare(0, figure.size(), figure) != 0)
+        throw std::logic_error("product " + p->name + " declares the key " + r.key +
+                               ", outside its own " + figure + "* and " + own + "*");
+      rules.push_back(r);
+    }
+  }
+  return params::Schema(std::move(rules), params::pipeline_key_rules());
+}
+
+const params::Schema& pipeline_schema() {
+  static const params::Schema schema = schema_of(all_products());
+  return schema;
+}
+
 const ProductSpec* find_product(const std::string& name) {
   for (const ProductSpec* p : all_products())
     if (p->name == name) return p;

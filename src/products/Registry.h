@@ -8,9 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "params/Schema.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
+
+// The schema every params file is checked against, by plan and every stage alike: the stages'
+// keys (params::stage_rules) and each product's own (ProductSpec::keys, each under
+// figures.<name>. or <name>.), with the rules between keys. std::logic_error on first use when a
+// product declares a key outside its own prefixes (a programming error).
+const params::Schema& pipeline_schema();
+// The same of any list of products (pipeline_schema is that of all_products()); a key given twice,
+// by two products or by a product and a stage, is refused too (std::logic_error).
+params::Schema schema_of(const std::vector<const ProductSpec*>& products);
 
 // Every product in the registry's order: the figures, then the report.
 const std::vector<const ProductSpec*>& all_products();

@@ -2,6 +2,7 @@
 #include "products/ProtocolChains.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -23,6 +24,42 @@ void plan(JobPlanner& jobs, ManifestWriter& report) {
   for (const auto& [mu, s] : jobs.preset_compressions()) report.add("static.linear", jobs.linear(mu, s, {}));
 }
 
+// The preset keys of the report (SPEC §4: phi_c and Z0 depend on the relaxation protocol).
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"report.t_relax_min", Kind::kRealList, at_least(0), {}, "[50.0]",
+       "other relax.t_relax_min values: Figs 5/S5/S7's compressions and phi_c are rerun with "
+       "each (under the cold rule), and the report sets their phi_c(mu) and Z0(mu) beside the "
+       "preset's ([]: none)",
+       false, true},
+      {"report.rest_force_tol", Kind::kRealList, left_open(0, 1), {}, "[]",
+       "other tolerances of the rule of rest, paired with report.rest_P_floor: the protocol "
+       "table's compressions are rerun under relax.rule = rest with each pair (docs/rest.md)",
+       false, true},
+      {"report.rest_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
+       "the relax.P_floor of each report.rest_force_tol", false, true},
+      {"report.fire_force_tol", Kind::kRealList, left_open(0, 1), {}, "[]",
+       "tolerances of the rule of rest relaxed by FIRE, paired with report.fire_P_floor: the "
+       "protocol table's compressions (and their generate) are rerun under relax.method = fire, "
+       "relax.rule = rest with each pair (the protocol figure)",
+       false, true},
+      {"report.fire_P_floor", Kind::kRealList, open(0, 1e-2), {}, "[]",
+       "the relax.P_floor of each report.fire_force_tol", false, true},
+      {"report.t_relax_N", Kind::kInteger, closed(0, 1e7), {}, "0",
+       "the N the protocol table's compressions run at (0: generate.N); another N must be one "
+       "of finite_size.N, whose chain under the preset's rule is then the table's row beside "
+       "them (the old rule compared at an N that costs less than the preset's)",
+       true},
+      {"report.t_relax_mu", Kind::kRealList, at_least(0), {}, "[]",
+       "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
+       "figures.fig5.mu)",
+       false, true},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& report_product() {
@@ -36,6 +73,7 @@ const ProductSpec& report_product() {
                   "report.fire_force_tol and report.fire_P_floor)"},
                  {"static.linear", "linear",
                   "the static response of every compression the figures use (G_static)"}},
+      .keys = keys(),
       .plan = plan,
       .report_sections = {{"trelax.phic", ReportSection::protocol_phic},
                           {"static.linear", ReportSection::statics}},

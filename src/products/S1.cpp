@@ -9,6 +9,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 #include "report/ClaimSupport.h"
 
@@ -80,6 +81,21 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   f.add("linear", jobs.linear(mu, 0, {}));
 }
 
+// The preset keys of Figs S1 and S2.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.S1.mu", Kind::kReal, above(0), {}, "1.0", "Figs S1, S2: friction"},
+      {"figures.S1.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Figs S1, S2: amplitude"},
+      {"figures.S1.dphi", Kind::kRealList, distance_to_jamming(), {}, "[0.03, 0.003, 0.0003]",
+       "Figs S1, S2: phi - phi_c values"},
+      {"figures.S1.omega", Kind::kRealList, shear_frequency(), {}, "[1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]",
+       "Figs S1, S2: angular frequencies"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& s1_product() {
@@ -90,6 +106,7 @@ const ProductSpec& s1_product() {
                  {"phic", "find_phic", "the first sample's find_phic"},
                  {"linear", "linear", "the first sample's static response: the omega -> 0 line"}},
       .params = {"mu", "gamma0"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
       .report_sections = {{"shear", ReportSection::omega_shears}, {"phic", ReportSection::omega_phic}},

@@ -11,6 +11,7 @@ const ProductSpec& s2_product() {
     ProductSpec s = s1_product();
     s.name = "S2";
     s.description = "G'' against omega at one mu and gamma0, per phi - phi_c (S1's tables)";
+    s.keys.clear();  // S1 owns figures.S1.*
     s.report_sections.clear();
     s.report_params.clear();
     return s;

@@ -2,6 +2,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -49,6 +50,20 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   if (frictionless_g0 > 0.0) f.add("frictionless", jobs.shear_at_phi(0.0, 0, phi, frictionless_g0, {}));
 }
 
+// The preset keys of Fig S3.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.S3.mu", Kind::kReal, above(0), {}, "1.0e-6", "Fig S3: friction"},
+      {"figures.S3.phi", Kind::kReal, packing_fraction(), {}, "0.87", "Fig S3: packing fraction"},
+      {"figures.S3.gamma0", Kind::kRealList, strain_amplitude(), {}, "[3.0e-6, 1.0e-6, 1.0e-7]", "Fig S3: amplitudes"},
+      {"figures.S3.frictionless_gamma0", Kind::kReal, closed(0, 1), {}, "3.0e-6",
+       "Fig S3: amplitude of the dotted frictionless loop (0: none, for a preset without mu = 0)"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& s3_product() {
@@ -58,6 +73,7 @@ const ProductSpec& s3_product() {
       .groups = {{"shear", "shear", "shears at a saved phi of the first sample, per gamma0"},
                  {"frictionless", "shear", "the mu = 0 shear at the same phi (may be empty)"}},
       .params = {"mu", "phi"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
   };

@@ -10,6 +10,7 @@
 #include "figures/TableRows.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -90,6 +91,21 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   }
 }
 
+// The preset keys of Fig S4.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.S4.mu", Kind::kReal, at_least(0), {}, "1.0e-2", "Fig S4: G vs phi, two samples"},
+      {"figures.S4.gamma0", Kind::kReal, strain_amplitude(), {}, "1.0e-7", "Fig S4: amplitude"},
+      {"figures.S4.phi", Kind::kRealList, packing_fraction(), {}, "[0.83, 0.835, 0.838, 0.84, 0.842, 0.845, 0.85, 0.86, 0.87]",
+       "Fig S4: packing fractions"},
+      {"figures.S4.dphi", Kind::kRealList, distance_to_jamming(), {}, "[]",
+       "Fig S4: more states, at phi_c + dphi of each sample ([]: none)", false, true},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& s4_product() {
@@ -100,6 +116,7 @@ const ProductSpec& s4_product() {
                  {"phic", "find_phic", "each sample's find_phic"},
                  {"linear", "linear", "each sample's static response"}},
       .params = {"mu", "gamma0"},
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
   };

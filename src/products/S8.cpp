@@ -7,6 +7,7 @@
 #include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
+#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -49,6 +50,16 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
   f.add("g0", g0_fit(jobs));
 }
 
+// The preset keys of Fig S8.
+// clang-format off
+std::vector<params::Rule> keys() {
+  using namespace params;
+  return {
+      {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
+  };
+}
+// clang-format on
+
 }  // namespace
 
 const ProductSpec& s8_product() {
@@ -57,6 +68,7 @@ const ProductSpec& s8_product() {
       .description = "G_lin - G0 against phi - phi_c per listed mu, and the exponent a",
       .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
       .params = {"mu"},  // repeated: the series
+      .keys = keys(),
       .tables = tables,
       .plan = plan,
   };

@@ -10,8 +10,9 @@
 
 #include "dag/Plan.h"
 #include "params/Params.h"
-#include "pipeline/files/Manifest.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/files/Manifest.h"
+#include "products/Registry.h"
 
 namespace fj::dag {
 namespace {
@@ -39,7 +40,7 @@ TEST(PlanFiniteSize, EachOtherNIsAChainKeyedByItsN) {
   for (std::int64_t n : {16, 32}) {
     std::vector<std::string> sets = kStatic;
     sets.push_back("generate.N=" + std::to_string(n));
-    const params::Params q = params::Params::load(kSmoke, sets);
+    const params::Params q = params::Params::load(kSmoke, sets, products::pipeline_schema());
     for (std::int64_t seed : {1, 2}) {
       const std::string key = pipeline::generate_key(q, seed).key();
       ASSERT_TRUE(plan.job_of_key.count(key)) << "N = " << n << " seed " << seed;
@@ -75,7 +76,7 @@ TEST(PlanFiniteSize, OtherNsRunTheFirstFiniteSizeSamplesSeedsAndThePresetsNAll) 
   EXPECT_EQ(f.manifest.keys("N16.phic").size(), 1u);  // the other N: seed 1 only
   std::vector<std::string> sets = kStatic;
   sets.push_back("generate.N=16");
-  const params::Params q = params::Params::load(kSmoke, sets);
+  const params::Params q = params::Params::load(kSmoke, sets, products::pipeline_schema());
   EXPECT_TRUE(plan.job_of_key.count(pipeline::generate_key(q, 1).key()));
   EXPECT_FALSE(plan.job_of_key.count(pipeline::generate_key(q, 2).key()));
   // The protocol table at N = 16 compares the same one sample under each rule.

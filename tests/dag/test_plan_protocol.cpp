@@ -10,6 +10,7 @@
 #include "dag/Cost.h"
 #include "dag/Plan.h"
 #include "params/Params.h"
+#include "products/Registry.h"
 
 namespace fj::dag {
 namespace {
@@ -112,27 +113,32 @@ TEST(PlanProtocol, AJobsOwnSetTakesThePlaceOfTheUsersForTheSameKey) {
 }
 
 TEST(PlanProtocol, TheRuleOfRestCostsItsMeasuredRelaxationNotTRelaxMin) {
-  const params::Params cold = params::Params::load(kSmoke);
-  const params::Params rest = params::Params::load(kSmoke, {"relax.rule=rest"});
-  const params::Params rest_longer =
-      params::Params::load(kSmoke, {"relax.rule=rest", "relax.t_relax_min=50"});
+  const params::Params cold = params::Params::load(kSmoke, {}, products::pipeline_schema());
+  const params::Params rest =
+      params::Params::load(kSmoke, {"relax.rule=rest"}, products::pipeline_schema());
+  const params::Params rest_longer = params::Params::load(
+      kSmoke, {"relax.rule=rest", "relax.t_relax_min=50"}, products::pipeline_schema());
   EXPECT_EQ(compress_steps(rest, 0.01), compress_steps(rest_longer, 0.01));
   EXPECT_NE(compress_steps(cold, 0.01), compress_steps(rest, 0.01));
   EXPECT_GT(compress_steps(rest, 1.0), compress_steps(rest, 0.01)) << "measured: mu = 1 relaxes longer";
   EXPECT_LT(compress_steps(cold, 0.01),
-            compress_steps(params::Params::load(kSmoke, {"relax.t_relax_min=50"}), 0.01));
+            compress_steps(
+                params::Params::load(kSmoke, {"relax.t_relax_min=50"}, products::pipeline_schema()),
+                0.01));
 }
 
 TEST(PlanProtocol, TheRuleOfRestsCostAtN4000IsTheMeasuredCompression) {
   // The model's constants are the measurements: n4000's compressions under the rule
   // (docs/rest.md, "Cost") relaxed 537026 tau (mu = 0.01) and 399752 tau (mu = 1) over 1200
   // steps of 4000 disks at dt = 0.05; the N = 1000 ones 128 and 216 tau a step.
-  const params::Params n4000 = params::Params::load(
-      std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest"});
+  const params::Params n4000 =
+      params::Params::load(std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest"},
+                           products::pipeline_schema());
   EXPECT_NEAR(compress_steps(n4000, 0.01) / (4000.0 * 537026.0 / 0.05), 1.0, 0.01);
   EXPECT_NEAR(compress_steps(n4000, 1.0) / (4000.0 * 399752.0 / 0.05), 1.0, 0.01);
-  const params::Params n1000 = params::Params::load(
-      std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml", {"relax.rule=rest", "generate.N=1000"});
+  const params::Params n1000 =
+      params::Params::load(std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml",
+                           {"relax.rule=rest", "generate.N=1000"}, products::pipeline_schema());
   EXPECT_NEAR(compress_steps(n1000, 0.01) / (1000.0 * 1200 * 128.0 / 0.05), 1.0, 0.01);
   EXPECT_NEAR(compress_steps(n1000, 1.0) / (1000.0 * 1200 * 216.0 / 0.05), 1.0, 0.01);
 }
@@ -170,8 +176,10 @@ TEST(PlanProtocol, TheRuleOfRestsStaticSolvesCostHalfTheColdRules) {
   // n4000's seed 1 under the rule: linear over 607 saved states took 40 and 78 CPU s at
   // mu = 0.01 and 1, about half the cold rule's solves (docs/rest.md, "Cost").
   const std::string file = std::string(FJ_SOURCE_DIR) + "/params/n4000.yaml";
-  const params::Params cold = params::Params::load(file, {"relax.rule=cold", "relax.t_relax_min=20"});
-  const params::Params rest = params::Params::load(file, {"relax.rule=rest"});
+  const params::Params cold = params::Params::load(
+      file, {"relax.rule=cold", "relax.t_relax_min=20"}, products::pipeline_schema());
+  const params::Params rest =
+      params::Params::load(file, {"relax.rule=rest"}, products::pipeline_schema());
   for (double mu : {0.01, 1.0})
     EXPECT_DOUBLE_EQ(linear_seconds(rest, mu), 0.5 * linear_seconds(cold, mu)) << "mu = " << mu;
 }
@@ -270,13 +278,14 @@ TEST(PlanProtocol, FireCostsItsMeasuredIterationsPerStep) {
   auto at_n = [&](int n) {
     auto sets = fire;
     sets.push_back("generate.N=" + std::to_string(n));
-    return params::Params::load(file, sets);
+    return params::Params::load(file, sets, products::pipeline_schema());
   };
   const double per_step = 1200.0 / 0.05;  // n4000: 1200 steps, dt = 0.05
   EXPECT_NEAR(compress_steps(at_n(1000), 0.01) / (1000.0 * per_step * 64.0), 1.0, 1e-9);
   EXPECT_NEAR(compress_steps(at_n(1000), 1.0) / (1000.0 * per_step * 165.0), 1.0, 1e-9);
-  const params::Params rest = params::Params::load(file, {"relax.rule=rest"});
-  const params::Params fire4000 = params::Params::load(file, fire);
+  const params::Params rest =
+      params::Params::load(file, {"relax.rule=rest"}, products::pipeline_schema());
+  const params::Params fire4000 = params::Params::load(file, fire, products::pipeline_schema());
   EXPECT_NEAR(compress_steps(fire4000, 0.01) / (4000.0 * per_step * 75.1), 1.0, 0.01)
       << "the N = 4000 compression it was fitted to";
   EXPECT_NEAR(compress_steps(fire4000, 1.0) / (4000.0 * per_step * 204.7), 1.0, 0.01);
@@ -286,7 +295,8 @@ TEST(PlanProtocol, FireCostsItsMeasuredIterationsPerStep) {
   // FIRE iterates at least t_relax_min / dt a step (its min_time), as quick's 100 tau asks.
   auto slow = fire;
   slow.insert(slow.end(), {"generate.N=1000", "relax.t_relax_min=100"});
-  EXPECT_NEAR(compress_steps(params::Params::load(file, slow), 0.01) / (1000.0 * 1200 * 100.0 / 0.05),
+  EXPECT_NEAR(compress_steps(params::Params::load(file, slow, products::pipeline_schema()), 0.01) /
+                  (1000.0 * 1200 * 100.0 / 0.05),
               1.0, 1e-9);
   EXPECT_DOUBLE_EQ(generate_steps(at_n(1000)), 1000.0 * 1500.0);  // 0.05 s measured
 }

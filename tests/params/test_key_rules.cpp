@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "params/Params.h"
+#include "products/Registry.h"
 
 namespace fj::params {
 namespace {
@@ -33,7 +34,7 @@ std::string rest_preset() {
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets) {
   try {
-    Params::parse(text, "t.yaml", sets);
+    Params::parse(text, "t.yaml", sets, products::pipeline_schema());
   } catch (const ParamError& e) {
     return e.what();
   }
@@ -74,14 +75,18 @@ TEST(KeyRules, AKeyOfTheRuleOfRestUnderTheColdRuleIsRefusedNamingItsSource) {
 // rest: its tolerances are carried unread, with a warning that says why. Without that switch on
 // the command line they are refused (above).
 TEST(KeyRules, APresetsRestKeysAreCarriedWithAWarningWhenTheCommandLineChoosesTheColdRule) {
-  const Params p = Params::parse(rest_preset(), "t.yaml", {"relax.rule=cold"});
+  const Params p =
+      Params::parse(rest_preset(), "t.yaml", {"relax.rule=cold"}, products::pipeline_schema());
   ASSERT_EQ(p.warnings().size(), 1u);
   EXPECT_EQ(p.warnings()[0],
             "t.yaml: relax.force_tol, relax.t_verify carried unread: the command line chose "
             "relax.rule = cold (--set relax.rule=cold)");
   EXPECT_TRUE(p.reads().empty()) << "the rules' reads are not the stage's";
-  EXPECT_TRUE(Params::parse(rest_preset(), "t.yaml").warnings().empty());
-  const Params user = Params::parse(rest_preset(), "t.yaml", {"relax.rule=cold", "relax.P_floor=1e-9"});
+  EXPECT_TRUE(
+      Params::parse(rest_preset(), "t.yaml", {}, products::pipeline_schema()).warnings().empty());
+  const Params user =
+      Params::parse(rest_preset(), "t.yaml", {"relax.rule=cold", "relax.P_floor=1e-9"},
+                    products::pipeline_schema());
   ASSERT_EQ(user.warnings().size(), 1u);
   EXPECT_EQ(user.warnings()[0].find("t.yaml: relax.force_tol, relax.P_floor, relax.t_verify carried"), 0u)
       << user.warnings()[0];

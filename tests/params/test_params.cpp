@@ -10,6 +10,7 @@
 
 #include "common/TempDir.h"
 #include "params/Params.h"
+#include "products/Registry.h"
 #include "store/CanonicalParams.h"
 
 namespace fj::params {
@@ -28,7 +29,7 @@ compress:
 
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
-    Params::parse(text, "test.yaml", sets);
+    Params::parse(text, "test.yaml", sets, products::pipeline_schema());
   } catch (const ParamError& e) {
     return e.what();
   }
@@ -36,7 +37,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
 }
 
 TEST(Params, LoadsTypedValuesAndDefaults) {
-  const Params p = Params::parse(kBase, "test.yaml");
+  const Params p = Params::parse(kBase, "test.yaml", {}, products::pipeline_schema());
   EXPECT_EQ(p.integer("generate.N"), 64);
   EXPECT_EQ(p.real("relax.t_relax_min"), 10.0);
   EXPECT_EQ(p.reals("compress.mu"), (std::vector<double>{0.0, 0.01}));
@@ -74,7 +75,8 @@ TEST(Params, OutOfRangeValuesNameTheAllowedRange) {
 TEST(Params, AnEmptyListIsAValueOnlyWhereTheSchemaSaysSo) {
   EXPECT_NE(error_of(kBase, {"compress.mu=[]"}).find("compress.mu = [] is an empty list"),
             std::string::npos);
-  const Params p = Params::parse(kBase, "test.yaml", {"report.t_relax_min=[]"});
+  const Params p =
+      Params::parse(kBase, "test.yaml", {"report.t_relax_min=[]"}, products::pipeline_schema());
   EXPECT_TRUE(p.reals("report.t_relax_min").empty());
 }
 
@@ -94,7 +96,8 @@ TEST(Params, NamesAreAFixedAlphabetSoNothingReachesAShell) {
 }
 
 TEST(Params, OverridesApplyAndUnknownOverridesAreRefused) {
-  const Params p = Params::parse(kBase, "test.yaml", {"generate.N=128", "compress.mu=0.5"});
+  const Params p = Params::parse(kBase, "test.yaml", {"generate.N=128", "compress.mu=0.5"},
+                                 products::pipeline_schema());
   EXPECT_EQ(p.integer("generate.N"), 128);
   EXPECT_EQ(p.reals("compress.mu"), (std::vector<double>{0.5}));
   EXPECT_EQ(p.origin("generate.N"), "--set generate.N=128");
@@ -103,15 +106,16 @@ TEST(Params, OverridesApplyAndUnknownOverridesAreRefused) {
 }
 
 TEST(Params, ResolvedValuesAreCanonicalWhateverTheSpelling) {
-  const Params a = Params::parse(kBase, "a.yaml");
+  const Params a = Params::parse(kBase, "a.yaml", {}, products::pipeline_schema());
   const Params b = Params::parse(
       "compress: {phi_max: 8.6e-1, mu: [0, 1e-2]}\ngenerate: {seeds: [1, 2], N: 64}\n"
       "relax: {t_relax_min: 1e1}\npreset: t\nintegrator: {dt: 5e-2}\n",
-      "b.yaml");
+      "b.yaml", {}, products::pipeline_schema());
   const std::vector<std::string> keys = {"generate.N", "relax.t_relax_min", "compress.mu",
                                          "integrator.dt", "compress.phi_max"};
   EXPECT_EQ(store::canonical_params(a.resolved(keys)), store::canonical_params(b.resolved(keys)));
-  const Params c = Params::parse(kBase, "c.yaml", {"compress.phi_max=0.861"});
+  const Params c =
+      Params::parse(kBase, "c.yaml", {"compress.phi_max=0.861"}, products::pipeline_schema());
   EXPECT_NE(store::canonical_params(a.resolved(keys)), store::canonical_params(c.resolved(keys)));
 }
 
@@ -222,7 +226,7 @@ TEST(Params, AQuotedNumberIsAStringNotANumber) {
 
 std::string load_error_of(const std::filesystem::path& file) {
   try {
-    Params::load(file);
+    Params::load(file, {}, products::pipeline_schema());
   } catch (const ParamError& e) {
     return e.what();
   }
@@ -259,7 +263,7 @@ TEST(Params, EveryPresetLoadsAndNamesItself) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(FJ_SOURCE_DIR) + "/params")) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string name = entry.path().stem().string();
-    const Params p = Params::load(entry.path());
+    const Params p = Params::load(entry.path(), {}, products::pipeline_schema());
     EXPECT_EQ(p.text("preset"), name) << entry.path();
     loaded.push_back(name);
   }

@@ -12,6 +12,7 @@
 #include "pipeline/cli/RelaxSettings.h"
 #include "pipeline/cli/StageCli.h"
 #include "pipeline/cli/StageKeys.h"
+#include "products/Registry.h"
 #include "store/StorePaths.h"
 
 namespace fj::pipeline {
@@ -31,7 +32,8 @@ compress:
 const std::string kGenerate(64, '0');
 
 TEST(KeyedReads, ParamsRecordEveryReadAlsoThroughCopiesButNotTheKeyItself) {
-  const params::Params p = params::Params::parse(kParams, "t.yaml");
+  const params::Params p =
+      params::Params::parse(kParams, "t.yaml", {}, products::pipeline_schema());
   EXPECT_TRUE(p.reads().empty());
   (void)p.resolved({"model.kn", "relax.T_th"});
   EXPECT_TRUE(p.reads().empty()) << "building a key is not a read";
@@ -44,7 +46,8 @@ TEST(KeyedReads, ParamsRecordEveryReadAlsoThroughCopiesButNotTheKeyItself) {
 }
 
 TEST(KeyedReads, AReadThatTheKeyLeavesOutIsNamed) {
-  const params::Params p = params::Params::parse(kParams, "t.yaml");
+  const params::Params p =
+      params::Params::parse(kParams, "t.yaml", {}, products::pipeline_schema());
   const RunKey key = compress_key(p, 0.01, kGenerate);
   (void)p.real("compress.delta_phi");
   (void)p.real("model.kt");
@@ -60,8 +63,8 @@ TEST(KeyedReads, AReadThatTheKeyLeavesOutIsNamed) {
 }
 
 TEST(KeyedReads, UnderTheRuleOfRestTheRuleAndItsTolerancesAreKeyed) {
-  const params::Params p =
-      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.force_tol=1e-4"});
+  const params::Params p = params::Params::parse(
+      kParams, "t.yaml", {"relax.rule=rest", "relax.force_tol=1e-4"}, products::pipeline_schema());
   const RunKey key = compress_key(p, 0.01, kGenerate);
   (void)p.text("relax.rule");
   (void)p.real("relax.force_tol");
@@ -76,13 +79,15 @@ TEST(KeyedReads, UnderTheRuleOfRestTheRuleAndItsTolerancesAreKeyed) {
 }
 
 TEST(KeyedReads, TheRelaxationMethodChangesTheKeysOnlyWhenChosen) {
-  const params::Params base = params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"});
-  const params::Params dynamics =
-      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=dynamics"});
-  const params::Params fire =
-      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"});
+  const params::Params base =
+      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"}, products::pipeline_schema());
+  const params::Params dynamics = params::Params::parse(
+      kParams, "t.yaml", {"relax.rule=rest", "relax.method=dynamics"}, products::pipeline_schema());
+  const params::Params fire = params::Params::parse(
+      kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"}, products::pipeline_schema());
   const params::Params fire_dt = params::Params::parse(
-      kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire", "relax.fire_dt_max=0.1"});
+      kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire", "relax.fire_dt_max=0.1"},
+      products::pipeline_schema());
   // The dynamics is the method every key was made under: naming it changes nothing.
   EXPECT_EQ(compress_key(base, 0.01, kGenerate).key(), compress_key(dynamics, 0.01, kGenerate).key());
   EXPECT_EQ(generate_key(base, 1).key(), generate_key(dynamics, 1).key());
@@ -94,11 +99,12 @@ TEST(KeyedReads, TheRelaxationMethodChangesTheKeysOnlyWhenChosen) {
   // What the relaxation of each stage reads is in its key.
   (void)compress_relax_settings(fire);
   EXPECT_TRUE(unkeyed_reads(fire, compress_key(fire, 0.01, kGenerate).params).empty());
-  const params::Params fire_generate =
-      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"});
+  const params::Params fire_generate = params::Params::parse(
+      kParams, "t.yaml", {"relax.rule=rest", "relax.method=fire"}, products::pipeline_schema());
   (void)generate_relax_settings(fire_generate);
   EXPECT_TRUE(unkeyed_reads(fire_generate, generate_key(fire_generate, 1).params).empty());
-  const params::Params dynamics_generate = params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"});
+  const params::Params dynamics_generate =
+      params::Params::parse(kParams, "t.yaml", {"relax.rule=rest"}, products::pipeline_schema());
   (void)generate_relax_settings(dynamics_generate);
   EXPECT_TRUE(unkeyed_reads(dynamics_generate, generate_key(dynamics_generate, 1).params).empty())
       << "the dynamics' gas reads no rule";
@@ -107,7 +113,8 @@ TEST(KeyedReads, TheRelaxationMethodChangesTheKeysOnlyWhenChosen) {
 // Refused where the params are loaded (params/PipelineRules.cpp), by plan and every stage alike.
 TEST(KeyedReads, FireUnderTheColdRuleIsRefusedNamingBothKeysAndWhereTheyCameFrom) {
   try {
-    (void)params::Params::parse(kParams, "t.yaml", {"relax.method=fire"});
+    (void)params::Params::parse(kParams, "t.yaml", {"relax.method=fire"},
+                                products::pipeline_schema());
     FAIL() << "expected ParamError";
   } catch (const params::ParamError& e) {
     const std::string what = e.what();
@@ -120,7 +127,8 @@ TEST(KeyedReads, FireUnderTheColdRuleIsRefusedNamingBothKeysAndWhereTheyCameFrom
 // yet it was keyed: the same compression under two keys. It is keyed only with a schedule.
 TEST(KeyedReads, FineAboveIsKeyedOnlyWithACoarseSchedule) {
   const auto keyed = [](const std::vector<std::string>& sets) {
-    const params::Params p = params::Params::parse(kParams, "t.yaml", sets);
+    const params::Params p =
+        params::Params::parse(kParams, "t.yaml", sets, products::pipeline_schema());
     return compress_key(p, 0.01, kGenerate).params["compress"]["fine_above"].IsDefined();
   };
   EXPECT_FALSE(keyed({}));
@@ -130,7 +138,8 @@ TEST(KeyedReads, FineAboveIsKeyedOnlyWithACoarseSchedule) {
 
 TEST(KeyedReads, AStageThatReadsAParamItsKeyLeavesOutPublishesNothing) {
   test_support::TempDir dir;
-  const params::Params p = params::Params::parse(kParams, "t.yaml");
+  const params::Params p =
+      params::Params::parse(kParams, "t.yaml", {}, products::pipeline_schema());
   StageOptions options;
   options.root = dir.root().string();
   const auto run_with = [&](const std::string& extra_read) {

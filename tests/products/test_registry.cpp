@@ -119,6 +119,53 @@ TEST(ProductRegistry, TheReportReadsOnlyGroupsItDeclares) {
     EXPECT_FALSE(declared_group(report, other)) << other;
 }
 
+// The schema is the stages' keys and each product's own, none lost and none held twice: a preset
+// key of a product is found in pipeline_schema(), under the product's own prefix, and the stages'
+// keys hold no figure's key.
+TEST(ProductRegistry, EachProductOwnsItsPresetKeysAndTheSchemaJoinsThemAll) {
+  std::size_t product_keys = 0;
+  for (const ProductSpec* p : all_products()) {
+    for (const params::Rule& r : p->keys) {
+      ++product_keys;
+      EXPECT_NE(pipeline_schema().find(r.key), nullptr) << r.key;
+      EXPECT_TRUE(r.key.rfind("figures." + p->name + ".", 0) == 0 || r.key.rfind(p->name + ".", 0) == 0)
+          << p->name << " owns " << r.key;
+    }
+  }
+  EXPECT_GT(product_keys, 30u);  // figures.fig1.phi ... report.t_relax_mu
+  const std::vector<params::Rule> stage = params::stage_rules();
+  EXPECT_EQ(pipeline_schema().rules().size(), stage.size() + product_keys);
+  for (const params::Rule& r : stage) EXPECT_NE(r.key.rfind("figures.", 0), 0u) << r.key;
+  EXPECT_NE(pipeline_schema().find("figures.fig1.phi"), nullptr);
+  EXPECT_NE(pipeline_schema().find("report.t_relax_min"), nullptr);
+  EXPECT_NE(pipeline_schema().find("compress.delta_phi"), nullptr);
+}
+
+TEST(ProductRegistry, AKeyOutsideTheProductsPrefixOrDeclaredTwiceIsRefused) {
+  auto message = [](const std::vector<const ProductSpec*>& products) -> std::string {
+    try {
+      (void)schema_of(products);
+    } catch (const std::logic_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  ProductSpec stray = product("fig2");
+  stray.keys = {{"figures.fig1.phi", params::Kind::kReal, {0, 1, false, false}, {}, "0.5", "stray"}};
+  EXPECT_NE(message({&stray}).find("product fig2 declares the key figures.fig1.phi, outside its own "
+                                   "figures.fig2.* and fig2.*"),
+            std::string::npos)
+      << message({&stray});
+  ProductSpec twice = product("fig1");
+  EXPECT_NE(message({&product("fig1"), &twice}).find("lists figures.fig1.gamma0 twice"),
+            std::string::npos);  // the first of fig1's keys in the order of names
+  ProductSpec stage_key = product("fig1");
+  stage_key.name = "compress";
+  stage_key.keys = {{"compress.mu", params::Kind::kReal, {0, 1, true, false}, {}, "0", "a stage's"}};
+  EXPECT_NE(message({&stage_key}).find("lists compress.mu twice"), std::string::npos);
+  EXPECT_EQ(message(all_products()), "");
+}
+
 TEST(ProductRegistry, APatternStandsForDigitsAsTheFiniteSizeGroupsDo) {
   for (const char* g : {"N500.phic", "N4000.phic", "N1.phic", "N.phic", "Nx.phic", "N500.g0",
                         "N-5.phic", "N5000000000000.phic", "M500.phic", "N500.phicx"}) {

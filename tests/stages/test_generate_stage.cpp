@@ -4,6 +4,7 @@
 #include "StageTestUtil.h"
 #include "params/Params.h"
 #include "pipeline/artifacts/GenerateArtifact.h"
+#include "products/Registry.h"
 #include "protocol/Generate.h"
 #include "store/Artifact.h"
 
@@ -20,7 +21,7 @@ dem::SystemState generated(const fs::path& root, const std::vector<std::string>&
 
 // The smoke preset's generate run, in process, with a given normal law.
 dem::SystemState in_process(double kn, double eta_n) {
-  const params::Params p = params::Params::load(FJ_SMOKE_PARAMS);
+  const params::Params p = params::Params::load(FJ_SMOKE_PARAMS, {}, products::pipeline_schema());
   protocol::GenerateSpec spec;
   spec.n = static_cast<std::size_t>(p.integer("generate.N"));
   spec.phi_initial = p.real("generate.phi_I");

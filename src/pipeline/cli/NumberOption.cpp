@@ -47,7 +47,8 @@ CLI::Validator integer_in(const params::Range& range) {
 }
 
 const params::Range& range_of(const std::string& key) {
-  const params::Rule* rule = params::pipeline_schema().find(key);
+  static const params::Schema stage_keys(params::stage_rules());
+  const params::Rule* rule = stage_keys.find(key);
   if (rule == nullptr) throw std::logic_error("range_of: no params key " + key);
   return rule->range;
 }

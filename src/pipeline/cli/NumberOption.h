@@ -20,8 +20,8 @@ CLI::Validator real_in(const params::Range& range);
 // A decimal integer in `range` (digits only, no leading zeros: what CLI11 reads is what was meant).
 CLI::Validator integer_in(const params::Range& range);
 
-// The range of a params key (params/PipelineSchema.cpp), for an option that stands for it, so an
-// option and its key refuse the same values: compress --mu is one of compress.mu.
+// The range of a stage's params key (params/PipelineSchema.cpp), for an option that stands for
+// it, so an option and its key refuse the same values: compress --mu is one of compress.mu.
 const params::Range& range_of(const std::string& key);
 
 }  // namespace fj::pipeline

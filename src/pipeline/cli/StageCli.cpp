@@ -29,8 +29,8 @@ void add_common_options(CLI::App& app, StageOptions& o) {
                  "also copy the artifact to this path: a new file, or an artifact of the same key");
 }
 
-params::Params load_params(const StageOptions& o) {
-  params::Params p = params::Params::load(o.params_file, o.sets);
+params::Params load_params(const StageOptions& o, const params::Schema& schema) {
+  params::Params p = params::Params::load(o.params_file, o.sets, schema);
   for (const std::string& w : p.warnings()) std::cerr << "warning: " << w << "\n";
   return p;
 }

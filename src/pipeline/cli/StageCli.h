@@ -31,8 +31,9 @@ struct StageOptions {
 
 void add_common_options(CLI::App& app, StageOptions& options);
 
-// The params of --params and --set (params::Params::load), with their warnings on stderr.
-params::Params load_params(const StageOptions& options);
+// The params of --params and --set (params::Params::load), with their warnings on stderr. The
+// schema is the pipeline's (products::pipeline_schema()): a preset holds the products' keys too.
+params::Params load_params(const StageOptions& options, const params::Schema& schema);
 
 // InputError (pipeline/cli/InputError.h): bad input that is not a params error, exit code 2.
 
