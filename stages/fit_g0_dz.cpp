@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "fit_g0_dz: per mu, G_lin of each state (G extrapolated to gamma0 -> 0 from its "
       "fit.lin_points smallest amplitudes >= fit.gamma0_min; with fit.g_lin_method = static "
-      "G_static from the --linear artifacts, at phi_c + figures.fig5.dphi of every sample, and "
+      "G_static from the --linear artifacts, at phi_c + each of " + pipeline::kG0StaticDphiKey +
+      " of every sample, and "
       "no shears needed) against phi - phi_c (phi_c of the state's own find_phic, else the mean "
       "at that mu), fitted as G_lin = G0 + A (phi - "
       "phi_c)^a (at least 4 states per mu); then G0 = c + s (Z0 - Z_iso) (weighted by G0's errors) over "

@@ -48,7 +48,9 @@ report::ReportTables read_tables(const std::filesystem::path& dir) {
 // The Markdown of the report, from its tables read back: what --from-tables gives from them.
 std::string text_of(const report::ReportTables& tables) {
   try {
-    return report::report_text(report::from_tables(tables));
+    report::ReportInput in = report::from_tables(tables);
+    in.data.sources = products::report_sources();  // the groups' names, for the rows' "how"
+    return report::report_text(in);
   } catch (const report::TableError& e) {
     throw pipeline::InputError(e.what());
   }

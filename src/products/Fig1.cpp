@@ -4,9 +4,9 @@
 #include <map>
 
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 #include "report/Rows.h"
 

@@ -1,8 +1,8 @@
 // fig2: stress-strain loops at one (phi, gamma0), a series per mu.
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

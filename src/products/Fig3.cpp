@@ -1,8 +1,8 @@
 // fig3: G against phi at one mu, a series per gamma0 (ascending), and phi_c.
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

@@ -5,11 +5,11 @@
 #include <algorithm>
 
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "pipeline/artifacts/ScalingArtifact.h"
 #include "pipeline/cli/StageKeys.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

@@ -6,15 +6,15 @@
 #include <set>
 
 #include "analysis/FiniteSize.h"
-#include "figures/TableRows.h"
-#include "pipeline/cli/InputError.h"
-#include "pipeline/files/Manifest.h"
 #include "analysis/Format.h"
+#include "figures/TableRows.h"
+#include "params/Ranges.h"
+#include "pipeline/cli/InputError.h"
 #include "pipeline/cli/StageKeys.h"
+#include "pipeline/files/Manifest.h"
 #include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

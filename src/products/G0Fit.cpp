@@ -24,7 +24,7 @@ std::string g0_fit(JobPlanner& jobs) {
         linear.push_back(jobs.linear(mu, s, {}));
         continue;
       }
-      for (double dphi : p.reals("figures.fig5.dphi"))
+      for (double dphi : p.reals(pipeline::kG0StaticDphiKey))
         for (double g0 : p.reals("figures.fig5.gamma0")) shears.push_back(jobs.shear_at_dphi(mu, s, dphi, g0, {}));
     }
   return jobs.fit_g0_dz(shears, phic, linear, {});

@@ -9,12 +9,12 @@
 
 #include "figures/TableRows.h"
 #include "pipeline/artifacts/CompressArtifact.h"
-#include "pipeline/cli/InputError.h"
 #include "pipeline/artifacts/RelaxationPerStep.h"
-#include "products/ProtocolChains.h"
+#include "pipeline/cli/InputError.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
+#include "products/ProtocolChains.h"
 #include "report/Stats.h"
 
 namespace fj::products {

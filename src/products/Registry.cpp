@@ -127,6 +127,35 @@ std::optional<ReportParam> report_param(const std::string& name) {
   return found;
 }
 
+report::Sources report_sources() {
+  report::Sources s;
+  each_feed(&ProductSpec::report_sections,
+            [&](const ProductSpec&, const std::string& prefix, const SectionFeed& f) {
+              std::string* label = nullptr;
+              switch (f.section) {
+                case ReportSection::linear_regime_shears: label = &s.linear_regime; break;
+                case ReportSection::loop_shears: label = &s.loops; break;
+                case ReportSection::jump_shears: label = &s.jump; break;
+                case ReportSection::omega_shears: label = &s.omega; break;
+                case ReportSection::jump_phic: label = &s.jump_phic; break;
+                case ReportSection::mu_phic: label = &s.mu_phic; break;
+                case ReportSection::protocol_phic: label = &s.protocol_phic; break;
+                case ReportSection::scaling: label = &s.scaling; break;
+                case ReportSection::g0: label = &s.g0; break;
+                case ReportSection::omega_phic:
+                case ReportSection::statics:
+                case ReportSection::finite_size_phic:
+                case ReportSection::finite_size_g0: return;  // no row names these groups
+              }
+              *label += (label->empty() ? "" : " and ") + prefix + f.group;
+            });
+  each_feed(&ProductSpec::report_params,
+            [&](const ProductSpec&, const std::string& prefix, const ParamFeed& f) {
+              if (f.feeds == ReportParam::jump_mu) s.jump_mu = prefix + f.param;
+            });
+  return s;
+}
+
 std::string report_groups_read() {
   std::string names;
   each_feed(&ProductSpec::report_sections,

@@ -10,6 +10,7 @@
 
 #include "params/Schema.h"
 #include "products/ProductSpec.h"
+#include "report/Rows.h"
 
 namespace fj::products {
 
@@ -46,6 +47,9 @@ struct ReportFeed {
 std::optional<ReportFeed> report_feed(const std::string& group);
 // The report's data a param of the report's manifest ("fig1.phi") gives; nullopt: none.
 std::optional<ReportParam> report_param(const std::string& name);
+// The manifest group each report section is read from ("fig1.shear"), and the param of
+// ReportData::jump_mu, for the rows' "how computed" (report::Sources).
+report::Sources report_sources();
 // "fig1.shear, fig2.shear, ...": the groups report sections read, for --help.
 std::string report_groups_read();
 

@@ -1,9 +1,9 @@
 // The report (stages/report.cpp, src/report/): every figure's inputs, and its own groups.
-#include "products/ProtocolChains.h"
+#include "params/Ranges.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
+#include "products/ProtocolChains.h"
 
 namespace fj::products {
 

@@ -100,10 +100,10 @@ ReportRead read_report_input(const std::filesystem::path& root, const pipeline::
     const auto feeds = report_param(name);
     if (!feeds) continue;
     switch (*feeds) {
-      case ReportParam::linear_regime_phi: d.fig1_phi = value; break;
-      case ReportParam::jump_mu: d.fig3_mu = value; break;
-      case ReportParam::omega_mu: d.s1_mu = value; break;
-      case ReportParam::omega_gamma0: d.s1_gamma0 = value; break;
+      case ReportParam::linear_regime_phi: d.linear_regime_phi = value; break;
+      case ReportParam::jump_mu: d.jump_mu = value; break;
+      case ReportParam::omega_mu: d.omega_mu = value; break;
+      case ReportParam::omega_gamma0: d.omega_gamma0 = value; break;
     }
   }
 
@@ -129,13 +129,13 @@ ReportRead read_report_input(const std::filesystem::path& root, const pipeline::
       if (shear_keys.insert(in.key).second) d.shears.push_back(s);
       if (section == ReportSection::linear_regime_shears) {
         d.methods.omega = s.omega;
-        d.fig1.push_back(s);
+        d.linear_regime.push_back(s);
       } else if (section == ReportSection::loop_shears) {
-        d.fig2.push_back(s);
+        d.loops.push_back(s);
       } else if (section == ReportSection::jump_shears) {
-        d.fig3.push_back(s);
+        d.jump.push_back(s);
       } else if (section == ReportSection::omega_shears) {
-        d.s1.push_back(s);
+        d.omega.push_back(s);
       }
     }
     if (!section) {
@@ -167,7 +167,7 @@ ReportRead read_report_input(const std::filesystem::path& root, const pipeline::
                                compress.rule_label(), n,
                                pipeline::relaxation_per_step(compress.index, p.phi_c)};
         if (*section == ReportSection::protocol_phic) {  // maybe another N or protocol
-          d.trelax.push_back(row);
+          d.protocol_phic.push_back(row);
           break;
         }
         // How phi_c was found and at which N (the figures' own compressions).
@@ -176,9 +176,9 @@ ReportRead read_report_input(const std::filesystem::path& root, const pipeline::
         d.methods.phi_c_gamma0 = p.method_gamma0;
         d.methods.t_relax_min = t_relax;
         d.methods.delta_phi = compress.delta_phi;
-        if (*section == ReportSection::jump_phic) d.fig3_phic.push_back(row);
-        else if (*section == ReportSection::omega_phic) d.s1_phic.push_back(row);
-        else d.s5.push_back(row);
+        if (*section == ReportSection::jump_phic) d.jump_phic.push_back(row);
+        else if (*section == ReportSection::omega_phic) d.omega_phic.push_back(row);
+        else d.mu_phic.push_back(row);
         break;
       }
       case ReportSection::statics: {
@@ -245,7 +245,7 @@ ReportRead read_report_input(const std::filesystem::path& root, const pipeline::
   }
   // Shears also name N: their compress input's generate input.
   if (n_particles.empty())
-    for (const auto* v : {&d.fig1, &d.fig3, &d.s1, &d.fig2})
+    for (const auto* v : {&d.linear_regime, &d.jump, &d.omega, &d.loops})
       for (const auto& s : *v) {
         const double n = reader.particles_under(s.sample);
         if (!std::isfinite(n)) continue;

@@ -1,8 +1,8 @@
 // S3: loops at one (mu, phi), a series per gamma0 (descending), and the frictionless loop(s).
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

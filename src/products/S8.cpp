@@ -2,12 +2,12 @@
 #include <algorithm>
 
 #include "figures/TableRows.h"
+#include "params/Ranges.h"
 #include "pipeline/artifacts/GLinTable.h"
 #include "pipeline/cli/InputError.h"
 #include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
-#include "params/Ranges.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {

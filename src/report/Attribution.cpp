@@ -91,7 +91,7 @@ Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& 
       return std::any_of(c.states.begin(), c.states.end(), [&](const UsedState& u) {
         return u.sample == s.sample && std::fabs(u.phi - s.phi) <= 1e-9;
       });
-    if (b.mus.empty()) return d.fig1_phi && same(s.phi, *d.fig1_phi);
+    if (b.mus.empty()) return d.linear_regime_phi && same(s.phi, *d.linear_regime_phi);
     return std::any_of(b.mus.begin(), b.mus.end(), [&](double mu) { return same(s.mu, mu); });
   };
   std::vector<double> rel;
@@ -104,7 +104,7 @@ Evidence method_evidence(const ClaimRow& c, const RestsOn& b, const ReportData& 
   const bool points = median > threshold("ratio_band");
   return {"median |G/G_static - 1| = " + fmt(median) + " over " + std::to_string(rel.size()) +
               " rigid states " + (!c.states.empty() ? std::string("the claim uses")
-                                        : b.mus.empty() ? "at phi = " + fmt(d.fig1_phi.value_or(NAN))
+                                        : b.mus.empty() ? "at phi = " + fmt(d.linear_regime_phi.value_or(NAN))
                                                         : std::string("at its mu")) +
               (points ? ": differ" : ": agree"),
           points};

@@ -1,6 +1,6 @@
 // Claim 7 (SPEC §6), the exponent a of G_lin - G0 ~ (phi - phi_c)^a: the paper prints 0.52 ±
 // 0.01 in the main text and 0.52 ± 0.1 in the supplement; one row judges ours against both.
-// Data: fig5.g0's per_mu: a of each converged fit (errors include phi_c's, dof the fit's),
+// Data: ReportData::g0's per_mu: a of each converged fit (errors include phi_c's, dof the fit's),
 // combined by the report's one rule (Combine.h).
 
 #include <cmath>
@@ -18,7 +18,7 @@ std::vector<ClaimRow> exponent_rows(const ReportData& d) {
       "fit_g0_dz per_mu: a of each mu whose fit G_lin = G0 + A dphi^a converged, combined by the "
       "report's rule (Combine.h); rule: value, against each of the paper's two readings";
   const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kGLinMethod | kCompression);
-  if (!d.g0) return {absent_row(q, paper, "fig5.g0", how)};
+  if (!d.g0) return {absent_row(q, paper, d.sources.g0, how)};
   std::vector<Estimate> parts;
   std::string list;
   for (const auto& r : d.g0->per_mu)

@@ -1,5 +1,5 @@
 // Claim 6 (SPEC §6): G independent of omega for omega tau < 1e-2; G'' proportional to omega.
-// Data: S1.shear at S1.mu and S1.gamma0, grouped by state (sample, phi).
+// Data: the omega shears at omega_mu and omega_gamma0, grouped by state (sample, phi).
 
 #include <algorithm>
 #include <cmath>
@@ -15,15 +15,15 @@ namespace fj::report {
 std::vector<ClaimRow> claim6_rows(const ReportData& d) {
   const std::string q1 = "[6] slope of ln G'' vs ln omega";
   const std::string q2 = "[6] spread of G over omega < 1e-2";
-  const std::string how = "S1.shear (mu = " + (d.s1_mu ? fmt(*d.s1_mu) : std::string("?")) +
-                          ", gamma0 = " + (d.s1_gamma0 ? fmt(*d.s1_gamma0) : std::string("?")) +
+  const std::string how = d.sources.omega + " (mu = " + (d.omega_mu ? fmt(*d.omega_mu) : std::string("?")) +
+                          ", gamma0 = " + (d.omega_gamma0 ? fmt(*d.omega_gamma0) : std::string("?")) +
                           "), grouped by state (sample, phi)";
   const std::string method = differs(d.methods, kSize | kPhiCMethod | kCompression);
-  if (d.s1.empty())
-    return {absent_row(q1, "1 (G'' ∝ omega)", "S1.shear", how),
-            absent_row(q2, "G independent of omega", "S1.shear", how)};
+  if (d.omega.empty())
+    return {absent_row(q1, "1 (G'' ∝ omega)", d.sources.omega, how),
+            absent_row(q2, "G independent of omega", d.sources.omega, how)};
   std::map<std::pair<std::string, double>, std::vector<const Shear*>> states;
-  for (const auto& s : d.s1) states[{s.sample, std::round(s.phi * 1e9) / 1e9}].push_back(&s);
+  for (const auto& s : d.omega) states[{s.sample, std::round(s.phi * 1e9) / 1e9}].push_back(&s);
   const double omega_linear = threshold("omega_linear"), band = threshold("ratio_band");
   // G'': a least-squares slope per state with >= 3 omegas of converged shears, combined by the
   // report's one rule (Combine.h); the spread of G over omega < omega_linear per state, judged
@@ -71,7 +71,7 @@ std::vector<ClaimRow> claim6_rows(const ReportData& d) {
     }
   }
   std::vector<ClaimRow> rows;
-  const auto keys = keys_of(d.s1);
+  const auto keys = keys_of(d.omega);
   const double reading = threshold("exponent_reading");
   std::string out;
   if (no_log > 0) out += "; left out: " + std::to_string(no_log) + " with G'' <= 0 (no logarithm)";

@@ -1,5 +1,5 @@
 // Claim 5, G0 (SPEC §6): G0(mu) > 0, largest as mu -> 0 and falling with mu, and G0
-// proportional to Z0 - 3. Data: fig5.g0's per_mu table: G0 of each converged fit
+// proportional to Z0 - 3. Data: ReportData::g0's per_mu table: G0 of each converged fit
 // G_lin = G0 + A dphi^a (errors include phi_c's), and Z0 with its error over samples.
 
 #include <algorithm>
@@ -64,9 +64,9 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
   const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kGLinMethod | kCompression);
   const std::string q1 = "[5] G0(mu) > 0", q2 = "[5] G0 falls with mu", q3 = "[5] G0 ∝ Z0 - 3";
   if (!d.g0)
-    return {absent_row(q1, "> 0 for every mu", "fig5.g0", howg),
-            absent_row(q2, "falls, largest as mu -> 0", "fig5.g0", howg),
-            absent_row(q3, "proportional (Fig S6)", "fig5.g0", howg)};
+    return {absent_row(q1, "> 0 for every mu", d.sources.g0, howg),
+            absent_row(q2, "falls, largest as mu -> 0", d.sources.g0, howg),
+            absent_row(q3, "proportional (Fig S6)", d.sources.g0, howg)};
   const std::vector<std::string> k = {d.g0->key};
   std::vector<ClaimRow> rows;
   std::vector<const G0Row*> fitted;
@@ -91,7 +91,7 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
   // free exponent trades G0 against a.
   {
     const std::string q = "[5] G0(mu) > 0, as the static limit at phi_c";
-    const std::vector<Phic>& phic = d.s5.empty() ? d.fig3_phic : d.s5;
+    const std::vector<Phic>& phic = d.mu_phic.empty() ? d.jump_phic : d.mu_phic;
     const std::vector<StaticG0> st = static_g0(phic, d.statics);
     std::vector<Verdict> sparts;
     std::vector<std::string> snames, skeys;
@@ -119,7 +119,7 @@ std::vector<ClaimRow> claim5_g0_rows(const ReportData& d) {
                                  : disagree.empty() ? "; the fit's G0 agrees within 2σ"
                                                     : "; the fit's G0 disagrees: " + disagree),
         st.empty() ? not_resolved("no balanced state at a sample's phi_c in static.linear") : all_of(sparts, snames),
-        "static.linear at each sample's phi_c (" + std::string(d.s5.empty() ? "fig3.phic" : "S5.phic") +
+        "static.linear at each sample's phi_c (" + (d.mu_phic.empty() ? d.sources.jump_phic : d.sources.mu_phic) +
             "): G_static of the first balanced state above G_th, mean over samples; error the larger "
             "of the standard error and G_static's change over the first save step / sqrt 12; rule: "
             "every 2σ interval above 0; beside it, the fit's G0 minus this (2σ)",

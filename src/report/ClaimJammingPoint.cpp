@@ -1,5 +1,5 @@
 // Claim 5, the jamming point (SPEC §6): phi_c(mu) falls with mu, phi_c ~ 0.84 at mu = 0.01, Z0
-// falls from ~4 with mu. Data: S5.phic (fig3.phic when S5 is absent): per mu the mean over
+// falls from ~4 with mu. Data: mu_phic (jump_phic when mu_phic is empty): per mu the mean over
 // samples; phi_c's error is the larger of the standard error over samples and its grid step /
 // sqrt 12 (it is only known to the compression's step); Z0's the standard error over samples.
 
@@ -110,14 +110,14 @@ std::vector<ClaimRow> z0_fall_rows(const std::vector<MuMeans>& m, const std::str
 }  // namespace
 
 std::vector<ClaimRow> phic_rows(const ReportData& d) {
-  const std::vector<Phic>& src = d.s5.empty() ? d.fig3_phic : d.s5;
-  const std::string group = d.s5.empty() ? "fig3.phic" : "S5.phic";
+  const std::vector<Phic>& src = d.mu_phic.empty() ? d.jump_phic : d.mu_phic;
+  const std::string& group = d.mu_phic.empty() ? d.sources.jump_phic : d.sources.mu_phic;
   const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kCompression);
   std::vector<ClaimRow> rows;
   if (src.empty()) {
     rows.push_back(absent_row("[5] phi_c(mu)", "~0.84 at mu = 0.01; falls with mu (Fig S5)",
-                              "S5.phic", "find_phic"));
-    rows.push_back(absent_row("[5] Z0(mu)", "falls from ~4 with mu (Fig S7)", "S5.phic", "find_phic"));
+                              d.sources.mu_phic, "find_phic"));
+    rows.push_back(absent_row("[5] Z0(mu)", "falls from ~4 with mu (Fig S7)", d.sources.mu_phic, "find_phic"));
     return rows;
   }
   const std::vector<MuMeans> means = means_by_mu(src);

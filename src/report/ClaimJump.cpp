@@ -1,8 +1,9 @@
 // Claim 3 (SPEC §6): at gamma0 = 1e-6, G jumps at phi_c ~ 0.84 (mu = 0.01); at larger gamma0 the
 // jump shrinks and G ~ (phi - phi_c). The jump is judged at the paper's gamma0 (jump_gamma0),
-// and at a smaller fig3 gamma0 beside it, with their difference: 1e-6 may not be in the linear
-// regime at phi_c, and the two rows then say so. Data: fig3.shear (G at fig3.mu, per gamma0 and phi) and
-// fig3.phic (each sample's own phi_c: pipeline::phi_c_of, SamplePhiC.h).
+// and at a smaller gamma0 of the jump's shears beside it, with their difference: 1e-6 may not be
+// in the linear regime at phi_c, and the two rows then say so. Data: the jump shears (G at
+// jump_mu, per gamma0 and phi) and jump_phic (each sample's own phi_c: pipeline::phi_c_of,
+// SamplePhiC.h).
 //
 // The jump is tested against the continuous alternative (analysis/JumpFit.h): at the smallest
 // gamma0, G = J + A dphi^a against G = A (phi - phi_0)^beta with the onset phi_0 anywhere between
@@ -118,22 +119,23 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   const std::string qa = "[3] jump of G at phi_c";
   const std::string qb = "[3] the jump shrinks at larger gamma0";
   const std::string qc = "[3] exponent of G ~ (phi - phi_c) at the paper's gamma0";
-  const std::string how =
-      "fig3.shear at fig3.mu with each sample's own phi_c (fig3.phic); J from G = J + A dphi^a "
-      "over the states at and above phi_c, relative to G at the largest phi";
+  const std::string how = d.sources.jump + " at " + d.sources.jump_mu + " with each sample's own phi_c (" +
+                          d.sources.jump_phic +
+                          "); J from G = J + A dphi^a over the states at and above phi_c, relative to G "
+                          "at the largest phi";
   const std::string method = differs(d.methods, kSize | kOmega | kPhiCMethod | kCompression);
   std::vector<Shear> sh;
-  for (const auto& s : d.fig3)
-    if (!d.fig3_mu || same_value(s.mu, *d.fig3_mu)) sh.push_back(s);
-  if (sh.empty() || d.fig3_phic.empty()) {
-    const std::string g = sh.empty() ? "fig3.shear" : "fig3.phic";
+  for (const auto& s : d.jump)
+    if (!d.jump_mu || same_value(s.mu, *d.jump_mu)) sh.push_back(s);
+  if (sh.empty() || d.jump_phic.empty()) {
+    const std::string& g = sh.empty() ? d.sources.jump : d.sources.jump_phic;
     return {absent_row(qa, "discontinuous at phi_c ~ 0.84 (gamma0 = 1e-6)", g, how),
             absent_row(qb, "J(largest gamma0) < J(1e-6)", g, how), absent_row(qc, "~1", g, how)};
   }
   std::vector<std::string> keys = keys_of(sh);
-  for (const auto& f : d.fig3_phic) keys.push_back(f.key);
-  const OnsetWindows windows = onset_windows(d.fig3_phic, d.statics);
-  const std::map<double, Sweep> sweeps = sweeps_of(sh, d.fig3_phic, windows);
+  for (const auto& f : d.jump_phic) keys.push_back(f.key);
+  const OnsetWindows windows = onset_windows(d.jump_phic, d.statics);
+  const std::map<double, Sweep> sweeps = sweeps_of(sh, d.jump_phic, windows);
   std::vector<ClaimRow> rows;
   // Not one branch: the verdict of a row whose fitted states lie in an onset window.
   const std::string window = onset_window_text(windows);
@@ -173,7 +175,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   std::optional<Jump> jp;  // at the paper's gamma0
   if (at_jump == sweeps.end()) {
     rows.push_back(make_row(qa + " at the paper's gamma0 = " + fmt(jump_gamma0), paper_jump, "—",
-                            not_tested("no fig3 shears at gamma0 = " + fmt(jump_gamma0)), how, keys, method));
+                            not_tested("no " + d.sources.jump + " at gamma0 = " + fmt(jump_gamma0)), how, keys, method));
   } else {
     jp = jump_of(at_jump->second);
     rows.push_back(make_row(qa + " at the paper's gamma0 = " + fmt(jump_gamma0), paper_jump, jp->ok ? jump_text(*jp) : "—",
@@ -232,7 +234,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   if (at_paper == sweeps.end()) {
     rows.push_back(make_row(qc + " = " + fmt(paper_gamma0),
                             "~1 (" + our_reading(band_pm(1.0, threshold("exponent_reading"))) + ")", "—",
-                            not_tested("no fig3 shears at gamma0 = " +
+                            not_tested("no " + d.sources.jump + " at gamma0 = " +
                                          fmt(paper_gamma0) + " (largest " + fmt(sweeps.rbegin()->first) + ")"),
                             how, keys, method));
     return rows;
@@ -258,7 +260,7 @@ std::vector<ClaimRow> claim3_rows(const ReportData& d) {
   std::size_t n = 0, n_lo = 0, n_hi = 0;
   const double slope = slope_at(0.0, err, n);
   double phi_c_error = 0.0;
-  for (const auto& f : d.fig3_phic) phi_c_error = std::max(phi_c_error, f.phi_c_error);
+  for (const auto& f : d.jump_phic) phi_c_error = std::max(phi_c_error, f.phi_c_error);
   const double lo = slope_at(phi_c_error, err_lo, n_lo), hi = slope_at(-phi_c_error, err_hi, n_hi);
   const double systematic = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * std::fabs(hi - lo) : 0.0;
   const Estimate exponent{slope, std::hypot(err, systematic), n >= 3 ? static_cast<double>(n - 2) : NAN};

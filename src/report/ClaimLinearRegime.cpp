@@ -1,6 +1,6 @@
 // Claim 1 (SPEC §6): in the linear regime G(mu > 0) is nearly independent of mu and larger than
-// G(mu = 0), even as mu -> 0; at large gamma0 G(mu > 0) ~ G(mu = 0). Data: fig1.shear at
-// fig1.phi, G of the last cycle, mean per (mu, gamma0) over samples (ClaimSupport grid_of).
+// G(mu = 0), even as mu -> 0; at large gamma0 G(mu > 0) ~ G(mu = 0). Data: the
+// linear_regime shears at linear_regime_phi, G of the last cycle, mean per (mu, gamma0) over samples (ClaimSupport grid_of).
 
 #include <algorithm>
 #include <cmath>
@@ -88,16 +88,16 @@ std::vector<ClaimRow> claim1_rows(const ReportData& d) {
   const std::string qa = "[1] G(mu>0)/G(mu=0), linear regime (smallest gamma0)";
   const std::string qb = "[1] spread of G over mu > 0, linear regime";
   const double band = threshold("ratio_band");
-  const std::string how0 = "fig1.shear at phi = " +
-                           (d.fig1_phi ? fmt(*d.fig1_phi) : std::string("any")) +
+  const std::string how0 = d.sources.linear_regime + " at phi = " +
+                           (d.linear_regime_phi ? fmt(*d.linear_regime_phi) : std::string("any")) +
                            ": G of the last cycle, mean over samples per (mu, gamma0); error: "
                            "standard error over samples, or the change over the last cycle";
   const std::string method = differs(d.methods, kSize | kOmega);
-  const std::vector<Shear> sh = at_phi(d.fig1, d.fig1_phi);
+  const std::vector<Shear> sh = at_phi(d.linear_regime, d.linear_regime_phi);
   if (sh.empty())
-    return {absent_row(qa, "> 1 for every mu > 0", "fig1.shear", how0),
-            absent_row(qb, "nearly independent of mu", "fig1.shear", how0),
-            absent_row(kLargeQuantity, kLargePaper, "fig1.shear", how0)};
+    return {absent_row(qa, "> 1 for every mu > 0", d.sources.linear_regime, how0),
+            absent_row(qb, "nearly independent of mu", d.sources.linear_regime, how0),
+            absent_row(kLargeQuantity, kLargePaper, d.sources.linear_regime, how0)};
   const Grid grid = grid_of(sh);
   const auto keys = keys_of(sh);
   if (!grid.count(0.0) || grid.size() < 2) {

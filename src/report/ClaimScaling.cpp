@@ -1,5 +1,5 @@
 // Claim 4 (SPEC §6): the scaling collapse G / G_lin = F(gamma0 / (mu^b1 (phi - phi_c)^b2)) with
-// b1 ~ 1, b2 ~ 0.9, c ~ 1.13, and A0. Data: fig4.scaling (errors include phi_c's, propagated by
+// b1 ~ 1, b2 ~ 0.9, c ~ 1.13, and A0. Data: ReportData::scaling (errors include phi_c's, propagated by
 // fit_scaling). The paper's values with their errors are the bands.
 //
 // The verdict is the paper's only on the paper's fit (tex 340-345): for every mu, points at each
@@ -111,7 +111,7 @@ std::vector<ClaimRow> scaling_rows(const ReportData& d) {
     const std::string q = std::string("[4] scaling exponent ") + p.name;
     const Band band = band_pm(p.paper, p.paper_error);
     if (!d.scaling) {
-      rows.push_back(absent_row(q, band.text, "fig4.scaling", how));
+      rows.push_back(absent_row(q, band.text, d.sources.scaling, how));
       continue;
     }
     const Scaling& s = *d.scaling;

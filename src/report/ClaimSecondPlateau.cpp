@@ -1,7 +1,7 @@
 // Claim 2 (SPEC §6): the linear range narrows as mu falls; mu = 1e-5, 1e-4 show a second plateau
 // at the frictionless value; the stress-strain curve at small mu is a loop of two linear
-// branches, the second with the frictionless slope. Data: fig1.shear (G per (mu, gamma0)),
-// fig4.scaling (its second-plateau exclusions), fig2.shear (loops).
+// branches, the second with the frictionless slope. Data: the linear_regime shears (G
+// per (mu, gamma0)), the scaling fit (its second-plateau exclusions), the loops.
 
 #include <algorithm>
 #include <cmath>
@@ -75,15 +75,15 @@ Verdict plateau_of(const std::map<double, Estimate>& cells, const std::map<doubl
 
 std::vector<ClaimRow> claim2_rows(const ReportData& d) {
   std::vector<ClaimRow> rows;
-  const std::string how1 = "fig1.shear: mean G per (mu, gamma0) (errors as claim 1)";
+  const std::string how1 = d.sources.linear_regime + ": mean G per (mu, gamma0) (errors as claim 1)";
   const std::string method = differs(d.methods, kSize | kOmega);
-  const std::vector<Shear> sh = at_phi(d.fig1, d.fig1_phi);
+  const std::vector<Shear> sh = at_phi(d.linear_regime, d.linear_regime_phi);
   const std::string qp = "[2] second plateau at G(mu=0) (Fig 1)";
   const std::string qn = "[2] linear range narrows as mu falls";
   const double small_mu = threshold("small_mu_plateau");
   if (sh.empty()) {
-    rows.push_back(absent_row(qp, "at mu = 1e-5 and 1e-4", "fig1.shear", how1));
-    rows.push_back(absent_row(qn, "gamma_c grows with mu", "fig1.shear", how1));
+    rows.push_back(absent_row(qp, "at mu = 1e-5 and 1e-4", d.sources.linear_regime, how1));
+    rows.push_back(absent_row(qn, "gamma_c grows with mu", d.sources.linear_regime, how1));
   } else {
     const Grid grid = grid_of(sh);
     const auto keys = keys_of(sh);
@@ -102,11 +102,11 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
       }
       rows.push_back(make_row(
           qp, "at mu = 1e-5 and 1e-4", list.empty() ? "—" : list,
-          parts.empty() ? not_resolved("no fig1 mu <= " + fmt(small_mu)) : all_of(parts, names),
+          parts.empty() ? not_resolved("no mu of " + d.sources.linear_regime + " <= " + fmt(small_mu)) : all_of(parts, names),
           how1 + "; rule: >= plateau_run consecutive gamma0 whose G/G(mu=0) 2σ interval lies in "
                  "1 ± plateau_band while G(mu=0) >= linear_fraction of its linear value, after "
-                 "G/G(mu=0) above 1 + ratio_band at the smallest gamma0; every fig1 mu <= "
-                 "small_mu_plateau",
+                 "G/G(mu=0) above 1 + ratio_band at the smallest gamma0; every mu of " +
+              d.sources.linear_regime + " <= small_mu_plateau",
           keys, method));
     }
     // gamma_c(mu): the first gamma0 with G below linear_fraction of G at the smallest gamma0.
@@ -146,7 +146,7 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
   // Fit 4's exclusions: where the second-plateau rule removed points (what the fit did).
   const std::string qx = "[2] second-plateau points excluded from the scaling fit";
   if (!d.scaling) {
-    rows.push_back(absent_row(qx, "the second plateau is excluded", "fig4.scaling",
+    rows.push_back(absent_row(qx, "the second plateau is excluded", d.sources.scaling,
                               "fit_scaling points table"));
   } else {
     std::map<double, int> excluded;
@@ -179,17 +179,17 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
   const std::string ql = "[2] Fig 2 loop: slope of the second branch / frictionless slope";
   const double first_hi = threshold("loop_first_branch"), second_lo = threshold("loop_second_branch");
   const std::string howl =
-      "fig2.shear observables/loop, loading half: first branch = least squares over gamma <= " +
+      d.sources.loops + " observables/loop, loading half: first branch = least squares over gamma <= " +
       fmt(first_hi) + " gamma_max, second over [" + fmt(second_lo) + ", 1] gamma_max, mu = 0 over [" +
       fmt(second_lo) + ", 1]; rule: second/frictionless within 1 ± ratio_band and "
       "first/frictionless above 1 + ratio_band, both by their 2σ intervals";
-  if (d.fig2.empty()) {
-    rows.push_back(absent_row(ql, "1 (and the first branch steeper)", "fig2.shear", howl));
+  if (d.loops.empty()) {
+    rows.push_back(absent_row(ql, "1 (and the first branch steeper)", d.sources.loops, howl));
     return rows;
   }
   const Shear* fl = nullptr;
   const Shear* smallest = nullptr;
-  for (const auto& s : d.fig2) {
+  for (const auto& s : d.loops) {
     if (s.mu == 0.0) fl = &s;
     else if (!smallest || s.mu < smallest->mu) smallest = &s;
   }
@@ -197,19 +197,20 @@ std::vector<ClaimRow> claim2_rows(const ReportData& d) {
   if (!fl || !smallest) {
     rows.push_back(make_row(ql, "1 (and the first branch steeper)", "—",
                             !fl ? not_tested("no mu = 0 loop") : not_resolved("no mu > 0 loop"), howl,
-                            keys_of(d.fig2), method));
+                            keys_of(d.loops), method));
   } else if (smallest->mu > small_loop * (1 + 1e-9)) {
     // The paper shows the two-branch loop at mu = 1e-6; a larger mu is not expected to slip
     // at gamma0 = 1e-6.
     rows.push_back(make_row(ql, "1 (and the first branch steeper), at mu <= " + fmt(small_loop), "—",
-                            not_tested("smallest fig2 mu = " +
+                            not_tested("smallest mu of " + d.sources.loops + " = " +
                                          fmt(smallest->mu) + " > " + fmt(small_loop)),
-                            howl, keys_of(d.fig2), method));
+                            howl, keys_of(d.loops), method));
   } else {
     const Estimate s_fl = branch_slope(*fl, second_lo, 1.0);
-    const Estimate s1 = branch_slope(*smallest, 0.0, first_hi), s2 = branch_slope(*smallest, second_lo, 1.0);
+    const Estimate slope1 = branch_slope(*smallest, 0.0, first_hi);
+    const Estimate slope2 = branch_slope(*smallest, second_lo, 1.0);
     const double band = threshold("ratio_band");
-    const Estimate second = ratio(s2, s_fl), first = ratio(s1, s_fl);
+    const Estimate second = ratio(slope2, s_fl), first = ratio(slope1, s_fl);
     const Verdict v = all_of({judge(second, band_pm(1.0, band)), judge(first, band_above(1.0 + band))},
                              {"second branch", "first branch"});
     rows.push_back(make_row(ql + " (" + mu_text(smallest->mu) + ")", "1 (and the first branch steeper)",

@@ -51,9 +51,9 @@ std::vector<UsedState> g0_states(const ReportData& d) {
   return unique(v);
 }
 
-std::vector<UsedState> s1_states(const ReportData& d) {
+std::vector<UsedState> omega_states(const ReportData& d) {
   std::vector<UsedState> v;
-  for (const Shear& s : d.s1) v.push_back({s.sample, s.phi});
+  for (const Shear& s : d.omega) v.push_back({s.sample, s.phi});
   return unique(v);
 }
 
@@ -61,7 +61,7 @@ std::vector<UsedState> s1_states(const ReportData& d) {
 
 std::vector<Phic> ReportData::every_phic() const {
   std::vector<Phic> all;
-  for (const auto* g : {&fig3_phic, &s1_phic, &s5, &trelax}) all.insert(all.end(), g->begin(), g->end());
+  for (const auto* g : {&jump_phic, &omega_phic, &mu_phic, &protocol_phic}) all.insert(all.end(), g->begin(), g->end());
   return all;
 }
 
@@ -69,18 +69,18 @@ std::vector<ClaimRow> all_claims(const ReportData& d) {
   // Claims 1, 2 and 6 are G at a fixed phi (no phi_c, no finite-size row); phic_rows sets its own.
   std::set<double> scaling_mu;
   if (d.scaling) scaling_mu.insert(d.scaling->point_mu.begin(), d.scaling->point_mu.end());
-  const RestsOn fig3{{"phi_c"}, {d.fig3_mu.value_or(NAN)}};
-  const RestsOn fig4{{"phi_c"}, {scaling_mu.begin(), scaling_mu.end()}};
+  const RestsOn jump{{"phi_c"}, {d.jump_mu.value_or(NAN)}};
+  const RestsOn scaling{{"phi_c"}, {scaling_mu.begin(), scaling_mu.end()}};
   const RestsOn g0{{"G0", "phi_c"}, {}, true}, a{{"a", "phi_c"}, {}, true};
   std::vector<ClaimRow> rows;
   // Claims 4-7 use saved states near phi_c: each row lists them, and a row whose states lie in
   // an onset window is not on one branch (claim 3 applies the rule to its own fitted states).
   const std::vector<UsedState> g0_used = g0_states(d);
   const OnsetWindows windows = onset_windows(d.every_phic(), d.statics);
-  for (auto part : {claim1_rows(d), claim2_rows(d), resting_on(claim3_rows(d), fig3),
-                    using_states(resting_on(scaling_rows(d), fig4), scaling_states(d)),
+  for (auto part : {claim1_rows(d), claim2_rows(d), resting_on(claim3_rows(d), jump),
+                    using_states(resting_on(scaling_rows(d), scaling), scaling_states(d)),
                     using_states(resting_on(claim5_g0_rows(d), g0), g0_used), phic_rows(d),
-                    using_states(claim6_rows(d), s1_states(d)),
+                    using_states(claim6_rows(d), omega_states(d)),
                     using_states(resting_on(exponent_rows(d), a), g0_used)}) {
     for (ClaimRow& r : part) flag_non_monotone_onset(r, windows);
     rows.insert(rows.end(), part.begin(), part.end());

@@ -40,21 +40,22 @@ struct ClaimRow {
                                   // and the method's median (Attribution.h)
 };
 
-// Claim 1 (fig1.shear): ClaimLinearRegime.cpp.
+// Each reads its sections of ReportData (the groups that feed them: ReportData::sources).
+// Claim 1 (linear_regime): ClaimLinearRegime.cpp.
 std::vector<ClaimRow> claim1_rows(const ReportData& d);
-// Claim 2 (fig1.shear, fig2.shear loops, fig4.scaling exclusions): ClaimSecondPlateau.cpp.
+// Claim 2 (linear_regime, loops, scaling's exclusions): ClaimSecondPlateau.cpp.
 std::vector<ClaimRow> claim2_rows(const ReportData& d);
-// Claim 3 (fig3.shear, fig3.phic): ClaimJump.cpp.
+// Claim 3 (jump, jump_phic): ClaimJump.cpp.
 std::vector<ClaimRow> claim3_rows(const ReportData& d);
-// Claim 4 and the paper's b1, b2, c, A0 (fig4.scaling): ClaimScaling.cpp.
+// Claim 4 and the paper's b1, b2, c, A0 (scaling): ClaimScaling.cpp.
 std::vector<ClaimRow> scaling_rows(const ReportData& d);
-// Claim 5, G0 (fig5.g0): ClaimG0.cpp.
+// Claim 5, G0 (g0): ClaimG0.cpp.
 std::vector<ClaimRow> claim5_g0_rows(const ReportData& d);
-// Claim 5, phi_c(mu) and Z0(mu) (S5.phic; fig3.phic when S5 is absent): ClaimJammingPoint.cpp.
+// Claim 5, phi_c(mu) and Z0(mu) (mu_phic; jump_phic when it is empty): ClaimJammingPoint.cpp.
 std::vector<ClaimRow> phic_rows(const ReportData& d);
-// Claim 6 (S1.shear): ClaimFrequency.cpp.
+// Claim 6 (omega): ClaimFrequency.cpp.
 std::vector<ClaimRow> claim6_rows(const ReportData& d);
-// Claim 7, a (fig5.g0), both of the paper's readings in one row: ClaimExponent.cpp.
+// Claim 7, a (g0), both of the paper's readings in one row: ClaimExponent.cpp.
 std::vector<ClaimRow> exponent_rows(const ReportData& d);
 // Every row, in the order of SPEC §6.
 std::vector<ClaimRow> all_claims(const ReportData& d);

@@ -73,7 +73,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
                    const std::vector<StaticComparison>& statics,
                    const std::vector<analysis::SizePoint>& finite_size,
                    const std::vector<Attribution>& attribution,
-                   const std::vector<OnsetRow>& onset) {
+                   const std::vector<OnsetRow>& onset, const Sources& sources) {
   std::ostringstream s;
   s << "# fricjam report: Otsuki & Hayakawa, PRE 95, 062902 (2017), reproduced\n\n";
   s << "- preset: " << h.preset << "\n- runs dated: " << h.dates << "\n- N: " << h.n_particles
@@ -101,7 +101,7 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
                     fmt(p.phi_c) + " ± " + fmt(p.phi_c_spread), fmt(p.z0) + " ± " + fmt(p.z0_spread),
                     std::isfinite(p.relax_per_step) ? fmt(p.relax_per_step) : "none"});
   if (rows.empty()) {
-    s << "Not run in this preset (no S5.phic or trelax.phic group).\n";
+    s << "Not run in this preset (no " << sources.mu_phic << " or " << sources.protocol_phic << " group).\n";
   } else {
     s << table({"N", "mu", "rule (docs/rest.md)", "t_relax_min", "samples", "phi_c (mean ± spread)",
                 "Z0 (mean ± spread)", "tau per step below phi_c"},
@@ -130,7 +130,8 @@ std::string render(const Header& h, const std::vector<ClaimRow>& claims,
     s << "\n";
   }
   if (!protocol.empty()) {
-    s << "- **protocol table**: find_phic artifacts of S5.phic and trelax.phic, grouped by N, mu and "
+    s << "- **protocol table**: find_phic artifacts of " << sources.mu_phic << " and " << sources.protocol_phic
+      << ", grouped by N, mu and "
          "the relax.rule (cold, rest force_tol/P_floor, or fire force_tol/P_floor under "
          "relax.method = fire) and relax.t_relax_min of their compress input; spread = sample "
          "standard deviation; tau per step below phi_c = the mean over the samples of the mean "

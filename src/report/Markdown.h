@@ -12,6 +12,7 @@
 #include "report/MarkdownTable.h"
 #include "report/Attribution.h"
 #include "report/OnsetSection.h"
+#include "report/Rows.h"
 #include "report/StaticComparison.h"
 
 namespace fj::report {
@@ -26,6 +27,6 @@ std::string render(const Header& header, const std::vector<ClaimRow>& claims,
                    const std::vector<StaticComparison>& statics = {},
                    const std::vector<analysis::SizePoint>& finite_size = {},
                    const std::vector<Attribution>& attribution = {},
-                   const std::vector<OnsetRow>& onset = {});
+                   const std::vector<OnsetRow>& onset = {}, const Sources& sources = {});
 
 }  // namespace fj::report

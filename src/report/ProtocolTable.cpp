@@ -1,5 +1,5 @@
-// The protocol table (SPEC §4): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min) over S5.phic
-// and trelax.phic, mean and sample spread, the mean relaxation per step below phi_c, and one
+// The protocol table (SPEC §4): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min) over
+// mu_phic and protocol_phic, mean and sample spread, the mean relaxation per step below phi_c, and one
 // sentence on how much they move.
 
 #include <algorithm>
@@ -21,7 +21,7 @@ double disks_key(double disks) { return std::isfinite(disks) ? disks : -1.0; }
 
 std::vector<ProtocolRow> protocol_rows(const ReportData& d) {
   std::map<std::tuple<double, double, std::string, double>, std::vector<const Phic*>> groups;
-  for (const auto* v : {&d.s5, &d.trelax})
+  for (const auto* v : {&d.mu_phic, &d.protocol_phic})
     for (const auto& f : *v) groups[{disks_key(f.disks), f.mu, f.rule, f.t_relax_min}].push_back(&f);
   std::vector<ProtocolRow> rows;
   for (const auto& [k, fs] : groups) {

@@ -16,7 +16,7 @@ std::string report_text(const ReportInput& in) {
   const auto sizes = analysis::finite_size_points(d.finite_size.samples, d.finite_size.fits);
   return render(in.header, claims, protocol, statics, sizes,
                 attribute(claims, d, protocol, statics, sizes),
-                onset_rows(d.statics, d.every_phic(), d.methods.t_relax_min));
+                onset_rows(d.statics, d.every_phic(), d.methods.t_relax_min), d.sources);
 }
 
 }  // namespace fj::report

@@ -197,8 +197,8 @@ const std::vector<Column<Header>>& header_columns() {
 
 const std::vector<Column<ReportData>>& params_columns() {
   static const std::vector<Column<ReportData>> c{
-      maybe_real("fig1_phi", &ReportData::fig1_phi), maybe_real("fig3_mu", &ReportData::fig3_mu),
-      maybe_real("S1_mu", &ReportData::s1_mu), maybe_real("S1_gamma0", &ReportData::s1_gamma0)};
+      maybe_real("linear_regime_phi", &ReportData::linear_regime_phi), maybe_real("jump_mu", &ReportData::jump_mu),
+      maybe_real("omega_mu", &ReportData::omega_mu), maybe_real("omega_gamma0", &ReportData::omega_gamma0)};
   return c;
 }
 
@@ -332,15 +332,15 @@ ReportTables to_tables(const ReportInput& in) {
   t["params"] = table_text(params_columns(), {d});
   t["methods"] = table_text(methods_columns(), {d.methods});
   t["shears"] = table_text(shear_columns(), d.shears);
-  t["fig1_shears"] = table_text(shear_columns(), d.fig1);
-  t["fig2_shears"] = table_text(shear_columns(), d.fig2);
-  t["fig3_shears"] = table_text(shear_columns(), d.fig3);
-  t["S1_shears"] = table_text(shear_columns(), d.s1);
+  t["linear_regime_shears"] = table_text(shear_columns(), d.linear_regime);
+  t["loop_shears"] = table_text(shear_columns(), d.loops);
+  t["jump_shears"] = table_text(shear_columns(), d.jump);
+  t["omega_shears"] = table_text(shear_columns(), d.omega);
   t["statics"] = table_text(static_columns(), d.statics);
-  t["fig3_phic"] = table_text(phic_columns(), d.fig3_phic);
-  t["S1_phic"] = table_text(phic_columns(), d.s1_phic);
-  t["S5_phic"] = table_text(phic_columns(), d.s5);
-  t["trelax_phic"] = table_text(phic_columns(), d.trelax);
+  t["jump_phic"] = table_text(phic_columns(), d.jump_phic);
+  t["omega_phic"] = table_text(phic_columns(), d.omega_phic);
+  t["mu_phic"] = table_text(phic_columns(), d.mu_phic);
+  t["protocol_phic"] = table_text(phic_columns(), d.protocol_phic);
   t["scaling"] = table_text(scaling_columns(), one_or_none(d.scaling));
   std::vector<ScalingPoint> points;
   if (d.scaling) {
@@ -376,21 +376,21 @@ ReportInput from_tables(const ReportTables& t) {
   in.header = single_row(t, "header", header_columns());
   ReportData& d = in.data;
   const ReportData params = single_row(t, "params", params_columns());
-  d.fig1_phi = params.fig1_phi;
-  d.fig3_mu = params.fig3_mu;
-  d.s1_mu = params.s1_mu;
-  d.s1_gamma0 = params.s1_gamma0;
+  d.linear_regime_phi = params.linear_regime_phi;
+  d.jump_mu = params.jump_mu;
+  d.omega_mu = params.omega_mu;
+  d.omega_gamma0 = params.omega_gamma0;
   d.methods = single_row(t, "methods", methods_columns());
   d.shears = table_rows(t, "shears", shear_columns());
-  d.fig1 = table_rows(t, "fig1_shears", shear_columns());
-  d.fig2 = table_rows(t, "fig2_shears", shear_columns());
-  d.fig3 = table_rows(t, "fig3_shears", shear_columns());
-  d.s1 = table_rows(t, "S1_shears", shear_columns());
+  d.linear_regime = table_rows(t, "linear_regime_shears", shear_columns());
+  d.loops = table_rows(t, "loop_shears", shear_columns());
+  d.jump = table_rows(t, "jump_shears", shear_columns());
+  d.omega = table_rows(t, "omega_shears", shear_columns());
   d.statics = table_rows(t, "statics", static_columns());
-  d.fig3_phic = table_rows(t, "fig3_phic", phic_columns());
-  d.s1_phic = table_rows(t, "S1_phic", phic_columns());
-  d.s5 = table_rows(t, "S5_phic", phic_columns());
-  d.trelax = table_rows(t, "trelax_phic", phic_columns());
+  d.jump_phic = table_rows(t, "jump_phic", phic_columns());
+  d.omega_phic = table_rows(t, "omega_phic", phic_columns());
+  d.mu_phic = table_rows(t, "mu_phic", phic_columns());
+  d.protocol_phic = table_rows(t, "protocol_phic", phic_columns());
   d.scaling = optional_row(t, "scaling", scaling_columns());
   const std::vector<ScalingPoint> points = table_rows(t, "scaling_points", scaling_point_columns());
   if (!d.scaling && !points.empty())

@@ -21,7 +21,7 @@ inline double last_cycle_change(const std::vector<double>& cycle_g) {
 }
 
 // One shear artifact: results/moduli, its sample (compress key), omega, G per cycle, and the
-// last cycle's stress-strain loop (observables/loop) for Fig 2.
+// last cycle's stress-strain loop (observables/loop) for claim 2's loop.
 struct Shear {
   std::string key, sample;
   double mu = 0.0, phi = 0.0, gamma0 = 0.0, omega = 0.0, g = 0.0, g_loss = 0.0;
@@ -109,19 +109,35 @@ struct FiniteSize {
   std::vector<analysis::SizeFit> fits;
 };
 
-// Everything the report reads, by figure group; an absent group is empty (or nullopt).
+// The manifest groups each section is read from ("<figure>.<group>"), for the rows' "how computed":
+// the products name them (products::report_sources), so that no claim spells a figure's name.
+// Empty: not named (synthetic data in tests).
+struct Sources {
+  std::string linear_regime, loops, jump, omega, jump_phic, mu_phic, protocol_phic, scaling, g0;
+  std::string jump_mu;  // the param ReportData::jump_mu is read from ("<figure>.<param>")
+};
+
+// Everything the report reads, by section (the products feed them: products::ReportSection,
+// each product's report_sections); an absent section is empty (or nullopt).
 struct ReportData {
-  std::vector<Shear> fig1, fig2, fig3, s1;
-  std::vector<Shear> shears;          // every shear of the manifest, once
-  std::vector<StaticState> statics;   // every state of the static.linear group
-  std::vector<Phic> fig3_phic, s1_phic, s5, trelax;
+  std::vector<Shear> linear_regime;  // G vs gamma0 at one phi, per mu (claims 1, 2)
+  std::vector<Shear> loops;          // stress-strain loops, kept whole (claim 2's loop)
+  std::vector<Shear> jump;           // G vs phi at one mu (claim 3)
+  std::vector<Shear> omega;          // G, G'' vs omega (claim 6)
+  std::vector<Shear> shears;         // every shear of the manifest, once
+  std::vector<StaticState> statics;  // every state of the static.linear group
+  std::vector<Phic> jump_phic, omega_phic;  // the phi_c of the jump's and the omega sweep's states
+  std::vector<Phic> mu_phic;        // phi_c and Z0 per mu and sample (claim 5, the jamming point)
+  std::vector<Phic> protocol_phic;  // phi_c of other relaxation protocols (the protocol table)
   std::optional<Scaling> scaling;
   std::optional<G0Dz> g0;
-  std::optional<double> fig1_phi, fig3_mu, s1_mu, s1_gamma0;
+  std::optional<double> linear_regime_phi, jump_mu, omega_mu, omega_gamma0;
   Methods methods;
   FiniteSize finite_size;
+  Sources sources;
 
-  std::vector<Phic> every_phic() const;  // of every group, in the order fig3, S1, S5, trelax
+  // Of every section, in the order jump_phic, omega_phic, mu_phic, protocol_phic.
+  std::vector<Phic> every_phic() const;
 };
 
 }  // namespace fj::report

@@ -26,7 +26,7 @@ inline constexpr Threshold kThresholds[] = {
     {"linear_fraction", 0.90,
      "linear range: G at least this fraction of G at the smallest gamma0 (gamma_c: the first "
      "gamma0 below it; mu = 0 still linear on a second plateau)"},
-    {"small_mu_plateau", 1e-4, "the paper's second plateau is at mu = 1e-5 and 1e-4: every fig1 mu <= this"},
+    {"small_mu_plateau", 1e-4, "the paper's second plateau is at mu = 1e-5 and 1e-4: every mu of claim 1's shears (G vs gamma0) <= this"},
     {"small_mu_loop", 1e-6,
      "the paper's two-branch loop is at mu = 1e-6: judged at mu <= this, not tested otherwise "
      "(at 1e-5 the loop is mid-crossover)"},
@@ -41,10 +41,11 @@ inline constexpr Threshold kThresholds[] = {
     {"exponent_reading", 0.1, "'G ~ dphi', 'G'' ~ omega', 'a ~ 1/2' read as exponents ± 0.1"},
     {"jump_gamma0", 1e-6,
      "claim 3: the jump at phi_c is the paper's at gamma0 = 1e-6 (its Fig 3): judged there, not "
-     "tested when fig3 has no shears at it; a smaller fig3 gamma0 is judged beside it"},
+     "tested when the jump's shears (G vs phi) have none at it; a smaller gamma0 of them is judged "
+     "beside it"},
     {"jump_exponent_gamma0", 1e-3,
      "claim 3: the exponent of G ~ (phi - phi_c) is the paper's at gamma0 = 1e-3: judged there, "
-     "not tested when fig3 has no shears at it"},
+     "not tested when the jump's shears have none at it"},
     {"jump_delta_chi2", 4.0,
      "claim 3: the continuous G = A (phi - phi_0)^beta is rejected when its chi2 exceeds the "
      "jump model's by more than this (and the jump model when the reverse holds), in units of "

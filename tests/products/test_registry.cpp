@@ -166,6 +166,25 @@ TEST(ProductRegistry, AKeyOutsideTheProductsPrefixOrDeclaredTwiceIsRefused) {
   EXPECT_EQ(message(all_products()), "");
 }
 
+// The rows' "how computed" name the group each section is read from, as the products declare it:
+// each label is a group the report routes to that section.
+TEST(ProductRegistry, EachSectionsSourceIsTheGroupThatFeedsIt) {
+  const report::Sources s = report_sources();
+  const std::vector<std::pair<std::string, ReportSection>> labels = {
+      {s.linear_regime, ReportSection::linear_regime_shears}, {s.loops, ReportSection::loop_shears},
+      {s.jump, ReportSection::jump_shears},        {s.omega, ReportSection::omega_shears},
+      {s.jump_phic, ReportSection::jump_phic},     {s.mu_phic, ReportSection::mu_phic},
+      {s.protocol_phic, ReportSection::protocol_phic}, {s.scaling, ReportSection::scaling},
+      {s.g0, ReportSection::g0}};
+  for (const auto& [label, section] : labels) {
+    ASSERT_FALSE(label.empty());
+    const auto feed = report_feed(label);
+    ASSERT_TRUE(feed.has_value()) << label;
+    EXPECT_EQ(feed->section, section) << label;
+  }
+  EXPECT_EQ(report_param(s.jump_mu), ReportParam::jump_mu) << s.jump_mu;
+}
+
 TEST(ProductRegistry, APatternStandsForDigitsAsTheFiniteSizeGroupsDo) {
   for (const char* g : {"N500.phic", "N4000.phic", "N1.phic", "N.phic", "Nx.phic", "N500.g0",
                         "N-5.phic", "N5000000000000.phic", "M500.phic", "N500.phicx"}) {

@@ -118,7 +118,7 @@ TEST(Attribution, MethodMedianLeavesOutStatesUnjammedByTheRule) {
 
 TEST(Attribution, FixedPhiClaimsAreNotTestedByThePhiCTables) {
   ReportData d;
-  d.fig1_phi = 0.86;
+  d.linear_regime_phi = 0.86;
   const auto rows = attribute({deviating("[1] G(mu>0)/G(mu=0) falls toward 1 as gamma0 grows (nonlinear regime)")}, d,
                               {trelax(5, 0.80), trelax(20, 0.84)}, {state(0.01)},
                               {at(2000, 0.80), at(4000, 0.84)});

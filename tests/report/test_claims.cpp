@@ -106,8 +106,8 @@ TEST(ValueRule, FormatsValueAndErrorToTheErrorsDigits) {
 ReportData claim1(double ratio_small, double error_small, double spread, double ratio_large,
                   double error_large) {
   ReportData d;
-  d.fig1_phi = 0.87;
-  d.fig1 = {shear(0.0, 0.87, 1e-7, 0.1, 1e-5), shear(0.0, 0.87, 1e-2, 0.05, 1e-5),
+  d.linear_regime_phi = 0.87;
+  d.linear_regime = {shear(0.0, 0.87, 1e-7, 0.1, 1e-5), shear(0.0, 0.87, 1e-2, 0.05, 1e-5),
             shear(1e-4, 0.87, 1e-7, 0.1 * ratio_small, 0.1 * error_small),
             shear(1e-2, 0.87, 1e-7, 0.1 * ratio_small * (1 + spread), 0.1 * error_small),
             shear(1e-4, 0.87, 1e-2, 0.05 * ratio_large, 0.05 * error_large),
@@ -135,12 +135,12 @@ TEST(Claim1, SpreadOverMuBelowTenPercent) {
 ReportData claim1_amplitudes(const std::vector<double>& ratios, double error,
                              bool frictionless_linear = false) {
   ReportData d;
-  d.fig1_phi = 0.87;
+  d.linear_regime_phi = 0.87;
   const std::vector<double> gamma0{1e-7, 1e-4, 1e-3, 1e-2};
   const std::vector<double> g0{0.1, 0.1, frictionless_linear ? 0.1 : 0.08, frictionless_linear ? 0.1 : 0.05};
   for (std::size_t i = 0; i < gamma0.size(); ++i) {
-    d.fig1.push_back(shear(0.0, 0.87, gamma0[i], g0[i], 1e-7));
-    d.fig1.push_back(shear(0.01, 0.87, gamma0[i], g0[i] * ratios[i], g0[i] * ratios[i] * error));
+    d.linear_regime.push_back(shear(0.0, 0.87, gamma0[i], g0[i], 1e-7));
+    d.linear_regime.push_back(shear(0.01, 0.87, gamma0[i], g0[i] * ratios[i], g0[i] * ratios[i] * error));
   }
   return d;
 }
@@ -178,12 +178,12 @@ TEST(Claim1, AtLargeAmplitudeTheRatioFallsTowardOne) {
 // `plateau` times G(mu = 0) from the third gamma0 on.
 ReportData claim2(double plateau, double error) {
   ReportData d;
-  d.fig1_phi = 0.87;
+  d.linear_regime_phi = 0.87;
   int k = 0;
   for (double g0 : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
-    d.fig1.push_back(shear(0.0, 0.87, g0, 0.1, 1e-6));
+    d.linear_regime.push_back(shear(0.0, 0.87, g0, 0.1, 1e-6));
     const double ratio = k < 2 ? 7.0 : plateau;
-    d.fig1.push_back(shear(1e-4, 0.87, g0, 0.1 * ratio, 0.1 * error));
+    d.linear_regime.push_back(shear(1e-4, 0.87, g0, 0.1 * ratio, 0.1 * error));
     ++k;
   }
   return d;
@@ -193,14 +193,14 @@ ReportData claim2(double plateau, double error) {
 // so rather than read as an open question of the data.
 TEST(Claim1, APresetWithoutMuZeroDoesNotTestIt) {
   ReportData d = claim1(7.0, 0.01, 0.0, 1.0, 0.01);
-  std::erase_if(d.fig1, [](const auto& s) { return s.mu == 0.0; });
+  std::erase_if(d.linear_regime, [](const auto& s) { return s.mu == 0.0; });
   for (const ClaimRow& r : claim1_rows(d)) {
     EXPECT_EQ(r.verdict.outcome, N) << r.quantity;
     EXPECT_NE(r.verdict.detail.find("not tested at this preset: no mu = 0"), std::string::npos)
         << r.verdict.text();
   }
   ReportData d2 = claim2(1.0, 0.001);
-  std::erase_if(d2.fig1, [](const auto& s) { return s.mu == 0.0; });
+  std::erase_if(d2.linear_regime, [](const auto& s) { return s.mu == 0.0; });
   EXPECT_NE(find(claim2_rows(d2), "[2] second plateau").verdict.detail.find("not tested at this preset"),
             std::string::npos);
 }
@@ -217,7 +217,7 @@ ReportData gamma_c(double c_small, double c_large) {
   for (double mu : {1e-4, 1e-2}) {
     const double c = mu < 1e-3 ? c_small : c_large;
     for (double g0 : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3})
-      d.fig1.push_back(shear(mu, 0.87, g0, g0 < c ? 0.5 : 0.2, 1e-6));
+      d.linear_regime.push_back(shear(mu, 0.87, g0, g0 < c ? 0.5 : 0.2, 1e-6));
   }
   return d;
 }
@@ -244,7 +244,7 @@ Shear loop_shear(double mu, double k1, double k2) {
 TEST(Claim2, LoopSecondBranchHasTheFrictionlessSlope) {
   auto verdict = [](double k1, double k2, double mu) {
     ReportData d;
-    d.fig2 = {loop_shear(0.0, 0.07, 0.07), loop_shear(mu, k1, k2)};
+    d.loops = {loop_shear(0.0, 0.07, 0.07), loop_shear(mu, k1, k2)};
     return outcome(claim2_rows(d), "[2] Fig 2 loop");
   };
   EXPECT_EQ(verdict(0.5, 0.07, 1e-6), R);
@@ -260,13 +260,13 @@ TEST(Claim2, LoopSecondBranchHasTheFrictionlessSlope) {
 ReportData claim3(const std::function<double(double)>& model, double noise, double step = 1e-3,
                   double gamma0 = 1e-3) {
   ReportData d;
-  d.fig3_mu = 0.01;
-  d.fig3_phic = {{key(7), "s1", 0.01, 0.84, 3.8, 100, step / std::sqrt(12.0)}};
+  d.jump_mu = 0.01;
+  d.jump_phic = {{key(7), "s1", 0.01, 0.84, 3.8, 100, step / std::sqrt(12.0)}};
   std::mt19937 rng(3);
   std::normal_distribution<double> z;
   for (double phi : {0.835, 0.838, 0.84, 0.841, 0.843, 0.846, 0.85, 0.855, 0.86, 0.87}) {
     const double g = phi < 0.84 - 1e-9 ? 0.0 : model(phi - 0.84);
-    d.fig3.push_back(shear(0.01, phi, gamma0, g * (1.0 + noise * z(rng)), g * noise + 1e-12));
+    d.jump.push_back(shear(0.01, phi, gamma0, g * (1.0 + noise * z(rng)), g * noise + 1e-12));
   }
   return d;
 }
@@ -287,8 +287,8 @@ TEST(Claim3, TheJumpIsJudgedAtThePapersGamma0WithTheSmallestBesideIt) {
   // At 1e-6 the step is smaller than at 1e-8 (1e-6 not linear at phi_c): both jumps resolved,
   // and their difference stated.
   ReportData d = claim3(step, 1e-3, 1e-3, 1e-6);
-  for (Shear s : claim3([](double x) { return 0.6 + 2.0 * std::sqrt(x); }, 1e-3, 1e-3, 1e-8).fig3)
-    d.fig3.push_back(s);
+  for (Shear s : claim3([](double x) { return 0.6 + 2.0 * std::sqrt(x); }, 1e-3, 1e-3, 1e-8).jump)
+    d.jump.push_back(s);
   const auto rows = claim3_rows(d);
   const ClaimRow& paper = find(rows, "[3] jump of G at phi_c at the paper's gamma0 = 1e-06");
   EXPECT_EQ(paper.verdict.outcome, R) << paper.verdict.text();
@@ -310,7 +310,7 @@ TEST(Claim3, TheJumpIsJudgedAtThePapersGamma0WithTheSmallestBesideIt) {
 // The static method's saved states of sample s1 on a 1e-3 grid from 0.835: G_static above G_th
 // = 1e-3 from phi_c = 0.84 on, except at the phis in `below` (states that lost rigidity again).
 void add_statics(ReportData& d, const std::vector<double>& below) {
-  d.fig3_phic.front().g_th = 1e-3;
+  d.jump_phic.front().g_th = 1e-3;
   for (int i = 0; i <= 35; ++i) {
     const double phi = 0.835 + 1e-3 * i;
     bool lost = false;
@@ -460,7 +460,7 @@ TEST(Claim4, StatesInAnOnsetWindowAndPointsLeftOutAreStated) {
   add_point(s, 0.01, 5e-3, 1e-6, 0.95, 4.0);
   s.point_phi.back() = 0.845;
   // One branch: G_static above G_th from 0.84 on.
-  d.s5 = {{key(7), "s1", 0.01, 0.84, 3.8, 100, 1e-3 / std::sqrt(12.0), 1e-3}};
+  d.mu_phic = {{key(7), "s1", 0.01, 0.84, 3.8, 100, 1e-3 / std::sqrt(12.0), 1e-3}};
   for (int i = 0; i <= 30; ++i) {
     const double phi = 0.835 + 1e-3 * i;
     const double g = phi < 0.84 - 1e-9 ? 0.0 : 0.2;
@@ -547,7 +547,7 @@ ReportData phic_data(const std::function<double(double)>& phi_c, double spread,
   int k = 0;
   for (double mu : {0.01, 0.03, 0.1, 0.3, 1.0})
     for (int s = 0; s < 2; ++s)
-      d.s5.push_back({key(k++), sample_name(k), mu, phi_c(mu) + (s ? spread : -spread),
+      d.mu_phic.push_back({key(k++), sample_name(k), mu, phi_c(mu) + (s ? spread : -spread),
                       z0(mu) + (s ? spread : -spread), 100, 5e-4 / std::sqrt(12.0)});
   return d;
 }
@@ -572,7 +572,7 @@ TEST(Claim5, G0AlsoAsTheStaticLimitAtPhiC) {
   for (double mu : {0.01, 1.0})
     for (const char* sample : {"a", "b"}) {
       const std::string name = std::string(sample) + fmt(mu);
-      d.s5.push_back({key(k++), name, mu, 0.84, 3.5, 1, 1e-4 / std::sqrt(12.0), 1e-3});
+      d.mu_phic.push_back({key(k++), name, mu, 0.84, 3.5, 1, 1e-4 / std::sqrt(12.0), 1e-3});
       const double g = mu < 0.5 ? 0.30 : 0.018;
       d.statics.push_back({key(k), name, mu, 0.8399, 0.0, 0.0, 0, 1});
       d.statics.push_back({key(k), name, mu, 0.84, g + (sample[0] == 'a' ? 1e-4 : -1e-4), g, 0, 0});
@@ -615,7 +615,7 @@ TEST(Claim5, Z0FallsFromFourMonotonically) {
   EXPECT_EQ(outcome(rows, "[5] Z0 as mu -> 0"), D) << "3.28 against 4 ± 0.2";
   // No mu as small as the paper's smallest: not tested, never a verdict.
   ReportData big = phic_data(flat, 0.001, falling);
-  std::erase_if(big.s5, [](const Phic& f) { return f.mu < 0.05; });
+  std::erase_if(big.mu_phic, [](const Phic& f) { return f.mu < 0.05; });
   const auto big_rows = phic_rows(big);
   const ClaimRow& r = find(big_rows, "[5] Z0 as mu -> 0");
   EXPECT_EQ(r.verdict.outcome, N);
@@ -628,7 +628,7 @@ TEST(Claim5, Z0FallingIsATrendOfAtLeastThreeMu) {
   const auto flat = [](double) { return 0.83; };
   const auto falling = [](double mu) { return 3.1 - 0.2 * std::log(mu); };
   ReportData two = phic_data(flat, 0.001, falling);
-  std::erase_if(two.s5, [](const Phic& f) { return std::fabs(f.mu - 0.01) > 1e-12 && std::fabs(f.mu - 1.0) > 1e-12; });
+  std::erase_if(two.mu_phic, [](const Phic& f) { return std::fabs(f.mu - 0.01) > 1e-12 && std::fabs(f.mu - 1.0) > 1e-12; });
   const auto rows = phic_rows(two);
   const ClaimRow& r = find(rows, "[5] Z0 falls monotonically");
   EXPECT_EQ(r.verdict.outcome, N) << r.ours;
@@ -641,13 +641,13 @@ TEST(Claim5, Z0FallingIsATrendOfAtLeastThreeMu) {
 // S1: one state, omega = 1e-4 .. 1e-1; G'' = A omega^slope, G = 0.3 (1 + tilt log10 omega).
 ReportData claim6(double slope, double noise, double tilt) {
   ReportData d;
-  d.s1_mu = 1.0;
-  d.s1_gamma0 = 1e-7;
+  d.omega_mu = 1.0;
+  d.omega_gamma0 = 1e-7;
   std::mt19937 rng(5);
   std::normal_distribution<double> z;
   for (double w : {1e-4, 1e-3, 1e-2, 1e-1}) {
     const double g = 0.3 * (1.0 + tilt * (4.0 + std::log10(w)));
-    d.s1.push_back(shear(1.0, 0.85, 1e-7, g, 1e-4, "s1", w,
+    d.omega.push_back(shear(1.0, 0.85, 1e-7, g, 1e-4, "s1", w,
                          2.0 * std::pow(w, slope) * std::exp(noise * z(rng))));
   }
   return d;
@@ -663,7 +663,7 @@ TEST(Claim6, LossModulusProportionalToOmega) {
 // without a word.
 TEST(Claim6, ALossModulusAtOrBelowZeroIsCounted) {
   ReportData d = claim6(1.0, 0.001, 0.0);
-  d.s1[1].g_loss = -1.6e-5;
+  d.omega[1].g_loss = -1.6e-5;
   const auto rows = claim6_rows(d);
   EXPECT_NE(find(rows, "[6] slope").ours.find("left out: 1 with G'' <= 0"), std::string::npos)
       << find(rows, "[6] slope").ours;
@@ -677,7 +677,7 @@ TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
   // (the spread is >= 0 by construction; it said "not resolved" before).
   EXPECT_EQ(outcome(claim6_rows(claim6(1.0, 0.001, 0.0)), "[6] spread"), R);
   ReportData d = claim6(1.0, 0.001, 0.09);  // spread 0.09 with errors 0.02: undecided
-  for (auto& s : d.s1) s.cycle_g = {s.g + 1.0, s.g + 0.004, s.g};
+  for (auto& s : d.omega) s.cycle_g = {s.g + 1.0, s.g + 0.004, s.g};
   EXPECT_EQ(outcome(claim6_rows(d), "[6] spread"), N);
 }
 
@@ -687,9 +687,9 @@ TEST(Claim6, StorageModulusFlatBelowOneHundredth) {
 TEST(Claim6, StatesThatDisagreeAreCombinedByTheOneRule) {
   ReportData d = claim6(0.95, 0.001, 0.0);
   ReportData other = claim6(1.05, 0.001, 0.0);
-  for (Shear s : other.s1) {
+  for (Shear s : other.omega) {
     s.phi = 0.86;
-    d.s1.push_back(s);
+    d.omega.push_back(s);
   }
   const auto rows = claim6_rows(d);
   const ClaimRow& r = find(rows, "[6] slope");
@@ -703,10 +703,10 @@ TEST(Claim6, StatesThatDisagreeAreCombinedByTheOneRule) {
 // still entered the slope.
 TEST(Claim6, AShearThatDidNotConvergeIsLeftOutOfTheSlopeAndCounted) {
   ReportData d = claim6(1.0, 0.001, 0.0);
-  d.s1.push_back(d.s1.back());
-  d.s1.back().omega = 0.3;
-  d.s1.back().g_loss = 50.0;  // far off the power law: it would move the slope
-  d.s1.back().cycle_g = {0.199, 0.181, 0.169};
+  d.omega.push_back(d.omega.back());
+  d.omega.back().omega = 0.3;
+  d.omega.back().g_loss = 50.0;  // far off the power law: it would move the slope
+  d.omega.back().cycle_g = {0.199, 0.181, 0.169};
   const auto rows = claim6_rows(d);
   const ClaimRow& r = find(rows, "[6] slope");
   EXPECT_NE(r.ours.find("left out: 1 not converged"), std::string::npos) << r.ours;
@@ -778,9 +778,9 @@ TEST(Claims, EveryClaimHasARowWhenNothingWasRun) {
 
 TEST(Claims, ProtocolTableGroupsByMuAndTRelax) {
   ReportData d;
-  d.s5 = {{key(1), "a", 0.01, 0.840, 3.8, 100}, {key(2), "b", 0.01, 0.842, 3.9, 100},
+  d.mu_phic = {{key(1), "a", 0.01, 0.840, 3.8, 100}, {key(2), "b", 0.01, 0.842, 3.9, 100},
           {key(5), "e", 0.01, 0.841, 3.8, 100}};
-  d.trelax = {{key(3), "c", 0.01, 0.830, 3.6, 20}, {key(4), "d", 0.01, 0.831, 3.7, 20},
+  d.protocol_phic = {{key(3), "c", 0.01, 0.830, 3.6, 20}, {key(4), "d", 0.01, 0.831, 3.7, 20},
               {key(6), "f", 0.01, 0.8305, 3.7, 20}};
   const auto rows = protocol_rows(d);
   ASSERT_EQ(rows.size(), 2u);
@@ -795,10 +795,10 @@ TEST(Claims, ProtocolSentenceSaysWhatTheDataShow) {
   ReportData d;
   int k = 0;
   for (double mu : {0.01, 0.1, 1.0}) {
-    d.s5.push_back({key(k++), sample_name(k), mu, 0.840, 3.8, 100});
-    d.s5.push_back({key(k++), sample_name(k), mu, 0.842, 3.8, 100});
-    d.trelax.push_back({key(k++), sample_name(k), mu, 0.839, 3.8, 20});
-    d.trelax.push_back({key(k++), sample_name(k), mu, 0.8405, 3.8, 20});
+    d.mu_phic.push_back({key(k++), sample_name(k), mu, 0.840, 3.8, 100});
+    d.mu_phic.push_back({key(k++), sample_name(k), mu, 0.842, 3.8, 100});
+    d.protocol_phic.push_back({key(k++), sample_name(k), mu, 0.839, 3.8, 20});
+    d.protocol_phic.push_back({key(k++), sample_name(k), mu, 0.8405, 3.8, 20});
   }
   const std::string s = protocol_sentence(protocol_rows(d));
   EXPECT_NE(s.find("rose at every one of the 3 (mu, rule)"), std::string::npos) << s;
@@ -809,9 +809,9 @@ TEST(Claims, ProtocolSentenceSaysWhatTheDataShow) {
 TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
   ReportData d;
   const double e = 1e-4 / std::sqrt(12.0);
-  d.s5 = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08"},
+  d.mu_phic = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08"},
           {key(2), "b", 1.0, 0.829, 3.2, 1, e, 1e-3, "rest 0.001/1e-08"}};
-  d.trelax = {{key(3), "c", 1.0, 0.818, 3.0, 1, e, 1e-3, "rest 0.01/1e-07"},
+  d.protocol_phic = {{key(3), "c", 1.0, 0.818, 3.0, 1, e, 1e-3, "rest 0.01/1e-07"},
               {key(4), "d", 1.0, 0.819, 3.0, 1, e, 1e-3, "rest 0.01/1e-07"}};
   const auto rows = protocol_rows(d);
   ASSERT_EQ(rows.size(), 2u) << "same mu and t_relax_min, two rules";
@@ -829,8 +829,8 @@ TEST(Claims, ProtocolTableSeparatesTheRulesAtOneTRelax) {
 TEST(Claims, ProtocolTableSeparatesTheN) {
   ReportData d;
   const double e = 1e-4 / std::sqrt(12.0);
-  d.s5 = {{key(1), "a", 1.0, 0.835, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 4000}};
-  d.trelax = {{key(2), "b", 1.0, 0.831, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000},
+  d.mu_phic = {{key(1), "a", 1.0, 0.835, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 4000}};
+  d.protocol_phic = {{key(2), "b", 1.0, 0.831, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000},
               {key(3), "c", 1.0, 0.807, 3.0, 20, e, 1e-3, "cold", 1000}};
   const auto rows = protocol_rows(d);
   ASSERT_EQ(rows.size(), 3u) << "the rule at two N, and the cold rule";
@@ -838,7 +838,7 @@ TEST(Claims, ProtocolTableSeparatesTheN) {
   EXPECT_NEAR(rows[1].phi_c, 0.831, 1e-12);
   EXPECT_EQ(rows[2].disks, 4000);
   EXPECT_NEAR(rows[2].phi_c, 0.835, 1e-12);
-  d.trelax.push_back({key(4), "d", 1.0, 0.8351, 3.1, 20, e, 1e-3, "rest 0.001/1e-08", 4000});
+  d.protocol_phic.push_back({key(4), "d", 1.0, 0.8351, 3.1, 20, e, 1e-3, "rest 0.001/1e-08", 4000});
   const auto shifts = protocol_shifts(protocol_rows(d));
   ASSERT_EQ(shifts.size(), 1u) << "t_relax_min 1 and 20 of one rule at N = 4000 only";
   EXPECT_EQ(shifts[0].disks, 4000);
@@ -851,7 +851,7 @@ TEST(Claims, ProtocolTableSeparatesTheN) {
 TEST(Claims, ProtocolTableMeansTheRelaxationPerStepOfItsSamples) {
   ReportData d;
   const double e = 1e-4 / std::sqrt(12.0);
-  d.trelax = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000, 200.0},
+  d.protocol_phic = {{key(1), "a", 1.0, 0.827, 3.1, 1, e, 1e-3, "rest 0.001/1e-08", 1000, 200.0},
               {key(2), "b", 1.0, 0.829, 3.2, 1, e, 1e-3, "rest 0.001/1e-08", 1000, 240.0},
               {key(3), "c", 1.0, 0.826, 3.1, 1, e, 1e-3, "fire 0.001/1e-08", 1000, 60.0},
               {key(4), "d", 1.0, 0.828, 3.1, 1, e, 1e-3, "fire 0.001/1e-08", 1000, NAN}};
@@ -862,8 +862,8 @@ TEST(Claims, ProtocolTableMeansTheRelaxationPerStepOfItsSamples) {
   EXPECT_DOUBLE_EQ(rows[0].relax_per_step, 60.0);
   EXPECT_EQ(rows[1].rule, "rest 0.001/1e-08");
   EXPECT_DOUBLE_EQ(rows[1].relax_per_step, 220.0);
-  d.trelax.resize(1);
-  d.trelax[0].relax_per_step = NAN;
+  d.protocol_phic.resize(1);
+  d.protocol_phic[0].relax_per_step = NAN;
   EXPECT_TRUE(std::isnan(protocol_rows(d)[0].relax_per_step)) << "no sample has one";
 }
 

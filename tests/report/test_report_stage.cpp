@@ -228,7 +228,7 @@ TEST(ReportStage, RealSmokeArtifactsGiveARowPerClaimAndAnAuditableReport) {
                              dir.path());
     ASSERT_EQ(rt.rc, 0) << rt.err;
     EXPECT_EQ(read_text(again), md);
-    for (const char* t : {"header", "shears", "fig1_shears", "statics", "S5_phic", "scaling", "g0_per_mu"})
+    for (const char* t : {"header", "shears", "linear_regime_shears", "statics", "mu_phic", "scaling", "g0_per_mu"})
       EXPECT_TRUE(fs::is_regular_file(tables / (std::string(t) + ".tsv"))) << t;
     const RunResult rf = run(FJ_REPORT_EXE, {"--from-tables", tables.string(), "--out", from.string()},
                              dir.path());

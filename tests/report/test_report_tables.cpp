@@ -29,26 +29,26 @@ ReportInput sample_input() {
   ReportInput in;
   in.header = {"quick", "2026-12-25", "500", "abcdef012345 (dirty)", 42};
   ReportData& d = in.data;
-  d.fig1_phi = 0.87;
-  d.s1_mu = 1.0;
+  d.linear_regime_phi = 0.87;
+  d.omega_mu = 1.0;
   d.methods.n = 500, d.methods.omega = 2e-3, d.methods.phi_c = "static", d.methods.g_lin = "static";
   d.methods.delta_phi = 1e-4, d.methods.t_relax_min = 1.0;  // phi_c_gamma0 stays NaN
-  d.fig1 = {shear("a", 0.87, 1e-6, {0.3, 0.31, 0.3100000000000001}),
+  d.linear_regime = {shear("a", 0.87, 1e-6, {0.3, 0.31, 0.3100000000000001}),
             shear("b", 0.87, 1e-2, {0.1, 0.09, 0.089})};
-  d.fig1[1].mu = 0.0;
-  d.fig2 = {shear("c", 0.87, 1e-6, {0.2, 0.2})};
-  d.fig2[0].loop_strain = {0.0, 5e-7, 1e-6};
-  d.fig2[0].loop_stress = {0.0, -1.5e-300, std::numeric_limits<double>::denorm_min()};
-  d.fig3 = {shear("d", 0.8447, 1e-8, {})};
-  d.shears = {d.fig1[0], d.fig1[1], d.fig2[0], d.fig3[0]};
+  d.linear_regime[1].mu = 0.0;
+  d.loops = {shear("c", 0.87, 1e-6, {0.2, 0.2})};
+  d.loops[0].loop_strain = {0.0, 5e-7, 1e-6};
+  d.loops[0].loop_stress = {0.0, -1.5e-300, std::numeric_limits<double>::denorm_min()};
+  d.jump = {shear("d", 0.8447, 1e-8, {})};
+  d.shears = {d.linear_regime[0], d.linear_regime[1], d.loops[0], d.jump[0]};
   d.statics = {{"lin", "sample-a", 0.01, 0.8447, 0.339, 0.341, 16, 0, false},
                {"lin", "sample-a", 0.01, 0.8446, 0.011, 0.045, 711, 1, true}};
   Phic p;
   p.key = "phic", p.sample = "sample-a", p.mu = 0.01, p.phi_c = 0.8447, p.z0 = 3.94;
   p.t_relax_min = 1, p.phi_c_error = 1e-4 / std::sqrt(12.0), p.g_th = 1e-3;
   p.rule = "rest 0.001/1e-08", p.disks = 500, p.relax_per_step = INFINITY;
-  d.s5 = {p};
-  d.fig3_phic = {p};
+  d.mu_phic = {p};
+  d.jump_phic = {p};
   Scaling s;
   s.key = "scaling", s.b1 = 1.2, s.b1_error = 0.06, s.converged = true, s.used = 2, s.points = 2;
   s.point_mu = {0.01, 1.0}, s.point_reason = {0, 1}, s.point_g_frictionless = {NAN, 0.2};
@@ -72,17 +72,17 @@ TEST(ReportTables, EveryNumberComesBackBitForBit) {
   EXPECT_EQ(to_tables(back), to_tables(in));
   EXPECT_EQ(back.header.commits, "abcdef012345 (dirty)");
   EXPECT_EQ(back.header.artifacts, 42u);
-  ASSERT_EQ(back.data.fig1.size(), 2u);
-  EXPECT_TRUE(same_bits(back.data.fig1[0].cycle_g[2], 0.3100000000000001));
-  EXPECT_TRUE(same_bits(back.data.fig1[0].g_loss, 1.0 / 3.0));
-  EXPECT_TRUE(same_bits(back.data.fig2[0].loop_stress[1], -1.5e-300));
-  EXPECT_TRUE(same_bits(back.data.fig2[0].loop_stress[2], std::numeric_limits<double>::denorm_min()));
-  EXPECT_TRUE(back.data.fig3[0].cycle_g.empty());
-  EXPECT_TRUE(std::isnan(back.data.fig3[0].g));
+  ASSERT_EQ(back.data.linear_regime.size(), 2u);
+  EXPECT_TRUE(same_bits(back.data.linear_regime[0].cycle_g[2], 0.3100000000000001));
+  EXPECT_TRUE(same_bits(back.data.linear_regime[0].g_loss, 1.0 / 3.0));
+  EXPECT_TRUE(same_bits(back.data.loops[0].loop_stress[1], -1.5e-300));
+  EXPECT_TRUE(same_bits(back.data.loops[0].loop_stress[2], std::numeric_limits<double>::denorm_min()));
+  EXPECT_TRUE(back.data.jump[0].cycle_g.empty());
+  EXPECT_TRUE(std::isnan(back.data.jump[0].g));
   EXPECT_TRUE(std::isnan(back.data.methods.phi_c_gamma0));
-  EXPECT_TRUE(std::isinf(back.data.s5[0].relax_per_step));
-  EXPECT_EQ(back.data.fig1_phi, 0.87);
-  EXPECT_FALSE(back.data.fig3_mu.has_value());
+  EXPECT_TRUE(std::isinf(back.data.mu_phic[0].relax_per_step));
+  EXPECT_EQ(back.data.linear_regime_phi, 0.87);
+  EXPECT_FALSE(back.data.jump_mu.has_value());
   EXPECT_TRUE(back.data.statics[1].unjammed_by_rule);
   EXPECT_EQ(back.data.statics[1].status, 1);
   ASSERT_TRUE(back.data.scaling.has_value());
@@ -109,7 +109,7 @@ TEST(ReportTables, AnInputWithoutFitsKeepsNoFits) {
 
 TEST(ReportTables, ATextHoldingASeparatorIsNeverWritten) {
   ReportInput in = sample_input();
-  in.data.fig1[0].sample = "a\tb";
+  in.data.linear_regime[0].sample = "a\tb";
   EXPECT_THROW(to_tables(in), std::logic_error);
 }
 
@@ -130,12 +130,12 @@ TEST(ReportTables, WhatDoesNotFitTodaysLayoutIsRefusedNamingWhere) {
   t["methods"].replace(0, 1, "n");  // "N" -> "n": another layout's column
   EXPECT_NE(message(t).find("report table methods.tsv, line 1: columns"), std::string::npos) << message(t);
   t = good;
-  t["fig1_shears"] += "only\ttwo\n";
-  EXPECT_NE(message(t).find("report table fig1_shears.tsv, line 4: 2 fields"), std::string::npos) << message(t);
+  t["linear_regime_shears"] += "only\ttwo\n";
+  EXPECT_NE(message(t).find("report table linear_regime_shears.tsv, line 4: 2 fields"), std::string::npos) << message(t);
   t = good;
-  const std::size_t at = t["S5_phic"].find("0.8447");
-  t["S5_phic"].replace(at, 6, "0.84x7");
-  EXPECT_NE(message(t).find("report table S5_phic.tsv, line 2, column phi_c: '0.84x70000000000001' is not a number"),
+  const std::size_t at = t["mu_phic"].find("0.8447");
+  t["mu_phic"].replace(at, 6, "0.84x7");
+  EXPECT_NE(message(t).find("report table mu_phic.tsv, line 2, column phi_c: '0.84x70000000000001' is not a number"),
             std::string::npos) << message(t);
   t = good;
   t["header"] += t["header"].substr(t["header"].find('\n') + 1);

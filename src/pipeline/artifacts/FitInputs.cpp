@@ -220,7 +220,7 @@ std::vector<Sweep> static_sweeps(const FitInputs& inputs, const std::vector<doub
       if (!linear->at(w.phi))
         throw InputError("phi_c + " + fmt_g(d) + " = " + fmt_g(w.phi) + " (phi_c of " +
                          f.file.string() + ") is not a saved state of the compression " +
-                         f.sample + ": choose figures.fig5.dphi on compress.delta_phi steps "
+                         f.sample + ": choose " + kG0StaticDphiKey + " on compress.delta_phi steps "
                          "within compress.save_fine");
       set_static_g_lin(inputs, w, NAN);
       sweeps.push_back(std::move(w));

@@ -177,7 +177,7 @@ RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
 
 RunKey fit_g0_dz_key(const params::Params& p, std::vector<std::string> shears,
                      std::vector<std::string> find_phic, std::vector<std::string> linear) {
-  return fit_key(p, "fit_g0_dz", kG0Version, {}, {"figures.fig5.dphi"}, std::move(shears),
+  return fit_key(p, "fit_g0_dz", kG0Version, {}, {kG0StaticDphiKey}, std::move(shears),
                  std::move(find_phic), std::move(linear));
 }
 

@@ -54,9 +54,12 @@ RunKey shear_key_of_state(const params::Params& p, const std::string& state, dou
 RunKey linear_key_of_saved_state(const params::Params& p, const std::string& compress,
                                  std::size_t index);
 RunKey linear_key_of_state(const params::Params& p, const std::string& state, double mu);
+// The preset key of the phi - phi_c of fit_g0_dz's states under fit.g_lin_method = static, which
+// its key holds: Fig 5's dphi (declared with its range and default by src/products/Fig5.cpp).
+inline const std::string kG0StaticDphiKey = "figures.fig5.dphi";
 // The fits take shear keys, find_phic keys and, with fit.g_lin_method = static, the linear keys
-// whose G_static is G_lin (fit_g0_dz then needs no shears: its states are phi_c +
-// figures.fig5.dphi). Each list is deduplicated and sorted (the order of the command line must
+// whose G_static is G_lin (fit_g0_dz then needs no shears: its states are phi_c + each of
+// kG0StaticDphiKey). Each list is deduplicated and sorted (the order of the command line must
 // not change the key). Algorithm version 2 (the numbers of version 1 came from older code).
 RunKey fit_scaling_key(const params::Params& p, std::vector<std::string> shears,
                        std::vector<std::string> find_phic, std::vector<std::string> linear = {});

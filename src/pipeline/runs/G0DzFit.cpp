@@ -43,7 +43,7 @@ MuG0Fit fit_with_phi_c(const std::vector<Sweep>& sweeps, const std::vector<std::
 }  // namespace
 
 std::vector<Sweep> g0_dz_sweeps(const FitInputs& inputs, const params::Params& p) {
-  if (static_g_lin(p) && inputs.shears.empty()) return static_sweeps(inputs, p.reals("figures.fig5.dphi"));
+  if (static_g_lin(p) && inputs.shears.empty()) return static_sweeps(inputs, p.reals(kG0StaticDphiKey));
   return make_sweeps(inputs, linear_limit_options(p));
 }
 

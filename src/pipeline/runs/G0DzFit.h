@@ -16,8 +16,8 @@
 namespace fj::pipeline {
 
 // The states of the fit with their G_lin: extrapolated from each state's shears, or with
-// fit.g_lin_method = static and no shears the states at phi_c + figures.fig5.dphi of every
-// sample (G_static of its linear artifact).
+// fit.g_lin_method = static and no shears the states at phi_c + each of kG0StaticDphiKey
+// (StageKeys.h) of every sample (G_static of its linear artifact).
 std::vector<Sweep> g0_dz_sweeps(const FitInputs& inputs, const params::Params& p);
 
 // The states and find_phic artifacts of one mu.
