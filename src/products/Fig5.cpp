@@ -29,11 +29,11 @@ void plan(JobPlanner& jobs, ManifestWriter& f) { f.add("g0", g0_fit(jobs)); }
 std::vector<params::Rule> keys() {
   using namespace params;
   return {
-      {"figures.fig5.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]",
+      {kSweepMu, Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]",
        "Figs 5, S5, S6, S7: friction values"},
-      {pipeline::kG0StaticDphiKey, Kind::kRealList, distance_to_jamming(), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
+      {kSweepDphi, Kind::kRealList, distance_to_jamming(), {}, "[1.0e-4, 2.0e-4, 5.0e-4, 1.0e-3, 1.0e-2]",
        "Figs 5, S6, S8: phi - phi_c of the states whose G_lin enters G_lin = G0 + A dphi^a"},
-      {"figures.fig5.gamma0", Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
+      {kSweepGamma0, Kind::kRealList, strain_amplitude(), {}, "[1.0e-7, 2.0e-7, 5.0e-7]",
        "Figs 5, S6, S8: amplitudes sheared at each state to extrapolate G_lin (>= fit.gamma0_min)"},
   };
 }

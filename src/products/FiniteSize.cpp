@@ -103,7 +103,7 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
     for (double mu : jobs.mus("finite_size.mu")) {
       if (std::find(g0_mus.begin(), g0_mus.end(), mu) == g0_mus.end())
         throw jobs.error("finite_size.mu", "mu = " + analysis::fmt_g(mu) +
-                                               " is not in figures.fig5.mu, so the preset's own N "
+                                               " is not in " + kSweepMu + ", so the preset's own N "
                                                "has no G0 there");
       for (std::size_t s = 0; s < samples_at_other_n(jobs); ++s) {
         phic.push_back(jobs.find_phic(mu, s, v));
@@ -126,7 +126,7 @@ std::vector<params::Rule> keys() {
        "preset's, by the static method ([]: none)",
        true, true},
       {"finite_size.mu", Kind::kRealList, above(0), {}, "[0.01, 0.1, 1.0]",
-       "friction values of the finite-size chains (each in compress.mu and figures.fig5.mu)"},
+       "friction values of the finite-size chains (each in compress.mu and " + kSweepMu + ")"},
       {"finite_size.samples", Kind::kInteger, closed(0, 1e6), {}, "0",
        "samples of the finite-size chains (and of the protocol table at report.t_relax_N): the "
        "first this many of generate.seeds (0: every seed), where more seeds at the preset's N "

@@ -7,8 +7,8 @@
 namespace fj::products {
 
 std::vector<double> g0_fit_mus(JobPlanner& jobs) {
-  std::vector<double> mus = jobs.mus("figures.fig5.mu");
-  for (double mu : jobs.mus("figures.S8.mu"))
+  std::vector<double> mus = jobs.mus(kSweepMu);
+  for (double mu : jobs.mus(kS8Mu))
     if (std::find(mus.begin(), mus.end(), mu) == mus.end()) mus.push_back(mu);
   return mus;
 }
@@ -24,8 +24,8 @@ std::string g0_fit(JobPlanner& jobs) {
         linear.push_back(jobs.linear(mu, s, {}));
         continue;
       }
-      for (double dphi : p.reals(pipeline::kG0StaticDphiKey))
-        for (double g0 : p.reals("figures.fig5.gamma0")) shears.push_back(jobs.shear_at_dphi(mu, s, dphi, g0, {}));
+      for (double dphi : p.reals(kSweepDphi))
+        for (double g0 : p.reals(kSweepGamma0)) shears.push_back(jobs.shear_at_dphi(mu, s, dphi, g0, {}));
     }
   return jobs.fit_g0_dz(shears, phic, linear, {});
 }

@@ -11,6 +11,7 @@
 #include "pipeline/artifacts/CompressArtifact.h"
 #include "pipeline/artifacts/RelaxationPerStep.h"
 #include "pipeline/cli/InputError.h"
+#include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
@@ -120,7 +121,7 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
     f.add("compress", jobs.compress(mu, s, v));
   };
   if (!pc.disks)
-    for (double mu : jobs.mus("figures.fig5.mu"))
+    for (double mu : jobs.mus(kSweepMu))
       for (std::size_t s = 0; s < jobs.samples(); ++s) add_chain("phic", mu, s, {});
   for (std::size_t k = 0; k < pc.chains.size(); ++k)
     for (double mu : pc.mus)
@@ -136,7 +137,7 @@ const ProductSpec& protocol_product() {
       .description = "phi_c against the relaxation per compression step below phi_c, per mu and "
                      "relaxation rule",
       .groups = {{"phic", "find_phic",
-                  "the preset's own chains: S5's find_phic (every figures.fig5.mu and sample), "
+                  "the preset's own chains: S5's find_phic (every " + kSweepMu + " and sample), "
                   "or at report.t_relax_N that N's finite-size chains"},
                  {"trelax.phic", "find_phic",
                   "the protocol variants, as the report's trelax.phic (report.t_relax_min, "

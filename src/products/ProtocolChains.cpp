@@ -4,6 +4,7 @@
 
 #include "analysis/Format.h"
 #include "pipeline/cli/RelaxSettings.h"
+#include "products/G0Fit.h"
 
 namespace fj::products {
 
@@ -18,13 +19,13 @@ ProtocolChains protocol_chains(JobPlanner& jobs) {
   const params::Params& p = jobs.params();
   ProtocolChains out;
   out.mus = jobs.mus("report.t_relax_mu");
-  const std::vector<double> fig5 = jobs.mus("figures.fig5.mu");
+  const std::vector<double> sweep = jobs.mus(kSweepMu);
   for (double mu : out.mus)
-    if (std::find(fig5.begin(), fig5.end(), mu) == fig5.end())
+    if (std::find(sweep.begin(), sweep.end(), mu) == sweep.end())
       throw jobs.error("report.t_relax_mu", "mu = " + fmt_g(mu) +
-                                                " is not in figures.fig5.mu, whose phi_c(mu) the "
+                                                " is not in " + kSweepMu + ", whose phi_c(mu) the "
                                                 "protocol table compares");
-  if (out.mus.empty()) out.mus = fig5;
+  if (out.mus.empty()) out.mus = sweep;
   if (const std::int64_t n = p.integer("report.t_relax_N"); n != 0 && n != jobs.disks()) {
     const auto sizes = p.integers("finite_size.N");
     if (std::find(sizes.begin(), sizes.end(), n) == sizes.end())

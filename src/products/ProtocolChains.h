@@ -16,11 +16,11 @@ struct ProtocolChains {
   std::optional<std::int64_t> disks;
   std::vector<Chain> chains;  // the cold rule at each report.t_relax_min, then the rule of rest
                               // at each (rest_force_tol, rest_P_floor), then FIRE's
-  std::vector<double> mus;    // report.t_relax_mu, or figures.fig5.mu when it is empty
+  std::vector<double> mus;    // report.t_relax_mu, or kSweepMu (G0Fit.h) when it is empty
   std::size_t samples = 0;    // every seed at the preset's N; at another N samples_at_other_n
 };
 
-// Throws params::ParamError naming the key for a mu outside figures.fig5.mu, an N outside
+// Throws params::ParamError naming the key for a mu outside kSweepMu, an N outside
 // finite_size.N, or paired lists of unequal length.
 ProtocolChains protocol_chains(JobPlanner& jobs);
 

@@ -39,21 +39,22 @@ std::optional<GroupSpec> declared_group(const ProductSpec& spec, const std::stri
 bool declares_param(const ProductSpec& spec, const std::string& name);
 
 // A group of the report's manifest that a report section reads: the section, the product it is
-// carried from and its group there ("fig1", "shear"; the report's own: "report", "trelax.phic").
+// carried from and its group there (a figure's name and group; the report's own: "report",
+// "trelax.phic").
 struct ReportFeed {
   ReportSection section;
   std::string product, group;
 };
 std::optional<ReportFeed> report_feed(const std::string& group);
-// The report's data a param of the report's manifest ("fig1.phi") gives; nullopt: none.
+// The report's data a param of the report's manifest ("<figure>.<param>") gives; nullopt: none.
 std::optional<ReportParam> report_param(const std::string& name);
-// The manifest group each report section is read from ("fig1.shear"), and the param of
+// The manifest group each report section is read from ("<figure>.<group>"), and the param of
 // ReportData::jump_mu, for the rows' "how computed" (report::Sources).
 report::Sources report_sources();
-// "fig1.shear, fig2.shear, ...": the groups report sections read, for --help.
+// "<figure>.<group>, ...": the groups report sections read, for --help.
 std::string report_groups_read();
 
-// "fig1 fig2 ...": the names of the figure products, for --help.
+// The names of the figure products, space-separated, for --help.
 std::string figure_names();
 
 }  // namespace fj::products

@@ -1,5 +1,6 @@
 // The report (stages/report.cpp, src/report/): every figure's inputs, and its own groups.
 #include "params/Ranges.h"
+#include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
@@ -53,8 +54,8 @@ std::vector<params::Rule> keys() {
        "them (the old rule compared at an N that costs less than the preset's)",
        true},
       {"report.t_relax_mu", Kind::kRealList, at_least(0), {}, "[]",
-       "the friction values rerun at each report.t_relax_min (each in figures.fig5.mu; []: every "
-       "figures.fig5.mu)",
+       "the friction values rerun at each report.t_relax_min (each in " + kSweepMu + "; []: every " +
+           kSweepMu + ")",
        false, true},
   };
 }

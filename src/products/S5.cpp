@@ -1,5 +1,6 @@
 // S5: phi_c against mu: mean over the samples, min, max, standard error; every sample's value.
 #include "figures/TableRows.h"
+#include "products/G0Fit.h"
 #include "products/JobPlanner.h"
 #include "products/ManifestWriter.h"
 #include "products/ProductSpec.h"
@@ -12,9 +13,9 @@ std::vector<figures::DataTable> tables(const figures::FigureInputs& in) {
   return figures::per_mu_summary(in, "phi_c", [](const pipeline::PhicInput& p) { return p.phi_c; });
 }
 
-// The find_phic of every sample of figures.fig5.mu.
+// The find_phic of every sample of the sweep's mu (kSweepMu).
 void plan(JobPlanner& jobs, ManifestWriter& f) {
-  for (double mu : jobs.mus("figures.fig5.mu"))
+  for (double mu : jobs.mus(kSweepMu))
     for (std::size_t s = 0; s < jobs.samples(); ++s) f.add("phic", jobs.find_phic(mu, s, {}));
 }
 
@@ -24,7 +25,7 @@ const ProductSpec& s5_product() {
   static const ProductSpec spec{
       .name = "S5",
       .description = "phi_c against mu",
-      .groups = {{"phic", "find_phic", "find_phic per mu of figures.fig5.mu and sample"}},
+      .groups = {{"phic", "find_phic", "find_phic per mu of " + kSweepMu + " and sample"}},
       .tables = tables,
       .plan = plan,
       .report_sections = {{"phic", ReportSection::mu_phic}},

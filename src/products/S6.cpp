@@ -35,7 +35,7 @@ const ProductSpec& s6_product() {
   static const ProductSpec spec{
       .name = "S6",
       .description = "G0 against Z0 - 3, and the line G0 = c + s (Z0 - 3) the report judges",
-      .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
+      .groups = {{"g0", "fit_g0_dz", "Fig 5's fit_g0_dz (G0Fit.h)"}},
       .tables = tables,
       .plan = plan,
   };

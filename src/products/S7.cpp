@@ -1,5 +1,6 @@
 // S7: Z0 against mu: mean over the samples, min, max, standard error; every sample's value.
 #include "figures/TableRows.h"
+#include "products/G0Fit.h"
 #include "products/ProductSpec.h"
 
 namespace fj::products {
@@ -19,7 +20,7 @@ const ProductSpec& s7_product() {
   static const ProductSpec spec{
       .name = "S7",
       .description = "Z0 against mu",
-      .groups = {{"phic", "find_phic", "find_phic per mu of figures.fig5.mu and sample"}},
+      .groups = {{"phic", "find_phic", "find_phic per mu of " + kSweepMu + " and sample"}},
       .tables = tables,
       .plan = s5_product().plan,
   };

@@ -44,9 +44,9 @@ std::vector<DataTable> tables(const figures::FigureInputs& in) {
                                   })};
 }
 
-// Fig 5's fit, with the series of figures.S8.mu.
+// Fig 5's fit, with the series of kS8Mu.
 void plan(JobPlanner& jobs, ManifestWriter& f) {
-  for (double mu : jobs.params().reals("figures.S8.mu")) f.param("mu", mu);
+  for (double mu : jobs.params().reals(kS8Mu)) f.param("mu", mu);
   f.add("g0", g0_fit(jobs));
 }
 
@@ -55,7 +55,7 @@ void plan(JobPlanner& jobs, ManifestWriter& f) {
 std::vector<params::Rule> keys() {
   using namespace params;
   return {
-      {"figures.S8.mu", Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
+      {kS8Mu, Kind::kRealList, above(0), {}, "[0.01, 0.05, 0.1, 0.5, 1.0]", "Fig S8: friction values"},
   };
 }
 // clang-format on
@@ -66,7 +66,7 @@ const ProductSpec& s8_product() {
   static const ProductSpec spec{
       .name = "S8",
       .description = "G_lin - G0 against phi - phi_c per listed mu, and the exponent a",
-      .groups = {{"g0", "fit_g0_dz", "fig5's fit_g0_dz"}},
+      .groups = {{"g0", "fit_g0_dz", "Fig 5's fit_g0_dz (G0Fit.h)"}},
       .params = {"mu"},  // repeated: the series
       .keys = keys(),
       .tables = tables,
