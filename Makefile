@@ -4,7 +4,8 @@
 #   make setup      install missing Debian packages (idempotent; apt-get only when needed)
 #   make build      configure (Release, -O3, -ffp-contract=off) and build into build/
 #   make test       build, then run every GoogleTest suite through ctest
-#   make bench      build, then run the engine benchmark (1 and 2 threads in one run)
+#   make bench      build, then the engine against LAMMPS on the same packings, 1 and 2 threads
+#                   (scripts/bench.sh: the host's CPU, the ratios and the goals of issue 42)
 #
 # The figure DAG of a preset (docs/dag.md); PRESET=quick by default, smoke and paper alike:
 #   make -j2 figures  every figure of the paper and the report, running only what is stale
@@ -121,7 +122,7 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
-	$(BIN)/bench_engine --threads 2 --scaling --repeat 5
+	scripts/bench.sh $(BIN)
 
 figures: $(DAG_FIGURES) $(DAG_REPORT)
 	@echo "figures of preset $(PRESET) in $(FIGDIR)/, report in $(DAG_REPORT)"

@@ -1,5 +1,5 @@
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE fj_dem CLI11::CLI11)
+target_link_libraries(bench_engine PRIVATE fj_dem fj_interchange CLI11::CLI11)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")  # counts TSC cycles
   add_executable(bench_line_handoff bench_line_handoff.cpp)
   target_link_libraries(bench_line_handoff PRIVATE fj_dem CLI11::CLI11)

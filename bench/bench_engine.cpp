@@ -6,7 +6,8 @@
 //   build/bin/bench_engine --threads 2 --scaling   1 and 2 threads in one run, the speed-up, and
 //                                                  the ceiling the machine allows (see below)
 //
-// Compare with ../shared/bench/lammps/particle_steps_per_s.sh 4000 on the same machine.
+// --lammps-data FILE writes the prepared packing (before the timed shear) as a LAMMPS data file,
+// so that LAMMPS shears the same state: `make bench` (scripts/bench.sh) pairs the two in one run.
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
@@ -14,6 +15,8 @@
 #include <chrono>
 #include <vector>
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "dem/Observables.h"
 #include "dem/RandomPlacement.h"
@@ -21,6 +24,7 @@
 #include "dem/Simulation.h"
 #include "dem/SpatialOrder.h"
 #include "dem/ThreadPinning.h"
+#include "interchange/LammpsData.h"
 
 int main(int argc, char** argv) {
   using namespace fj::dem;
@@ -31,6 +35,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool scaling = false;
   int repeat = 3;
+  std::string lammps_data;
   app.add_option("--threads", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_flag("--scaling", scaling,
                "time the same system with 1 thread and with --threads threads, in this run, and "
@@ -47,6 +52,9 @@ int main(int argc, char** argv) {
   app.add_option("--measure-every", measure_every,
                  "steps between stress/energy measurements, as the shear stage samples (0: none)");
   app.add_option("--seed", seed, "placement seed");
+  app.add_option("--lammps-data", lammps_data,
+                 "also write the prepared packing, before the timed shear, as a LAMMPS data file "
+                 "(for LAMMPS to shear the same state: bench/lammps/in.shear.lmp)");
   CLI11_PARSE(app, argc, argv);
 
   // Preparation of `count` disks (not timed): random placement at phi, frictionless damped
@@ -62,6 +70,14 @@ int main(int argc, char** argv) {
     return s;
   };
   const SystemState packed = prepared(n, threads);
+  if (!lammps_data.empty()) {
+    std::ofstream out(lammps_data);
+    fj::interchange::write_lammps_data(packed, out);
+    if (!out.flush()) {
+      std::fprintf(stderr, "bench_engine: cannot write %s\n", lammps_data.c_str());
+      return 1;
+    }
+  }
 
   ContactLaw law;
   law.mu = mu;
@@ -88,8 +104,11 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(sim.neighbours().builds() - builds0),
                   static_cast<double>(sim.neighbours().pair_count()) / static_cast<double>(n),
                   static_cast<double>(s.contacts) / static_cast<double>(n), sliding_fraction(s));
-      std::printf("bytes/particle: %.1f\n",
-                  static_cast<double>(sim.bytes()) / static_cast<double>(n));
+      // The particle pass reads slot_width force slots of every disk (docs/performance.md).
+      std::printf("bytes/particle: %.1f, force slots per disk: %zu (used: %.2f)\n",
+                  static_cast<double>(sim.bytes()) / static_cast<double>(n),
+                  sim.neighbours().slot_width,
+                  2.0 * static_cast<double>(sim.neighbours().pair_count()) / static_cast<double>(n));
     }
     return rate;
   };

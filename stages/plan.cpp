@@ -108,9 +108,10 @@ int main(int argc, char** argv) {
       }
       std::fputs(dag::cost_report(plan, throughput, measure).c_str(), stdout);
       std::fputs(dag::wall_clock_report(plan, throughput, cores).c_str(), stdout);
-      // What the static method (SPEC §7) would save this preset.
       const params::Params q =
           params::Params::load(paths.params, paths.sets, products::pipeline_schema());
+      std::fputs(dag::paper_omega_report(q, throughput).c_str(), stdout);
+      // What the static method (SPEC §7) would save this preset.
       if (!pipeline::static_phi_c(q) || !pipeline::static_g_lin(q)) {
         dag::PlanPaths alt = paths;
         alt.sets.insert(alt.sets.end(), {"find_phic.method=static", "fit.g_lin_method=static"});

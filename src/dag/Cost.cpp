@@ -63,4 +63,23 @@ std::string cost_report(const Plan& plan, double throughput, bool measured) {
   return o.str();
 }
 
+std::string paper_omega_report(const params::Params& preset, double throughput) {
+  constexpr double kPaperOmega = 1e-4;
+  const double omega = preset.real("shear.omega");
+  const double cycles = static_cast<double>(preset.integer("shear.cycles"));
+  const double n = static_cast<double>(preset.integer("generate.N"));
+  // shear_steps scales as N / omega; the preset's own point, moved to the paper's omega and N.
+  auto minutes = [&](double disks, double w) {
+    return shear_steps(preset) * (disks / n) * (omega / w) / throughput / 60.0;
+  };
+  char line[300];
+  std::snprintf(line, sizeof line,
+                "  one G point (shear.cycles = %g): %.3g CPU min at this preset's omega = %g, N = %g; "
+                "at the paper's omega = 1e-4: %.3g CPU min at N = 4000, %.3g at N = 1000 (at this "
+                "rate)\n",
+                cycles, minutes(n, omega), omega, n, minutes(4000, kPaperOmega),
+                minutes(1000, kPaperOmega));
+  return line;
+}
+
 }  // namespace fj::dag

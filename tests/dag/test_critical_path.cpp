@@ -9,6 +9,7 @@
 #include "dag/Cost.h"
 #include "dag/CriticalPath.h"
 #include "dag/Plan.h"
+#include "products/Registry.h"
 
 namespace {
 
@@ -126,3 +127,23 @@ TEST(CriticalPath, RefusesAPlanWithAJobBeforeItsInput) {
 }
 
 }  // namespace
+
+// One G point at the paper's omega = 1e-4 (issue 42): a shear's steps are cycles 2 pi / (omega dt)
+// per disk, so at the rate that makes smoke's own point (N = 64, omega = 1e-2, 2 cycles,
+// dt = 0.05) one CPU minute, the paper's point costs (4000 / 64) (1e-2 / 1e-4) = 6250 minutes
+// at N = 4000 and a quarter of that at N = 1000.
+TEST(Cost, APaperOmegaPointCostsItsStepsAtTheMeasuredRate) {
+  const fj::params::Params smoke = fj::params::Params::load(
+      std::string(FJ_SOURCE_DIR) + "/params/smoke.yaml", {}, fj::products::pipeline_schema());
+  ASSERT_EQ(smoke.integer("generate.N"), 64);
+  ASSERT_EQ(smoke.real("shear.omega"), 1e-2);
+  ASSERT_EQ(smoke.integer("shear.cycles"), 2);
+  ASSERT_EQ(smoke.real("integrator.dt"), 0.05);
+  const double steps = 2 * 2 * 3.141592653589793 / (1e-2 * 0.05) * 64;
+  const std::string text = fj::dag::paper_omega_report(smoke, steps / 60.0);
+  EXPECT_NE(text.find("one G point (shear.cycles = 2): 1 CPU min at this preset's omega = 0.01, "
+                      "N = 64; at the paper's omega = 1e-4: 6.25e+03 CPU min at N = 4000, "
+                      "1.56e+03 at N = 1000"),
+            std::string::npos)
+      << text;
+}
