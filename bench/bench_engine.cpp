@@ -104,11 +104,8 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(sim.neighbours().builds() - builds0),
                   static_cast<double>(sim.neighbours().pair_count()) / static_cast<double>(n),
                   static_cast<double>(s.contacts) / static_cast<double>(n), sliding_fraction(s));
-      // The particle pass reads slot_width force slots of every disk (docs/performance.md).
-      std::printf("bytes/particle: %.1f, force slots per disk: %zu (used: %.2f)\n",
-                  static_cast<double>(sim.bytes()) / static_cast<double>(n),
-                  sim.neighbours().slot_width,
-                  2.0 * static_cast<double>(sim.neighbours().pair_count()) / static_cast<double>(n));
+      std::printf("bytes/particle: %.1f\n",
+                  static_cast<double>(sim.bytes()) / static_cast<double>(n));
     }
     return rate;
   };

@@ -59,7 +59,7 @@ void NeighbourList::build(const Particles& p, const Box& box) {
       // The same sum as d_i/2 + d_j/2 anywhere else, so contact tests agree bitwise.
       reach[k] = 0.5 * p.diameter[i] + 0.5 * p.diameter[partner[k]];
     }
-  assign_slots(n);
+  index_partners(n);
   x_ref = p.x;
   y_ref = p.y;
   offset_ref = box.strain * box.L;
@@ -158,26 +158,15 @@ void NeighbourList::carry_history(const std::vector<std::uint32_t>& old_start,
   }
 }
 
-void NeighbourList::assign_slots(std::size_t n) {
+void NeighbourList::index_partners(std::size_t n) {
   const std::size_t m = partner.size();
-  // Slots 0.. of particle i hold its owned pairs in row order, then its partnered pairs in
-  // owner order (k increases with the owner, so a pass over k visits them in that order).
-  std::vector<std::uint32_t> used(n, 0);
-  for (std::size_t i = 0; i < n; ++i) used[i] = row_start[i + 1] - row_start[i];
-  owner_slot.resize(m);
-  partner_slot.resize(m);
-  for (std::uint32_t k = 0; k < m; ++k) {
-    const std::uint32_t i = owner_of[k];
-    owner_slot[k] = static_cast<std::uint32_t>((k - row_start[i]) * n + i);
-  }
-  for (std::uint32_t k = 0; k < m; ++k) {
-    const std::uint32_t j = partner[k];
-    partner_slot[k] = static_cast<std::uint32_t>(used[j]++ * n + j);
-  }
-  slot_width = 0;
-  for (std::uint32_t u : used) slot_width = std::max<std::size_t>(slot_width, u);
-  if (slot_width * n > 0xffffffffull)
-    throw std::length_error("neighbour list: too many force slots for 32-bit indices");
+  if (m > 0xffffffffull) throw std::length_error("neighbour list: too many pairs for 32-bit indices");
+  partnered_start.assign(n + 1, 0);
+  for (std::size_t k = 0; k < m; ++k) ++partnered_start[partner[k] + 1];
+  for (std::size_t j = 0; j < n; ++j) partnered_start[j + 1] += partnered_start[j];
+  partnered.resize(m);
+  std::vector<std::uint32_t> next(partnered_start.begin(), partnered_start.end() - 1);
+  for (std::uint32_t k = 0; k < m; ++k) partnered[next[partner[k]]++] = k;  // ascending in k
 }
 
 std::ptrdiff_t NeighbourList::find(std::size_t i, std::size_t j) const {
@@ -191,7 +180,7 @@ std::ptrdiff_t NeighbourList::find(std::size_t i, std::size_t j) const {
 
 std::size_t NeighbourList::bytes() const {
   return sizeof(std::uint32_t) * (owner_of.capacity() + row_start.capacity() + partner.capacity() +
-                                  owner_slot.capacity() + partner_slot.capacity()) +
+                                  partnered.capacity() + partnered_start.capacity()) +
          sizeof(double) * (delta.capacity() + reach.capacity() + x_ref.capacity() + y_ref.capacity());
 }
 

@@ -11,12 +11,10 @@
 // rebuilt once that bound reaches the skin.
 //
 // Layout: the pairs owned by i are k in [row_start[i], row_start[i+1]), sorted by partner j.
-// Forces are summed through slots: every particle has `slot_width` slots, one per pair it takes
-// part in (owned pairs by partner, then partnered pairs by owner; the rest stay empty, zero),
-// slot s of particle i at s * N + i. The pair loop writes F into its owner's slot and -F into its
-// partner's, and the particle pass sums each particle's slots in slot order: no gather, no
-// variable-length loop, and an order fixed by the positions alone, so the sums do not depend on
-// the thread count.
+// Forces are summed per particle in a fixed order: the pair loop writes each pair's force on its
+// owner once (pair k's F), and the particle pass sums, for particle i, +F of its owned pairs in
+// row order, then -F of the pairs it is the partner of, in the order of k (`partnered`). The
+// order is fixed by the positions alone, so the sums do not depend on the thread count.
 //
 // The tangential history delta[k] belongs to the pair, not to the list: a rebuild carries it
 // over to the new list for every pair listed in both.
@@ -63,9 +61,9 @@ class NeighbourList {
   std::vector<std::uint32_t> owner_of, partner, row_start;
   std::vector<double> delta;  // tangential spring of each pair; 0 when not in contact
   std::vector<double> reach;  // contact distance (d_i + d_j)/2 of each pair
-  // Force slots of pair k in its owner and in its partner (s * N + i), and slots per particle.
-  std::vector<std::uint32_t> owner_slot, partner_slot;
-  std::size_t slot_width = 0;
+  // The pairs particle j is the partner of, ascending in k: partnered[q] for q in
+  // [partnered_start[j], partnered_start[j+1]).
+  std::vector<std::uint32_t> partnered, partnered_start;
   // Positions and Lees-Edwards offset (strain * L, not reduced) at the last build.
   std::vector<double> x_ref, y_ref;
   double offset_ref = 0.0;
@@ -78,7 +76,7 @@ class NeighbourList {
   void carry_history(const std::vector<std::uint32_t>& old_start,
                      const std::vector<std::uint32_t>& old_partner,
                      const std::vector<double>& old_delta);
-  void assign_slots(std::size_t n);
+  void index_partners(std::size_t n);
 
   double skin_;
   std::uint64_t builds_ = 0;

@@ -5,8 +5,9 @@
 // vectorises it (gathers of the two disks' data, then straight-line arithmetic). IEEE
 // arithmetic without contraction gives the same bits vectorised or not.
 //
-// Each pair writes the force on its owner i into the owner's slot and its opposite into the
-// partner's slot (zero when apart); both disks get the same F_t, so the same torque sign. When kCommit, the tangential history is updated
+// Each pair writes the force on its owner i once, at its own index k (zero when apart): the
+// particle pass adds it to the owner and subtracts it from the partner (sum_pair_forces); both
+// disks get the same F_t, so the same torque sign. When kCommit, the tangential history is updated
 // (and dropped for pairs that are apart). When kMeasure, the quantities that observables are
 // reduced from are stored as well. kStatic is the minimiser's law (below).
 
@@ -35,11 +36,9 @@ struct PairInputs {
 };
 
 struct PairOutputs {
-  double* slot_fx;  // force slots (NeighbourList): F on the owner, -F on the partner
-  double* slot_fy;
-  double* slot_ft;  // tangential force along t, the same in both slots
-  const std::uint32_t* owner_slot;
-  const std::uint32_t* partner_slot;
+  double* pair_fx;  // F of each pair on its owner (the partner's is -F)
+  double* pair_fy;
+  double* pair_ft;  // tangential force along t, the same for both disks
   double* delta;
   // Stored only when measuring.
   double *dx, *dy, *xi, *vn, *vt, *delta_old;
@@ -60,11 +59,9 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
   const std::uint32_t* __restrict owner = in.owner;
   const std::uint32_t* __restrict partner = in.partner;
   const double* __restrict reach_of = in.reach;
-  double* __restrict sfx = out.slot_fx;
-  double* __restrict sfy = out.slot_fy;
-  double* __restrict sft = out.slot_ft;
-  const std::uint32_t* __restrict os = out.owner_slot;
-  const std::uint32_t* __restrict ps = out.partner_slot;
+  double* __restrict pfx = out.pair_fx;
+  double* __restrict pfy = out.pair_fy;
+  double* __restrict pft = out.pair_ft;
   double* __restrict delta = out.delta;
 
 #pragma omp simd
@@ -92,12 +89,9 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
     const double fx = touching ? f.fn * nx - f.ft * ny : 0.0;
     const double fy = touching ? f.fn * ny + f.ft * nx : 0.0;
     const double ft = touching ? f.ft : 0.0;
-    sfx[os[k]] = fx;
-    sfy[os[k]] = fy;
-    sft[os[k]] = ft;
-    sfx[ps[k]] = -fx;
-    sfy[ps[k]] = -fy;
-    sft[ps[k]] = ft;
+    pfx[k] = fx;
+    pfy[k] = fy;
+    pft[k] = ft;
     if constexpr (kCommit) delta[k] = touching ? d : 0.0;
     if constexpr (kMeasure) {
       out.dx[k] = dx;
@@ -108,6 +102,32 @@ inline void pair_forces(const PairInputs& in, const PairOutputs& out, std::size_
       out.delta_old[k] = d_old;
       out.state[k] = touching ? (f.sliding ? kSliding : kStuck) : kApart;
     }
+  }
+}
+
+// The net force and the sum of F_t on particles [begin, end), into f*[i - begin]: +F of the pairs
+// each owns, in row order, then -F of those it is the partner of, in the order of k. The order
+// is the list's alone, so the sums do not depend on the thread count.
+inline void sum_pair_forces(const std::uint32_t* row_start, const std::uint32_t* partnered_start,
+                            const std::uint32_t* partnered, const double* pfx, const double* pfy,
+                            const double* pft, std::size_t begin, std::size_t end, double* fx,
+                            double* fy, double* ft) {
+  for (std::size_t i = begin; i < end; ++i) {
+    double sx = 0.0, sy = 0.0, st = 0.0;
+    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+      sx += pfx[k];
+      sy += pfy[k];
+      st += pft[k];
+    }
+    for (std::uint32_t q = partnered_start[i]; q < partnered_start[i + 1]; ++q) {
+      const std::uint32_t k = partnered[q];
+      sx -= pfx[k];
+      sy -= pfy[k];
+      st += pft[k];
+    }
+    fx[i - begin] = sx;
+    fy[i - begin] = sy;
+    ft[i - begin] = st;
   }
 }
 

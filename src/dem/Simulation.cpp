@@ -96,8 +96,7 @@ void Simulation::apply_edits() {
 
 void Simulation::resize_pair_buffers(bool measure) {
   const std::size_t m = list_.pair_count();
-  const std::size_t slots = list_.slot_width * p_.size();
-  for (auto* v : {&slot_fx_, &slot_fy_, &slot_ft_}) v->assign(slots, 0.0);  // empty slots stay 0
+  for (auto* v : {&pair_fx_, &pair_fy_, &pair_ft_}) v->assign(m, 0.0);
   if (measure) {
     for (auto* v : {&m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_, &m_delta_old_}) v->assign(m, 0.0);
     m_state_.assign(m, kApart);
@@ -130,11 +129,9 @@ void Simulation::pair_loop(const ContactLaw& law, double dt, double strain_rate,
                       list_.owner_of.data(), list_.partner.data(), list_.reach.data(), box_.L,
                       offset,                strain_rate,        dt,
                       law};
-  const PairOutputs out{slot_fx_.data(),        slot_fy_.data(),     slot_ft_.data(),
-                        list_.owner_slot.data(), list_.partner_slot.data(), list_.delta.data(),
-                        m_dx_.data(),            m_dy_.data(),        m_xi_.data(),
-                        m_vn_.data(),            m_vt_.data(),        m_delta_old_.data(),
-                        m_state_.data()};
+  const PairOutputs out{pair_fx_.data(), pair_fy_.data(),  pair_ft_.data(),      list_.delta.data(),
+                        m_dx_.data(),    m_dy_.data(),     m_xi_.data(),         m_vn_.data(),
+                        m_vt_.data(),    m_delta_old_.data(), m_state_.data()};
   const std::size_t m = list_.pair_count();
   const BlockRange mine = blocks_of_this_thread(m, kPairBlock);
   for (std::size_t b = mine.first; b < mine.last; ++b) {
@@ -158,8 +155,7 @@ Simulation::PairSums Simulation::reduce_pairs(std::size_t begin, std::size_t end
       s.broken += 0.5 * law.kt * m_delta_old_[k] * m_delta_old_[k];
       continue;
     }
-    const std::uint32_t slot = list_.owner_slot[k];
-    const double fx = slot_fx_[slot], fy = slot_fy_[slot], dx = m_dx_[k], dy = m_dy_[k];
+    const double fx = pair_fx_[k], fy = pair_fy_[k], dx = m_dx_[k], dy = m_dy_[k];
     s.wxx += dx * fx;
     s.wxy += dx * fy;
     s.wyx += dy * fx;
@@ -168,13 +164,19 @@ Simulation::PairSums Simulation::reduce_pairs(std::size_t begin, std::size_t end
     s.elastic_tangential += 0.5 * law.kt * m_delta_old_[k] * m_delta_old_[k];
     s.dashpot_power += law.eta_n * m_vn_[k] * m_vn_[k];
     if (state == kSliding)
-      s.slip_power -= slot_ft_[slot] * m_vt_[k];
+      s.slip_power -= pair_ft_[k] * m_vt_[k];
     else if (law.frictional())
       s.dashpot_power += law.eta_t * m_vt_[k] * m_vt_[k];
     ++s.contacts;
     s.sliding += state == kSliding ? 1u : 0u;
   }
   return s;
+}
+
+void Simulation::sum_forces(std::size_t begin, std::size_t end, double* fx, double* fy,
+                            double* ft) const {
+  sum_pair_forces(list_.row_start.data(), list_.partnered_start.data(), list_.partnered.data(),
+                  pair_fx_.data(), pair_fy_.data(), pair_ft_.data(), begin, end, fx, fy, ft);
 }
 
 void Simulation::step(bool measure) { advance(1, measure ? 1 : 0, nullptr); }
@@ -189,14 +191,10 @@ std::uint64_t Simulation::run_until(std::uint64_t max_steps, std::uint64_t measu
 }
 
 // The particle pass of one step for blocks of particles, inside the parallel region: gather the
-// force slots, kick and drift, and the block sums of the kinetic observables and displacements.
+// pair forces (sum_forces), kick and drift, and the block sums of the kinetic observables and displacements.
 void Simulation::particle_pass(const LeapfrogStep& lf) {
   const std::size_t n = p_.size();
   const BlockRange mine = blocks_of_this_thread(n, kParticleBlock);
-  const std::size_t width = list_.slot_width;
-  const double* sfx = slot_fx_.data();
-  const double* sfy = slot_fy_.data();
-  const double* sft = slot_ft_.data();
   const double* x_ref = list_.x_ref.data();
   const double* y_ref = list_.y_ref.data();
   const ParticleView view{p_.x.data(),    p_.y.data(),      p_.px.data(),  p_.py.data(),
@@ -205,17 +203,8 @@ void Simulation::particle_pass(const LeapfrogStep& lf) {
   for (std::size_t b = mine.first; b < mine.last; ++b) {
     ParticleSums s;
     const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
-    // Sum each particle's force slots in slot order (vectorised across particles).
     double bfx[kParticleBlock], bfy[kParticleBlock], bft[kParticleBlock];
-    for (std::size_t i = begin; i < end; ++i) bfx[i - begin] = bfy[i - begin] = bft[i - begin] = 0.0;
-    for (std::size_t slot = 0; slot < width; ++slot) {
-      const std::size_t base = slot * n;
-      for (std::size_t i = begin; i < end; ++i) {
-        bfx[i - begin] += sfx[base + i];
-        bfy[i - begin] += sfy[base + i];
-        bft[i - begin] += sft[base + i];
-      }
-    }
+    sum_forces(begin, end, bfx, bfy, bft);
     double pxm[kParticleBlock], pym[kParticleBlock], wm[kParticleBlock];
     leapfrog(view, lf, begin, end, bfx, bfy, bft, pxm, pym, wm);
     for (std::size_t i = begin; i < end; ++i) {
@@ -388,15 +377,8 @@ void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy
   fx.assign(n, 0.0);
   fy.assign(n, 0.0);
   torque.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double ft = 0.0;
-    for (std::size_t slot = 0; slot < list_.slot_width; ++slot) {
-      fx[i] += slot_fx_[slot * n + i];
-      fy[i] += slot_fy_[slot * n + i];
-      ft += slot_ft_[slot * n + i];
-    }
-    torque[i] = -radius_[i] * ft;
-  }
+  sum_forces(0, n, fx.data(), fy.data(), torque.data());
+  for (std::size_t i = 0; i < n; ++i) torque[i] = -radius_[i] * torque[i];
 }
 
 SystemState Simulation::state() const { return state_with(false); }
@@ -431,7 +413,7 @@ std::size_t Simulation::bytes() const {
   std::size_t b = vec(p_.x) + vec(p_.y) + vec(p_.px) + vec(p_.py) + vec(p_.spin) +
                   vec(p_.diameter) + vec(p_.mass) + vec(p_.inertia);
   for (const auto* v : {&inv_mass_, &inv_inertia_, &radius_, &vx_, &vy_, &radius_spin_,
-                        &slot_fx_, &slot_fy_, &slot_ft_, &m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_,
+                        &pair_fx_, &pair_fy_, &pair_ft_, &m_dx_, &m_dy_, &m_xi_, &m_vn_, &m_vt_,
                         &m_delta_old_})
     b += vec(*v);
   return b + vec(m_state_) + vec(pair_sums_) + vec(particle_sums_) + list_.bytes();

@@ -160,6 +160,9 @@ class Simulation {
   void fire_gather();                                  // FIRE, inside a parallel region
   void fire_move(const FireMix& mix, double offset);   // FIRE, inside a parallel region
   void particle_pass(const LeapfrogStep& lf);  // inside a parallel region
+  // Net force and sum of F_t of particles [begin, end) from the pair loop's forces, into
+  // f*[i - begin] (sum_pair_forces, PairForces.h).
+  void sum_forces(std::size_t begin, std::size_t end, double* fx, double* fy, double* ft) const;
   StepSample collect(bool measure, double t, double strain, double rate, double& max_disp) const;
   PairSums reduce_pairs(std::size_t begin, std::size_t end) const;
   void add_pair_sums(StepSample& m) const;
@@ -179,8 +182,8 @@ class Simulation {
 
   // Derived per particle.
   std::vector<double> inv_mass_, inv_inertia_, radius_, vx_, vy_, radius_spin_;
-  // Pair loop output: force slots (NeighbourList) and measurement scratch.
-  std::vector<double> slot_fx_, slot_fy_, slot_ft_;
+  // Pair loop output: each pair's force on its owner (PairForces.h) and measurement scratch.
+  std::vector<double> pair_fx_, pair_fy_, pair_ft_;
   std::vector<double> m_dx_, m_dy_, m_xi_, m_vn_, m_vt_, m_delta_old_;
   std::vector<std::uint8_t> m_state_;
   std::vector<PairSums> pair_sums_;

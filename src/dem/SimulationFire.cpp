@@ -28,23 +28,12 @@ void Simulation::halt() {
 
 void Simulation::fire_gather() {
   using namespace reduction;
-  const std::size_t n = p_.size(), width = list_.slot_width;
+  const std::size_t n = p_.size();
   const BlockRange mine = of_this_thread(n, kParticleBlock);
-  const double* sfx = slot_fx_.data();
-  const double* sfy = slot_fy_.data();
-  const double* sft = slot_ft_.data();
   for (std::size_t b = mine.first; b < mine.last; ++b) {
     const std::size_t begin = b * kParticleBlock, end = std::min(n, begin + kParticleBlock);
     double bfx[kParticleBlock], bfy[kParticleBlock], bft[kParticleBlock];
-    for (std::size_t i = begin; i < end; ++i) bfx[i - begin] = bfy[i - begin] = bft[i - begin] = 0.0;
-    for (std::size_t slot = 0; slot < width; ++slot) {  // in slot order, as the dynamics sums
-      const std::size_t base = slot * n;
-      for (std::size_t i = begin; i < end; ++i) {
-        bfx[i - begin] += sfx[base + i];
-        bfy[i - begin] += sfy[base + i];
-        bft[i - begin] += sft[base + i];
-      }
-    }
+    sum_forces(begin, end, bfx, bfy, bft);  // in the order the dynamics sums
     FireSums s;
     for (std::size_t i = begin; i < end; ++i) {
       const std::size_t k = i - begin;
