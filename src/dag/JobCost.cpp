@@ -21,8 +21,11 @@ namespace fj::dag {
 // benchmark's rate is theirs.
 //
 // The solves: the seconds per saved state below are those of an older session; they are taken to
-// hold at this throughput, so that the run's 8 linear jobs (93 s) are what they predict.
-const double kSolveReferenceThroughput = 1.81e7;
+// hold at this throughput, so that the run's 8 linear jobs (93 s) are what they predict: 1.81e7
+// for the engine of then, times 1.22 since the engine's pair forces are written once (issue 42:
+// measure_throughput(4000) 3.25e7 -> 3.98e7, three interleaved pairs, AMD EPYC Zen 5), which
+// made the engine faster and left the solves as they were.
+const double kSolveReferenceThroughput = 1.81e7 * 1.22;
 
 namespace {
 
