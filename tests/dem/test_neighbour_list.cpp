@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "Packings.h"
 #include "dem/NeighbourList.h"
+#include "dem/PairForces.h"
 #include "dem/Observables.h"
 #include "dem/Random.h"
 #include "dem/Relaxation.h"
@@ -51,6 +53,58 @@ TEST(NeighbourList, MatchesBruteForceOnRandomShearedBoxes) {
     }
     (void)rng;
   }
+}
+
+// The particle pass sums each disk's pair forces in a fixed order (PairForces.h): its own pairs
+// in row order, then the pairs it is the partner of, ascending. Every pair must be in its
+// partner's list exactly once, in that order; and a hand-made set of pair forces sums to the
+// net force a direct loop over the pairs gives (+F on the owner, -F on the partner, F_t on both).
+TEST(NeighbourList, EachPairIsInItsPartnersListOnceAndTheSumsAreTheDirectOnes) {
+  const SystemState s = random_placement(400, 0.85, 7);
+  NeighbourList list(0.3);
+  list.build(s.particles, s.box);
+  const std::size_t n = s.particles.size(), m = list.pair_count();
+  ASSERT_EQ(list.partnered_start.size(), n + 1);
+  ASSERT_EQ(list.partnered.size(), m);
+  std::vector<int> seen(m, 0);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::uint32_t q = list.partnered_start[j]; q < list.partnered_start[j + 1]; ++q) {
+      const std::uint32_t k = list.partnered[q];
+      EXPECT_EQ(list.partner[k], j);
+      ++seen[k];
+      if (q > list.partnered_start[j]) EXPECT_LT(list.partnered[q - 1], k);
+    }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
+
+  std::vector<double> pfx(m), pfy(m), pft(m);
+  for (std::size_t k = 0; k < m; ++k) {  // forces with a sign and a scale of their own
+    pfx[k] = std::ldexp(1.0 + 0.37 * static_cast<double>(k % 11), -static_cast<int>(k % 5));
+    pfy[k] = -0.5 * pfx[k] + 0.125 * static_cast<double>(k % 3);
+    pft[k] = 0.01 * static_cast<double>(k % 7) - 0.03;
+  }
+  std::vector<double> fx(n), fy(n), ft(n);
+  sum_pair_forces(list.row_start.data(), list.partnered_start.data(), list.partnered.data(),
+                  pfx.data(), pfy.data(), pft.data(), 0, n, fx.data(), fy.data(), ft.data());
+  std::vector<double> ex(n, 0.0), ey(n, 0.0), et(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {  // the same order: owned pairs, then partnered ones
+    for (std::size_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+      ex[i] += pfx[k];
+      ey[i] += pfy[k];
+      et[i] += pft[k];
+    }
+    for (std::size_t k = 0; k < m; ++k)
+      if (list.partner[k] == i) {
+        ex[i] -= pfx[k];
+        ey[i] -= pfy[k];
+        et[i] += pft[k];
+      }
+  }
+  EXPECT_EQ(fx, ex);
+  EXPECT_EQ(fy, ey);
+  EXPECT_EQ(ft, et);
+  double total_x = 0.0;  // Newton's third law: the net forces cancel
+  for (double f : fx) total_x += f;
+  EXPECT_NEAR(total_x, 0.0, 1e-9);
 }
 
 TEST(NeighbourList, NeverMissesAContactUnderShear) {
