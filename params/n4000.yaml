@@ -17,7 +17,7 @@
 #   crossover at both mu); S1 omega 2e-3 to 0.1 (1e-4, 1e-5: 0.4 and 4 CPU h a point).
 # - finite_size at N = 500, 1000, 2000 (seed 1): the report's finite-size table.
 # - Budget: `make cost` 4.2 CPU h, ~2 h on 2 cores of an AVX-512 EPYC; ~2.5x that on the AVX2
-#   EPYC (cut N = 2000 first there, then seed 2). 3.6 CPU h at the engine's rate after issue 42
+#   EPYC (cut N = 2000 first there, then seed 2). 3.3 CPU h at the engine's rate after issue 42
 #   (pair forces written once, +22% there; the AVX2 host not measured since).
 preset: n4000
 model:

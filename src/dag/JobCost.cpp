@@ -40,11 +40,14 @@ constexpr double kGenerateExponent = 0.75;
 // compress (cold rule) needs about kCompressExtraSteps beyond t_relax_min per step near and
 // above jamming.
 constexpr double kCompressExtraSteps = 100.0;
-// Under the rule of rest a compression steps at this fraction of the benchmark's rate: the
-// calibration run's two N = 4000 compressions ran 4.30e10 particle-steps in 1758 s (mu = 0.01)
-// and 3.20e10 in 1224 s (mu = 1) at 3.28e7, 0.75 and 0.80 of it (likely the rule's own test:
-// the static forces and the rattlers every t_check = 1 tau, 20 steps, which a shear does not do).
-constexpr double kRestStepRate = 0.77;
+// Under the rule of rest a compression steps at this fraction of the benchmark's rate (likely the
+// rule's own test: the static forces and the rattlers every t_check = 1 tau, 20 steps, which a
+// shear does not do). The two N = 4000 compressions of n4000's seed 1, 4.30e10 particle-steps
+// (mu = 0.01) and 3.20e10 (mu = 1), rerun on the engine of issue 42 (pair forces written once;
+// the same artifacts bitwise), one thread, quiet AMD EPYC Zen 5 at measure_throughput 3.98e7:
+// 1319 s and 960 s, 0.82 and 0.84 of it. (The engine before: 1758 s and 1224 s at 3.28e7, 0.75
+// and 0.80.)
+constexpr double kRestStepRate = 0.83;
 // Untimed relaxation of measure_throughput's placement (100 tau): its overlaps are gone and the
 // list is rebuilt as rarely as in a job.
 constexpr std::uint64_t kThroughputPrepSteps = 2000;

@@ -145,7 +145,7 @@ TEST(PlanProtocol, TheRuleOfRestsCostAtN4000IsTheMeasuredCompression) {
 
 TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
   // The rule tests the static forces every t_check tau, which the benchmark's shear does not:
-  // its compressions ran at 0.75-0.80 of measure_throughput's rate (JobCost.cpp). A cold
+  // its compressions ran at 0.82-0.84 of measure_throughput's rate (JobCost.cpp). A cold
   // compression, and every other job, is timed at the benchmark's rate.
   // (The report's protocol table compresses under the cold rule too, as a variant.)
   Plan plan = plan_with({"relax.rule=rest"});
@@ -155,8 +155,8 @@ TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
         std::find(j.sets.begin(), j.sets.end(), "relax.rule=cold") != j.sets.end();
     if (j.stage == "compress" && !cold_variant) {
       ++rest;
-      EXPECT_NEAR(j.step_rate, 0.77, 1e-12) << j.label;
-      EXPECT_DOUBLE_EQ(job_seconds(j, 1e7), j.particle_steps / (0.77e7)) << j.label;
+      EXPECT_NEAR(j.step_rate, 0.83, 1e-12) << j.label;
+      EXPECT_DOUBLE_EQ(job_seconds(j, 1e7), j.particle_steps / (0.83e7)) << j.label;
     } else {
       cold += j.stage == "compress";
       EXPECT_EQ(j.step_rate, 1.0) << j.label;
@@ -167,7 +167,7 @@ TEST(PlanProtocol, ACompressionUnderTheRuleIsTimedAtItsMeasuredStepRate) {
   for (const Job& j : plan_with({"relax.rule=cold"}).jobs) {
     if (j.stage == "compress") {
       // smoke's FIRE variant relaxes under the rule of rest: its iterations test it too
-      EXPECT_EQ(j.step_rate, has(j.sets, "relax.rule=rest") ? 0.77 : 1.0) << j.label;
+      EXPECT_EQ(j.step_rate, has(j.sets, "relax.rule=rest") ? 0.83 : 1.0) << j.label;
     }
   }
 }
