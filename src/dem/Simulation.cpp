@@ -191,7 +191,8 @@ std::uint64_t Simulation::run_until(std::uint64_t max_steps, std::uint64_t measu
 }
 
 // The particle pass of one step for blocks of particles, inside the parallel region: gather the
-// pair forces (sum_forces), kick and drift, and the block sums of the kinetic observables and displacements.
+// pair forces (sum_forces), kick and drift, and the block sums of the kinetic observables and
+// displacements.
 void Simulation::particle_pass(const LeapfrogStep& lf) {
   const std::size_t n = p_.size();
   const BlockRange mine = blocks_of_this_thread(n, kParticleBlock);
@@ -374,9 +375,9 @@ void Simulation::compute_forces(std::vector<double>& fx, std::vector<double>& fy
   const double rate = shear_.active() ? shear_.rate(time()) : 0.0;
 #pragma omp parallel num_threads(threads_)
   pair_loop<false, false>(rate, box_.reduced_offset());
-  fx.assign(n, 0.0);
-  fy.assign(n, 0.0);
-  torque.assign(n, 0.0);
+  fx.resize(n);  // sum_forces writes every element
+  fy.resize(n);
+  torque.resize(n);
   sum_forces(0, n, fx.data(), fy.data(), torque.data());
   for (std::size_t i = 0; i < n; ++i) torque[i] = -radius_[i] * torque[i];
 }

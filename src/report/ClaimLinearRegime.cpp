@@ -1,6 +1,7 @@
 // Claim 1 (SPEC §6): in the linear regime G(mu > 0) is nearly independent of mu and larger than
-// G(mu = 0), even as mu -> 0; at large gamma0 G(mu > 0) ~ G(mu = 0). Data: the
-// linear_regime shears at linear_regime_phi, G of the last cycle, mean per (mu, gamma0) over samples (ClaimSupport grid_of).
+// G(mu = 0), even as mu -> 0; at large gamma0 G(mu > 0) ~ G(mu = 0). Data: the linear_regime
+// shears at linear_regime_phi, G of the last cycle, mean per (mu, gamma0) over samples
+// (ClaimSupport grid_of).
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Claim 4 (SPEC §6): the scaling collapse G / G_lin = F(gamma0 / (mu^b1 (phi - phi_c)^b2)) with
-// b1 ~ 1, b2 ~ 0.9, c ~ 1.13, and A0. Data: ReportData::scaling (errors include phi_c's, propagated by
-// fit_scaling). The paper's values with their errors are the bands.
+// b1 ~ 1, b2 ~ 0.9, c ~ 1.13, and A0. Data: ReportData::scaling (errors include phi_c's,
+// propagated by fit_scaling). The paper's values with their errors are the bands.
 //
 // The verdict is the paper's only on the paper's fit (tex 340-345): for every mu, points at each
 // of its phi - phi_c = 1e-4, 2e-4, 5e-4, 1e-3, 1e-2 and no other, and the crossover covered (the

@@ -61,7 +61,8 @@ std::vector<UsedState> omega_states(const ReportData& d) {
 
 std::vector<Phic> ReportData::every_phic() const {
   std::vector<Phic> all;
-  for (const auto* g : {&jump_phic, &omega_phic, &mu_phic, &protocol_phic}) all.insert(all.end(), g->begin(), g->end());
+  for (const auto* g : {&jump_phic, &omega_phic, &mu_phic, &protocol_phic})
+    all.insert(all.end(), g->begin(), g->end());
   return all;
 }
 

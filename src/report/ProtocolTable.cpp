@@ -1,6 +1,6 @@
 // The protocol table (SPEC §4): phi_c and Z0 per (N, mu, relaxation rule, t_relax_min) over
-// mu_phic and protocol_phic, mean and sample spread, the mean relaxation per step below phi_c, and one
-// sentence on how much they move.
+// mu_phic and protocol_phic, mean and sample spread, the mean relaxation per step below phi_c,
+// and one sentence on how much they move.
 
 #include <algorithm>
 #include <cmath>
